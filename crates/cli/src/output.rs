@@ -1,0 +1,42 @@
+//! Writing output files so that an error never leaves a half-written file behind:
+//! each file is written to a temporary sibling, then renamed over the target.
+
+use std::path::Path;
+
+use anyhow::{Context, Result};
+
+/// Writes `bytes` to `path` atomically (temporary file in the same directory, then rename).
+pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
+    let file_name = path.file_name().with_context(|| format!("{}: not a file path", path.display()))?;
+    let mut temporary_name = std::ffi::OsString::from(".");
+    temporary_name.push(file_name);
+    temporary_name.push(format!(".{}.tmp", std::process::id()));
+    let temporary = path.with_file_name(temporary_name);
+    std::fs::write(&temporary, bytes).with_context(|| format!("{}: cannot write", path.display()))?;
+    std::fs::rename(&temporary, path).map_err(|error| {
+        let _ = std::fs::remove_file(&temporary);
+        anyhow::Error::new(error).context(format!("{}: cannot write", path.display()))
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn writes_the_whole_file_and_leaves_no_temporary() {
+        let directory = tempfile::tempdir().unwrap();
+        let target = directory.path().join("out.json");
+        write_atomically(&target, b"{}").unwrap();
+        assert_eq!(std::fs::read(&target).unwrap(), b"{}");
+        assert_eq!(std::fs::read_dir(directory.path()).unwrap().count(), 1);
+    }
+
+    #[test]
+    fn a_missing_directory_is_an_error_naming_the_file() {
+        let directory = tempfile::tempdir().unwrap();
+        let target = directory.path().join("missing").join("out.json");
+        let message = format!("{:#}", write_atomically(&target, b"x").unwrap_err());
+        assert!(message.contains("out.json"), "{message}");
+    }
+}

@@ -1,0 +1,44 @@
+//! Right-handed rotations about the coordinate axes, as the design writes them:
+//! `rotation_y(a)` with `a > 0` turns +x towards -z (nose down).
+
+use nalgebra::{Rotation3, Vector3};
+
+/// `R_x(angle)`: right-handed rotation about +x (turns +y towards +z).
+pub fn rotation_x(angle: f64) -> Rotation3<f64> {
+    Rotation3::from_axis_angle(&Vector3::x_axis(), angle)
+}
+
+/// `R_y(angle)`: right-handed rotation about +y (turns +z towards +x, so +x towards -z).
+pub fn rotation_y(angle: f64) -> Rotation3<f64> {
+    Rotation3::from_axis_angle(&Vector3::y_axis(), angle)
+}
+
+/// `R_z(angle)`: right-handed rotation about +z (turns +x towards +y, counter-clockwise from above).
+pub fn rotation_z(angle: f64) -> Rotation3<f64> {
+    Rotation3::from_axis_angle(&Vector3::z_axis(), angle)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+    use std::f64::consts::FRAC_PI_2;
+
+    #[test]
+    fn positive_y_rotation_points_the_nose_down() {
+        let nose = rotation_y(FRAC_PI_2) * Vector3::x();
+        assert_relative_eq!(nose, -Vector3::z(), epsilon = 1e-12);
+    }
+
+    #[test]
+    fn positive_x_rotation_lifts_the_left_side() {
+        let left = rotation_x(FRAC_PI_2) * Vector3::y();
+        assert_relative_eq!(left, Vector3::z(), epsilon = 1e-12);
+    }
+
+    #[test]
+    fn positive_z_rotation_turns_left() {
+        let forward = rotation_z(FRAC_PI_2) * Vector3::x();
+        assert_relative_eq!(forward, Vector3::y(), epsilon = 1e-12);
+    }
+}
