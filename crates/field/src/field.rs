@@ -1,0 +1,301 @@
+//! The whole field as data: built-in defaults, or a TOML file that overrides some of them.
+
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+use crate::{Ball, Carpet, ColourClass, Goals, Lines, MarkerPlacement, MarkerShape, Walls, default_markers};
+
+/// The field of the design's section 4, in the field frame (origin at the centre spot, +x towards
+/// the attacked goal, +y left, z up), metres.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Field {
+    /// The carpet inside the walls.
+    pub carpet: Carpet,
+    /// The white wall around it.
+    pub walls: Walls,
+    /// The painted lines.
+    pub lines: Lines,
+    /// The two goals.
+    pub goals: Goals,
+    /// The shape all markers share.
+    pub marker_shape: MarkerShape,
+    /// The markers; their order gives their landmark ids.
+    pub markers: Vec<MarkerPlacement>,
+    /// The ball.
+    pub ball: Ball,
+}
+
+/// What a field file may hold: any subset of the sections, unknown keys refused.
+#[derive(Debug, Default, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+struct FieldFile {
+    carpet: Carpet,
+    walls: Walls,
+    lines: Lines,
+    goals: Goals,
+    marker_shape: MarkerShape,
+    markers: Option<Vec<MarkerPlacement>>,
+    ball: Ball,
+}
+
+/// A field file that could not be read, did not parse, or describes an impossible field.
+#[derive(Debug, Error)]
+pub enum FieldError {
+    /// The file could not be read.
+    #[error("{path}: cannot read: {source}")]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// Why.
+        source: std::io::Error,
+    },
+    /// The file is not valid TOML for a field (the message names line, column and key).
+    #[error("{path}: {message}")]
+    Parse {
+        /// The file.
+        path: PathBuf,
+        /// The parser's message.
+        message: String,
+    },
+    /// A value is out of its range.
+    #[error("{path}: {key} = {value}: {reason}")]
+    Invalid {
+        /// The file (or `<built-in>`).
+        path: PathBuf,
+        /// The key at fault, as written in the file (`carpet.corner_cut`).
+        key: String,
+        /// Its value.
+        value: String,
+        /// What it must be.
+        reason: String,
+    },
+}
+
+impl Default for Field {
+    fn default() -> Self {
+        Field::from_file_contents(FieldFile::default())
+    }
+}
+
+/// Which end of the field a goal is at.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum GoalEnd {
+    /// The goal at +x, which this team attacks.
+    Attacked,
+    /// The goal at -x, which this team defends.
+    Defended,
+}
+
+impl GoalEnd {
+    /// Both ends, attacked first.
+    pub const BOTH: [GoalEnd; 2] = [GoalEnd::Attacked, GoalEnd::Defended];
+
+    /// +1 for the attacked goal (at +x), -1 for the defended one.
+    pub fn x_sign(self) -> f64 {
+        match self {
+            GoalEnd::Attacked => 1.0,
+            GoalEnd::Defended => -1.0,
+        }
+    }
+
+    /// The name used in files (`attacked`, `defended`).
+    pub fn name(self) -> &'static str {
+        match self {
+            GoalEnd::Attacked => "attacked",
+            GoalEnd::Defended => "defended",
+        }
+    }
+}
+
+impl Field {
+    /// Reads a TOML field file; sections and keys it does not set keep their defaults (the default
+    /// markers follow the file's carpet width and goal colours), unknown keys are an error.
+    pub fn from_toml_file(path: &Path) -> Result<Field, FieldError> {
+        let text =
+            std::fs::read_to_string(path).map_err(|source| FieldError::Read { path: path.to_owned(), source })?;
+        Field::from_toml_str(&text, path)
+    }
+
+    /// Parses a field from TOML text; `path` names it in errors.
+    pub fn from_toml_str(text: &str, path: &Path) -> Result<Field, FieldError> {
+        let file: FieldFile = toml::from_str(text)
+            .map_err(|error| FieldError::Parse { path: path.to_owned(), message: error.to_string() })?;
+        let field = Field::from_file_contents(file);
+        field.validate(path)?;
+        Ok(field)
+    }
+
+    fn from_file_contents(file: FieldFile) -> Field {
+        let markers = file.markers.unwrap_or_else(|| {
+            default_markers(
+                file.carpet.width,
+                file.marker_shape.radius,
+                file.goals.attacked_colour,
+                file.goals.defended_colour,
+            )
+        });
+        Field {
+            carpet: file.carpet,
+            walls: file.walls,
+            lines: file.lines,
+            goals: file.goals,
+            marker_shape: file.marker_shape,
+            markers,
+            ball: file.ball,
+        }
+    }
+
+    /// Half the inside length: the x of the attacked goal's wall, metres.
+    pub fn half_length(&self) -> f64 {
+        self.carpet.length / 2.0
+    }
+
+    /// Half the inside width: the y of the left wall, metres.
+    pub fn half_width(&self) -> f64 {
+        self.carpet.width / 2.0
+    }
+
+    /// The colour of the goal at `end`.
+    pub fn goal_colour(&self, end: GoalEnd) -> ColourClass {
+        match end {
+            GoalEnd::Attacked => self.goals.attacked_colour,
+            GoalEnd::Defended => self.goals.defended_colour,
+        }
+    }
+
+    /// True when the field-frame point `(x, y)` is on the carpet inside the walls (edges included).
+    pub fn contains(&self, x: f64, y: f64) -> bool {
+        let (ax, ay) = (x.abs(), y.abs());
+        ax <= self.half_length()
+            && ay <= self.half_width()
+            && ax + ay <= self.half_length() + self.half_width() - self.carpet.corner_cut
+    }
+
+    fn validate(&self, path: &Path) -> Result<(), FieldError> {
+        let invalid = |key: &str, value: String, reason: &str| FieldError::Invalid {
+            path: path.to_owned(),
+            key: key.to_owned(),
+            value,
+            reason: reason.to_owned(),
+        };
+        let positive = [
+            ("carpet.length", self.carpet.length),
+            ("carpet.width", self.carpet.width),
+            ("walls.height", self.walls.height),
+            ("lines.width", self.lines.width),
+            ("lines.centre_circle_diameter", self.lines.centre_circle_diameter),
+            ("lines.penalty_area_width", self.lines.penalty_area_width),
+            ("lines.penalty_area_depth", self.lines.penalty_area_depth),
+            ("goals.width", self.goals.width),
+            ("goals.height", self.goals.height),
+            ("goals.depth", self.goals.depth),
+            ("marker_shape.radius", self.marker_shape.radius),
+            ("marker_shape.band_height", self.marker_shape.band_height),
+            ("ball.diameter", self.ball.diameter),
+        ];
+        for (key, value) in positive {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(invalid(key, value.to_string(), "must be a positive number of metres"));
+            }
+        }
+        let corner_cut = self.carpet.corner_cut;
+        if !(corner_cut.is_finite() && corner_cut >= 0.0 && corner_cut < self.half_width().min(self.half_length())) {
+            return Err(invalid("carpet.corner_cut", corner_cut.to_string(), "must be in [0, half the carpet width)"));
+        }
+        if self.goals.width >= self.carpet.width - 2.0 * corner_cut {
+            return Err(invalid("goals.width", self.goals.width.to_string(), "must leave room for the end walls"));
+        }
+        if self.marker_shape.base_top_height() < 0.0 {
+            return Err(invalid(
+                "marker_shape.top_height",
+                self.marker_shape.top_height.to_string(),
+                "must be at least twice marker_shape.band_height",
+            ));
+        }
+        for (key, class) in [
+            ("goals.attacked_colour", self.goals.attacked_colour),
+            ("goals.defended_colour", self.goals.defended_colour),
+        ] {
+            if class == ColourClass::Background {
+                return Err(invalid(key, class.name().to_owned(), "a goal needs a colour"));
+            }
+        }
+        for (index, marker) in self.markers.iter().enumerate() {
+            if marker.top == ColourClass::Background || marker.bottom == ColourClass::Background {
+                return Err(invalid(
+                    &format!("markers[{index}] ({})", marker.name),
+                    "background".to_owned(),
+                    "bands need colours",
+                ));
+            }
+            if !(marker.x.is_finite() && marker.y.is_finite()) {
+                return Err(invalid(
+                    &format!("markers[{index}] ({})", marker.name),
+                    format!("({}, {})", marker.x, marker.y),
+                    "must be finite",
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_default_field_has_the_design_numbers() {
+        let field = Field::default();
+        assert_eq!((field.carpet.length, field.carpet.width, field.carpet.corner_cut), (4.40, 2.90, 0.50));
+        assert_eq!(field.walls.height, 0.10);
+        assert_eq!((field.goals.width, field.goals.height, field.goals.depth), (0.60, 0.30, 0.30));
+        assert_eq!(field.markers.len(), 6);
+        assert_eq!(field.ball.diameter, 0.085);
+        assert!((field.marker_shape.base_top_height() - 0.20).abs() < 1e-12);
+        assert!(field.validate(Path::new("<built-in>")).is_ok());
+    }
+
+    #[test]
+    fn the_corner_cut_is_outside_the_field() {
+        let field = Field::default();
+        assert!(field.contains(0.0, 0.0));
+        assert!(field.contains(2.2, 0.0));
+        assert!(!field.contains(2.19, 1.44));
+        assert!(field.contains(1.69, 1.44));
+        assert!(!field.contains(0.0, 1.46));
+    }
+
+    #[test]
+    fn a_partial_file_keeps_defaults_and_moves_the_default_markers_with_the_width() {
+        let field = Field::from_toml_str("[carpet]\nwidth = 3.0\n", Path::new("f.toml")).unwrap();
+        assert_eq!(field.carpet.length, 4.40);
+        assert!((field.markers[0].y - 1.55).abs() < 1e-12);
+    }
+
+    #[test]
+    fn unknown_keys_name_the_file_and_line() {
+        let error = Field::from_toml_str("[carpet]\nlength = 4.4\nlenght = 4.4\n", Path::new("f.toml")).unwrap_err();
+        let message = error.to_string();
+        assert!(message.contains("f.toml") && message.contains("line 3") && message.contains("lenght"), "{message}");
+    }
+
+    #[test]
+    fn impossible_values_name_the_key() {
+        let error = Field::from_toml_str("[goals]\nwidth = -1\n", Path::new("f.toml")).unwrap_err().to_string();
+        assert!(error.contains("goals.width") && error.contains("-1"), "{error}");
+        let error = Field::from_toml_str("[goals]\nwidth = 2.5\n", Path::new("f.toml")).unwrap_err().to_string();
+        assert!(error.contains("end walls"), "{error}");
+    }
+
+    #[test]
+    fn markers_can_be_replaced_from_the_file() {
+        let text = "[[markers]]\nname = \"only\"\nx = 0.0\ny = 1.5\ntop = \"pink\"\nbottom = \"green\"\n";
+        let field = Field::from_toml_str(text, Path::new("f.toml")).unwrap();
+        assert_eq!(field.markers.len(), 1);
+        assert_eq!(field.markers[0].bottom, ColourClass::Green);
+    }
+}
