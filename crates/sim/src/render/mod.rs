@@ -1,0 +1,24 @@
+//! The camera renderer: what an ERS-210 on the field sees, as a 176x144 YUV frame, with a label
+//! image (colour class and object per pixel) and the truth about every visible object.
+
+mod effects;
+mod frame;
+mod objects;
+mod palette;
+mod renderer;
+mod robot_model;
+mod scene;
+mod scene_shapes;
+mod screen_bounds;
+pub mod shapes;
+mod truth;
+
+pub use effects::CameraEffects;
+pub use frame::{LabelImage, YuvFrame};
+pub use objects::{ObjectId, ObjectKind, SceneObject, SceneObjects, fixed_ids};
+pub use palette::{Palette, Surface, rgb_to_yuv, yuv_to_rgb};
+pub use renderer::{RenderedView, Renderer};
+pub use robot_model::RobotAppearance;
+pub use scene::{RobotPlacement, Scene, SceneError, Team, Viewer, robot_to_field_3d};
+pub use scene_shapes::SceneShapes;
+pub use truth::{CameraPoseTruth, CameraTruth, ObjectTruth, ViewTruth};

@@ -1,0 +1,124 @@
+//! The boxy robot the renderer draws for the other players: a body with a uniform band, a head and
+//! four legs with uniform-coloured upper parts, sized like an ERS-210.
+
+use cmpack_geometry::Pose2;
+use nalgebra::{Point2, Point3, Vector3};
+use serde::{Deserialize, Serialize};
+
+use crate::render::shapes::OrientedBox;
+use crate::render::{ObjectId, Surface};
+
+/// The sizes of the drawn robot, metres, in its robot frame (origin on the ground under the neck).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RobotAppearance {
+    /// Distance from the neck back to the body centre, along x.
+    pub neck_ahead_of_body_centre: f64,
+    /// Height of the body centre above the ground.
+    pub body_centre_height: f64,
+    /// Body box length, width and height.
+    pub body_size: [f64; 3],
+    /// Length of the uniform band round the middle of the body.
+    pub uniform_band_length: f64,
+    /// Head box length, width and height.
+    pub head_size: [f64; 3],
+    /// Head box centre above the neck base.
+    pub head_centre_above_neck: f64,
+    /// Head box centre ahead of the neck base.
+    pub head_centre_ahead_of_neck: f64,
+    /// Leg cross-section side.
+    pub leg_thickness: f64,
+    /// Distance along x of each shoulder from the body centre.
+    pub shoulder_x: f64,
+    /// Distance along y of each leg's centre line from the body's centre line.
+    pub leg_y: f64,
+    /// Length of the upper, uniform-coloured part of each leg.
+    pub upper_leg_length: f64,
+}
+
+impl Default for RobotAppearance {
+    fn default() -> Self {
+        Self {
+            neck_ahead_of_body_centre: 0.075,
+            body_centre_height: 0.105,
+            body_size: [0.19, 0.10, 0.08],
+            uniform_band_length: 0.09,
+            head_size: [0.08, 0.07, 0.07],
+            head_centre_above_neck: 0.07,
+            head_centre_ahead_of_neck: 0.03,
+            leg_thickness: 0.03,
+            shoulder_x: 0.0595,
+            leg_y: 0.065,
+            upper_leg_length: 0.064,
+        }
+    }
+}
+
+impl RobotAppearance {
+    /// The robot's boxes in the field frame: grey parts with `body_object`, uniform parts (of `uniform`)
+    /// with `uniform_object`.
+    pub fn boxes(
+        &self,
+        robot_to_field: &Pose2,
+        uniform: Surface,
+        body_object: ObjectId,
+        uniform_object: ObjectId,
+    ) -> Vec<OrientedBox> {
+        let grey = (Surface::RobotBody, body_object);
+        let patch = (uniform, uniform_object);
+        let [length, width, height] = self.body_size;
+        let centre_x = -self.neck_ahead_of_body_centre;
+        let z = self.body_centre_height;
+        let end_length = (length - self.uniform_band_length) / 2.0;
+        let end_offset = self.uniform_band_length / 2.0 + end_length / 2.0;
+        let mut parts = vec![
+            ((centre_x, 0.0, z), [self.uniform_band_length, width, height], patch),
+            ((centre_x + end_offset, 0.0, z), [end_length, width, height], grey),
+            ((centre_x - end_offset, 0.0, z), [end_length, width, height], grey),
+            ((self.head_centre_ahead_of_neck, 0.0, z + self.head_centre_above_neck), self.head_size, grey),
+        ];
+        let leg_top = z;
+        let knee = leg_top - self.upper_leg_length;
+        for x in [centre_x + self.shoulder_x, centre_x - self.shoulder_x] {
+            for y in [self.leg_y, -self.leg_y] {
+                let side = self.leg_thickness;
+                parts.push(((x, y, (leg_top + knee) / 2.0), [side, side, leg_top - knee], patch));
+                parts.push(((x, y, knee / 2.0), [side, side, knee], grey));
+            }
+        }
+        parts
+            .into_iter()
+            .map(|((x, y, z), size, (surface, object))| {
+                let centre = robot_to_field.transform_point(Point2::new(x, y));
+                OrientedBox::new(
+                    Point3::new(centre.x, centre.y, z),
+                    robot_to_field.theta,
+                    Vector3::from(size) / 2.0,
+                    surface,
+                    object,
+                )
+            })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::render::shapes::PixelRay;
+
+    #[test]
+    fn the_robot_stands_on_the_ground_with_its_uniform_band_in_the_middle() {
+        let boxes = RobotAppearance::default().boxes(&Pose2::new(1.0, 0.0, 0.0), Surface::Red, 10, 11);
+        assert_eq!(boxes.len(), 12);
+        let lowest = boxes.iter().map(|part| part.bounds().min.z).fold(f64::INFINITY, f64::min);
+        assert!(lowest.abs() < 1e-12);
+        let side_ray = PixelRay { origin: Point3::new(0.925, 1.0, 0.105), direction: -Vector3::y() };
+        let hit = boxes
+            .iter()
+            .filter_map(|part| part.intersect(&side_ray, f64::INFINITY))
+            .min_by(|a, b| a.distance.total_cmp(&b.distance))
+            .unwrap();
+        assert_eq!((hit.surface, hit.object), (Surface::Red, 11));
+    }
+}

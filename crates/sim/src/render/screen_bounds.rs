@@ -1,0 +1,109 @@
+//! Which shapes can appear in which part of the image: each shape's box is projected once per frame
+//! (clipped at the lens plane) and the shape is listed in the image tiles its projection covers, so a
+//! pixel's ray is only tested against the shapes of its tile.
+
+use nalgebra::{IsometryMatrix3, Point3};
+
+use cmpack_aibo::CameraIntrinsics;
+
+use crate::render::shapes::{Bounds, Shape};
+
+/// Side of a square image tile, pixels.
+pub const TILE_SIZE: u32 = 8;
+
+/// Camera-frame depth below which a box corner counts as behind the lens, metres.
+const NEAR_PLANE: f64 = 1e-4;
+
+/// The box's 12 edges, as corner index pairs of [`Bounds::corners`].
+const EDGES: [(usize, usize); 12] =
+    [(0, 1), (2, 3), (4, 5), (6, 7), (0, 2), (1, 3), (4, 6), (5, 7), (0, 4), (1, 5), (2, 6), (3, 7)];
+
+/// The shape indices listed per image tile; reused from frame to frame.
+#[derive(Debug, Clone, Default)]
+pub struct TileLists {
+    tiles_across: u32,
+    tiles_down: u32,
+    lists: Vec<Vec<u16>>,
+}
+
+impl TileLists {
+    /// Lists every shape in the tiles that its projected box covers, for a camera with `intrinsics`
+    /// at `camera_to_field`.
+    pub fn fill(&mut self, shapes: &[Shape], camera_to_field: &IsometryMatrix3<f64>, intrinsics: &CameraIntrinsics) {
+        self.tiles_across = intrinsics.width.div_ceil(TILE_SIZE);
+        self.tiles_down = intrinsics.height.div_ceil(TILE_SIZE);
+        self.lists.resize_with((self.tiles_across * self.tiles_down) as usize, Vec::new);
+        self.lists.iter_mut().for_each(Vec::clear);
+        for (index, shape) in shapes.iter().enumerate() {
+            let Some([x0, y0, x1, y1]) = pixel_rectangle(&shape.bounds(), camera_to_field, intrinsics) else {
+                continue;
+            };
+            for tile_y in y0 / TILE_SIZE..=y1 / TILE_SIZE {
+                for tile_x in x0 / TILE_SIZE..=x1 / TILE_SIZE {
+                    self.lists[(tile_y * self.tiles_across + tile_x) as usize].push(index as u16);
+                }
+            }
+        }
+    }
+
+    /// The shapes that may be seen at pixel `(x, y)`.
+    pub fn at_pixel(&self, x: u32, y: u32) -> &[u16] {
+        &self.lists[((y / TILE_SIZE) * self.tiles_across + x / TILE_SIZE) as usize]
+    }
+}
+
+/// The inclusive pixel rectangle `[x0, y0, x1, y1]` that holds the projection of the part of `bounds`
+/// in front of the lens, or `None` when none of it is in front or it falls outside the image.
+fn pixel_rectangle(
+    bounds: &Bounds,
+    camera_to_field: &IsometryMatrix3<f64>,
+    intrinsics: &CameraIntrinsics,
+) -> Option<[u32; 4]> {
+    let corners = bounds.corners().map(|corner| camera_to_field.inverse_transform_point(&corner));
+    let mut extent = [f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY];
+    let mut include = |point: &Point3<f64>| {
+        if let Some(image) = intrinsics.project(point) {
+            extent = [extent[0].min(image.x), extent[1].min(image.y), extent[2].max(image.x), extent[3].max(image.y)];
+        }
+    };
+    for corner in corners.iter().filter(|corner| corner.x >= NEAR_PLANE) {
+        include(corner);
+    }
+    for (a, b) in EDGES {
+        let (first, second) = (corners[a], corners[b]);
+        if (first.x < NEAR_PLANE) != (second.x < NEAR_PLANE) {
+            let share = (NEAR_PLANE - first.x) / (second.x - first.x);
+            include(&(first + (second - first) * share));
+        }
+    }
+    if extent[0] > extent[2] {
+        return None;
+    }
+    let (width, height) = (f64::from(intrinsics.width), f64::from(intrinsics.height));
+    if extent[2] < 0.0 || extent[3] < 0.0 || extent[0] >= width || extent[1] >= height {
+        return None;
+    }
+    // One pixel of margin on each side covers rounding at the rectangle's edges.
+    let low = |value: f64| (value.floor() - 1.0).max(0.0) as u32;
+    let high = |value: f64, limit: f64| (value.floor() + 1.0).min(limit - 1.0) as u32;
+    Some([low(extent[0]), low(extent[1]), high(extent[2], width), high(extent[3], height)])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use cmpack_aibo::HeadGeometry;
+
+    #[test]
+    fn a_box_ahead_covers_the_centre_a_box_behind_nothing_and_a_box_around_the_lens_everything() {
+        let intrinsics = CameraIntrinsics::from_head(&HeadGeometry::default());
+        let camera = IsometryMatrix3::identity();
+        let ahead = Bounds { min: Point3::new(1.0, -0.1, -0.1), max: Point3::new(1.2, 0.1, 0.1) };
+        let [x0, y0, x1, y1] = pixel_rectangle(&ahead, &camera, &intrinsics).unwrap();
+        assert!(x0 < 88 && x1 > 88 && y0 < 72 && y1 > 72 && x0 > 50 && x1 < 126);
+        let behind = Bounds { min: Point3::new(-1.2, -0.1, -0.1), max: Point3::new(-1.0, 0.1, 0.1) };
+        assert!(pixel_rectangle(&behind, &camera, &intrinsics).is_none());
+        let around = Bounds { min: Point3::new(-1.0, -1.0, -1.0), max: Point3::new(1.0, 1.0, 1.0) };
+        assert_eq!(pixel_rectangle(&around, &camera, &intrinsics), Some([0, 0, 175, 143]));
+    }
+}

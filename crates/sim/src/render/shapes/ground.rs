@@ -1,0 +1,76 @@
+//! The ground plane `z = 0`: carpet with its painted lines inside the walls (and on the goals' floors),
+//! the floor of the room outside.
+
+use cmpack_field::Field;
+
+use crate::render::{ObjectId, Surface, fixed_ids};
+
+/// What is painted where on the ground, from the field's numbers.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Ground {
+    field: Field,
+    half_line_width: f64,
+    centre_circle_radius: f64,
+    penalty_line_x: f64,
+}
+
+impl Ground {
+    /// The ground of `field`.
+    pub fn new(field: &Field) -> Self {
+        Self {
+            field: field.clone(),
+            half_line_width: field.lines.width / 2.0,
+            centre_circle_radius: field.lines.centre_circle_diameter / 2.0,
+            penalty_line_x: field.half_length() - field.lines.penalty_area_depth,
+        }
+    }
+
+    /// True on the floor of either goal box, behind the end walls.
+    fn in_goal(&self, ax: f64, ay: f64) -> bool {
+        ax > self.field.half_length()
+            && ax <= self.field.half_length() + self.field.goals.depth
+            && ay <= self.field.goals.width / 2.0
+    }
+
+    fn on_line(&self, ax: f64, ay: f64) -> bool {
+        let half = self.half_line_width;
+        let halfway = ax <= half;
+        let circle = ((ax * ax + ay * ay).sqrt() - self.centre_circle_radius).abs() <= half;
+        let half_area_width = self.field.lines.penalty_area_width / 2.0;
+        let area_front = (ax - self.penalty_line_x).abs() <= half && ay <= half_area_width + half;
+        let area_sides = (ay - half_area_width).abs() <= half && ax >= self.penalty_line_x - half;
+        halfway || circle || area_front || area_sides
+    }
+
+    /// The surface and object at field-frame ground point `(x, y)`.
+    pub fn surface_at(&self, x: f64, y: f64) -> (Surface, ObjectId) {
+        let (ax, ay) = (x.abs(), y.abs());
+        if self.field.contains(x, y) {
+            if self.on_line(ax, ay) { (Surface::Line, fixed_ids::LINES) } else { (Surface::Carpet, fixed_ids::CARPET) }
+        } else if self.in_goal(ax, ay) {
+            (Surface::Carpet, fixed_ids::CARPET)
+        } else {
+            (Surface::OuterFloor, fixed_ids::OUTER_FLOOR)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lines_carpet_goal_floor_and_outside_are_where_the_field_says() {
+        let ground = Ground::new(&Field::default());
+        assert_eq!(ground.surface_at(0.0, 1.0).0, Surface::Line);
+        assert_eq!(ground.surface_at(0.15, 0.0).0, Surface::Line);
+        assert_eq!(ground.surface_at(0.30, 0.05).0, Surface::Carpet);
+        assert_eq!(ground.surface_at(1.70, 0.2).0, Surface::Line);
+        assert_eq!(ground.surface_at(1.9, 0.5).0, Surface::Line);
+        assert_eq!(ground.surface_at(-1.9, -0.5).0, Surface::Line);
+        assert_eq!(ground.surface_at(1.9, 0.6).0, Surface::Carpet);
+        assert_eq!(ground.surface_at(2.4, 0.1).0, Surface::Carpet);
+        assert_eq!(ground.surface_at(2.4, 0.4).0, Surface::OuterFloor);
+        assert_eq!(ground.surface_at(2.1, 1.4).0, Surface::OuterFloor);
+    }
+}

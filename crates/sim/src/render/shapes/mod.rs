@@ -1,0 +1,115 @@
+//! The shapes a scene is made of, each intersected analytically with a pixel's ray, and their bounds.
+
+mod ground;
+mod marker_cylinder;
+mod oriented_box;
+mod sphere;
+mod vertical_quad;
+
+pub use ground::Ground;
+pub use marker_cylinder::{MarkerCylinder, MarkerSection};
+pub use oriented_box::OrientedBox;
+pub use sphere::Sphere;
+pub use vertical_quad::VerticalQuad;
+
+use nalgebra::{Point3, Vector3};
+
+use crate::render::{ObjectId, Surface};
+
+/// Hits nearer than this along a ray are ignored (the lens itself), in ray-parameter units.
+pub const MIN_HIT_DISTANCE: f64 = 1e-9;
+
+/// A pixel's ray in the field frame: `origin + s * direction` for `s > 0`; `direction` need not be unit length.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PixelRay {
+    /// The lens, field frame, metres.
+    pub origin: Point3<f64>,
+    /// Direction, field frame.
+    pub direction: Vector3<f64>,
+}
+
+impl PixelRay {
+    /// The point at parameter `s`.
+    pub fn at(&self, s: f64) -> Point3<f64> {
+        self.origin + self.direction * s
+    }
+}
+
+/// Where a ray meets a shape first.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Hit {
+    /// Ray parameter of the hit.
+    pub distance: f64,
+    /// Unit surface normal at the hit, field frame, facing the ray.
+    pub normal: Vector3<f64>,
+    /// The surface there.
+    pub surface: Surface,
+    /// The object there.
+    pub object: ObjectId,
+}
+
+/// An axis-aligned box in the field frame that holds a shape.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bounds {
+    /// Smallest corner.
+    pub min: Point3<f64>,
+    /// Largest corner.
+    pub max: Point3<f64>,
+}
+
+impl Bounds {
+    /// The eight corners.
+    pub fn corners(&self) -> [Point3<f64>; 8] {
+        let (a, b) = (self.min, self.max);
+        [
+            Point3::new(a.x, a.y, a.z),
+            Point3::new(b.x, a.y, a.z),
+            Point3::new(a.x, b.y, a.z),
+            Point3::new(b.x, b.y, a.z),
+            Point3::new(a.x, a.y, b.z),
+            Point3::new(b.x, a.y, b.z),
+            Point3::new(a.x, b.y, b.z),
+            Point3::new(b.x, b.y, b.z),
+        ]
+    }
+}
+
+/// Any shape of the scene except the ground, which every ray tests first.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Shape {
+    /// A wall or goal wall.
+    Quad(VerticalQuad),
+    /// A marker.
+    Cylinder(MarkerCylinder),
+    /// The ball.
+    Sphere(Sphere),
+    /// A part of a robot.
+    Box(OrientedBox),
+}
+
+impl Shape {
+    /// The first hit along `ray` nearer than `max_distance`, if any.
+    pub fn intersect(&self, ray: &PixelRay, max_distance: f64) -> Option<Hit> {
+        match self {
+            Shape::Quad(quad) => quad.intersect(ray, max_distance),
+            Shape::Cylinder(cylinder) => cylinder.intersect(ray, max_distance),
+            Shape::Sphere(sphere) => sphere.intersect(ray, max_distance),
+            Shape::Box(oriented_box) => oriented_box.intersect(ray, max_distance),
+        }
+    }
+
+    /// A box in the field frame that holds the shape.
+    pub fn bounds(&self) -> Bounds {
+        match self {
+            Shape::Quad(quad) => quad.bounds(),
+            Shape::Cylinder(cylinder) => cylinder.bounds(),
+            Shape::Sphere(sphere) => sphere.bounds(),
+            Shape::Box(oriented_box) => oriented_box.bounds(),
+        }
+    }
+}
+
+/// `normal` turned to face against `direction`.
+fn facing(normal: Vector3<f64>, direction: &Vector3<f64>) -> Vector3<f64> {
+    if normal.dot(direction) > 0.0 { -normal } else { normal }
+}

@@ -1,0 +1,103 @@
+//! A box turned about the vertical: a part of a robot.
+
+use nalgebra::{Point3, Vector3};
+
+use super::{Bounds, Hit, MIN_HIT_DISTANCE, PixelRay};
+use crate::render::{ObjectId, Surface};
+
+/// A box with its centre in the field frame, turned by `heading` about z, with half-sizes along its own axes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OrientedBox {
+    centre: Point3<f64>,
+    cos_heading: f64,
+    sin_heading: f64,
+    half_size: Vector3<f64>,
+    surface: Surface,
+    object: ObjectId,
+}
+
+impl OrientedBox {
+    /// A box around `centre` with its x axis at `heading` (radians, counter-clockwise) and these half-sizes.
+    pub fn new(centre: Point3<f64>, heading: f64, half_size: Vector3<f64>, surface: Surface, object: ObjectId) -> Self {
+        let (sin_heading, cos_heading) = heading.sin_cos();
+        Self { centre, cos_heading, sin_heading, half_size, surface, object }
+    }
+
+    fn to_local(&self, vector: &Vector3<f64>) -> Vector3<f64> {
+        Vector3::new(
+            self.cos_heading * vector.x + self.sin_heading * vector.y,
+            -self.sin_heading * vector.x + self.cos_heading * vector.y,
+            vector.z,
+        )
+    }
+
+    fn to_field(&self, vector: &Vector3<f64>) -> Vector3<f64> {
+        Vector3::new(
+            self.cos_heading * vector.x - self.sin_heading * vector.y,
+            self.sin_heading * vector.x + self.cos_heading * vector.y,
+            vector.z,
+        )
+    }
+
+    /// The first hit along `ray` nearer than `max_distance`, from outside (slab test in the box's frame).
+    pub fn intersect(&self, ray: &PixelRay, max_distance: f64) -> Option<Hit> {
+        let origin = self.to_local(&(ray.origin - self.centre));
+        let direction = self.to_local(&ray.direction);
+        let mut entry = f64::NEG_INFINITY;
+        let mut exit = f64::INFINITY;
+        let mut entry_axis = 0;
+        for axis in 0..3 {
+            let (o, d, half) = (origin[axis], direction[axis], self.half_size[axis]);
+            if d.abs() < 1e-15 {
+                if o.abs() > half {
+                    return None;
+                }
+                continue;
+            }
+            let (near, far) = {
+                let (first, second) = ((-half - o) / d, (half - o) / d);
+                if first < second { (first, second) } else { (second, first) }
+            };
+            if near > entry {
+                entry = near;
+                entry_axis = axis;
+            }
+            exit = exit.min(far);
+        }
+        if !(entry <= exit && entry > MIN_HIT_DISTANCE && entry < max_distance) {
+            return None;
+        }
+        let mut normal_local = Vector3::zeros();
+        normal_local[entry_axis] = -direction[entry_axis].signum();
+        Some(Hit { distance: entry, normal: self.to_field(&normal_local), surface: self.surface, object: self.object })
+    }
+
+    /// The axis-aligned box around it.
+    pub fn bounds(&self) -> Bounds {
+        let reach_x = self.cos_heading.abs() * self.half_size.x + self.sin_heading.abs() * self.half_size.y;
+        let reach_y = self.sin_heading.abs() * self.half_size.x + self.cos_heading.abs() * self.half_size.y;
+        let reach = Vector3::new(reach_x, reach_y, self.half_size.z);
+        Bounds { min: self.centre - reach, max: self.centre + reach }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::FRAC_PI_4;
+
+    #[test]
+    fn a_turned_box_is_hit_on_its_corner_side_and_its_bounds_hold_it() {
+        let cube = OrientedBox::new(Point3::new(2.0, 0.0, 0.5), FRAC_PI_4, Vector3::repeat(0.5), Surface::Red, 9);
+        let ray = PixelRay { origin: Point3::new(0.0, 0.0, 0.5), direction: Vector3::x() };
+        let hit = cube.intersect(&ray, f64::INFINITY).unwrap();
+        assert!((hit.distance - (2.0 - 0.5 * 2f64.sqrt())).abs() < 1e-9);
+        assert!(hit.normal.x < 0.0 && hit.normal.z == 0.0);
+        let bounds = cube.bounds();
+        assert!((bounds.max.x - (2.0 + 0.5 * 2f64.sqrt())).abs() < 1e-9);
+        let above = PixelRay { origin: Point3::new(0.0, 0.0, 1.1), direction: Vector3::x() };
+        assert!(cube.intersect(&above, f64::INFINITY).is_none());
+        let down = PixelRay { origin: Point3::new(2.0, 0.0, 3.0), direction: -Vector3::z() };
+        assert_eq!(cube.intersect(&down, f64::INFINITY).unwrap().normal, Vector3::z());
+    }
+}

@@ -1,0 +1,81 @@
+//! A vertical rectangle standing on a segment of the ground: a wall, or a goal's wall; seen from both sides.
+
+use nalgebra::{Point2, Point3, Vector2, Vector3};
+
+use super::{Bounds, Hit, MIN_HIT_DISTANCE, PixelRay, facing};
+use crate::render::{ObjectId, Surface};
+
+/// The rectangle over the segment `start..end` (field frame) from height `bottom` to `top`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct VerticalQuad {
+    start: Point2<f64>,
+    along: Vector2<f64>,
+    length: f64,
+    normal: Vector3<f64>,
+    bottom: f64,
+    top: f64,
+    surface: Surface,
+    object: ObjectId,
+}
+
+impl VerticalQuad {
+    /// A quad over `start..end` (distinct points) between heights `bottom < top`.
+    pub fn new(
+        start: Point2<f64>,
+        end: Point2<f64>,
+        bottom: f64,
+        top: f64,
+        surface: Surface,
+        object: ObjectId,
+    ) -> Self {
+        let span = end - start;
+        let length = span.norm();
+        let along = span / length;
+        Self { start, along, length, normal: Vector3::new(-along.y, along.x, 0.0), bottom, top, surface, object }
+    }
+
+    /// The first hit along `ray` nearer than `max_distance`.
+    pub fn intersect(&self, ray: &PixelRay, max_distance: f64) -> Option<Hit> {
+        let denominator = self.normal.x * ray.direction.x + self.normal.y * ray.direction.y;
+        if denominator.abs() < 1e-15 {
+            return None;
+        }
+        let offset = Vector2::new(self.start.x - ray.origin.x, self.start.y - ray.origin.y);
+        let distance = (self.normal.x * offset.x + self.normal.y * offset.y) / denominator;
+        if !(distance > MIN_HIT_DISTANCE && distance < max_distance) {
+            return None;
+        }
+        let point = ray.at(distance);
+        let position_along = self.along.dot(&Vector2::new(point.x - self.start.x, point.y - self.start.y));
+        if !(0.0..=self.length).contains(&position_along) || !(self.bottom..=self.top).contains(&point.z) {
+            return None;
+        }
+        Some(Hit { distance, normal: facing(self.normal, &ray.direction), surface: self.surface, object: self.object })
+    }
+
+    /// The box around the quad.
+    pub fn bounds(&self) -> Bounds {
+        let end = self.start + self.along * self.length;
+        Bounds {
+            min: Point3::new(self.start.x.min(end.x), self.start.y.min(end.y), self.bottom),
+            max: Point3::new(self.start.x.max(end.x), self.start.y.max(end.y), self.top),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_ray_hits_the_quad_inside_and_misses_above_and_beside() {
+        let quad = VerticalQuad::new(Point2::new(1.0, -1.0), Point2::new(1.0, 1.0), 0.0, 0.1, Surface::Wall, 7);
+        let origin = Point3::new(0.0, 0.0, 0.05);
+        let hit = quad.intersect(&PixelRay { origin, direction: Vector3::new(2.0, 0.0, 0.0) }, f64::INFINITY).unwrap();
+        assert!((hit.distance - 0.5).abs() < 1e-12 && hit.object == 7);
+        assert!((hit.normal - Vector3::new(-1.0, 0.0, 0.0)).norm() < 1e-12);
+        assert!(quad.intersect(&PixelRay { origin, direction: Vector3::new(1.0, 0.0, 0.1) }, f64::INFINITY).is_none());
+        assert!(quad.intersect(&PixelRay { origin, direction: Vector3::new(1.0, 1.5, 0.0) }, f64::INFINITY).is_none());
+        assert!(quad.intersect(&PixelRay { origin, direction: Vector3::new(2.0, 0.0, 0.0) }, 0.4).is_none());
+    }
+}

@@ -1,0 +1,58 @@
+//! Scene building shared by the renderer's integration tests.
+// Each test binary uses only a part of these helpers.
+#![allow(dead_code)]
+
+use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
+use cmpack_field::Field;
+use cmpack_geometry::Pose2;
+use cmpack_sim::render::{
+    CameraEffects, Palette, RenderedView, Renderer, RobotAppearance, RobotPlacement, Scene, SceneObject, Viewer,
+};
+use nalgebra::{Point2, Point3};
+use rand::SeedableRng;
+use rand_pcg::Pcg64Mcg;
+
+/// A scene on `field` from `pose` with head angles `[tilt, pan, roll]` in the default stance.
+pub fn scene(
+    field: Field,
+    pose: Pose2,
+    head: [f64; 3],
+    ball: Option<Point2<f64>>,
+    robots: Vec<RobotPlacement>,
+) -> Scene {
+    let geometry = HeadGeometry::default();
+    let posture = BodyPosture::default();
+    let head = HeadAngles::new(head[0], head[1], head[2], &geometry).unwrap();
+    Scene::new(field, geometry, Viewer { robot_to_field: pose, posture, head }, ball, robots).unwrap()
+}
+
+/// `scene` rendered with `effects` and noise seed `seed`.
+pub fn render(scene: &Scene, effects: CameraEffects, seed: u64) -> RenderedView {
+    Renderer::new(Palette::default(), effects, RobotAppearance::default())
+        .render(scene, &mut Pcg64Mcg::seed_from_u64(seed))
+}
+
+/// Where the viewer's camera model (robot frame) projects a field-frame point, in image coordinates.
+pub fn image_of(scene: &Scene, view: &RenderedView, point_in_field: Point3<f64>) -> Option<Point2<f64>> {
+    let field_to_robot = scene.viewer().robot_to_field.inverse();
+    let ground = field_to_robot.transform_point(Point2::new(point_in_field.x, point_in_field.y));
+    view.camera.project(&Point3::new(ground.x, ground.y, point_in_field.z))
+}
+
+/// The pixel whose area holds the projection of `point_in_field`, if it is in the image.
+pub fn pixel_of(scene: &Scene, view: &RenderedView, point_in_field: Point3<f64>) -> Option<(u32, u32)> {
+    let image = image_of(scene, view, point_in_field)?;
+    let (width, height) = (f64::from(view.labels.width), f64::from(view.labels.height));
+    (image.x >= 0.0 && image.y >= 0.0 && image.x < width && image.y < height)
+        .then(|| (image.x.floor() as u32, image.y.floor() as u32))
+}
+
+/// The object drawn where `point_in_field` projects, if it is in the image.
+pub fn object_seen_at<'a>(
+    scene: &Scene,
+    view: &'a RenderedView,
+    point_in_field: Point3<f64>,
+) -> Option<&'a SceneObject> {
+    let (x, y) = pixel_of(scene, view, point_in_field)?;
+    view.objects.get(view.labels.object_at(x, y))
+}
