@@ -3,6 +3,7 @@
 
 mod commands;
 mod output;
+mod values;
 
 use std::process::ExitCode;
 

@@ -1,0 +1,135 @@
+//! `cmpack render`: draws what a robot's camera sees from a given pose and head state, with its truth.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result};
+use clap::Args;
+use cmpack_aibo::{BodyPosture, DEFAULT_STANCE_BODY_ANGLE, DEFAULT_STANCE_BODY_HEIGHT, HeadAngles, HeadGeometry};
+use cmpack_field::Field;
+use cmpack_geometry::Pose2;
+use cmpack_sim::render::{
+    CameraEffects, Palette, RenderedView, Renderer, RobotAppearance, RobotPlacement, Scene, Team, ViewTruth, Viewer,
+};
+use image::{ExtendedColorType, ImageEncoder, codecs::png::PngEncoder};
+use nalgebra::Point2;
+use rand::SeedableRng;
+use rand_pcg::Pcg64Mcg;
+
+use crate::output::write_atomically;
+use crate::values::{parse_angle, parse_metres, parse_tuple};
+
+/// Render a robot's camera view of the field (positions in metres in the field frame; angles in
+/// radians, or degrees with a `deg` suffix).
+#[derive(Debug, Args)]
+pub struct RenderArgs {
+    /// The viewing robot's pose X,Y,THETA.
+    #[arg(long, value_name = "X,Y,THETA", allow_hyphen_values = true, value_parser = parse_pose)]
+    pose: Pose2,
+    /// Head angles TILT,PAN,ROLL (default: level, tilt equal to the body angle so the camera looks horizontally).
+    #[arg(long, value_name = "TILT,PAN,ROLL", allow_hyphen_values = true, value_parser = parse_head)]
+    head: Option<[f64; 3]>,
+    /// Body-centre height in metres (default: the default stance's).
+    #[arg(long, value_name = "H", allow_hyphen_values = true, value_parser = parse_metres, default_value_t = DEFAULT_STANCE_BODY_HEIGHT)]
+    body_height: f64,
+    /// Body pitch, positive nose down (default: the default stance's).
+    #[arg(long, value_name = "P", allow_hyphen_values = true, value_parser = parse_angle, default_value_t = DEFAULT_STANCE_BODY_ANGLE)]
+    body_angle: f64,
+    /// The ball's position X,Y (default: no ball).
+    #[arg(long, value_name = "X,Y", allow_hyphen_values = true, value_parser = parse_point)]
+    ball: Option<Point2<f64>>,
+    /// Another robot, TEAM:X,Y,THETA with TEAM red or blue; repeat for more.
+    #[arg(long = "robot", value_name = "red|blue:X,Y,THETA", allow_hyphen_values = true, value_parser = parse_robot)]
+    robots: Vec<RobotPlacement>,
+    /// A field file (TOML) instead of the built-in field.
+    #[arg(long, value_name = "FIELD.toml")]
+    field: Option<PathBuf>,
+    /// Seed of the sensor noise.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// No noise, vignetting or shading: every pixel in its palette colour.
+    #[arg(long)]
+    clean: bool,
+    /// The frame as an RGB PNG.
+    #[arg(short = 'o', long = "output", value_name = "VIEW.png")]
+    output: PathBuf,
+    /// The frame as planar Y, U, V bytes.
+    #[arg(long, value_name = "VIEW.yuv")]
+    yuv: Option<PathBuf>,
+    /// The colour-class index of every pixel as an 8-bit grey PNG.
+    #[arg(long, value_name = "LABELS.png")]
+    labels: Option<PathBuf>,
+    /// The camera and every visible object as JSON.
+    #[arg(long, value_name = "TRUTH.json")]
+    truth: Option<PathBuf>,
+}
+
+fn parse_pose(text: &str) -> Result<Pose2, String> {
+    let [x, y, theta] = parse_tuple(text, "X,Y,THETA", [parse_metres, parse_metres, parse_angle])?;
+    Ok(Pose2::new(x, y, theta))
+}
+
+fn parse_head(text: &str) -> Result<[f64; 3], String> {
+    parse_tuple(text, "TILT,PAN,ROLL", [parse_angle, parse_angle, parse_angle])
+}
+
+fn parse_point(text: &str) -> Result<Point2<f64>, String> {
+    let [x, y] = parse_tuple(text, "X,Y", [parse_metres, parse_metres])?;
+    Ok(Point2::new(x, y))
+}
+
+fn parse_robot(text: &str) -> Result<RobotPlacement, String> {
+    let (team, pose) = text.split_once(':').ok_or_else(|| format!("`{text}`: expected TEAM:X,Y,THETA"))?;
+    let team = match team.trim() {
+        "red" => Team::Red,
+        "blue" => Team::Blue,
+        other => return Err(format!("`{other}` is not a team (red or blue)")),
+    };
+    Ok(RobotPlacement { team, robot_to_field: parse_pose(pose)? })
+}
+
+impl RenderArgs {
+    /// Renders the view and writes every asked-for file.
+    pub fn run(self) -> Result<()> {
+        let field = match &self.field {
+            Some(path) => Field::from_toml_file(path)?,
+            None => Field::default(),
+        };
+        let head_geometry = HeadGeometry::default();
+        let posture = BodyPosture::new(self.body_height, self.body_angle)?;
+        let head = match self.head {
+            Some([tilt, pan, roll]) => HeadAngles::new(tilt, pan, roll, &head_geometry),
+            None => HeadAngles::level(&posture, &head_geometry),
+        }
+        .context("--head")?;
+        let viewer = Viewer { robot_to_field: self.pose, posture, head };
+        let scene = Scene::new(field, head_geometry, viewer, self.ball, self.robots.clone())?;
+        let effects = if self.clean { CameraEffects::clean() } else { CameraEffects::default() };
+        let mut renderer = Renderer::new(Palette::default(), effects, RobotAppearance::default());
+        let view = renderer.render(&scene, &mut Pcg64Mcg::seed_from_u64(self.seed));
+        self.write_outputs(&view, &scene)
+    }
+
+    fn write_outputs(&self, view: &RenderedView, scene: &Scene) -> Result<()> {
+        let (width, height) = (view.frame.width, view.frame.height);
+        let picture = png_bytes(&view.frame.to_rgb_bytes(), width, height, ExtendedColorType::Rgb8)?;
+        write_atomically(&self.output, &picture)?;
+        if let Some(path) = &self.yuv {
+            write_atomically(path, &view.frame.planar_bytes())?;
+        }
+        if let Some(path) = &self.labels {
+            write_atomically(path, &png_bytes(&view.labels.classes, width, height, ExtendedColorType::L8)?)?;
+        }
+        if let Some(path) = &self.truth {
+            let mut json = serde_json::to_string_pretty(&ViewTruth::new(view, scene))?;
+            json.push('\n');
+            write_atomically(path, json.as_bytes())?;
+        }
+        Ok(())
+    }
+}
+
+fn png_bytes(pixels: &[u8], width: u32, height: u32, colour_type: ExtendedColorType) -> Result<Vec<u8>> {
+    let mut bytes = Vec::new();
+    PngEncoder::new(&mut bytes).write_image(pixels, width, height, colour_type).context("cannot encode PNG")?;
+    Ok(bytes)
+}
