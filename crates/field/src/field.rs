@@ -2,6 +2,7 @@
 
 use std::path::{Path, PathBuf};
 
+use cmpack_config::{TomlFileError, parse_toml, read_toml_file};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -43,22 +44,9 @@ struct FieldFile {
 /// A field file that could not be read, did not parse, or describes an impossible field.
 #[derive(Debug, Error)]
 pub enum FieldError {
-    /// The file could not be read.
-    #[error("{path}: cannot read: {source}")]
-    Read {
-        /// The file.
-        path: PathBuf,
-        /// Why.
-        source: std::io::Error,
-    },
-    /// The file is not valid TOML for a field (the message names line, column and key).
-    #[error("{path}: {message}")]
-    Parse {
-        /// The file.
-        path: PathBuf,
-        /// The parser's message.
-        message: String,
-    },
+    /// The file could not be read or is not valid TOML for a field (the message names line, column and key).
+    #[error(transparent)]
+    File(#[from] TomlFileError),
     /// A value is out of its range.
     #[error("{path}: {key} = {value}: {reason}")]
     Invalid {
@@ -114,15 +102,15 @@ impl Field {
     /// Reads a TOML field file; sections and keys it does not set keep their defaults (the default
     /// markers follow the file's carpet width and goal colours), unknown keys are an error.
     pub fn from_toml_file(path: &Path) -> Result<Field, FieldError> {
-        let text =
-            std::fs::read_to_string(path).map_err(|source| FieldError::Read { path: path.to_owned(), source })?;
-        Field::from_toml_str(&text, path)
+        Field::checked(read_toml_file(path)?, path)
     }
 
     /// Parses a field from TOML text; `path` names it in errors.
     pub fn from_toml_str(text: &str, path: &Path) -> Result<Field, FieldError> {
-        let file: FieldFile = toml::from_str(text)
-            .map_err(|error| FieldError::Parse { path: path.to_owned(), message: error.to_string() })?;
+        Field::checked(parse_toml(text, path)?, path)
+    }
+
+    fn checked(file: FieldFile, path: &Path) -> Result<Field, FieldError> {
         let field = Field::from_file_contents(file);
         field.validate(path)?;
         Ok(field)

@@ -4,7 +4,7 @@
 use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
 use cmpack_field::Field;
 use cmpack_geometry::Pose2;
-use cmpack_sim::render::{CameraEffects, Palette, Renderer, RobotAppearance, RobotPlacement, Scene, Team, Viewer};
+use cmpack_sim::render::{RenderParameters, Renderer, RobotPlacement, Scene, Team, Viewer};
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::Point2;
 use rand::SeedableRng;
@@ -28,7 +28,7 @@ fn busy_scene() -> Scene {
 
 fn render_one_frame(criterion: &mut Criterion) {
     let scene = busy_scene();
-    let mut renderer = Renderer::new(Palette::default(), CameraEffects::default(), RobotAppearance::default());
+    let mut renderer = Renderer::new(RenderParameters::default());
     let mut rng = Pcg64Mcg::seed_from_u64(0);
     criterion.bench_function("render 176x144 frame, effects on, 4 robots", |bencher| {
         bencher.iter(|| renderer.render(&scene, &mut rng));

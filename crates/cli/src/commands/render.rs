@@ -8,7 +8,7 @@ use cmpack_aibo::{BodyPosture, DEFAULT_STANCE_BODY_ANGLE, DEFAULT_STANCE_BODY_HE
 use cmpack_field::Field;
 use cmpack_geometry::Pose2;
 use cmpack_sim::render::{
-    CameraEffects, Palette, RenderedView, Renderer, RobotAppearance, RobotPlacement, Scene, Team, ViewTruth, Viewer,
+    CameraEffects, RenderParameters, RenderedView, Renderer, RobotPlacement, Scene, Team, ViewTruth, Viewer,
 };
 use image::{ExtendedColorType, ImageEncoder, codecs::png::PngEncoder};
 use nalgebra::Point2;
@@ -43,6 +43,9 @@ pub struct RenderArgs {
     /// A field file (TOML) instead of the built-in field.
     #[arg(long, value_name = "FIELD.toml")]
     field: Option<PathBuf>,
+    /// A renderer parameter file (TOML: palette, camera effects, robot sizes) instead of the built-in one.
+    #[arg(long, value_name = "RENDER.toml")]
+    render_parameters: Option<PathBuf>,
     /// Seed of the sensor noise.
     #[arg(long, default_value_t = 0)]
     seed: u64,
@@ -103,8 +106,14 @@ impl RenderArgs {
         .context("--head")?;
         let viewer = Viewer { robot_to_field: self.pose, posture, head };
         let scene = Scene::new(field, head_geometry, viewer, self.ball, self.robots.clone())?;
-        let effects = if self.clean { CameraEffects::clean() } else { CameraEffects::default() };
-        let mut renderer = Renderer::new(Palette::default(), effects, RobotAppearance::default());
+        let mut parameters = match &self.render_parameters {
+            Some(path) => RenderParameters::from_toml_file(path)?,
+            None => RenderParameters::default(),
+        };
+        if self.clean {
+            parameters.effects = CameraEffects::clean();
+        }
+        let mut renderer = Renderer::new(parameters);
         let view = renderer.render(&scene, &mut Pcg64Mcg::seed_from_u64(self.seed));
         self.write_outputs(&view, &scene)
     }

@@ -60,6 +60,7 @@ impl CameraEffects {
     }
 
     /// A surface colour shaded for a face whose unit normal has `lighting = max(0, n . light)`.
+    #[inline]
     pub fn shade(&self, yuv: [f32; 3], lighting: f32) -> [f32; 3] {
         let darkness = 1.0 - lighting.clamp(0.0, 1.0);
         let luma_factor = 1.0 - self.shading * darkness;
@@ -68,16 +69,19 @@ impl CameraEffects {
     }
 
     /// The factor on the ball's Y where its unit normal has vertical component `normal_z`.
+    #[inline]
     pub fn ball_brightness(&self, normal_z: f32) -> f32 {
         1.0 + self.ball_top_brightening * normal_z
     }
 
     /// The vignetting factor on Y at squared normalised radius `radius_squared` (0 at the centre, 1 at a corner).
+    #[inline]
     pub fn vignetting_factor(&self, radius_squared: f32) -> f32 {
         1.0 - self.vignetting * radius_squared
     }
 
     /// Adds sensor noise to one pixel and quantises it to bytes.
+    #[inline]
     pub fn noisy_pixel<R: Rng + ?Sized>(&self, yuv: [f32; 3], rng: &mut R) -> [u8; 3] {
         let mut noisy = yuv;
         if self.luma_noise > 0.0 {
@@ -87,12 +91,14 @@ impl CameraEffects {
             noisy[1] += self.chroma_noise * standard_normal_approximation(rng.next_u64());
             noisy[2] += self.chroma_noise * standard_normal_approximation(rng.next_u64());
         }
-        noisy.map(|channel| channel.round().clamp(0.0, 255.0) as u8)
+        // Round half up; the clamp first keeps the value non-negative so truncation rounds.
+        noisy.map(|channel| (channel.clamp(0.0, 255.0) + 0.5) as u8)
     }
 }
 
 /// A zero-mean, unit-variance, nearly normal number from 64 random bits: the sum of four 16-bit
 /// uniforms (Irwin-Hall), centred and scaled. Cheap enough for every pixel of every frame.
+#[inline]
 fn standard_normal_approximation(bits: u64) -> f32 {
     let sum: u32 = (0..4).map(|lane| ((bits >> (16 * lane)) & 0xffff) as u32).sum();
     // Four uniforms on [0, 1) have mean 2 and variance 4/12.

@@ -8,7 +8,8 @@ use rand::Rng;
 use crate::render::screen_bounds::TileLists;
 use crate::render::shapes::{Hit, PixelRay, Shape};
 use crate::render::{
-    CameraEffects, LabelImage, Palette, RobotAppearance, Scene, SceneObjects, SceneShapes, Surface, YuvFrame, fixed_ids,
+    CameraEffects, LabelImage, Palette, RenderParameters, RobotAppearance, Scene, SceneObjects, SceneShapes, Surface,
+    YuvFrame, fixed_ids,
 };
 
 /// One rendered view and what it shows.
@@ -37,8 +38,13 @@ pub struct Renderer {
 
 impl Renderer {
     /// A renderer with these colours, camera effects and robot looks.
-    pub fn new(palette: Palette, effects: CameraEffects, appearance: RobotAppearance) -> Self {
-        Self { palette, effects, appearance, tiles: TileLists::default() }
+    pub fn new(parameters: RenderParameters) -> Self {
+        Self {
+            palette: parameters.palette,
+            effects: parameters.effects,
+            appearance: parameters.robot_appearance,
+            tiles: TileLists::default(),
+        }
     }
 
     /// The camera effects in use.

@@ -6,7 +6,7 @@ use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
 use cmpack_field::Field;
 use cmpack_geometry::Pose2;
 use cmpack_sim::render::{
-    CameraEffects, Palette, RenderedView, Renderer, RobotAppearance, RobotPlacement, Scene, SceneObject, Viewer,
+    CameraEffects, RenderParameters, RenderedView, Renderer, RobotPlacement, Scene, SceneObject, Viewer,
 };
 use nalgebra::{Point2, Point3};
 use rand::SeedableRng;
@@ -28,7 +28,7 @@ pub fn scene(
 
 /// `scene` rendered with `effects` and noise seed `seed`.
 pub fn render(scene: &Scene, effects: CameraEffects, seed: u64) -> RenderedView {
-    Renderer::new(Palette::default(), effects, RobotAppearance::default())
+    Renderer::new(RenderParameters { effects, ..RenderParameters::default() })
         .render(scene, &mut Pcg64Mcg::seed_from_u64(seed))
 }
 
