@@ -79,7 +79,7 @@ impl Renderer {
         let (centre_u, centre_v) = (intrinsics.centre_u(), intrinsics.centre_v());
         for y in 0..height {
             let row_direction = through_centre + per_v * (f64::from(y) + 0.5 - centre_v);
-            let vertical_position = (f32::from(y as u16) + 0.5 - centre_v as f32) / centre_v as f32;
+            let vertical_position = ((f64::from(y) + 0.5 - centre_v) / centre_v) as f32;
             for x in 0..width {
                 let direction = row_direction + per_u * (f64::from(x) + 0.5 - centre_u);
                 let ray = PixelRay { origin, direction };
@@ -91,8 +91,9 @@ impl Renderer {
                 if hit.surface == Surface::Orange {
                     colour[0] *= self.effects.ball_brightness(hit.normal.z as f32);
                 }
-                let horizontal_position = (f32::from(x as u16) + 0.5 - centre_u as f32) / centre_u as f32;
-                let radius_squared = (horizontal_position.powi(2) + vertical_position.powi(2)) / 2.0;
+                let horizontal_position = ((f64::from(x) + 0.5 - centre_u) / centre_u) as f32;
+                let radius_squared =
+                    (horizontal_position * horizontal_position + vertical_position * vertical_position) / 2.0;
                 colour[0] *= self.effects.vignetting_factor(radius_squared);
                 let [luma, u, v] = self.effects.noisy_pixel(colour, rng);
                 let index = (y * width + x) as usize;

@@ -39,12 +39,13 @@ impl OrientedBox {
         )
     }
 
-    /// The first hit along `ray` nearer than `max_distance`, from outside (slab test in the box's frame).
-    pub fn intersect(&self, ray: &PixelRay, max_distance: f64) -> Option<Hit> {
+    /// Where `ray` enters the box, if it does nearer than `max_distance`: the distance and the
+    /// box-frame axis of the face it enters through, with that face's outward sign (slab test).
+    fn entry(&self, ray: &PixelRay, max_distance: f64) -> Option<(f64, usize, f64)> {
         let origin = self.to_local(&(ray.origin - self.centre));
         let direction = self.to_local(&ray.direction);
         let mut entry = f64::NEG_INFINITY;
-        let mut exit = f64::INFINITY;
+        let mut exit = max_distance;
         let mut entry_axis = 0;
         for axis in 0..3 {
             let (o, d, half) = (origin[axis], direction[axis], self.half_size[axis]);
@@ -54,22 +55,32 @@ impl OrientedBox {
                 }
                 continue;
             }
-            let (near, far) = {
-                let (first, second) = ((-half - o) / d, (half - o) / d);
-                if first < second { (first, second) } else { (second, first) }
-            };
+            let inverse = 1.0 / d;
+            let (first, second) = ((-half - o) * inverse, (half - o) * inverse);
+            let (near, far) = if first < second { (first, second) } else { (second, first) };
             if near > entry {
                 entry = near;
                 entry_axis = axis;
             }
             exit = exit.min(far);
+            if entry > exit {
+                return None;
+            }
         }
-        if !(entry <= exit && entry > MIN_HIT_DISTANCE && entry < max_distance) {
-            return None;
-        }
+        (entry > MIN_HIT_DISTANCE && entry < max_distance).then(|| (entry, entry_axis, -direction[entry_axis].signum()))
+    }
+
+    /// True when `ray` enters the box nearer than `max_distance`.
+    pub fn is_entered_by(&self, ray: &PixelRay, max_distance: f64) -> bool {
+        self.entry(ray, max_distance).is_some()
+    }
+
+    /// The first hit along `ray` nearer than `max_distance`, from outside.
+    pub fn intersect(&self, ray: &PixelRay, max_distance: f64) -> Option<Hit> {
+        let (distance, axis, sign) = self.entry(ray, max_distance)?;
         let mut normal_local = Vector3::zeros();
-        normal_local[entry_axis] = -direction[entry_axis].signum();
-        Some(Hit { distance: entry, normal: self.to_field(&normal_local), surface: self.surface, object: self.object })
+        normal_local[axis] = sign;
+        Some(Hit { distance, normal: self.to_field(&normal_local), surface: self.surface, object: self.object })
     }
 
     /// The axis-aligned box around it.
