@@ -19,7 +19,7 @@ pub use effects::CameraEffects;
 pub use frame::{LabelImage, YuvFrame};
 pub use objects::{ObjectId, ObjectKind, SceneObject, SceneObjects, fixed_ids};
 pub use palette::{Palette, Surface, rgb_to_yuv, yuv_to_rgb};
-pub use palette_threshold::{NOISE_MARGIN_IN_SIGMAS, SAMPLES_PER_EFFECT, TABLE_CELLS, cell_index, threshold_cells};
+pub use palette_threshold::{TABLE_CELLS, cell_index, threshold_cells};
 pub use parameters::RenderParameters;
 pub use renderer::{RenderedView, Renderer};
 pub use robot_model::RobotAppearance;

@@ -11,10 +11,10 @@ use crate::render::{CameraEffects, Palette, Surface};
 pub const TABLE_CELLS: [usize; 3] = [16, 64, 64];
 
 /// How far beyond the noise-free colours a surface reaches, in standard deviations of the sensor noise.
-pub const NOISE_MARGIN_IN_SIGMAS: f32 = 3.0;
+const NOISE_MARGIN_IN_SIGMAS: f32 = 3.0;
 
 /// Steps across each effect's range when sampling a surface's noise-free colours.
-pub const SAMPLES_PER_EFFECT: usize = 24;
+const SAMPLES_PER_EFFECT: usize = 24;
 
 /// Index of the cell holding `(y, u, v)` in a table laid out `[y][u][v]`, v fastest.
 pub fn cell_index(y: u8, u: u8, v: u8) -> usize {

@@ -47,16 +47,6 @@ impl Renderer {
         }
     }
 
-    /// The camera effects in use.
-    pub fn effects(&self) -> &CameraEffects {
-        &self.effects
-    }
-
-    /// The palette in use.
-    pub fn palette(&self) -> &Palette {
-        &self.palette
-    }
-
     /// Renders what the scene's viewer sees; `rng` drives the sensor noise (same seed, same bytes).
     pub fn render<R: Rng + ?Sized>(&mut self, scene: &Scene, rng: &mut R) -> RenderedView {
         let camera = scene.camera();
