@@ -80,29 +80,35 @@ impl CameraEffects {
         1.0 - self.vignetting * radius_squared
     }
 
-    /// Adds sensor noise to one pixel and quantises it to bytes.
+    /// Adds sensor noise to one pixel and quantises it to bytes; takes two 64-bit draws from `rng`
+    /// when there is noise (one for Y, one shared by U and V).
     #[inline]
     pub fn noisy_pixel<R: Rng + ?Sized>(&self, yuv: [f32; 3], rng: &mut R) -> [u8; 3] {
         let mut noisy = yuv;
         if self.luma_noise > 0.0 {
-            noisy[0] += self.luma_noise * standard_normal_approximation(rng.next_u64());
+            noisy[0] += self.luma_noise * standard_normal_approximation(rng.next_u64(), 16);
         }
         if self.chroma_noise > 0.0 {
-            noisy[1] += self.chroma_noise * standard_normal_approximation(rng.next_u64());
-            noisy[2] += self.chroma_noise * standard_normal_approximation(rng.next_u64());
+            let bits = rng.next_u64();
+            noisy[1] += self.chroma_noise * standard_normal_approximation(bits, 8);
+            noisy[2] += self.chroma_noise * standard_normal_approximation(bits >> 32, 8);
         }
         // Round half up; the clamp first keeps the value non-negative so truncation rounds.
         noisy.map(|channel| (channel.clamp(0.0, 255.0) + 0.5) as u8)
     }
 }
 
-/// A zero-mean, unit-variance, nearly normal number from 64 random bits: the sum of four 16-bit
-/// uniforms (Irwin-Hall), centred and scaled. Cheap enough for every pixel of every frame.
+/// A zero-mean, unit-variance, nearly normal number from the low `4 * lane_bits` bits of `bits`:
+/// the sum of four uniforms of `lane_bits` bits each (Irwin-Hall), centred and scaled. Cheap enough
+/// for every pixel of every frame.
 #[inline]
-fn standard_normal_approximation(bits: u64) -> f32 {
-    let sum: u32 = (0..4).map(|lane| ((bits >> (16 * lane)) & 0xffff) as u32).sum();
-    // Four uniforms on [0, 1) have mean 2 and variance 4/12.
-    let uniform_sum = sum as f32 / 65536.0;
+fn standard_normal_approximation(bits: u64, lane_bits: u32) -> f32 {
+    let mask = (1u64 << lane_bits) - 1;
+    let sum: u64 = (0..4).map(|lane| (bits >> (lane_bits * lane)) & mask).sum();
+    let lane_count = (1u64 << lane_bits) as f32;
+    // Each lane, taken at the middle of its step, is uniform on (0, 1) with mean 1/2 and variance
+    // (1 - 1/n^2)/12; four of them have mean 2 and variance 4/12, less a negligible 4/(12 n^2).
+    let uniform_sum = (sum as f32 + 2.0) / lane_count;
     (uniform_sum - 2.0) * 3f32.sqrt()
 }
 
@@ -133,10 +139,13 @@ mod tests {
 
     #[test]
     fn the_noise_has_zero_mean_and_the_asked_spread() {
-        let mut rng = Pcg64Mcg::seed_from_u64(7);
-        let samples: Vec<f32> = (0..20_000).map(|_| standard_normal_approximation(rng.next_u64())).collect();
-        let mean = samples.iter().sum::<f32>() / samples.len() as f32;
-        let variance = samples.iter().map(|s| (s - mean).powi(2)).sum::<f32>() / samples.len() as f32;
-        assert!(mean.abs() < 0.03 && (variance - 1.0).abs() < 0.05, "{mean} {variance}");
+        for lane_bits in [8, 16] {
+            let mut rng = Pcg64Mcg::seed_from_u64(7);
+            let samples: Vec<f32> =
+                (0..20_000).map(|_| standard_normal_approximation(rng.next_u64(), lane_bits)).collect();
+            let mean = samples.iter().sum::<f32>() / samples.len() as f32;
+            let variance = samples.iter().map(|s| (s - mean).powi(2)).sum::<f32>() / samples.len() as f32;
+            assert!(mean.abs() < 0.03 && (variance - 1.0).abs() < 0.05, "{lane_bits}: {mean} {variance}");
+        }
     }
 }

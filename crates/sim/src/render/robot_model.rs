@@ -5,7 +5,7 @@ use cmpack_geometry::Pose2;
 use nalgebra::{Point2, Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
-use crate::render::shapes::{BoxGroup, OrientedBox};
+use crate::render::shapes::OrientedBox;
 use crate::render::{ObjectId, Surface};
 
 /// The sizes of the drawn robot, metres, in its robot frame (origin on the ground under the neck).
@@ -55,15 +55,15 @@ impl Default for RobotAppearance {
 }
 
 impl RobotAppearance {
-    /// The robot's boxes in the field frame, inside an outline: grey parts with `body_object`, uniform
-    /// parts (of `uniform`) with `uniform_object`.
-    pub fn shape(
+    /// The robot's boxes in the field frame: grey parts with `body_object`, uniform parts (of `uniform`)
+    /// with `uniform_object`.
+    pub fn boxes(
         &self,
         robot_to_field: &Pose2,
         uniform: Surface,
         body_object: ObjectId,
         uniform_object: ObjectId,
-    ) -> BoxGroup {
+    ) -> Vec<OrientedBox> {
         let grey = (Surface::RobotBody, body_object);
         let patch = (uniform, uniform_object);
         let [length, width, height] = self.body_size;
@@ -86,21 +86,14 @@ impl RobotAppearance {
                 parts.push(((x, y, knee / 2.0), [side, side, knee], grey));
             }
         }
-        let in_field = |(x, y, z): (f64, f64, f64), half_size: Vector3<f64>, (surface, object): (Surface, ObjectId)| {
-            let centre = robot_to_field.transform_point(Point2::new(x, y));
-            OrientedBox::new(Point3::new(centre.x, centre.y, z), robot_to_field.theta, half_size, surface, object)
-        };
-        let (mut low, mut high) = (Vector3::repeat(f64::INFINITY), Vector3::repeat(f64::NEG_INFINITY));
-        for ((x, y, z), size, _) in &parts {
-            let (centre, half) = (Vector3::new(*x, *y, *z), Vector3::from(*size) / 2.0);
-            low = low.inf(&(centre - half));
-            high = high.sup(&(centre + half));
-        }
-        let middle = (low + high) / 2.0;
-        let outline = in_field((middle.x, middle.y, middle.z), (high - low) / 2.0, grey);
-        let boxes =
-            parts.into_iter().map(|(centre, size, look)| in_field(centre, Vector3::from(size) / 2.0, look)).collect();
-        BoxGroup::new(outline, boxes)
+        parts
+            .into_iter()
+            .map(|((x, y, z), size, (surface, object))| {
+                let centre = robot_to_field.transform_point(Point2::new(x, y));
+                let half_size = Vector3::from(size) / 2.0;
+                OrientedBox::new(Point3::new(centre.x, centre.y, z), robot_to_field.theta, half_size, surface, object)
+            })
+            .collect()
     }
 }
 
@@ -111,21 +104,20 @@ mod tests {
 
     #[test]
     fn the_robot_stands_on_the_ground_with_its_uniform_band_in_the_middle() {
-        let robot = RobotAppearance::default().shape(&Pose2::new(1.0, 0.0, 0.0), Surface::Red, 10, 11);
-        assert_eq!(robot.parts().len(), 12);
-        let outline = robot.bounds();
-        for part in robot.parts() {
-            let bounds = part.bounds();
-            assert!(
-                (0..3).all(|axis| bounds.min[axis] >= outline.min[axis] - 1e-12
-                    && bounds.max[axis] <= outline.max[axis] + 1e-12)
-            );
-        }
-        assert!(outline.min.z.abs() < 1e-12);
+        let boxes = RobotAppearance::default().boxes(&Pose2::new(1.0, 0.0, 0.0), Surface::Red, 10, 11);
+        assert_eq!(boxes.len(), 12);
+        let lowest = boxes.iter().map(|part| part.bounds().min.z).fold(f64::INFINITY, f64::min);
+        assert!(lowest.abs() < 1e-12);
+        let nearest = |ray: &PixelRay| {
+            boxes
+                .iter()
+                .filter_map(|part| part.intersect(ray, f64::INFINITY))
+                .min_by(|a, b| a.distance.total_cmp(&b.distance))
+        };
         let side_ray = PixelRay { origin: Point3::new(0.925, 1.0, 0.105), direction: -Vector3::y() };
-        let hit = robot.intersect(&side_ray, f64::INFINITY).unwrap();
+        let hit = nearest(&side_ray).unwrap();
         assert_eq!((hit.surface, hit.object), (Surface::Red, 11));
         let over_ray = PixelRay { origin: Point3::new(0.925, 1.0, 0.30), direction: -Vector3::y() };
-        assert!(robot.intersect(&over_ray, f64::INFINITY).is_none());
+        assert!(nearest(&over_ray).is_none());
     }
 }

@@ -46,7 +46,8 @@ impl SceneShapes {
             );
             let uniform_id =
                 objects.add(&format!("robot {index} uniform"), ObjectKind::RobotUniform { robot: index }, class, point);
-            shapes.push(Shape::Robot(appearance.shape(&robot.robot_to_field, uniform, body_id, uniform_id)));
+            let boxes = appearance.boxes(&robot.robot_to_field, uniform, body_id, uniform_id);
+            shapes.extend(boxes.into_iter().map(Shape::Box));
         }
         SceneShapes { ground: Ground::new(field), shapes, objects }
     }
@@ -160,7 +161,7 @@ mod tests {
         assert_eq!(count(|shape| matches!(shape, Shape::Quad(_))), 16);
         assert_eq!(count(|shape| matches!(shape, Shape::Cylinder(_))), 6);
         assert_eq!(count(|shape| matches!(shape, Shape::Sphere(_))), 1);
-        assert_eq!(count(|shape| matches!(shape, Shape::Robot(_))), 1);
+        assert_eq!(count(|shape| matches!(shape, Shape::Box(_))), 12);
         // 5 fixed + 2 goals + 18 marker parts + ball + robot body and uniform.
         assert_eq!(built.objects.len(), 5 + 2 + 18 + 1 + 2);
     }

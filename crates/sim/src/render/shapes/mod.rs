@@ -1,13 +1,11 @@
 //! The shapes a scene is made of, each intersected analytically with a pixel's ray, and their bounds.
 
-mod box_group;
 mod ground;
 mod marker_cylinder;
 mod oriented_box;
 mod sphere;
 mod vertical_quad;
 
-pub use box_group::BoxGroup;
 pub use ground::Ground;
 pub use marker_cylinder::{MarkerCylinder, MarkerSection};
 pub use oriented_box::OrientedBox;
@@ -85,8 +83,8 @@ pub enum Shape {
     Cylinder(MarkerCylinder),
     /// The ball.
     Sphere(Sphere),
-    /// A robot.
-    Robot(BoxGroup),
+    /// A part of a robot.
+    Box(OrientedBox),
 }
 
 impl Shape {
@@ -96,7 +94,7 @@ impl Shape {
             Shape::Quad(quad) => quad.intersect(ray, max_distance),
             Shape::Cylinder(cylinder) => cylinder.intersect(ray, max_distance),
             Shape::Sphere(sphere) => sphere.intersect(ray, max_distance),
-            Shape::Robot(group) => group.intersect(ray, max_distance),
+            Shape::Box(oriented_box) => oriented_box.intersect(ray, max_distance),
         }
     }
 
@@ -106,7 +104,7 @@ impl Shape {
             Shape::Quad(quad) => quad.bounds(),
             Shape::Cylinder(cylinder) => cylinder.bounds(),
             Shape::Sphere(sphere) => sphere.bounds(),
-            Shape::Robot(group) => group.bounds(),
+            Shape::Box(oriented_box) => oriented_box.bounds(),
         }
     }
 }

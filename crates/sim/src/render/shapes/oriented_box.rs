@@ -70,11 +70,6 @@ impl OrientedBox {
         (entry > MIN_HIT_DISTANCE && entry < max_distance).then(|| (entry, entry_axis, -direction[entry_axis].signum()))
     }
 
-    /// True when `ray` enters the box nearer than `max_distance`.
-    pub fn is_entered_by(&self, ray: &PixelRay, max_distance: f64) -> bool {
-        self.entry(ray, max_distance).is_some()
-    }
-
     /// The first hit along `ray` nearer than `max_distance`, from outside.
     pub fn intersect(&self, ray: &PixelRay, max_distance: f64) -> Option<Hit> {
         let (distance, axis, sign) = self.entry(ray, max_distance)?;
