@@ -99,7 +99,7 @@ impl Renderer {
 }
 
 /// The nearest of the ground (or the sky, when the ray rises) and the listed shapes.
-fn nearest_hit(built: &SceneShapes, candidates: &[u16], ray: &PixelRay) -> Hit {
+fn nearest_hit(built: &SceneShapes, candidates: &[u32], ray: &PixelRay) -> Hit {
     let mut best = if ray.direction.z < 0.0 {
         let distance = -ray.origin.z / ray.direction.z;
         let point = ray.at(distance);
@@ -109,7 +109,7 @@ fn nearest_hit(built: &SceneShapes, candidates: &[u16], ray: &PixelRay) -> Hit {
         Hit { distance: f64::INFINITY, normal: Vector3::z(), surface: Surface::Sky, object: fixed_ids::SKY }
     };
     for &index in candidates {
-        let shape: &Shape = &built.shapes[usize::from(index)];
+        let shape: &Shape = &built.shapes[index as usize];
         if let Some(hit) = shape.intersect(ray, best.distance) {
             best = hit;
         }

@@ -23,7 +23,7 @@ const EDGES: [(usize, usize); 12] =
 pub struct TileLists {
     tiles_across: u32,
     tiles_down: u32,
-    lists: Vec<Vec<u16>>,
+    lists: Vec<Vec<u32>>,
 }
 
 impl TileLists {
@@ -40,14 +40,14 @@ impl TileLists {
             };
             for tile_y in y0 / TILE_SIZE..=y1 / TILE_SIZE {
                 for tile_x in x0 / TILE_SIZE..=x1 / TILE_SIZE {
-                    self.lists[(tile_y * self.tiles_across + tile_x) as usize].push(index as u16);
+                    self.lists[(tile_y * self.tiles_across + tile_x) as usize].push(index as u32);
                 }
             }
         }
     }
 
     /// The shapes that may be seen at pixel `(x, y)`.
-    pub fn at_pixel(&self, x: u32, y: u32) -> &[u16] {
+    pub fn at_pixel(&self, x: u32, y: u32) -> &[u32] {
         &self.lists[((y / TILE_SIZE) * self.tiles_across + x / TILE_SIZE) as usize]
     }
 }
