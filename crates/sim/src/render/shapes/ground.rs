@@ -35,7 +35,10 @@ impl Ground {
     fn on_line(&self, ax: f64, ay: f64) -> bool {
         let half = self.half_line_width;
         let halfway = ax <= half;
-        let circle = ((ax * ax + ay * ay).sqrt() - self.centre_circle_radius).abs() <= half;
+        let circle_reach = self.centre_circle_radius + half;
+        let circle = ax <= circle_reach
+            && ay <= circle_reach
+            && ((ax * ax + ay * ay).sqrt() - self.centre_circle_radius).abs() <= half;
         let half_area_width = self.field.lines.penalty_area_width / 2.0;
         let area_front = (ax - self.penalty_line_x).abs() <= half && ay <= half_area_width + half;
         let area_sides = (ay - half_area_width).abs() <= half && ax >= self.penalty_line_x - half;
