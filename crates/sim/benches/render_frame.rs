@@ -1,10 +1,14 @@
 //! Speed of one 176x144 frame with camera effects on: a view down the field with the ball, a goal,
-//! markers and four robots in it. Budget: 1 ms per frame on one core.
+//! markers and four robots in it. Budget: 1 ms per frame on one core. Measured twice: as wall time,
+//! and as the thread's CPU time, which other processes on the shared cores do not inflate.
+
+mod thread_cpu_time;
 
 use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
 use cmpack_field::Field;
 use cmpack_geometry::Pose2;
 use cmpack_sim::render::{RenderParameters, Renderer, RobotPlacement, Scene, Team, Viewer};
+use criterion::measurement::Measurement;
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::Point2;
 use rand::SeedableRng;
@@ -26,14 +30,27 @@ fn busy_scene() -> Scene {
     Scene::new(Field::default(), geometry, viewer, Some(Point2::new(0.3, 0.1)), robots).unwrap()
 }
 
-fn render_one_frame(criterion: &mut Criterion) {
+fn render_one_frame<M: Measurement + 'static>(criterion: &mut Criterion<M>, clock: &str) {
     let scene = busy_scene();
     let mut renderer = Renderer::new(RenderParameters::default());
     let mut rng = Pcg64Mcg::seed_from_u64(0);
-    criterion.bench_function("render 176x144 frame, effects on, 4 robots", |bencher| {
+    criterion.bench_function(&format!("render 176x144 frame, effects on, 4 robots ({clock})"), |bencher| {
         bencher.iter(|| renderer.render(&scene, &mut rng));
     });
 }
 
-criterion_group!(benches, render_one_frame);
-criterion_main!(benches);
+fn in_wall_time(criterion: &mut Criterion) {
+    render_one_frame(criterion, "wall time");
+}
+
+fn in_thread_cpu_time(criterion: &mut Criterion<thread_cpu_time::ThreadCpuTime>) {
+    render_one_frame(criterion, "thread cpu time");
+}
+
+criterion_group!(wall_time, in_wall_time);
+criterion_group! {
+    name = cpu_time;
+    config = Criterion::default().with_measurement(thread_cpu_time::ThreadCpuTime);
+    targets = in_thread_cpu_time
+}
+criterion_main!(wall_time, cpu_time);
