@@ -3,6 +3,7 @@
 
 mod commands;
 mod output;
+mod picture;
 
 use std::process::ExitCode;
 

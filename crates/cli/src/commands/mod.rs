@@ -1,15 +1,29 @@
 //! The subcommands, one file each.
 
+mod bench;
+mod bench_vision;
+mod segment;
+mod vision_input;
+
 use anyhow::Result;
 use clap::Subcommand;
 
 /// What `cmpack` can do.
 #[derive(Debug, Subcommand)]
-pub enum Command {}
+pub enum Command {
+    /// Segments an image with a CMVision threshold table (colour map, runs, regions).
+    Segment(segment::SegmentArgs),
+    /// Times parts of the system in process.
+    #[command(subcommand)]
+    Bench(bench::BenchTarget),
+}
 
 impl Command {
     /// Runs the chosen subcommand.
     pub fn run(self) -> Result<()> {
-        match self {}
+        match self {
+            Command::Segment(args) => args.run(),
+            Command::Bench(target) => target.run(),
+        }
     }
 }

@@ -1,0 +1,62 @@
+//! `cmpack bench vision`: times the whole low-level pipeline (table lookup to merged, sorted
+//! regions) on the given frames, in process and single-threaded, and reports each stage.
+
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+use anyhow::{Result, ensure};
+use clap::Args;
+use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions, Stage};
+
+use super::vision_input::{VisionInputArgs, read_images};
+
+/// Times the low-level vision per frame.
+#[derive(Debug, Args)]
+pub struct BenchVisionArgs {
+    /// Frames to segment, each in turn.
+    #[arg(required = true)]
+    images: Vec<PathBuf>,
+    #[command(flatten)]
+    input: VisionInputArgs,
+    /// Passes over all frames (after one warm-up pass).
+    #[arg(long, default_value_t = 2000)]
+    iterations: u32,
+}
+
+impl BenchVisionArgs {
+    /// Runs the timing and prints microseconds per frame for each stage, then `frames_per_second`.
+    pub fn run(self) -> Result<()> {
+        ensure!(self.iterations > 0, "--iterations must be at least 1");
+        let (table, classes) = self.input.read_table()?;
+        let frames = read_images(&self.input, &self.images)?;
+        let options = SegmenterOptions { uv_order: self.input.uv_order.into(), ..SegmenterOptions::default() };
+        let segmenter = ColorSegmenter::new(table, classes, options);
+        let mut segmentation = Segmentation::new();
+        for frame in &frames {
+            segmenter.segment(frame, &mut segmentation);
+        }
+
+        let mut stage_totals = [Duration::ZERO; Stage::ALL.len()];
+        for _ in 0..self.iterations {
+            for frame in &frames {
+                let mut stage_start = Instant::now();
+                segmenter.segment_observed(frame, &mut segmentation, |stage| {
+                    let now = Instant::now();
+                    stage_totals[stage as usize] += now - stage_start;
+                    stage_start = now;
+                });
+            }
+        }
+
+        let frame_count = f64::from(self.iterations) * frames.len() as f64;
+        let microseconds_per_frame = |total: Duration| total.as_secs_f64() * 1e6 / frame_count;
+        println!("{} frames x {} iterations", frames.len(), self.iterations);
+        for (stage, total) in Stage::ALL.iter().zip(stage_totals) {
+            println!("{:<20} {:>9.2} us/frame", stage.name(), microseconds_per_frame(total));
+        }
+        let whole: Duration = stage_totals.iter().sum();
+        println!("{:<20} {:>9.2} us/frame", "total", microseconds_per_frame(whole));
+        println!("frames_per_second: {:.0}", frame_count / whole.as_secs_f64());
+        Ok(())
+    }
+}

@@ -1,0 +1,241 @@
+//! `cmpack segment` and `cmpack bench vision` as a user runs them: on a small scene made here, with
+//! a table written by the library, in every input format; and every kind of bad input gives one
+//! clear message, exit code 2, and no output file.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use cmpack_vision::{TableBits, ThresholdTable};
+use serde_json::Value;
+
+const COLORS: &str = "0 (0 0 0) \"background\" 1 1.0\n1 (255 128 0) \"orange\" 1 0.75\n2 (0 0 255) \"blue\" 1 0.75\n";
+const ORANGE: [u8; 3] = [200, 100, 200];
+const BLUE: [u8; 3] = [100, 200, 50];
+const WIDTH: usize = 10;
+const HEIGHT: usize = 6;
+
+/// A 10x6 scene: a 3x2 orange block at (1,1), a 2x2 orange block at (6,0), one blue pixel at (8,4).
+fn scene_pixel(x: usize, y: usize) -> [u8; 3] {
+    if (1..=3).contains(&x) && (1..=2).contains(&y) || (6..=7).contains(&x) && y <= 1 {
+        ORANGE
+    } else if (x, y) == (8, 4) {
+        BLUE
+    } else {
+        [16, 128, 128]
+    }
+}
+
+struct Fixture {
+    directory: tempfile::TempDir,
+}
+
+impl Fixture {
+    fn new() -> Self {
+        let directory = tempfile::tempdir().unwrap();
+        let mut table = ThresholdTable::new(TableBits::default());
+        for (class, [y, u, v]) in [(1, ORANGE), (2, BLUE)] {
+            let cell = table.cell_index(y, u, v);
+            table.cells_mut()[cell] = class;
+        }
+        std::fs::write(directory.path().join("t.tm"), table.to_tm_bytes()).unwrap();
+        std::fs::write(directory.path().join("c.col"), COLORS).unwrap();
+        let pixels: Vec<[u8; 3]> = (0..WIDTH * HEIGHT).map(|i| scene_pixel(i % WIDTH, i / WIDTH)).collect();
+        let planar: Vec<u8> = (0..3).flat_map(|c| pixels.iter().map(move |p| p[c])).collect();
+        std::fs::write(directory.path().join("scene.yuv"), planar).unwrap();
+        let yuyv: Vec<u8> =
+            pixels.chunks(2).flat_map(|pair| [pair[0][0], pair[0][1], pair[1][0], pair[0][2]]).collect();
+        std::fs::write(directory.path().join("scene.yuyv"), yuyv).unwrap();
+        let interleaved: Vec<u8> = pixels.iter().flatten().copied().collect();
+        image::save_buffer(
+            directory.path().join("scene.png"),
+            &interleaved,
+            WIDTH as u32,
+            HEIGHT as u32,
+            image::ColorType::Rgb8,
+        )
+        .unwrap();
+        Self { directory }
+    }
+
+    fn path(&self, name: &str) -> PathBuf {
+        self.directory.path().join(name)
+    }
+
+    fn run(&self, arguments: &[&str]) -> Output {
+        Command::new(env!("CARGO_BIN_EXE_cmpack")).current_dir(self.directory.path()).args(arguments).output().unwrap()
+    }
+}
+
+fn stderr(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+fn read_json(path: &Path) -> Value {
+    serde_json::from_slice(&std::fs::read(path).unwrap()).unwrap()
+}
+
+#[test]
+fn planar_yuv_segments_into_the_scene_regions_and_pictures() {
+    let fixture = Fixture::new();
+    let output = fixture.run(&[
+        "segment",
+        "scene.yuv",
+        "--size",
+        "10x6",
+        "--thresholds",
+        "t.tm",
+        "--colors",
+        "c.col",
+        "--regions",
+        "r.json",
+        "--classes",
+        "classes.png",
+        "--cmap",
+        "cmap.png",
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let regions = read_json(&fixture.path("r.json"));
+    assert_eq!((regions["width"].as_u64(), regions["height"].as_u64()), (Some(10), Some(6)));
+    assert_eq!(regions["runs"], 11);
+    let orange = &regions["colors"][0];
+    assert_eq!((orange["index"].as_u64(), orange["name"].as_str()), (Some(1), Some("orange")));
+    let expected_orange = serde_json::json!([
+        {"area": 6, "x1": 1, "y1": 1, "x2": 3, "y2": 2, "cx": 2.5, "cy": 2.0},
+        {"area": 4, "x1": 6, "y1": 0, "x2": 7, "y2": 1, "cx": 7.0, "cy": 1.0},
+    ]);
+    assert_eq!(orange["regions"], expected_orange);
+    assert_eq!(
+        regions["colors"][1]["regions"],
+        serde_json::json!([{"area": 1, "x1": 8, "y1": 4, "x2": 8, "y2": 4, "cx": 8.5, "cy": 4.5}])
+    );
+
+    let classes = image::open(fixture.path("classes.png")).unwrap().to_luma8();
+    assert_eq!(classes.dimensions(), (10, 6));
+    assert_eq!((classes.get_pixel(2, 1)[0], classes.get_pixel(8, 4)[0], classes.get_pixel(0, 0)[0]), (1, 2, 0));
+    let cmap = image::open(fixture.path("cmap.png")).unwrap().to_rgb8();
+    assert_eq!(cmap.dimensions(), (20, 6));
+    assert_eq!(cmap.get_pixel(10 + 2, 1).0, [255, 128, 0], "right half is drawn in the class colours");
+}
+
+#[test]
+fn every_input_format_gives_the_same_regions() {
+    let fixture = Fixture::new();
+    let mut documents = Vec::new();
+    for (image, extra) in
+        [("scene.yuv", vec!["--size", "10x6"]), ("scene.yuyv", vec!["--size", "10x6"]), ("scene.png", vec![])]
+    {
+        let mut arguments = vec!["segment", image, "--thresholds", "t.tm", "--colors", "c.col", "--regions", "r.json"];
+        arguments.extend(extra);
+        let output = fixture.run(&arguments);
+        assert!(output.status.success(), "{image}: {}", stderr(&output));
+        documents.push(read_json(&fixture.path("r.json")));
+    }
+    assert_eq!(documents[0], documents[2]);
+    // YUYV shares each chroma sample between a pixel pair: the 3x2 block starts on an odd column,
+    // whose chroma is its background neighbour's, so it loses that column.
+    let yuyv_orange = serde_json::json!([
+        {"area": 4, "x1": 6, "y1": 0, "x2": 7, "y2": 1, "cx": 7.0, "cy": 1.0},
+        {"area": 4, "x1": 2, "y1": 1, "x2": 3, "y2": 2, "cx": 3.0, "cy": 2.0},
+    ]);
+    assert_eq!(documents[1]["colors"][0]["regions"], yuyv_orange);
+}
+
+#[test]
+fn min_area_and_no_merge_change_the_list() {
+    let fixture = Fixture::new();
+    let output = fixture.run(&[
+        "segment",
+        "scene.png",
+        "--thresholds",
+        "t.tm",
+        "--colors",
+        "c.col",
+        "--min-area",
+        "5",
+        "--regions",
+        "r.json",
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let regions = read_json(&fixture.path("r.json"));
+    assert_eq!(regions["colors"][0]["regions"].as_array().unwrap().len(), 1);
+    assert_eq!(regions["colors"][1]["regions"].as_array().unwrap().len(), 0);
+
+    // Two orange blocks side by side merge at density 0.75 unless told not to.
+    std::fs::write(fixture.path("dense.col"), COLORS.replace("1 0.75\n2", "1 0.4\n2")).unwrap();
+    for (flag, expected) in [(None, 1), (Some("--no-merge"), 2)] {
+        let mut arguments =
+            vec!["segment", "scene.png", "--thresholds", "t.tm", "--colors", "dense.col", "--regions", "r.json"];
+        arguments.extend(flag);
+        assert!(fixture.run(&arguments).status.success());
+        assert_eq!(read_json(&fixture.path("r.json"))["colors"][0]["regions"].as_array().unwrap().len(), expected);
+    }
+}
+
+#[test]
+fn bad_input_is_one_clear_message_exit_code_2_and_no_output() {
+    let fixture = Fixture::new();
+    std::fs::write(fixture.path("bad.col"), "0 (0 0 0) \"background\" 1 1.0\n1 (255 128) \"orange\" 1 0.75\n").unwrap();
+    std::fs::write(fixture.path("short.tm"), b"TMAP\nYUV'8\n16 64 64\n\x01\x02").unwrap();
+    std::fs::write(fixture.path("header.tm"), b"TMAP\nRGB8\n16 64 64\n").unwrap();
+    let cases: [(&[&str], &str); 6] = [
+        (&["segment", "missing.png", "--thresholds", "t.tm", "--colors", "c.col"], "missing.png: cannot read"),
+        (
+            &["segment", "scene.png", "--thresholds", "t.tm", "--colors", "bad.col"],
+            "bad.col: line 2: display colour needs three numbers",
+        ),
+        (
+            &["segment", "scene.png", "--thresholds", "short.tm", "--colors", "c.col"],
+            "short.tm: byte 22: file ends after 2 of the 65536 cells",
+        ),
+        (
+            &["segment", "scene.png", "--thresholds", "header.tm", "--colors", "c.col"],
+            "header.tm: line 2: expected the cell order",
+        ),
+        (
+            &["segment", "scene.yuv", "--size", "10x7", "--thresholds", "t.tm", "--colors", "c.col"],
+            "scene.yuv: 180 bytes, planar YUV 10x7 needs 210",
+        ),
+        (
+            &["segment", "scene.png", "--size", "12x6", "--thresholds", "t.tm", "--colors", "c.col"],
+            "scene.png: image is 10x6, expected 12x6",
+        ),
+    ];
+    for (arguments, expected) in cases {
+        let mut arguments = arguments.to_vec();
+        arguments.extend(["--regions", "out.json", "--cmap", "out.png"]);
+        let output = fixture.run(&arguments);
+        assert_eq!(output.status.code(), Some(2), "{arguments:?}");
+        let message = stderr(&output);
+        assert!(message.contains(expected), "{arguments:?}: {message}");
+        assert_eq!(message.lines().count(), 1, "{message}");
+        assert!(!fixture.path("out.json").exists() && !fixture.path("out.png").exists());
+    }
+    let raw_without_size = fixture.run(&["segment", "scene.yuv", "--thresholds", "t.tm", "--colors", "c.col"]);
+    assert_eq!(raw_without_size.status.code(), Some(2));
+    assert!(stderr(&raw_without_size).contains("needs its size"));
+}
+
+#[test]
+fn bench_vision_reports_every_stage_and_ends_with_frames_per_second() {
+    let fixture = Fixture::new();
+    let output = fixture.run(&[
+        "bench",
+        "vision",
+        "scene.png",
+        "scene.png",
+        "--thresholds",
+        "t.tm",
+        "--colors",
+        "c.col",
+        "--iterations",
+        "20",
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let text = String::from_utf8(output.stdout).unwrap();
+    for stage in ["classify", "encode_and_connect", "extract_regions", "sort_regions", "merge_regions", "total"] {
+        assert!(text.lines().any(|line| line.starts_with(stage) && line.ends_with("us/frame")), "{stage}: {text}");
+    }
+    let last = text.lines().last().unwrap();
+    let frames_per_second: f64 = last.strip_prefix("frames_per_second: ").unwrap().parse().unwrap();
+    assert!(frames_per_second > 0.0, "{last}");
+}

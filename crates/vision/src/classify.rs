@@ -1,0 +1,159 @@
+//! Colour segmentation: every pixel's class from the threshold table (the report's cmap).
+
+use crate::{TableBits, ThresholdTable, UvOrder, YuvImage};
+
+/// Pixels whose cell indices are computed together, so that the index arithmetic vectorises.
+const CHUNK: usize = 64;
+
+/// Writes the class index of every pixel of `image` into `color_map` (row-major, one byte per pixel).
+/// `color_map` must hold exactly `width * height` bytes.
+pub fn classify(image: &YuvImage, table: &ThresholdTable, uv_order: UvOrder, color_map: &mut [u8]) {
+    assert_eq!(color_map.len(), image.width() * image.height(), "colour map size must match the image");
+    let (first_chroma, second_chroma) = match uv_order {
+        UvOrder::Uv => (image.u_plane(), image.v_plane()),
+        UvOrder::Vu => (image.v_plane(), image.u_plane()),
+    };
+    let planes = (image.y_plane(), first_chroma, second_chroma);
+    let shifts = CellShifts::new(table.bits());
+    #[cfg(target_arch = "x86_64")]
+    if is_x86_feature_detected!("avx2") {
+        let done = crate::classify_avx2::classify_eight_at_a_time(planes, shifts, table.padded_cells(), color_map);
+        let (y, u, v) = planes;
+        classify_scalar((&y[done..], &u[done..], &v[done..]), shifts, table, &mut color_map[done..]);
+        return;
+    }
+    classify_scalar(planes, shifts, table, color_map);
+}
+
+/// The portable lookup.
+fn classify_scalar(planes: (&[u8], &[u8], &[u8]), shifts: CellShifts, table: &ThresholdTable, color_map: &mut [u8]) {
+    let cells = table.cells();
+    if let Ok(cells) = <&[u8; 1 << 16]>::try_from(cells) {
+        // CMVision's 4, 6, 6 bits: a u16 index needs no bounds check.
+        classify_with_u16_indices(planes, shifts, color_map, |index| cells[index as usize]);
+    } else if cells.len() < 1 << 16 {
+        classify_with_u16_indices(planes, shifts, color_map, |index| cells[index as usize]);
+    } else {
+        for (((class, &y), &u), &v) in color_map.iter_mut().zip(planes.0).zip(planes.1).zip(planes.2) {
+            *class = cells[shifts.cell_index(y, u, v)];
+        }
+    }
+}
+
+/// Shifts that turn a pixel's Y, U, V bytes into its cell index:
+/// `((y >> y_drop) << y_shift) | ((u >> u_drop) << u_shift) | (v >> v_drop)`.
+#[derive(Clone, Copy)]
+pub(crate) struct CellShifts {
+    pub(crate) y_drop: u32,
+    pub(crate) u_drop: u32,
+    pub(crate) v_drop: u32,
+    pub(crate) y_shift: u32,
+    pub(crate) u_shift: u32,
+}
+
+impl CellShifts {
+    fn new(bits: TableBits) -> Self {
+        let TableBits { y, u, v } = bits;
+        Self {
+            y_drop: 8 - y as u32,
+            u_drop: 8 - u as u32,
+            v_drop: 8 - v as u32,
+            y_shift: (u + v) as u32,
+            u_shift: v as u32,
+        }
+    }
+
+    /// Number of cells the indices range over.
+    pub(crate) fn cell_count(self) -> usize {
+        1 << (self.y_shift + 8 - self.y_drop)
+    }
+
+    #[inline(always)]
+    fn cell_index(self, y: u8, u: u8, v: u8) -> usize {
+        ((y as usize >> self.y_drop) << self.y_shift)
+            | ((u as usize >> self.u_drop) << self.u_shift)
+            | (v as usize >> self.v_drop)
+    }
+
+    /// The same index in 16 bits, for tables of at most 2^16 cells.
+    #[inline(always)]
+    fn cell_index_u16(self, y: u8, u: u8, v: u8) -> u16 {
+        ((y as u16 >> self.y_drop) << self.y_shift)
+            | ((u as u16 >> self.u_drop) << self.u_shift)
+            | (v as u16 >> self.v_drop)
+    }
+}
+
+/// Classifies a chunk at a time: first every index of the chunk (vectorised), then the lookups.
+#[inline(always)]
+fn classify_with_u16_indices(
+    (y_plane, u_plane, v_plane): (&[u8], &[u8], &[u8]),
+    shifts: CellShifts,
+    color_map: &mut [u8],
+    lookup: impl Fn(u16) -> u8,
+) {
+    let mut indices = [0u16; CHUNK];
+    let pixel_count = color_map.len();
+    let whole = pixel_count - pixel_count % CHUNK;
+    let chunks = color_map[..whole]
+        .chunks_exact_mut(CHUNK)
+        .zip(y_plane[..whole].chunks_exact(CHUNK))
+        .zip(u_plane[..whole].chunks_exact(CHUNK).zip(v_plane[..whole].chunks_exact(CHUNK)));
+    for ((classes, ys), (us, vs)) in chunks {
+        for (((index, &y), &u), &v) in indices.iter_mut().zip(ys).zip(us).zip(vs) {
+            *index = shifts.cell_index_u16(y, u, v);
+        }
+        for (class, &index) in classes.iter_mut().zip(&indices) {
+            *class = lookup(index);
+        }
+    }
+    let rest = color_map[whole..].iter_mut().zip(&y_plane[whole..]).zip(&u_plane[whole..]).zip(&v_plane[whole..]);
+    for (((class, &y), &u), &v) in rest {
+        *class = lookup(shifts.cell_index_u16(y, u, v));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_pixel_gets_its_cell_and_the_band_order_swaps_chroma() {
+        let mut table = ThresholdTable::new(TableBits::default());
+        let orange = table.cell_index(200, 100, 220);
+        table.cells_mut()[orange] = 4;
+        let image = YuvImage::from_planes(2, 1, vec![200, 200], vec![100, 220], vec![220, 100]).unwrap();
+        let mut color_map = vec![9; 2];
+        classify(&image, &table, UvOrder::Uv, &mut color_map);
+        assert_eq!(color_map, [4, 0]);
+        classify(&image, &table, UvOrder::Vu, &mut color_map);
+        assert_eq!(color_map, [0, 4]);
+    }
+
+    #[test]
+    fn every_table_size_and_image_length_agrees_with_the_cell_lookup() {
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next_byte = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 24) as u8
+        };
+        for (y_bits, u_bits, v_bits) in [(4, 6, 6), (5, 6, 7), (2, 3, 1), (8, 8, 8)] {
+            let mut table = ThresholdTable::new(TableBits::new(y_bits, u_bits, v_bits).unwrap());
+            for cell in table.cells_mut() {
+                *cell = next_byte() % 7;
+            }
+            for pixel_count in [1, 7, 8, 9, 63, 64, 65, 333] {
+                let mut plane = || (0..pixel_count).map(|_| next_byte()).collect::<Vec<u8>>();
+                let image = YuvImage::from_planes(pixel_count, 1, plane(), plane(), plane()).unwrap();
+                let mut color_map = vec![0; pixel_count];
+                classify(&image, &table, UvOrder::Uv, &mut color_map);
+                for (x, &class) in color_map.iter().enumerate() {
+                    let [y, u, v] = image.pixel(x, 0);
+                    assert_eq!(class, table.class_of(y, u, v), "bits {y_bits},{u_bits},{v_bits}, pixel {x}");
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,46 @@
+//! Per-colour region lists: regions under their colour's minimum area dropped, the rest largest first.
+
+use crate::{ColorClasses, Region};
+
+/// Index of a region in a [`Segmentation`](crate::Segmentation).
+pub type RegionId = u32;
+
+/// Fills `lists[c]` with the ids of colour `c`'s regions of at least its class's `min_area` pixels,
+/// sorted by decreasing area (ties by id). `lists` gets one list per class; inner buffers are reused.
+pub fn separate_by_color(regions: &[Region], classes: &ColorClasses, lists: &mut Vec<Vec<RegionId>>) {
+    lists.resize_with(classes.len(), Vec::new);
+    for list in lists.iter_mut() {
+        list.clear();
+    }
+    for (id, region) in regions.iter().enumerate() {
+        let Some(class) = classes.get(region.color) else { continue };
+        if region.area >= class.min_area {
+            lists[region.color as usize].push(id as RegionId);
+        }
+    }
+    for list in lists.iter_mut() {
+        sort_largest_first(list, regions);
+    }
+}
+
+/// Sorts region ids by decreasing area, ties by increasing id.
+pub fn sort_largest_first(list: &mut [RegionId], regions: &[Region]) {
+    list.sort_unstable_by(|&a, &b| regions[b as usize].area.cmp(&regions[a as usize].area).then(a.cmp(&b)));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{ColorClass, NO_RUN, Run};
+
+    #[test]
+    fn small_regions_go_and_the_rest_come_largest_first() {
+        let class = |min_area| ColorClass { name: "c".into(), display_rgb: [0; 3], min_area, merge_density: 0.5 };
+        let classes = ColorClasses::new(vec![class(1), class(3)]);
+        let region = |width| Region::from_run(&Run { x: 0, y: 0, width, color: 1, parent: 0, next: NO_RUN }, 0);
+        let regions = [region(3), region(2), region(9), region(3)];
+        let mut lists = Vec::new();
+        separate_by_color(&regions, &classes, &mut lists);
+        assert_eq!(lists, [vec![], vec![2, 0, 3]]);
+    }
+}

@@ -1,0 +1,54 @@
+//! Reading camera frames from files in the formats people have: planar YUV, packed YUYV,
+//! PNG whose R, G, B hold Y, U, V (EasyTrain's convention), and ordinary RGB PNG or JPEG.
+
+use std::path::Path;
+
+use crate::{FileError, YuvImage};
+
+/// How an image file's bytes are to be read.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum InputFormat {
+    /// Raw planar YUV 4:4:4: the Y plane, then U, then V; needs a size.
+    YuvPlanar,
+    /// Raw packed YUYV 4:2:2; needs a size.
+    Yuyv,
+    /// A PNG whose R, G, B channels hold Y, U, V.
+    YuvPng,
+    /// An ordinary RGB PNG or JPEG, converted with BT.601.
+    Rgb,
+}
+
+impl InputFormat {
+    /// True for raw formats that carry no size of their own.
+    pub fn needs_size(self) -> bool {
+        matches!(self, InputFormat::YuvPlanar | InputFormat::Yuyv)
+    }
+}
+
+/// Reads an image file as `format`. `size` is required for raw formats; for PNG and JPEG it is
+/// optional and, when given, must match the file.
+pub fn read_yuv_image(path: &Path, format: InputFormat, size: Option<(usize, usize)>) -> Result<YuvImage, FileError> {
+    let content_error = |message: String| FileError::Content { path: path.to_owned(), message };
+    let bytes = std::fs::read(path).map_err(|source| FileError::Read { path: path.to_owned(), source })?;
+    if format.needs_size() {
+        let (width, height) = size.ok_or_else(|| content_error("a raw YUV image needs its size (WxH)".to_owned()))?;
+        let image = match format {
+            InputFormat::YuvPlanar => YuvImage::from_planar_bytes(width, height, &bytes),
+            _ => YuvImage::from_yuyv(width, height, &bytes),
+        };
+        return image.map_err(content_error);
+    }
+    let decoded = image::load_from_memory(&bytes).map_err(|error| content_error(format!("cannot decode: {error}")))?;
+    let rgb = decoded.to_rgb8();
+    let (width, height) = (rgb.width() as usize, rgb.height() as usize);
+    if let Some((expected_width, expected_height)) = size
+        && (expected_width, expected_height) != (width, height)
+    {
+        return Err(content_error(format!("image is {width}x{height}, expected {expected_width}x{expected_height}")));
+    }
+    let image = match format {
+        InputFormat::YuvPng => YuvImage::from_interleaved_yuv(width, height, rgb.as_raw()),
+        _ => YuvImage::from_rgb(width, height, rgb.as_raw()),
+    };
+    image.map_err(content_error)
+}

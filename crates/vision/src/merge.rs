@@ -1,0 +1,92 @@
+//! Region merging: same-colour regions whose union fills enough of its bounding box become one.
+
+use crate::color_lists::{RegionId, sort_largest_first};
+use crate::region::join_run_chains;
+use crate::{Region, Run};
+
+/// True when `a` and `b` together cover more than `density` of the box that bounds them both.
+pub fn passes_density_test(a: &Region, b: &Region, density: f64) -> bool {
+    (a.area + b.area) as f64 > density * a.combined_box_area(b) as f64
+}
+
+/// Merges the regions of one colour's list (largest first) until no pair passes the density test.
+/// Each pass offers every region the smaller ones after it; a merged region keeps growing in the
+/// same pass. Absorbed regions leave the list, and the list is re-sorted. Returns how many merged.
+pub fn merge_regions(list: &mut Vec<RegionId>, regions: &mut [Region], runs: &mut [Run], density: f64) -> usize {
+    const ABSORBED: RegionId = RegionId::MAX;
+    let mut merged_total = 0;
+    loop {
+        let mut merged = 0;
+        for first in 0..list.len() {
+            let keeper = list[first];
+            if keeper == ABSORBED {
+                continue;
+            }
+            let kept = keeper as usize;
+            for candidate in list[first + 1..].iter_mut().filter(|candidate| **candidate != ABSORBED) {
+                let absorbed = regions[*candidate as usize];
+                if passes_density_test(&regions[kept], &absorbed, density) {
+                    regions[kept].absorb(&absorbed);
+                    join_run_chains(&mut regions[kept], &absorbed, runs);
+                    *candidate = ABSORBED;
+                    merged += 1;
+                }
+            }
+        }
+        if merged == 0 {
+            return merged_total;
+        }
+        merged_total += merged;
+        list.retain(|&id| id != ABSORBED);
+        sort_largest_first(list, regions);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::NO_RUN;
+
+    fn block(x: u16, y: u16, width: u16, rows: u16, first_run: u32) -> Region {
+        let run = Run { x, y, width, color: 1, parent: first_run, next: NO_RUN };
+        let mut region = Region::from_run(&run, first_run);
+        for row in 1..rows {
+            region.absorb(&Region::from_run(&Run { y: y + row, ..run }, first_run));
+        }
+        region
+    }
+
+    #[test]
+    fn two_halves_of_a_split_block_merge_and_a_far_block_does_not() {
+        let mut regions = [block(0, 0, 4, 4, 0), block(5, 0, 4, 4, 1), block(40, 40, 3, 3, 2)];
+        let mut runs = [Run { next: NO_RUN, ..Run::default() }; 3];
+        let mut list = vec![0, 1, 2];
+        assert_eq!(merge_regions(&mut list, &mut regions, &mut runs, 0.75), 1);
+        assert_eq!(list, [0, 2]);
+        let merged = regions[0];
+        assert_eq!((merged.x1, merged.x2, merged.y2, merged.area), (0, 8, 3, 32));
+        assert_eq!(merged.centroid(), ((4.0 * 6.0 + 4.0 * 26.0) / 32.0 + 0.5, 2.0));
+        assert_eq!(runs[0].next, 1);
+        assert_eq!(merged.last_run, 1);
+    }
+
+    #[test]
+    fn a_pair_refused_early_merges_in_a_later_pass_once_the_keeper_has_grown() {
+        let mut regions = [block(0, 0, 10, 10, 0), block(0, 11, 15, 3, 1), block(11, 0, 4, 10, 2)];
+        let mut runs = [Run { next: NO_RUN, ..Run::default() }; 3];
+        assert!(!passes_density_test(&regions[0], &regions[1], 0.8));
+        assert!(passes_density_test(&regions[0], &regions[2], 0.8));
+        let mut list = vec![0, 1, 2];
+        assert_eq!(merge_regions(&mut list, &mut regions, &mut runs, 0.8), 2);
+        assert_eq!(list, [0]);
+        assert_eq!((regions[0].area, regions[0].x2, regions[0].y2), (185, 14, 13));
+        assert_eq!(regions[0].runs(&runs).count(), 3);
+    }
+
+    #[test]
+    fn density_one_never_merges() {
+        let mut regions = [block(0, 0, 2, 2, 0), block(2, 0, 2, 2, 1)];
+        let mut runs = [Run { next: NO_RUN, ..Run::default() }; 2];
+        assert_eq!(merge_regions(&mut vec![0, 1], &mut regions, &mut runs, 1.0), 0);
+    }
+}

@@ -1,0 +1,173 @@
+//! Regions: the connected components of runs, with box, area, centroid and their chain of runs.
+
+use crate::Run;
+
+/// A connected region of one colour. Boxes are inclusive pixel indices; the pixel sums give an
+/// exact centroid, also after merging.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Region {
+    /// Colour-class index.
+    pub color: u8,
+    /// Leftmost column.
+    pub x1: u16,
+    /// Top row.
+    pub y1: u16,
+    /// Rightmost column.
+    pub x2: u16,
+    /// Bottom row.
+    pub y2: u16,
+    /// Number of pixels.
+    pub area: u32,
+    /// Sum of the column indices of its pixels.
+    pub sum_x: u64,
+    /// Sum of the row indices of its pixels.
+    pub sum_y: u64,
+    /// First run of its chain (follow `Run::next`).
+    pub first_run: u32,
+    /// Last run of its chain.
+    pub last_run: u32,
+}
+
+impl Region {
+    /// A region made of a single run.
+    pub fn from_run(run: &Run, run_index: u32) -> Self {
+        let (sum_x, sum_y) = pixel_index_sums(run);
+        Region {
+            color: run.color,
+            x1: run.x,
+            y1: run.y,
+            x2: run.x + run.width - 1,
+            y2: run.y,
+            area: run.width as u32,
+            sum_x,
+            sum_y,
+            first_run: run_index,
+            last_run: run_index,
+        }
+    }
+
+    /// Adds a run that lies on or below every run already in the region (as runs arrive in row order).
+    #[inline]
+    fn add_lower_run(&mut self, run: &Run) {
+        let (sum_x, sum_y) = pixel_index_sums(run);
+        self.x1 = self.x1.min(run.x);
+        self.x2 = self.x2.max(run.x + run.width - 1);
+        self.y2 = run.y;
+        self.area += run.width as u32;
+        self.sum_x += sum_x;
+        self.sum_y += sum_y;
+    }
+
+    /// Centroid in image coordinates (a pixel's centre is at index + 0.5).
+    pub fn centroid(&self) -> (f64, f64) {
+        let area = self.area as f64;
+        (self.sum_x as f64 / area + 0.5, self.sum_y as f64 / area + 0.5)
+    }
+
+    /// Box width in pixels.
+    pub fn box_width(&self) -> u32 {
+        (self.x2 - self.x1) as u32 + 1
+    }
+
+    /// Box height in pixels.
+    pub fn box_height(&self) -> u32 {
+        (self.y2 - self.y1) as u32 + 1
+    }
+
+    /// Adds the pixels of `other` (a disjoint region of the same colour) to this region's box, area and
+    /// sums; the run chains are joined separately by [`join_run_chains`].
+    pub fn absorb(&mut self, other: &Region) {
+        self.x1 = self.x1.min(other.x1);
+        self.y1 = self.y1.min(other.y1);
+        self.x2 = self.x2.max(other.x2);
+        self.y2 = self.y2.max(other.y2);
+        self.area += other.area;
+        self.sum_x += other.sum_x;
+        self.sum_y += other.sum_y;
+    }
+
+    /// The area of the box bounding both regions, in pixels.
+    pub fn combined_box_area(&self, other: &Region) -> u64 {
+        let width = self.x2.max(other.x2) - self.x1.min(other.x1);
+        let height = self.y2.max(other.y2) - self.y1.min(other.y1);
+        (width as u64 + 1) * (height as u64 + 1)
+    }
+
+    /// The runs of this region, following the chain from `first_run`.
+    pub fn runs<'a>(&self, runs: &'a [Run]) -> impl Iterator<Item = &'a Run> + 'a {
+        let mut next = self.first_run;
+        std::iter::from_fn(move || {
+            let run = runs.get(next as usize)?;
+            next = run.next;
+            Some(run)
+        })
+    }
+}
+
+/// The sums of the column and of the row indices of a run's pixels.
+#[inline]
+fn pixel_index_sums(run: &Run) -> (u64, u64) {
+    let width = run.width as u64;
+    (width * run.x as u64 + width * (width - 1) / 2, width * run.y as u64)
+}
+
+/// Appends `tail`'s chain of runs to `head`'s.
+pub fn join_run_chains(head: &mut Region, tail: &Region, runs: &mut [Run]) {
+    runs[head.last_run as usize].next = tail.first_run;
+    head.last_run = tail.last_run;
+}
+
+/// Builds one region per connected component of non-background runs (after
+/// [`encode_and_connect`](crate::encode_and_connect)), in order of their root runs, and chains each
+/// region's runs. `region_of_root` is scratch space: the region of each root run.
+pub fn extract_regions(runs: &mut [Run], region_of_root: &mut Vec<u32>, regions: &mut Vec<Region>) {
+    regions.clear();
+    if region_of_root.len() < runs.len() {
+        region_of_root.resize(runs.len(), 0);
+    }
+    for index in 0..runs.len() {
+        let run = runs[index];
+        if run.color == 0 {
+            continue;
+        }
+        let run_index = index as u32;
+        if run.parent == run_index {
+            region_of_root[index] = regions.len() as u32;
+            regions.push(Region::from_run(&run, run_index));
+        } else {
+            // A root comes before its other runs, so its entry was written this frame.
+            let region = &mut regions[region_of_root[run.parent as usize] as usize];
+            region.add_lower_run(&run);
+            runs[region.last_run as usize].next = run_index;
+            region.last_run = run_index;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{NO_RUN, RowRunMaps, encode_and_connect};
+
+    #[test]
+    fn an_l_shape_has_its_box_area_centroid_and_runs() {
+        let color_map = [7, 0, 0, /**/ 7, 7, 7];
+        let mut runs = Vec::new();
+        encode_and_connect(&color_map, 3, 2, &mut runs, &mut RowRunMaps::default());
+        let (mut scratch, mut regions) = (Vec::new(), Vec::new());
+        extract_regions(&mut runs, &mut scratch, &mut regions);
+        assert_eq!(regions.len(), 1);
+        let region = regions[0];
+        assert_eq!((region.x1, region.y1, region.x2, region.y2, region.area), (0, 0, 2, 1, 4));
+        assert_eq!(region.centroid(), (0.75 + 0.5, 0.75 + 0.5));
+        let widths: Vec<u16> = region.runs(&runs).map(|run| run.width).collect();
+        assert_eq!(widths, [1, 3]);
+    }
+
+    #[test]
+    fn a_lone_pixel_at_the_origin_has_its_centroid_at_the_pixel_centre() {
+        let region = Region::from_run(&Run { x: 0, y: 0, width: 1, color: 1, parent: 0, next: NO_RUN }, 0);
+        assert_eq!(region.centroid(), (0.5, 0.5));
+        assert_eq!(region.combined_box_area(&region), 1);
+    }
+}

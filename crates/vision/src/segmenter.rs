@@ -1,0 +1,172 @@
+//! The whole low-level pipeline: threshold table lookup, runs, connected components, regions,
+//! per-colour sorted lists and merging, into buffers that are reused from frame to frame.
+
+use crate::color_lists::{RegionId, separate_by_color};
+use crate::{
+    ColorClasses, Region, RowRunMaps, Run, ThresholdTable, UvOrder, YuvImage, classify, encode_and_connect,
+    extract_regions, merge_regions,
+};
+
+/// The stages of the pipeline, in order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Stage {
+    /// Threshold table lookup into the colour map.
+    Classify,
+    /// Run-length encoding with union-find over the runs.
+    EncodeAndConnect,
+    /// Region statistics and run chains.
+    ExtractRegions,
+    /// Per-colour lists, small regions dropped, largest first.
+    SortRegions,
+    /// Density-based merging.
+    MergeRegions,
+}
+
+impl Stage {
+    /// All stages in pipeline order.
+    pub const ALL: [Stage; 5] =
+        [Stage::Classify, Stage::EncodeAndConnect, Stage::ExtractRegions, Stage::SortRegions, Stage::MergeRegions];
+
+    /// A short name for reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            Stage::Classify => "classify",
+            Stage::EncodeAndConnect => "encode_and_connect",
+            Stage::ExtractRegions => "extract_regions",
+            Stage::SortRegions => "sort_regions",
+            Stage::MergeRegions => "merge_regions",
+        }
+    }
+}
+
+/// Options of the pipeline.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SegmenterOptions {
+    /// Which image chroma plane indexes the table's U axis.
+    pub uv_order: UvOrder,
+    /// Whether to merge regions by density.
+    pub merge_regions: bool,
+}
+
+impl Default for SegmenterOptions {
+    fn default() -> Self {
+        Self { uv_order: UvOrder::Uv, merge_regions: true }
+    }
+}
+
+/// A threshold table with its colour classes, ready to segment frames.
+#[derive(Debug, Clone)]
+pub struct ColorSegmenter {
+    table: ThresholdTable,
+    classes: ColorClasses,
+    options: SegmenterOptions,
+}
+
+impl ColorSegmenter {
+    /// Cells of `table` naming a class that `classes` lacks become background.
+    pub fn new(mut table: ThresholdTable, classes: ColorClasses, options: SegmenterOptions) -> Self {
+        table.clear_classes_from(classes.len());
+        Self { table, classes, options }
+    }
+
+    /// The table in use.
+    pub fn table(&self) -> &ThresholdTable {
+        &self.table
+    }
+
+    /// The colour classes.
+    pub fn classes(&self) -> &ColorClasses {
+        &self.classes
+    }
+
+    /// Segments `image` into `segmentation`, reusing its buffers.
+    pub fn segment(&self, image: &YuvImage, segmentation: &mut Segmentation) {
+        self.segment_observed(image, segmentation, |_| {});
+    }
+
+    /// As [`segment`](Self::segment), calling `after_stage` as each stage finishes (for timing).
+    pub fn segment_observed(&self, image: &YuvImage, out: &mut Segmentation, mut after_stage: impl FnMut(Stage)) {
+        let (width, height) = (image.width(), image.height());
+        out.width = width;
+        out.height = height;
+        out.color_map.resize(width * height, 0);
+        classify(image, &self.table, self.options.uv_order, &mut out.color_map);
+        after_stage(Stage::Classify);
+        out.run_count = encode_and_connect(&out.color_map, width, height, &mut out.runs, &mut out.row_maps);
+        after_stage(Stage::EncodeAndConnect);
+        extract_regions(&mut out.runs[..out.run_count], &mut out.region_of_root, &mut out.regions);
+        after_stage(Stage::ExtractRegions);
+        separate_by_color(&out.regions, &self.classes, &mut out.lists);
+        after_stage(Stage::SortRegions);
+        if self.options.merge_regions {
+            for (color, list) in out.lists.iter_mut().enumerate().skip(1) {
+                let density = self.classes.get(color as u8).map_or(1.0, |class| class.merge_density);
+                merge_regions(list, &mut out.regions, &mut out.runs[..out.run_count], density);
+            }
+        }
+        after_stage(Stage::MergeRegions);
+    }
+}
+
+/// One frame's low-level vision: the colour map, the runs and the regions of each colour,
+/// largest first. Create once and pass to every [`ColorSegmenter::segment`] call.
+#[derive(Debug, Clone, Default)]
+pub struct Segmentation {
+    width: usize,
+    height: usize,
+    color_map: Vec<u8>,
+    /// Run buffer; the first `run_count` are this frame's.
+    runs: Vec<Run>,
+    run_count: usize,
+    regions: Vec<Region>,
+    row_maps: RowRunMaps,
+    region_of_root: Vec<u32>,
+    lists: Vec<Vec<RegionId>>,
+}
+
+impl Segmentation {
+    /// Empty buffers; they grow to the first frame's needs and are reused after that.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Frame width in pixels.
+    pub fn width(&self) -> usize {
+        self.width
+    }
+
+    /// Frame height in pixels.
+    pub fn height(&self) -> usize {
+        self.height
+    }
+
+    /// The class index of every pixel, row-major.
+    pub fn color_map(&self) -> &[u8] {
+        &self.color_map
+    }
+
+    /// The runs, row by row; each run's `parent` is its region's root run.
+    pub fn runs(&self) -> &[Run] {
+        &self.runs[..self.run_count]
+    }
+
+    /// A region by id (as listed by [`regions_of`](Self::regions_of)).
+    pub fn region(&self, id: RegionId) -> &Region {
+        &self.regions[id as usize]
+    }
+
+    /// The region ids of colour `color`, largest first (empty for unknown colours).
+    pub fn region_ids_of(&self, color: u8) -> &[RegionId] {
+        self.lists.get(color as usize).map_or(&[], Vec::as_slice)
+    }
+
+    /// The regions of colour `color`, largest first.
+    pub fn regions_of(&self, color: u8) -> impl Iterator<Item = &Region> + '_ {
+        self.region_ids_of(color).iter().map(|&id| self.region(id))
+    }
+
+    /// The runs that make up a region.
+    pub fn runs_of<'a>(&'a self, region: &Region) -> impl Iterator<Item = &'a Run> + 'a {
+        region.runs(self.runs())
+    }
+}
