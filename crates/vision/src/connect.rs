@@ -51,8 +51,9 @@ pub fn encode_and_connect(
             fill_map(&mut maps.current, start, end, index);
             runs[count] =
                 Run { x: start as u16, y: y as u16, width: (end - start) as u16, color, parent: index, next: NO_RUN };
-            if y > 0 {
-                join_with_row_above(runs, count, maps.above[start]);
+            if y > 0 && color != 0 {
+                let row_above = &color_map[(y - 1) * width..];
+                join_with_row_above(runs, count, row_above, &maps.above);
             }
             count += usize::from(color != 0 || end == width);
             start = end;
@@ -93,28 +94,74 @@ fn fill_map(map: &mut [u32], start: usize, end: usize, index: u32) {
     }
 }
 
-/// Joins run `index` with every run of the row above that overlaps it and has its (non-background)
-/// colour, starting from `first_candidate`, the first stored run above that ends after its start.
+/// Joins run `index` with the runs of the row above that overlap it and have its colour.
+///
+/// Each same-colour stretch of pixels above the run is one run above, found through `map_above`
+/// at the stretch's first overlapping pixel. Stretches are found eight pixels at a time by comparing
+/// bytes of `row_above` (the colour map from the row above on). The first stretch is taken without a
+/// data-dependent branch; further stretches (a run bridging two runs above) are unions.
 #[inline(always)]
-fn join_with_row_above(runs: &mut [Run], index: usize, first_candidate: u32) {
+fn join_with_row_above(runs: &mut [Run], index: usize, row_above: &[u8], map_above: &[u32]) {
     let run = runs[index];
-    let (run_end, own) = (run.end(), index as u32);
-    let mut parent = own;
-    let mut candidate = first_candidate as usize;
+    let own = index as u32;
+    let (start, width) = (run.x as usize, run.width as usize);
+    let mut stretch_starts = same_colour_stretch_starts(row_above, start, width.min(8), run.color, false);
+    let first = start + (stretch_starts.trailing_zeros() / 8) as usize;
+    let first_above_parent = runs[(map_above[first] as usize).min(index)].parent;
+    // `parent = if stretch_starts != 0 { first_above_parent } else { own }`, without a branch.
+    let take_mask = 0u32.wrapping_sub(u32::from(stretch_starts != 0));
+    let mut parent = own ^ ((own ^ first_above_parent) & take_mask);
+    stretch_starts &= stretch_starts.wrapping_sub(1);
+    let mut offset = 0;
     loop {
-        let above = runs[candidate];
-        let joins = ((above.x as u32) < run_end) & (above.color == run.color) & (run.color != 0);
-        if joins & (parent != own) & (parent != above.parent) {
-            parent = union(runs, parent, above.parent);
-            runs[candidate].parent = parent;
+        while stretch_starts != 0 {
+            let above = map_above[start + offset + (stretch_starts.trailing_zeros() / 8) as usize] as usize;
+            let above_parent = runs[above].parent;
+            if parent == own {
+                parent = above_parent;
+            } else if parent != above_parent {
+                parent = union(runs, parent, above_parent);
+                runs[above].parent = parent;
+            }
+            stretch_starts &= stretch_starts - 1;
         }
-        parent = if joins & (parent == own) { above.parent } else { parent };
-        if above.end() >= run_end {
+        offset += 8;
+        if offset >= width {
             break;
         }
-        candidate += 1;
+        let previous_matches = row_above[start + offset - 1] == run.color;
+        stretch_starts =
+            same_colour_stretch_starts(row_above, start + offset, (width - offset).min(8), run.color, previous_matches);
     }
     runs[index].parent = parent;
+}
+
+/// Marks (with 0x80 in the byte) each pixel among the `count <= 8` from `start` of `row` that has
+/// `color` while its left neighbour does not (`left_matches` tells for the first one).
+#[inline(always)]
+fn same_colour_stretch_starts(row: &[u8], start: usize, count: usize, color: u8, left_matches: bool) -> u64 {
+    const HIGH_BITS: u64 = 0x8080_8080_8080_8080;
+    const LOW_SEVEN: u64 = 0x7f7f_7f7f_7f7f_7f7f;
+    let word = load_eight(row, start) ^ u64::from_ne_bytes([color; 8]);
+    // A byte's high bit is set exactly when the byte is non-zero.
+    let nonzero = (((word & LOW_SEVEN) + LOW_SEVEN) | word) & HIGH_BITS;
+    let in_range = HIGH_BITS >> (8 * (8 - count));
+    let matches = !nonzero & in_range;
+    matches & !((matches << 8) | if left_matches { 0x80 } else { 0 })
+}
+
+/// Eight bytes of `bytes` from `start`, little-endian, zero past the end.
+#[inline(always)]
+fn load_eight(bytes: &[u8], start: usize) -> u64 {
+    match bytes.get(start..start + 8) {
+        Some(chunk) => u64::from_le_bytes(chunk.try_into().expect("eight bytes")),
+        None => {
+            let mut padded = [0u8; 8];
+            let available = &bytes[start.min(bytes.len())..];
+            padded[..available.len().min(8)].copy_from_slice(&available[..available.len().min(8)]);
+            u64::from_le_bytes(padded)
+        }
+    }
 }
 
 /// Joins the trees holding runs `a` and `b`; the smaller root becomes the parent of the larger, which
