@@ -5,7 +5,7 @@ mod common;
 
 use cmpack_field::Field;
 use cmpack_geometry::Pose2;
-use cmpack_sim::render::{CameraEffects, Palette, RobotPlacement, Team, cell_index, threshold_cells};
+use cmpack_sim::render::{CameraEffects, Palette, RobotPlacement, Team, rendered_threshold_table};
 use nalgebra::Point2;
 
 fn scenes() -> Vec<cmpack_sim::render::Scene> {
@@ -34,13 +34,13 @@ fn scenes() -> Vec<cmpack_sim::render::Scene> {
 }
 
 fn wrong_fraction(effects: CameraEffects, table_effects: &CameraEffects) -> f64 {
-    let table = threshold_cells(&Palette::default(), table_effects);
+    let table = rendered_threshold_table(&Palette::default(), table_effects);
     let (mut wrong, mut total) = (0usize, 0usize);
     for (seed, scene) in scenes().iter().enumerate() {
         let view = common::render(scene, effects, seed as u64);
         for (index, class) in view.labels.classes.iter().enumerate() {
-            let cell = cell_index(view.frame.y[index], view.frame.u[index], view.frame.v[index]);
-            wrong += usize::from(table[cell] != *class);
+            let classified = table.class_of(view.frame.y[index], view.frame.u[index], view.frame.v[index]);
+            wrong += usize::from(classified != *class);
             total += 1;
         }
     }

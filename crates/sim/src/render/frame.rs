@@ -1,6 +1,8 @@
 //! The renderer's images: the camera frame as planar Y, U, V, and the label image of colour classes and object ids.
 
-use crate::render::{ObjectId, palette::yuv_to_rgb};
+use cmpack_vision::{YuvImage, yuv_to_rgb};
+
+use crate::render::ObjectId;
 
 /// A camera frame, planar: all Y bytes row by row, then all U, then all V, each `width * height` long.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -33,6 +35,12 @@ impl YuvFrame {
     /// The three planes one after the other, as the AIBO delivers them.
     pub fn planar_bytes(&self) -> Vec<u8> {
         [self.y.as_slice(), &self.u, &self.v].concat()
+    }
+
+    /// The frame as vision's image type, or vision's message when the planes do not match the size.
+    pub fn to_yuv_image(&self) -> Result<YuvImage, String> {
+        let (width, height) = (self.width as usize, self.height as usize);
+        YuvImage::from_planes(width, height, self.y.clone(), self.u.clone(), self.v.clone())
     }
 
     /// The frame as packed RGB bytes (BT.601), row by row.

@@ -18,8 +18,11 @@ mod truth;
 pub use effects::CameraEffects;
 pub use frame::{LabelImage, YuvFrame};
 pub use objects::{ObjectId, ObjectKind, SceneObject, SceneObjects, fixed_ids};
-pub use palette::{Palette, Surface, rgb_to_yuv, yuv_to_rgb};
-pub use palette_threshold::{TABLE_CELLS, cell_index, threshold_cells};
+pub use palette::{Palette, Surface};
+pub use palette_threshold::{
+    RENDERED_MERGE_DENSITY, RENDERED_MIN_AREA, colour_class_file_text, rendered_colour_classes,
+    rendered_threshold_table,
+};
 pub use parameters::RenderParameters;
 pub use renderer::{RenderedView, Renderer};
 pub use robot_model::RobotAppearance;

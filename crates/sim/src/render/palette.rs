@@ -1,7 +1,8 @@
-//! The renderer's palette: the colour of every kind of surface before camera effects, as RGB,
-//! and the BT.601 conversions between RGB and the camera's YUV.
+//! The renderer's palette: the colour of every kind of surface before camera effects, as RGB, and
+//! its YUV under the same full-range BT.601 conversion that vision uses for RGB pictures.
 
 use cmpack_field::ColourClass;
+use cmpack_vision::rgb_to_yuv;
 use serde::{Deserialize, Serialize};
 
 /// The kinds of surface the renderer paints; each has one palette colour and one colour class.
@@ -166,29 +167,10 @@ impl Palette {
         }
     }
 
-    /// The YUV colour of `surface` (BT.601, full range, U and V centred on 128), unquantised.
+    /// The YUV colour of `surface` (full-range BT.601, U and V centred on 128), as vision converts it.
     pub fn yuv(&self, surface: Surface) -> [f32; 3] {
-        rgb_to_yuv(self.rgb(surface))
+        rgb_to_yuv(self.rgb(surface)).map(f32::from)
     }
-}
-
-/// BT.601 full-range RGB to YUV, U and V offset by 128, unquantised.
-pub fn rgb_to_yuv(rgb: [u8; 3]) -> [f32; 3] {
-    let [r, g, b] = rgb.map(f32::from);
-    let y = 0.299 * r + 0.587 * g + 0.114 * b;
-    let u = 128.0 + 0.492 * (b - y);
-    let v = 128.0 + 0.877 * (r - y);
-    [y, u, v]
-}
-
-/// The inverse of [`rgb_to_yuv`], rounded and clamped to bytes.
-pub fn yuv_to_rgb(yuv: [u8; 3]) -> [u8; 3] {
-    let [y, u, v] = yuv.map(f32::from);
-    let (u, v) = (u - 128.0, v - 128.0);
-    let r = y + v / 0.877;
-    let b = y + u / 0.492;
-    let g = (y - 0.299 * r - 0.114 * b) / 0.587;
-    [r, g, b].map(|channel| channel.round().clamp(0.0, 255.0) as u8)
 }
 
 #[cfg(test)]
@@ -196,17 +178,14 @@ mod tests {
     use super::*;
 
     #[test]
-    fn conversion_round_trips_within_a_step_and_grey_has_neutral_chroma() {
-        for surface in Surface::ALL {
-            let rgb = Palette::default().rgb(surface);
-            let yuv = rgb_to_yuv(rgb).map(|channel| channel.round().clamp(0.0, 255.0) as u8);
-            let back = yuv_to_rgb(yuv);
-            for (original, returned) in rgb.iter().zip(back) {
-                assert!(i32::from(*original).abs_diff(i32::from(returned)) <= 2, "{surface:?}: {rgb:?} -> {back:?}");
-            }
-        }
-        let grey = rgb_to_yuv([100, 100, 100]);
-        assert!((grey[0] - 100.0).abs() < 1e-3 && (grey[1] - 128.0).abs() < 1e-3 && (grey[2] - 128.0).abs() < 1e-3);
+    fn palette_colours_keep_their_hue_in_yuv() {
+        let palette = Palette::default();
+        let [y, u, v] = palette.yuv(Surface::Orange);
+        assert!(y > 100.0 && u < 100.0 && v > 180.0, "orange {y} {u} {v}");
+        let [y, u, v] = palette.yuv(Surface::Cyan);
+        assert!(u > 150.0 && v < 80.0, "cyan {y} {u} {v}");
+        let [y, u, v] = palette.yuv(Surface::Line);
+        assert!(y > 220.0 && (u - 128.0).abs() < 4.0 && (v - 128.0).abs() < 4.0, "white {y} {u} {v}");
     }
 
     #[test]

@@ -1,14 +1,13 @@
-//! A colour-class table for rendered frames, derived from the renderer's palette and camera effects:
-//! every colour the renderer can give a surface (its palette colour under every shading, vignetting
-//! and ball-highlight factor, widened by the sensor noise) claims the table cells it reaches; where
-//! several surfaces reach a cell, the one with a colour nearest the cell's centre takes it.
+//! A threshold table and colour classes for rendered frames, derived from the renderer's palette and
+//! camera effects: every colour the renderer can give a surface (its palette colour under every
+//! shading, vignetting and ball-highlight factor, widened by the sensor noise) claims the table cells
+//! it reaches; where several surfaces reach a cell, the one with a colour nearest the cell's centre
+//! takes it. The files shipped in `config/vision/` are what these functions make from the defaults.
 
 use cmpack_field::ColourClass;
+use cmpack_vision::{ColorClass, ColorClasses, TableBits, ThresholdTable};
 
 use crate::render::{CameraEffects, Palette, Surface};
-
-/// Cells along Y, U and V, as in CMVision's `.tm` files.
-pub const TABLE_CELLS: [usize; 3] = [16, 64, 64];
 
 /// How far beyond the noise-free colours a surface reaches, in standard deviations of the sensor noise.
 const NOISE_MARGIN_IN_SIGMAS: f32 = 3.0;
@@ -16,15 +15,11 @@ const NOISE_MARGIN_IN_SIGMAS: f32 = 3.0;
 /// Steps across each effect's range when sampling a surface's noise-free colours.
 const SAMPLES_PER_EFFECT: usize = 24;
 
-/// Index of the cell holding `(y, u, v)` in a table laid out `[y][u][v]`, v fastest.
-pub fn cell_index(y: u8, u: u8, v: u8) -> usize {
-    (usize::from(y >> 4) << 12) | (usize::from(u >> 2) << 6) | usize::from(v >> 2)
-}
+/// Smallest region, in pixels, that segmentation of rendered frames keeps.
+pub const RENDERED_MIN_AREA: u32 = 4;
 
-fn cell_centre(index: usize) -> [f32; 3] {
-    let (y, u, v) = (index >> 12, (index >> 6) & 63, index & 63);
-    [(y * 16) as f32 + 7.5, (u * 4) as f32 + 1.5, (v * 4) as f32 + 1.5]
-}
+/// Density above which two regions of one class merge, for rendered frames.
+pub const RENDERED_MERGE_DENSITY: f64 = 0.75;
 
 /// The noise-free colours the renderer can give `surface`, sampled over the effects' ranges.
 fn surface_colours(palette: &Palette, effects: &CameraEffects, surface: Surface) -> Vec<[f32; 3]> {
@@ -50,63 +45,96 @@ fn surface_colours(palette: &Palette, effects: &CameraEffects, surface: Surface)
     colours
 }
 
-/// The class index of every cell (`[y][u][v]`, v fastest, 16 x 64 x 64) under which the renderer's
-/// frames with `palette` and `effects` segment into their label classes.
-pub fn threshold_cells(palette: &Palette, effects: &CameraEffects) -> Vec<u8> {
-    let cell_count = TABLE_CELLS.iter().product();
-    let mut nearest = vec![f32::INFINITY; cell_count];
-    let mut classes = vec![ColourClass::Background.index(); cell_count];
+/// The threshold table (CMVision's 4, 6, 6 bits) under which frames rendered with `palette` and
+/// `effects` segment into their label classes (class indices as [`ColourClass::index`]).
+pub fn rendered_threshold_table(palette: &Palette, effects: &CameraEffects) -> ThresholdTable {
+    let bits = TableBits::default();
+    let mut table = ThresholdTable::new(bits);
+    let channel_bits = [bits.y, bits.u, bits.v];
+    let widths = channel_bits.map(|bits| f32::from(1u16 << (8 - bits)));
+    let counts = channel_bits.map(|bits| 1usize << bits);
     let reach =
         [effects.luma_noise, effects.chroma_noise, effects.chroma_noise].map(|sigma| NOISE_MARGIN_IN_SIGMAS * sigma);
-    let widths = [16.0f32, 4.0, 4.0];
+    let mut nearest = vec![f32::INFINITY; bits.cell_count()];
     for surface in Surface::ALL {
         let class = surface.class().index();
         for colour in surface_colours(palette, effects, surface) {
-            // The cells whose boxes the noise box around `colour` overlaps, per channel.
+            // The cells, per channel, that the noise box around `colour` overlaps.
             let range = |channel: usize| {
                 let low = ((colour[channel] - reach[channel]).max(0.0) / widths[channel]) as usize;
                 let high = ((colour[channel] + reach[channel]).min(255.0) / widths[channel]) as usize;
-                low..=high.min(TABLE_CELLS[channel] - 1)
+                low..=high.min(counts[channel] - 1)
             };
             for y in range(0) {
                 for u in range(1) {
                     for v in range(2) {
-                        let index = (y << 12) | (u << 6) | v;
-                        let centre = cell_centre(index);
-                        let distance: f32 =
-                            (0..3).map(|channel| ((centre[channel] - colour[channel]) / widths[channel]).powi(2)).sum();
+                        let cell = [y, u, v];
+                        let distance: f32 = (0..3)
+                            .map(|channel| {
+                                let centre = (cell[channel] as f32 + 0.5) * widths[channel] - 0.5;
+                                ((centre - colour[channel]) / widths[channel]).powi(2)
+                            })
+                            .sum();
+                        let index = (y * counts[1] + u) * counts[2] + v;
                         if distance < nearest[index] {
                             nearest[index] = distance;
-                            classes[index] = class;
+                            table.cells_mut()[index] = class;
                         }
                     }
                 }
             }
         }
     }
+    table
+}
+
+/// The colour classes of [`rendered_threshold_table`], in [`ColourClass`] order, drawn in palette colours.
+pub fn rendered_colour_classes(palette: &Palette) -> ColorClasses {
+    ColorClasses::new(
+        ColourClass::ALL
+            .iter()
+            .map(|class| ColorClass {
+                name: class.name().to_owned(),
+                display_rgb: palette.rgb(Surface::painted(*class)),
+                min_area: RENDERED_MIN_AREA,
+                merge_density: RENDERED_MERGE_DENSITY,
+            })
+            .collect(),
+    )
+}
+
+/// `classes` as the text of a CMVision `.col` file: `index (r g b) "name" min_area merge_density`.
+pub fn colour_class_file_text(classes: &ColorClasses) -> String {
     classes
+        .iter()
+        .enumerate()
+        .map(|(index, class)| {
+            let [r, g, b] = class.display_rgb;
+            format!("{index} ({r} {g} {b}) \"{}\" {} {:.2}\n", class.name, class.min_area, class.merge_density)
+        })
+        .collect()
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::path::Path;
 
     #[test]
     fn every_palette_colour_falls_in_a_cell_of_its_own_class() {
         let palette = Palette::default();
-        let cells = threshold_cells(&palette, &CameraEffects::default());
+        let table = rendered_threshold_table(&palette, &CameraEffects::default());
         for surface in Surface::ALL {
-            let [y, u, v] = palette.yuv(surface).map(|channel| channel.round() as u8);
-            assert_eq!(cells[cell_index(y, u, v)], surface.class().index(), "{surface:?}");
+            let [y, u, v] = palette.yuv(surface).map(|channel| channel as u8);
+            assert_eq!(table.class_of(y, u, v), surface.class().index(), "{surface:?}");
         }
     }
 
     #[test]
-    fn the_cell_index_is_y_major_v_fastest() {
-        assert_eq!(cell_index(0, 0, 4), 1);
-        assert_eq!(cell_index(0, 4, 0), 64);
-        assert_eq!(cell_index(16, 0, 0), 4096);
-        assert_eq!(cell_index(255, 255, 255), 65535);
-        assert_eq!(cell_centre(cell_index(200, 100, 50)), [199.5, 101.5, 49.5]);
+    fn the_class_file_text_reads_back_as_the_same_classes() {
+        let classes = rendered_colour_classes(&Palette::default());
+        let parsed = ColorClasses::parse_col(&colour_class_file_text(&classes), Path::new("rendered.col")).unwrap();
+        assert_eq!(parsed, classes);
+        assert_eq!(parsed.index_of("orange"), Some(ColourClass::Orange.index()));
     }
 }
