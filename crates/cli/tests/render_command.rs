@@ -95,3 +95,61 @@ fn a_field_file_that_does_not_parse_is_named_with_its_line() {
     fails_naming(&arguments, &["field.toml", "line 3", "widht"]);
     assert!(!Path::new(&target).exists(), "no picture is written on error");
 }
+
+#[test]
+fn cmpack_segment_with_the_shipped_table_finds_the_rendered_ball_and_goal_at_their_truth_boxes() {
+    let directory = tempfile::tempdir().unwrap();
+    let path = |name: &str| directory.path().join(name).to_str().unwrap().to_owned();
+    let config = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../config/vision");
+    let yuv_path = path("v.yuv");
+    for (extra, tolerance) in [(Some("--clean"), 1), (None, 2)] {
+        let mut arguments = vec![
+            "render",
+            "--pose",
+            "0.6,0.3,-0.1",
+            "--ball",
+            "1.2,0.1",
+            "-o",
+            "/dev/null",
+            "--yuv",
+            yuv_path.as_str(),
+        ];
+        let truth_path = path("truth.json");
+        arguments.extend(["--truth", truth_path.as_str()]);
+        arguments.extend(extra);
+        let output = cmpack(&arguments);
+        assert!(output.status.success(), "{}", stderr(&output));
+        let (tm, col) = (config.join("rendered.tm"), config.join("rendered.col"));
+        let regions_path = path("regions.json");
+        let output = cmpack(&[
+            "segment",
+            &path("v.yuv"),
+            "--size",
+            "176x144",
+            "--thresholds",
+            tm.to_str().unwrap(),
+            "--colors",
+            col.to_str().unwrap(),
+            "--regions",
+            &regions_path,
+        ]);
+        assert!(output.status.success(), "{}", stderr(&output));
+        let truth: serde_json::Value = serde_json::from_slice(&std::fs::read(&truth_path).unwrap()).unwrap();
+        let regions: serde_json::Value = serde_json::from_slice(&std::fs::read(&regions_path).unwrap()).unwrap();
+        for name in ["ball", "attacked goal"] {
+            let object = truth["objects"].as_array().unwrap().iter().find(|object| object["name"] == name).unwrap();
+            let class = object["class"].as_str().unwrap();
+            let largest = &regions["colors"].as_array().unwrap().iter().find(|colour| colour["name"] == class).unwrap()
+                ["regions"][0];
+            let found = ["x1", "y1", "x2", "y2"].map(|key| largest[key].as_i64().unwrap());
+            let expected: Vec<i64> =
+                object["pixel_box"].as_array().unwrap().iter().map(|v| v.as_i64().unwrap()).collect();
+            for (found, expected) in found.iter().zip(&expected) {
+                assert!(
+                    (found - expected).abs() <= tolerance,
+                    "{name} {extra:?}: region {found:?} vs truth {expected:?}"
+                );
+            }
+        }
+    }
+}
