@@ -116,3 +116,48 @@ fn nearest_hit(built: &SceneShapes, candidates: &[u32], ray: &PixelRay) -> Hit {
     }
     best
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::render::{RobotPlacement, Team, Viewer};
+    use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
+    use cmpack_field::Field;
+    use cmpack_geometry::Pose2;
+    use nalgebra::Point2;
+
+    #[test]
+    fn tile_culling_hides_no_shape_from_any_pixel() {
+        let geometry = HeadGeometry::default();
+        let posture = BodyPosture::default();
+        let robots = [(Team::Red, 0.5, 0.1, 2.0), (Team::Blue, 0.25, -0.15, 0.7), (Team::Red, 1.9, 0.0, 3.0)]
+            .map(|(team, x, y, theta)| RobotPlacement { team, robot_to_field: Pose2::new(x, y, theta) })
+            .to_vec();
+        for (pose, [tilt, pan, roll]) in [
+            (Pose2::new(0.0, 0.0, 0.0), [0.0, 0.0, 0.0]),
+            (Pose2::new(1.2, 1.2, 0.8), [-0.4, 0.5, 0.3]),
+            (Pose2::new(-2.0, -0.5, 0.3), [0.2, -1.2, -0.4]),
+        ] {
+            let head = HeadAngles::new(tilt, pan, roll, &geometry).unwrap();
+            let viewer = Viewer { robot_to_field: pose, posture, head };
+            let ball = Some(Point2::new(0.3, 0.05));
+            let scene = Scene::new(Field::default(), geometry.clone(), viewer, ball, robots.clone()).unwrap();
+            let built = SceneShapes::new(&scene, &RobotAppearance::default());
+            let camera_to_field = scene.camera_to_field();
+            let intrinsics = scene.camera().intrinsics;
+            let mut tiles = TileLists::default();
+            tiles.fill(&built.shapes, &camera_to_field, &intrinsics);
+            let every_shape: Vec<u32> = (0..built.shapes.len() as u32).collect();
+            for y in 0..intrinsics.height {
+                for x in 0..intrinsics.width {
+                    let centre = Point2::new(f64::from(x) + 0.5, f64::from(y) + 0.5);
+                    let direction = camera_to_field.rotation * intrinsics.direction_in_camera(&centre);
+                    let ray = PixelRay { origin: camera_to_field.translation.vector.into(), direction };
+                    let culled = nearest_hit(&built, tiles.at_pixel(x, y), &ray);
+                    let brute_force = nearest_hit(&built, &every_shape, &ray);
+                    assert_eq!(culled.object, brute_force.object, "pose {pose:?}, pixel ({x}, {y})");
+                }
+            }
+        }
+    }
+}

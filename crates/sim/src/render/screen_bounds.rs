@@ -9,7 +9,7 @@ use cmpack_aibo::CameraIntrinsics;
 use crate::render::shapes::{Bounds, Shape};
 
 /// Side of a square image tile, pixels.
-pub const TILE_SIZE: u32 = 8;
+pub const TILE_SIZE: u32 = 4;
 
 /// Camera-frame depth below which a box corner counts as behind the lens, metres.
 const NEAR_PLANE: f64 = 1e-4;
@@ -83,9 +83,10 @@ fn pixel_rectangle(
     if extent[2] < 0.0 || extent[3] < 0.0 || extent[0] >= width || extent[1] >= height {
         return None;
     }
-    // One pixel of margin on each side covers rounding at the rectangle's edges.
-    let low = |value: f64| (value.floor() - 1.0).max(0.0) as u32;
-    let high = |value: f64, limit: f64| (value.floor() + 1.0).min(limit - 1.0) as u32;
+    // A pixel is drawn from its centre, so the pixels whose areas the extent touches hold every
+    // centre inside it; a hundredth of a pixel more covers rounding.
+    let low = |value: f64| (value - 0.01).floor().max(0.0) as u32;
+    let high = |value: f64, limit: f64| (value + 0.01).floor().min(limit - 1.0) as u32;
     Some([low(extent[0]), low(extent[1]), high(extent[2], width), high(extent[3], height)])
 }
 
