@@ -99,6 +99,7 @@ impl Renderer {
 }
 
 /// The nearest of the ground (or the sky, when the ray rises) and the listed shapes.
+#[inline(always)]
 fn nearest_hit(built: &SceneShapes, candidates: &[u32], ray: &PixelRay) -> Hit {
     let mut best = if ray.direction.z < 0.0 {
         let distance = -ray.origin.z / ray.direction.z;
