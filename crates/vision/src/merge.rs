@@ -9,36 +9,84 @@ pub fn passes_density_test(a: &Region, b: &Region, density: f64) -> bool {
     (a.area + b.area) as f64 > density * a.combined_box_area(b) as f64
 }
 
-/// Merges the regions of one colour's list (largest first) until no pair passes the density test.
-/// Each pass offers every region the smaller ones after it; a merged region keeps growing in the
-/// same pass. Absorbed regions leave the list, and the list is re-sorted. Returns how many merged.
-pub fn merge_regions(list: &mut Vec<RegionId>, regions: &mut [Region], runs: &mut [Run], density: f64) -> usize {
-    const ABSORBED: RegionId = RegionId::MAX;
+/// Merges the regions of one colour's list (largest first) until no pair passes the density test,
+/// and returns how many regions were absorbed. Each pass offers every region, largest first, the
+/// regions after it in the list that lie close enough to pass at all (found by a search in the
+/// regions sorted by left edge, so that a frame of many small regions is not a quadratic cost); a
+/// merged region keeps growing in the same pass. Absorbed regions leave the list, which is then
+/// sorted again. `by_left_edge` is scratch space.
+pub fn merge_regions(
+    list: &mut Vec<RegionId>,
+    regions: &mut [Region],
+    runs: &mut [Run],
+    density: f64,
+    by_left_edge: &mut Vec<RegionId>,
+) -> usize {
     let mut merged_total = 0;
     loop {
+        by_left_edge.clear();
+        by_left_edge.extend_from_slice(list);
+        by_left_edge.sort_unstable_by_key(|&id| (regions[id as usize].x1, id));
         let mut merged = 0;
-        for first in 0..list.len() {
-            let keeper = list[first];
-            if keeper == ABSORBED {
+        for &keeper in list.iter() {
+            if regions[keeper as usize].area == 0 {
                 continue;
             }
-            let kept = keeper as usize;
-            for candidate in list[first + 1..].iter_mut().filter(|candidate| **candidate != ABSORBED) {
-                let absorbed = regions[*candidate as usize];
-                if passes_density_test(&regions[kept], &absorbed, density) {
-                    regions[kept].absorb(&absorbed);
-                    join_run_chains(&mut regions[kept], &absorbed, runs);
-                    *candidate = ABSORBED;
-                    merged += 1;
-                }
-            }
+            merged += absorb_neighbours(keeper, regions, runs, density, by_left_edge);
         }
         if merged == 0 {
             return merged_total;
         }
         merged_total += merged;
-        list.retain(|&id| id != ABSORBED);
+        list.retain(|&id| regions[id as usize].area != 0);
         sort_largest_first(list, regions);
+    }
+}
+
+/// Offers `keeper` every later region of the pass (smaller, or as large with a higher id) whose
+/// left edge allows the density test to pass, until none merges. Absorbed regions get area 0.
+fn absorb_neighbours(
+    keeper: RegionId,
+    regions: &mut [Region],
+    runs: &mut [Run],
+    density: f64,
+    by_left_edge: &[RegionId],
+) -> usize {
+    let kept = keeper as usize;
+    let pass_area = regions[kept].area;
+    let comes_later = |id: RegionId, area: u32| area < pass_area || (area == pass_area && id > keeper);
+    let mut absorbed_count = 0;
+    loop {
+        let region = regions[kept];
+        // Passing needs (A + a) > density * W * H with a <= pass_area and H >= the keeper's height,
+        // so the union is at most `widest` pixels wide.
+        let widest = if density > 0.0 {
+            ((region.area + pass_area) as f64 / (density * region.box_height() as f64)).floor() as i64 + 1
+        } else {
+            i64::MAX / 4
+        };
+        let (lowest_left, highest_left) = (region.x2 as i64 + 1 - widest, region.x1 as i64 + widest - 1);
+        let first = by_left_edge.partition_point(|&id| (regions[id as usize].x1 as i64) < lowest_left);
+        let mut grew = false;
+        for &candidate in &by_left_edge[first..] {
+            let other = regions[candidate as usize];
+            if other.x1 as i64 > highest_left {
+                break;
+            }
+            if other.area == 0 || candidate == keeper || !comes_later(candidate, other.area) {
+                continue;
+            }
+            if passes_density_test(&regions[kept], &other, density) {
+                regions[kept].absorb(&other);
+                join_run_chains(&mut regions[kept], &other, runs);
+                regions[candidate as usize].area = 0;
+                absorbed_count += 1;
+                grew = true;
+            }
+        }
+        if !grew {
+            return absorbed_count;
+        }
     }
 }
 
@@ -61,7 +109,7 @@ mod tests {
         let mut regions = [block(0, 0, 4, 4, 0), block(5, 0, 4, 4, 1), block(40, 40, 3, 3, 2)];
         let mut runs = [Run { next: NO_RUN, ..Run::default() }; 3];
         let mut list = vec![0, 1, 2];
-        assert_eq!(merge_regions(&mut list, &mut regions, &mut runs, 0.75), 1);
+        assert_eq!(merge_regions(&mut list, &mut regions, &mut runs, 0.75, &mut Vec::new()), 1);
         assert_eq!(list, [0, 2]);
         let merged = regions[0];
         assert_eq!((merged.x1, merged.x2, merged.y2, merged.area), (0, 8, 3, 32));
@@ -77,7 +125,7 @@ mod tests {
         assert!(!passes_density_test(&regions[0], &regions[1], 0.8));
         assert!(passes_density_test(&regions[0], &regions[2], 0.8));
         let mut list = vec![0, 1, 2];
-        assert_eq!(merge_regions(&mut list, &mut regions, &mut runs, 0.8), 2);
+        assert_eq!(merge_regions(&mut list, &mut regions, &mut runs, 0.8, &mut Vec::new()), 2);
         assert_eq!(list, [0]);
         assert_eq!((regions[0].area, regions[0].x2, regions[0].y2), (185, 14, 13));
         assert_eq!(regions[0].runs(&runs).count(), 3);
@@ -87,6 +135,6 @@ mod tests {
     fn density_one_never_merges() {
         let mut regions = [block(0, 0, 2, 2, 0), block(2, 0, 2, 2, 1)];
         let mut runs = [Run { next: NO_RUN, ..Run::default() }; 2];
-        assert_eq!(merge_regions(&mut vec![0, 1], &mut regions, &mut runs, 1.0), 0);
+        assert_eq!(merge_regions(&mut vec![0, 1], &mut regions, &mut runs, 1.0, &mut Vec::new()), 0);
     }
 }

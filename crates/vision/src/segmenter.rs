@@ -101,7 +101,7 @@ impl ColorSegmenter {
         if self.options.merge_regions {
             for (color, list) in out.lists.iter_mut().enumerate().skip(1) {
                 let density = self.classes.get(color as u8).map_or(1.0, |class| class.merge_density);
-                merge_regions(list, &mut out.regions, &mut out.runs[..out.run_count], density);
+                merge_regions(list, &mut out.regions, &mut out.runs[..out.run_count], density, &mut out.merge_scratch);
             }
         }
         after_stage(Stage::MergeRegions);
@@ -122,6 +122,7 @@ pub struct Segmentation {
     row_maps: RowRunMaps,
     region_of_root: Vec<u32>,
     lists: Vec<Vec<RegionId>>,
+    merge_scratch: Vec<RegionId>,
 }
 
 impl Segmentation {
