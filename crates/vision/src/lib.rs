@@ -15,6 +15,7 @@ mod merge;
 mod region;
 mod runs;
 mod segmenter;
+pub mod sonar;
 mod threshold_table;
 mod yuv_image;
 
