@@ -1,0 +1,124 @@
+//! The map itself: per object kind and angle bin around the robot, the distance, the time last seen
+//! and the point in the robot frame (origin on the ground under the neck, +x forward, +y left).
+
+use cmpack_geometry::normalize_angle;
+use cmpack_vision::sonar::SonarObjectKind;
+use nalgebra::Point2;
+
+use crate::{RadialParameterError, RadialParameters};
+
+/// One remembered reading.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RadialEntry {
+    /// Ground distance from the base of the neck, metres.
+    pub distance: f64,
+    /// Simulation time when it was last seen, seconds.
+    pub seen_at: f64,
+    /// The point in the robot frame, metres.
+    pub point_in_robot: Point2<f64>,
+}
+
+impl RadialEntry {
+    /// An entry at `point_in_robot`, seen at `seen_at`.
+    pub fn at(point_in_robot: Point2<f64>, seen_at: f64) -> Self {
+        Self { distance: point_in_robot.coords.norm(), seen_at, point_in_robot }
+    }
+}
+
+/// The radial model: for each [`SonarObjectKind`] and each angle bin, the nearest reading, if any.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RadialModel {
+    pub(crate) parameters: RadialParameters,
+    pub(crate) bin_count: usize,
+    /// Kind-major: the entry of `kind` in `bin` is at `kind.index() * bin_count + bin`.
+    pub(crate) entries: Vec<Option<RadialEntry>>,
+}
+
+impl RadialModel {
+    /// An empty model with checked parameters.
+    pub fn new(parameters: RadialParameters) -> Result<Self, RadialParameterError> {
+        let bin_count = parameters.validate()?;
+        Ok(Self { parameters, bin_count, entries: vec![None; bin_count * SonarObjectKind::ALL.len()] })
+    }
+
+    /// The parameters in use.
+    pub fn parameters(&self) -> &RadialParameters {
+        &self.parameters
+    }
+
+    /// Number of angle bins in a full turn.
+    pub fn bin_count(&self) -> usize {
+        self.bin_count
+    }
+
+    /// The centre angle of `bin` in the robot frame, radians in (-pi, pi]: `bin * bin_spacing`, normalised.
+    pub fn bin_angle(&self, bin: usize) -> f64 {
+        normalize_angle(bin as f64 * self.parameters.bin_spacing)
+    }
+
+    /// The bin whose centre is nearest `angle_in_robot`.
+    pub fn bin_of(&self, angle_in_robot: f64) -> usize {
+        let steps = (angle_in_robot / self.parameters.bin_spacing).round() as i64;
+        steps.rem_euclid(self.bin_count as i64) as usize
+    }
+
+    /// The entry of `kind` in `bin`, if there is one.
+    pub fn entry(&self, kind: SonarObjectKind, bin: usize) -> Option<&RadialEntry> {
+        self.entries.get(kind.index() * self.bin_count + bin)?.as_ref()
+    }
+
+    /// Every entry of `kind`, with its bin, in bin order.
+    pub fn entries_of(&self, kind: SonarObjectKind) -> impl Iterator<Item = (usize, &RadialEntry)> + '_ {
+        self.kind_entries(kind).iter().enumerate().filter_map(|(bin, entry)| entry.as_ref().map(|entry| (bin, entry)))
+    }
+
+    /// Sets the entry of `kind` in `bin` (`None` erases it).
+    pub fn set(&mut self, kind: SonarObjectKind, bin: usize, entry: Option<RadialEntry>) {
+        let index = kind.index() * self.bin_count + bin % self.bin_count;
+        self.entries[index] = entry;
+    }
+
+    /// Forgets every entry last seen more than `max_age` before `now`.
+    pub fn age_out(&mut self, now: f64) {
+        let max_age = self.parameters.max_age;
+        for slot in &mut self.entries {
+            if slot.is_some_and(|entry| now - entry.seen_at > max_age) {
+                *slot = None;
+            }
+        }
+    }
+
+    pub(crate) fn kind_entries(&self, kind: SonarObjectKind) -> &[Option<RadialEntry>] {
+        let start = kind.index() * self.bin_count;
+        &self.entries[start..start + self.bin_count]
+    }
+
+    pub(crate) fn kind_entries_mut(&mut self, kind: SonarObjectKind) -> &mut [Option<RadialEntry>] {
+        let start = kind.index() * self.bin_count;
+        &mut self.entries[start..start + self.bin_count]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bins_follow_the_sonar_angles_and_old_entries_age_out() {
+        let mut model = RadialModel::new(RadialParameters::default()).unwrap();
+        assert_eq!(model.bin_count(), 72);
+        assert_eq!(model.bin_of(0.0), 0);
+        assert_eq!(model.bin_of(-5f64.to_radians()), 71);
+        assert_eq!(model.bin_of(std::f64::consts::PI), 36);
+        assert!((model.bin_angle(71) + 5f64.to_radians()).abs() < 1e-12);
+        assert!((model.bin_angle(36) - std::f64::consts::PI).abs() < 1e-12);
+        model.set(SonarObjectKind::Ball, 3, Some(RadialEntry::at(Point2::new(0.3, 0.4), 1.0)));
+        model.set(SonarObjectKind::Wall, 3, Some(RadialEntry::at(Point2::new(1.0, 0.2), 4.0)));
+        assert_eq!(model.entry(SonarObjectKind::Ball, 3).unwrap().distance, 0.5);
+        model.age_out(5.0);
+        assert!(model.entry(SonarObjectKind::Ball, 3).is_some());
+        model.age_out(5.5);
+        assert!(model.entry(SonarObjectKind::Ball, 3).is_none());
+        assert_eq!(model.entries_of(SonarObjectKind::Wall).map(|(bin, _)| bin).collect::<Vec<_>>(), [3]);
+    }
+}
