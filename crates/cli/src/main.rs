@@ -4,6 +4,7 @@
 mod commands;
 mod output;
 mod picture;
+mod sonar_picture;
 mod values;
 
 use std::process::ExitCode;

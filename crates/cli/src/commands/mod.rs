@@ -4,6 +4,7 @@ mod bench;
 mod bench_vision;
 mod render;
 mod segment;
+mod sonar;
 mod vision_input;
 
 use anyhow::Result;
@@ -19,6 +20,8 @@ pub enum Command {
     Bench(bench::BenchTarget),
     /// Render a robot's camera view of the field, with labels and truth.
     Render(render::RenderArgs),
+    /// Runs the visual sonar on an image: scan lines, and per line the objects found and their distances.
+    Sonar(sonar::SonarArgs),
 }
 
 impl Command {
@@ -28,6 +31,7 @@ impl Command {
             Command::Segment(args) => args.run(),
             Command::Bench(target) => target.run(),
             Command::Render(arguments) => arguments.run(),
+            Command::Sonar(arguments) => arguments.run(),
         }
     }
 }

@@ -71,7 +71,8 @@ fn parse_pose(text: &str) -> Result<Pose2, String> {
     Ok(Pose2::new(x, y, theta))
 }
 
-fn parse_head(text: &str) -> Result<[f64; 3], String> {
+/// Parses head angles `TILT,PAN,ROLL` (radians, or degrees with a `deg` suffix).
+pub fn parse_head(text: &str) -> Result<[f64; 3], String> {
     parse_tuple(text, "TILT,PAN,ROLL", [parse_angle, parse_angle, parse_angle])
 }
 

@@ -1,0 +1,168 @@
+//! `cmpack sonar`: the visual sonar of one image: its scan lines drawn on it and, per line, the
+//! objects found with their kind and ground distance.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, bail};
+use clap::Args;
+use cmpack_aibo::{
+    BodyPosture, CameraModel, DEFAULT_STANCE_BODY_ANGLE, DEFAULT_STANCE_BODY_HEIGHT, HeadAngles, HeadGeometry,
+};
+use cmpack_vision::sonar::{SonarLine, SonarObject, SonarParameters, VisualSonar};
+use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions};
+use serde::Serialize;
+
+use super::render::parse_head;
+use super::vision_input::VisionInputArgs;
+use crate::output::write_atomically;
+use crate::sonar_picture::draw_sonar_lines;
+use crate::values::{parse_angle, parse_metres};
+
+/// Runs the visual sonar on an image taken with the given head pose (angles in radians, or degrees
+/// with a `deg` suffix).
+#[derive(Debug, Args)]
+pub struct SonarArgs {
+    /// The image (as `cmpack segment` reads them); its size must be the camera model's, 176x144.
+    image: PathBuf,
+    #[command(flatten)]
+    input: VisionInputArgs,
+    /// Head angles TILT,PAN,ROLL when the image was taken.
+    #[arg(long, value_name = "TILT,PAN,ROLL", allow_hyphen_values = true, value_parser = parse_head)]
+    head: [f64; 3],
+    /// Body-centre height in metres.
+    #[arg(long, value_name = "H", allow_hyphen_values = true, value_parser = parse_metres, default_value_t = DEFAULT_STANCE_BODY_HEIGHT)]
+    body_height: f64,
+    /// Body pitch, positive nose down.
+    #[arg(long, value_name = "P", allow_hyphen_values = true, value_parser = parse_angle, default_value_t = DEFAULT_STANCE_BODY_ANGLE)]
+    body_angle: f64,
+    /// A sonar parameter file (TOML; see config/vision/sonar.toml) instead of the built-in defaults.
+    #[arg(long, value_name = "SONAR.toml")]
+    sonar_parameters: Option<PathBuf>,
+    /// Writes every visible line and the objects on it as JSON.
+    #[arg(short = 'o', long = "output", value_name = "SONAR.json")]
+    output: Option<PathBuf>,
+    /// Draws the scan lines, their clear stretches and the objects found on the image, as PNG.
+    #[arg(long, value_name = "OUT.png")]
+    draw: Option<PathBuf>,
+    /// How many times larger than the image the drawing is.
+    #[arg(long, value_name = "N", default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=16))]
+    draw_scale: u32,
+}
+
+/// The `--output` JSON document.
+#[derive(Debug, Serialize)]
+struct SonarDocument {
+    body_height: f64,
+    body_angle: f64,
+    head_tilt: f64,
+    head_pan: f64,
+    head_roll: f64,
+    lines: Vec<LineRecord>,
+}
+
+/// One line in the JSON document: angle in radians, ranges in metres, image points in pixels.
+#[derive(Debug, Serialize)]
+struct LineRecord {
+    index: usize,
+    angle: f64,
+    image_start: [f64; 2],
+    image_end: [f64; 2],
+    visible_start: f64,
+    visible_end: f64,
+    clear_start: Option<f64>,
+    clear_end: Option<f64>,
+    objects: Vec<SonarObject>,
+}
+
+impl LineRecord {
+    fn new(line: &SonarLine) -> Self {
+        let (scan, objects) = (&line.line, &line.objects);
+        Self {
+            index: scan.index,
+            angle: scan.angle_in_robot,
+            image_start: [scan.image_start.x, scan.image_start.y],
+            image_end: [scan.image_end.x, scan.image_end.y],
+            visible_start: objects.visible_start,
+            visible_end: objects.visible_end,
+            clear_start: objects.clear_start,
+            clear_end: objects.clear_end,
+            objects: objects.objects.clone(),
+        }
+    }
+}
+
+impl SonarArgs {
+    /// Runs the sonar and writes what was asked for; nothing is written if anything fails.
+    pub fn run(self) -> Result<()> {
+        let head_geometry = HeadGeometry::default();
+        let posture = BodyPosture::new(self.body_height, self.body_angle)?;
+        let [tilt, pan, roll] = self.head;
+        let head = HeadAngles::new(tilt, pan, roll, &head_geometry).context("--head")?;
+        let camera = CameraModel::new(&head_geometry, &posture, &head);
+        let parameters = match &self.sonar_parameters {
+            Some(path) => SonarParameters::from_toml_file(path)?,
+            None => SonarParameters::default(),
+        };
+        let (table, classes) = self.input.read_table()?;
+        let image = self.input.read_image(&self.image)?;
+        let (width, height) = (camera.intrinsics.width as usize, camera.intrinsics.height as usize);
+        if (image.width(), image.height()) != (width, height) {
+            bail!(
+                "{}: the image is {}x{}, the camera model's is {width}x{height}",
+                self.image.display(),
+                image.width(),
+                image.height()
+            );
+        }
+        let options = SegmenterOptions { uv_order: self.input.uv_order.into(), merge_regions: false };
+        let segmenter = ColorSegmenter::new(table, classes, options);
+        let mut segmentation = Segmentation::new();
+        segmenter.segment(&image, &mut segmentation);
+        let mut sonar = VisualSonar::new(parameters, segmenter.classes()).context("the visual sonar")?;
+        let lines = sonar.observe(&camera, &segmentation);
+
+        let mut outputs: Vec<(PathBuf, Vec<u8>)> = Vec::new();
+        if let Some(path) = &self.output {
+            let document = SonarDocument {
+                body_height: posture.height(),
+                body_angle: posture.angle(),
+                head_tilt: head.tilt(),
+                head_pan: head.pan(),
+                head_roll: head.roll(),
+                lines: lines.iter().map(LineRecord::new).collect(),
+            };
+            let mut json = serde_json::to_string_pretty(&document)?;
+            json.push('\n');
+            outputs.push((path.clone(), json.into_bytes()));
+        }
+        if let Some(path) = &self.draw {
+            let picture = draw_sonar_lines(&image, lines, segmenter.classes(), self.draw_scale)?;
+            outputs.push((path.clone(), picture));
+        }
+        for (path, bytes) in &outputs {
+            write_atomically(path, bytes)?;
+        }
+        print_summary(lines);
+        Ok(())
+    }
+}
+
+fn print_summary(lines: &[SonarLine]) {
+    println!("{} visible scan lines", lines.len());
+    for line in lines {
+        let objects = &line.objects;
+        let mut text = format!(
+            "{:>+5.0} deg: visible {:.2}-{:.2} m",
+            line.line.angle_in_robot.to_degrees(),
+            objects.visible_start,
+            objects.visible_end
+        );
+        if let (Some(start), Some(end)) = (objects.clear_start, objects.clear_end) {
+            text.push_str(&format!(", clear {start:.2}-{end:.2} m"));
+        }
+        for object in &objects.objects {
+            text.push_str(&format!(", {} {:.2} m", object.kind.name(), object.distance));
+        }
+        println!("{text}");
+    }
+}
