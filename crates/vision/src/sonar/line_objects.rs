@@ -83,7 +83,8 @@ pub struct SonarObject {
 pub struct LineObjects {
     /// Ground distance of the nearest point of the line that is seen, metres.
     pub visible_start: f64,
-    /// Ground distance of the farthest point of the line that is seen, metres.
+    /// Ground distance of the farthest point of the line that is seen well enough to tell what is
+    /// there (a last run shorter than the noise limit is not), metres.
     pub visible_end: f64,
     /// Start of the first stretch of clear field (carpet and field lines), if the line has one.
     pub clear_start: Option<f64>,
@@ -159,7 +160,12 @@ pub fn line_objects(
     stretches(runs, parameters.min_run_samples, &mut buffer.stretches);
     let mut found = LineObjects {
         visible_start: first.near_range,
-        visible_end: last.far_range,
+        // A last run too short to tell what it is shows nothing: the line is seen up to where it begins.
+        visible_end: if last.samples < parameters.min_run_samples && runs.len() > 1 {
+            last.near_range
+        } else {
+            last.far_range
+        },
         clear_start: None,
         clear_end: None,
         objects: Vec::new(),
@@ -170,13 +176,14 @@ pub fn line_objects(
     let mut block_start: Option<&Stretch> = None;
     let mut clear_open = true;
     for (index, stretch) in all.iter().enumerate() {
-        let after_floor = block_start.is_none();
+        let not_behind_obstacle = block_start.is_none();
+        let foot_seen = index > 0 && not_behind_obstacle;
         let is_floor = if stretch.class == colors.green {
             true
         } else if stretch.class == colors.white {
             let green_behind = all.get(index + 1).is_some_and(|next| next.class == colors.green);
             let width = stretch.far_range - stretch.near_range;
-            after_floor && green_behind && width <= parameters.stripe_max_width
+            not_behind_obstacle && green_behind && width <= parameters.stripe_max_width
         } else {
             false
         };
@@ -196,9 +203,10 @@ pub fn line_objects(
         let base = *block_start.get_or_insert(stretch);
         let kind = kind_of(stretch.class, colors);
         match kind {
-            // A wall or goal whose foot is hidden behind an obstacle is at no distance the line can tell.
+            // A wall or goal whose foot is not seen (behind an obstacle, or before the line comes into
+            // the image) is at no distance the line can tell.
             SonarObjectKind::Wall | SonarObjectKind::CyanGoal | SonarObjectKind::YellowGoal => {
-                if after_floor {
+                if foot_seen {
                     record(&mut found, kind, stretch);
                 }
                 break;
@@ -313,6 +321,12 @@ mod tests {
         let found = objects_of(&[(8, 10, 0.2), (5, 10, 0.5)]);
         assert_eq!((found.clear_start, found.clear_end), (None, None));
         assert_eq!(distance(&found, SonarObjectKind::BlueRobot), Some(0.2));
+        // A line that leaves the image on a sliver of white is seen up to the sliver, which is no wall.
+        let found = objects_of(&[(5, 10, 0.5), (6, 1, 0.01)]);
+        assert_eq!((found.visible_end, distance(&found, SonarObjectKind::Wall)), (0.7, None));
+        // A line that comes into the image on the wall does not see where the wall stands.
+        let found = objects_of(&[(6, 10, 0.6), (0, 10, 2.0)]);
+        assert_eq!(distance(&found, SonarObjectKind::Wall), None);
         assert!(line_objects(&[], &COLORS, &SonarParameters::default(), &mut StretchBuffer::default()).is_none());
     }
 }

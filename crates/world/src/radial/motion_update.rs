@@ -144,6 +144,22 @@ mod tests {
     }
 
     #[test]
+    fn a_wall_passing_by_in_small_steps_stays_continuous() {
+        let mut model = model();
+        // A wall along y = -0.6 m seen from -60 deg to -90 deg, one reading per bin.
+        for step in 12i32..=18 {
+            let angle = -f64::from(step) * model.parameters().bin_spacing;
+            put(&mut model, Wall, Point2::new(-0.6 / angle.tan(), -0.6), 0.0);
+        }
+        for frame in 0..100 {
+            model.motion_update(&Pose2::new(0.006, 0.0, 0.0));
+            let mut bins: Vec<usize> = model.entries_of(Wall).map(|(bin, _)| bin).collect();
+            bins.sort_unstable();
+            assert!(bins.windows(2).all(|pair| pair[1] == pair[0] + 1), "frame {frame}: {bins:?}");
+        }
+    }
+
+    #[test]
     fn readings_that_were_far_apart_are_not_joined() {
         let sidestep = |max_fill_gap: f64| {
             let mut model = RadialModel::new(RadialParameters { max_fill_gap, ..RadialParameters::default() }).unwrap();

@@ -18,11 +18,15 @@ pub struct RadialParameters {
     /// Two formerly adjacent readings are joined by a straight line after a motion only when they are
     /// at most this far apart, metres (farther apart they are taken to be two different things).
     pub max_fill_gap: f64,
+    /// A line erases an entry only when it lies inside the line's seen stretch by more than this
+    /// fraction of its distance, so that readings at the edge of what a line sees (a wall where the
+    /// line leaves the image, a distance that wavers by a pixel) are kept.
+    pub erase_margin: f64,
 }
 
 impl Default for RadialParameters {
     fn default() -> Self {
-        Self { bin_spacing: 5f64.to_radians(), max_age: 4.0, max_fill_gap: 0.5 }
+        Self { bin_spacing: 5f64.to_radians(), max_age: 4.0, max_fill_gap: 0.5, erase_margin: 0.05 }
     }
 }
 
@@ -32,6 +36,9 @@ pub enum RadialParameterError {
     /// The bin spacing does not divide a full turn.
     #[error("bin_spacing = {0} rad must be positive and divide a full turn (2 pi) into a whole number of bins")]
     BinSpacing(f64),
+    /// The erase margin is not a fraction in [0, 0.5).
+    #[error("erase_margin = {0} must be a fraction in [0, 0.5)")]
+    EraseMargin(f64),
     /// A duration or length that must be positive and finite is not.
     #[error("{name} = {value} must be positive and finite")]
     NotPositive {
@@ -56,6 +63,9 @@ impl RadialParameters {
                 return Err(RadialParameterError::NotPositive { name, value });
             }
         }
+        if !(0.0..0.5).contains(&self.erase_margin) {
+            return Err(RadialParameterError::EraseMargin(self.erase_margin));
+        }
         Ok(bins)
     }
 }
@@ -71,6 +81,8 @@ mod tests {
         assert_eq!(uneven.validate(), Err(RadialParameterError::BinSpacing(0.1)));
         let ageless = RadialParameters { max_age: 0.0, ..RadialParameters::default() };
         assert!(ageless.validate().unwrap_err().to_string().contains("max_age"));
+        let marginless = RadialParameters { erase_margin: -0.1, ..RadialParameters::default() };
+        assert_eq!(marginless.validate(), Err(RadialParameterError::EraseMargin(-0.1)));
         let error = toml::from_str::<RadialParameters>("max_age = 2.0\nmax_ages = 1.0\n").unwrap_err();
         assert!(error.to_string().contains("unknown field"), "{error}");
     }

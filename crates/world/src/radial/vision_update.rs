@@ -17,10 +17,11 @@ impl RadialModel {
 
     /// Applies what one line at `angle_in_robot` showed at time `now`: every entry of its bin between
     /// the visible start and where the line was blocked (its nearest occluding object, or its visible
-    /// end) is erased, and each object found is written.
+    /// end), by more than the erase margin, is erased, and each object found is written.
     pub fn update_along(&mut self, angle_in_robot: f64, objects: &LineObjects, now: f64) {
         let bin = self.bin_of(angle_in_robot);
-        let (seen_from, seen_until) = (objects.visible_start, objects.seen_until());
+        let margin = self.parameters.erase_margin;
+        let (seen_from, seen_until) = (objects.visible_start * (1.0 + margin), objects.seen_until() * (1.0 - margin));
         for kind in SonarObjectKind::ALL {
             let should_have_been_seen =
                 self.entry(kind, bin).is_some_and(|entry| entry.distance >= seen_from && entry.distance < seen_until);
@@ -93,6 +94,20 @@ mod tests {
         // A line that sees all of bin 1 and nothing in it clears it.
         model.update_along(spacing, &line((0.1, 3.0), &[]), 1.5);
         assert_eq!((distance(&model, Wall, 1), distance(&model, Ball, 1)), (None, None));
+    }
+
+    #[test]
+    fn readings_at_the_edge_of_what_a_line_saw_are_kept() {
+        use SonarObjectKind::{Robot, Wall};
+        let mut model = RadialModel::new(RadialParameters::default()).unwrap();
+        model.set(Robot, 0, at(&model, 0, 0.97));
+        model.set(Robot, 1, at(&model, 1, 0.93));
+        let spacing = model.parameters().bin_spacing;
+        // Within 5% of the wall that blocks the line: kept; farther inside: erased.
+        model.update_along(0.0, &line((0.2, 3.0), &[(Wall, 1.0)]), 1.0);
+        model.update_along(spacing, &line((0.2, 3.0), &[(Wall, 1.0)]), 1.0);
+        assert!(model.entry(Robot, 0).is_some());
+        assert!(model.entry(Robot, 1).is_none());
     }
 
     #[test]
