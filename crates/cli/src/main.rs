@@ -2,8 +2,10 @@
 //! every error is reported once, with its context, and exits with code 2.
 
 mod commands;
+mod corridor_walk;
 mod output;
 mod picture;
+mod radial_picture;
 mod sonar_picture;
 mod values;
 

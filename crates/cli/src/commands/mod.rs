@@ -2,6 +2,8 @@
 
 mod bench;
 mod bench_vision;
+mod plot;
+mod plot_radial;
 mod render;
 mod segment;
 mod sonar;
@@ -20,6 +22,9 @@ pub enum Command {
     Bench(bench::BenchTarget),
     /// Render a robot's camera view of the field, with labels and truth.
     Render(render::RenderArgs),
+    /// Draws pictures of what parts of the system do.
+    #[command(subcommand)]
+    Plot(plot::PlotKind),
     /// Runs the visual sonar on an image: scan lines, and per line the objects found and their distances.
     Sonar(sonar::SonarArgs),
 }
@@ -32,6 +37,7 @@ impl Command {
             Command::Bench(target) => target.run(),
             Command::Render(arguments) => arguments.run(),
             Command::Sonar(arguments) => arguments.run(),
+            Command::Plot(kind) => kind.run(),
         }
     }
 }

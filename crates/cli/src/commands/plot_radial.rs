@@ -1,0 +1,142 @@
+//! `cmpack plot radial`: a robot walks between two white walls with its head scanning; every frame
+//! is rendered and run through the visual sonar, and the radial model it builds from those lines and
+//! its odometry is drawn like the CMPack'02 report's Figure 7.
+
+use std::path::PathBuf;
+
+use anyhow::{Result, bail};
+use clap::Args;
+use cmpack_sim::render::RobotAppearance;
+use cmpack_vision::sonar::{SonarObjectKind, SonarParameters};
+use cmpack_world::{RadialModel, RadialParameters};
+
+use crate::corridor_walk::CorridorWalk;
+use crate::output::write_atomically;
+use crate::radial_picture::draw_radial_model;
+
+/// Longest walk the command takes, seconds.
+const MAX_SECONDS: f64 = 600.0;
+
+/// Plots the radial model built walking between two walls.
+#[derive(Debug, Args)]
+pub struct RadialPlotArgs {
+    /// How long the robot walks, seconds of simulation time.
+    #[arg(long, value_name = "T", default_value_t = 6.0)]
+    seconds: f64,
+    /// Distance between the two walls, metres.
+    #[arg(long, value_name = "W", default_value_t = CorridorWalk::default().corridor_width)]
+    corridor_width: f64,
+    /// Seed of the camera noise.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Side of the square picture, pixels.
+    #[arg(long, value_name = "PIXELS", default_value_t = 600, value_parser = clap::value_parser!(u32).range(100..=4000))]
+    size: u32,
+    /// Metres shown each side of the robot.
+    #[arg(long, value_name = "M", default_value_t = 1.5)]
+    extent: f64,
+    /// A sonar parameter file (TOML; see config/vision/sonar.toml) instead of the built-in defaults.
+    #[arg(long, value_name = "SONAR.toml")]
+    sonar_parameters: Option<PathBuf>,
+    /// A radial-model parameter file (TOML; see config/world/radial.toml) instead of the built-in defaults.
+    #[arg(long, value_name = "RADIAL.toml")]
+    radial_parameters: Option<PathBuf>,
+    /// The picture, PNG.
+    #[arg(short = 'o', long = "output", value_name = "OUT.png")]
+    output: PathBuf,
+}
+
+impl RadialPlotArgs {
+    /// Walks, builds the model, draws it and prints what it holds.
+    pub fn run(self) -> Result<()> {
+        if !(self.seconds.is_finite() && self.seconds > 0.0 && self.seconds <= MAX_SECONDS) {
+            bail!("--seconds {}: must be more than 0 and at most {MAX_SECONDS}", self.seconds);
+        }
+        if !(self.extent.is_finite() && self.extent > 0.0) {
+            bail!("--extent {}: must be a positive number of metres", self.extent);
+        }
+        let sonar = match &self.sonar_parameters {
+            Some(path) => SonarParameters::from_toml_file(path)?,
+            None => SonarParameters::default(),
+        };
+        let radial = match &self.radial_parameters {
+            Some(path) => RadialParameters::from_toml_file(path)?,
+            None => RadialParameters::default(),
+        };
+        let walk = CorridorWalk { corridor_width: self.corridor_width, seed: self.seed, ..CorridorWalk::default() };
+        let result = walk.run(self.seconds, sonar, radial)?;
+        let picture =
+            draw_radial_model(&result.model, &result.last_lines, &RobotAppearance::default(), self.size, self.extent)?;
+        write_atomically(&self.output, &picture)?;
+        let pose = result.robot_to_field;
+        println!(
+            "{} frames; robot at ({:.2}, {:.2}) m, heading {:.1} deg",
+            result.frames,
+            pose.x,
+            pose.y,
+            pose.theta.to_degrees()
+        );
+        print_model(&result.model);
+        Ok(())
+    }
+}
+
+/// Per kind, how many bins hold an entry and the runs of consecutive bins (as angles in degrees).
+fn print_model(model: &RadialModel) {
+    for kind in SonarObjectKind::ALL {
+        let runs = bin_runs(model, kind);
+        if runs.is_empty() {
+            continue;
+        }
+        let count: usize = runs.iter().map(|(_, length)| length).sum();
+        let spans: Vec<String> = runs
+            .iter()
+            .map(|&(first, length)| {
+                let from = model.bin_angle(first).to_degrees();
+                let to = model.bin_angle((first + length - 1) % model.bin_count()).to_degrees();
+                format!("{from:+.0}..{to:+.0} deg")
+            })
+            .collect();
+        println!("{:<12} {count:>3} bins in {} runs: {}", kind.name(), runs.len(), spans.join(", "));
+    }
+}
+
+/// The runs of consecutive occupied bins of `kind` round the circle, as (first bin, length).
+fn bin_runs(model: &RadialModel, kind: SonarObjectKind) -> Vec<(usize, usize)> {
+    let bins = model.bin_count();
+    let occupied = |bin: usize| model.entry(kind, bin % bins).is_some();
+    let Some(start) = (0..bins).find(|&bin| !occupied(bin)) else {
+        return if bins > 0 { vec![(0, bins)] } else { Vec::new() };
+    };
+    let mut runs = Vec::new();
+    let mut offset = 0;
+    while offset < bins {
+        let bin = start + offset;
+        if occupied(bin) {
+            let length = (0..bins - offset).take_while(|step| occupied(bin + step)).count();
+            runs.push((bin % bins, length));
+            offset += length;
+        } else {
+            offset += 1;
+        }
+    }
+    runs
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use cmpack_world::RadialEntry;
+    use nalgebra::Point2;
+
+    #[test]
+    fn runs_of_bins_wrap_round_the_circle() {
+        let mut model = RadialModel::new(RadialParameters::default()).unwrap();
+        let entry = Some(RadialEntry::at(Point2::new(1.0, 0.0), 0.0));
+        for bin in [70, 71, 0, 1, 5, 6] {
+            model.set(SonarObjectKind::Wall, bin, entry);
+        }
+        assert_eq!(bin_runs(&model, SonarObjectKind::Wall), [(5, 2), (70, 4)]);
+        assert!(bin_runs(&model, SonarObjectKind::Ball).is_empty());
+    }
+}
