@@ -1,6 +1,7 @@
 //! The visual sonar on rendered frames, segmented with the shipped table (`config/vision/rendered.tm`
 //! and `.col`), noise, vignetting and shading on: facing a wall at known distances from 0.2 m to
 //! 1.5 m, every line that meets the wall finds it within 10% of its true distance along the line; the
+//! halfway line is a stripe at its distance, not a wall; the
 //! ball, the robots and the goals are found on the lines that cross them (as the label image says),
 //! at the distance where they meet the carpet, and on no line that does not cross them.
 
@@ -77,6 +78,29 @@ fn facing_a_wall_every_line_that_meets_it_finds_it_within_ten_percent() {
         );
         assert!(errors.len() >= 9, "{distance} m: only {} lines meet the wall", errors.len());
         assert!(worst <= RELATIVE_TOLERANCE, "{distance} m: worst error {:.1}%", worst * 100.0);
+    }
+}
+
+#[test]
+fn the_halfway_line_is_a_stripe_and_not_a_wall() {
+    for (seed, distance) in [0.3, 0.6, 0.9].into_iter().enumerate() {
+        let pose = Pose2::new(-distance, 0.6, 0.0);
+        let scene = common::scene(Field::default(), pose, [tilt_seeing_ground_at(distance), 0.0, 0.0], None, vec![]);
+        let (_, lines) = sonar_lines(&scene, 20 + seed as u64);
+        let mut checked = 0;
+        for line in &lines {
+            let along_line = distance / line.line.angle_in_robot.cos();
+            if line.objects.visible_start > along_line * 0.95 || line.objects.visible_end < along_line * 1.1 {
+                continue;
+            }
+            let stripe = line.objects.find(SonarObjectKind::Stripe);
+            let found = stripe.unwrap_or_else(|| panic!("{distance} m: no stripe on {:?}", line.objects)).distance;
+            assert!(((found - along_line) / along_line).abs() <= RELATIVE_TOLERANCE, "{distance} m: stripe at {found}");
+            let wall = line.objects.find(SonarObjectKind::Wall).map_or(f64::INFINITY, |wall| wall.distance);
+            assert!(wall > 1.5, "{distance} m: a wall at {wall} m on {:?}", line.objects);
+            checked += 1;
+        }
+        assert!(checked >= 9, "{distance} m: only {checked} lines cross the halfway line");
     }
 }
 
@@ -196,6 +220,13 @@ fn the_ball_robots_and_goals_are_found_on_the_lines_that_cross_them() {
             for (count, (kind, truth)) in crossings.iter_mut().zip(checks) {
                 *count += usize::from(truth.is_some());
                 check_found(line, kind, truth, what);
+            }
+            // A stripe only where the labels show a painted line.
+            if let Some(stripe) = line.objects.find(SonarObjectKind::Stripe) {
+                let on_a_line = runs.iter().any(|run| {
+                    run.class == Truth::Line as u8 && (run.near_range - stripe.distance).abs() <= 0.1 * stripe.distance
+                });
+                assert!(on_a_line, "{what}: a stripe at {} m where the labels show none: {runs:?}", stripe.distance);
             }
             // A robot's grey parts: some obstacle no farther than where the labels show them.
             if let Some(truth) = truth_contact(&runs, &[Truth::RedBody, Truth::BlueBody]) {

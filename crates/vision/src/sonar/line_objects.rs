@@ -120,12 +120,15 @@ struct Stretch {
 }
 
 /// Joins runs of fewer than `min_run_samples` samples to the stretch before them (leading ones to
-/// the stretch after them), and neighbours of one class into one stretch.
-fn stretches(runs: &[LineRun], min_run_samples: u32, out: &mut Vec<Stretch>) {
+/// the stretch after them), and neighbours of one class into one stretch. A short white run between
+/// two green ones is kept: a field line far away is only a pixel or two wide.
+fn stretches(runs: &[LineRun], colors: &SonarColors, min_run_samples: u32, out: &mut Vec<Stretch>) {
     out.clear();
     let mut leading_noise: Option<(Point2<f64>, f64)> = None;
-    for run in runs {
-        let noise = run.samples < min_run_samples;
+    for (index, run) in runs.iter().enumerate() {
+        let is_green = |neighbour: Option<&LineRun>| neighbour.is_some_and(|neighbour| neighbour.class == colors.green);
+        let between_green = index > 0 && is_green(runs.get(index - 1)) && is_green(runs.get(index + 1));
+        let noise = run.samples < min_run_samples && !(run.class == colors.white && between_green);
         match out.last_mut() {
             Some(last) if noise || last.class == run.class => last.far_range = run.far_range,
             None if noise => {
@@ -157,7 +160,7 @@ pub fn line_objects(
     buffer: &mut StretchBuffer,
 ) -> Option<LineObjects> {
     let (first, last) = (runs.first()?, runs.last()?);
-    stretches(runs, parameters.min_run_samples, &mut buffer.stretches);
+    stretches(runs, colors, parameters.min_run_samples, &mut buffer.stretches);
     let mut found = LineObjects {
         visible_start: first.near_range,
         // A last run too short to tell what it is shows nothing: the line is seen up to where it begins.
@@ -283,6 +286,14 @@ mod tests {
         // The floor beyond the wall is not a robot.
         assert_eq!(distance(&found, SonarObjectKind::Robot), None);
         assert!((found.seen_until() - 1.15).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_one_pixel_white_run_between_carpet_is_a_far_field_line_but_other_single_pixels_are_noise() {
+        let found = objects_of(&[(5, 20, 0.8), (6, 1, 0.06), (5, 10, 0.5), (0, 1, 0.05), (5, 10, 0.5)]);
+        assert_eq!(distance(&found, SonarObjectKind::Stripe), Some(1.0));
+        assert_eq!(distance(&found, SonarObjectKind::Robot), None);
+        assert!((found.clear_end.unwrap() - 2.11).abs() < 1e-12);
     }
 
     #[test]

@@ -113,11 +113,6 @@ impl ScanLine {
         let (denominator, numerator) = if by_u.0.abs() >= by_v.0.abs() { by_u } else { by_v };
         (numerator / denominator).clamp(self.near_range, self.far_range)
     }
-
-    /// The ground point at `range` along the line, in the robot frame.
-    pub fn ground_point_at(&self, range: f64) -> Point2<f64> {
-        Point2::new(range * self.angle_in_robot.cos(), range * self.angle_in_robot.sin())
-    }
 }
 
 /// The visible scan lines of a camera, one per `line_spacing` around the robot, in index order,
@@ -175,8 +170,8 @@ mod tests {
             visible_scan_lines(&camera, &SonarParameters::default(), &mut lines);
             for line in &lines {
                 let range = line.near_range + fraction * (line.far_range - line.near_range);
-                let ground = line.ground_point_at(range);
-                let projected = camera.project(&Point3::new(ground.x, ground.y, 0.0)).unwrap();
+                let ground = Point3::new(range * line.angle_in_robot.cos(), range * line.angle_in_robot.sin(), 0.0);
+                let projected = camera.project(&ground).unwrap();
                 let on_line = line.image_at(range);
                 prop_assert!((projected - on_line).norm() < 1e-6, "{projected} vs {on_line}");
                 prop_assert!(on_line.x > -1e-6 && on_line.x < 176.0 + 1e-6 && on_line.y > -1e-6 && on_line.y < 144.0 + 1e-6);

@@ -54,11 +54,6 @@ impl VisualSonar {
         })
     }
 
-    /// The parameters in use.
-    pub fn parameters(&self) -> &SonarParameters {
-        &self.parameters
-    }
-
     /// The lines of the frame whose camera is `camera` and whose segmentation is `segmentation`.
     pub fn observe(&mut self, camera: &CameraModel, segmentation: &Segmentation) -> &[SonarLine] {
         visible_scan_lines(camera, &self.parameters, &mut self.scan_lines);
@@ -71,11 +66,5 @@ impl VisualSonar {
             }
         }
         &self.lines
-    }
-
-    /// The runs of `line` in the colour map, as the sonar traces them (for pictures and checks).
-    pub fn runs_of(&mut self, line: &ScanLine, segmentation: &Segmentation) -> &[LineRun] {
-        trace_line(line, segmentation.color_map(), segmentation.width(), segmentation.height(), &mut self.runs);
-        &self.runs
     }
 }
