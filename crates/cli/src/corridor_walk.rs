@@ -106,7 +106,7 @@ impl CorridorWalk {
             let now = frame as f64 * frame_time;
             if frame > 0 {
                 robot_to_field = robot_to_field.compose(&motion_per_frame);
-                model.motion_update(&motion_per_frame);
+                model.motion_update(&motion_per_frame)?;
             }
             let pan = self.pan_amplitude * (std::f64::consts::TAU * now / self.pan_period).sin();
             let head = HeadAngles::new(self.head_tilt, pan, 0.0, &geometry).context("the scanning head")?;

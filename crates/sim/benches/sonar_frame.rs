@@ -49,7 +49,7 @@ fn sonar_and_radial_model(criterion: &mut Criterion) {
     criterion.bench_function("radial model motion and vision update", |bencher| {
         bencher.iter(|| {
             now += 0.04;
-            model.motion_update(&step);
+            model.motion_update(&step).unwrap();
             model.vision_update(&lines, now);
         });
     });

@@ -4,4 +4,4 @@
 
 mod radial;
 
-pub use radial::{RadialEntry, RadialModel, RadialParameterError, RadialParameters};
+pub use radial::{NonFiniteMotion, RadialEntry, RadialModel, RadialParameterError, RadialParameters};

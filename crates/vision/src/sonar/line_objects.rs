@@ -152,7 +152,9 @@ pub struct StretchBuffer {
     stretches: Vec<Stretch>,
 }
 
-/// Finds the objects along a traced line from its runs (near to far). `stretch_buffer` is working memory.
+/// Finds the objects along a traced line from its runs (near to far); `buffer` is working memory.
+/// Each obstacle is placed where its block of non-carpet stretches meets the carpet, or, when the
+/// line comes into the image on it, where the line comes in (the nearest the line can see of it).
 pub fn line_objects(
     runs: &[LineRun],
     colors: &SonarColors,

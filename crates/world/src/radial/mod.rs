@@ -6,4 +6,5 @@ mod parameters;
 mod vision_update;
 
 pub use model::{RadialEntry, RadialModel};
+pub use motion_update::NonFiniteMotion;
 pub use parameters::{RadialParameterError, RadialParameters};

@@ -64,7 +64,7 @@ impl RadialModel {
 
     /// The entry of `kind` in `bin`, if there is one.
     pub fn entry(&self, kind: SonarObjectKind, bin: usize) -> Option<&RadialEntry> {
-        self.entries.get(kind.index() * self.bin_count + bin)?.as_ref()
+        self.kind_entries(kind).get(bin)?.as_ref()
     }
 
     /// Every entry of `kind`, with its bin, in bin order.
@@ -120,5 +120,8 @@ mod tests {
         model.age_out(5.5);
         assert!(model.entry(SonarObjectKind::Ball, 3).is_none());
         assert_eq!(model.entries_of(SonarObjectKind::Wall).map(|(bin, _)| bin).collect::<Vec<_>>(), [3]);
+        // A bin past the last is no bin (not the next kind's first).
+        model.set(SonarObjectKind::Stripe, 0, Some(RadialEntry::at(Point2::new(0.3, 0.0), 5.0)));
+        assert!(model.entry(SonarObjectKind::Wall, 72).is_none());
     }
 }

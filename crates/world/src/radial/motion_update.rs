@@ -9,10 +9,20 @@ use nalgebra::{Matrix2, Point2, Vector2};
 
 use crate::{RadialEntry, RadialModel};
 
+/// A motion with a coordinate that is not a finite number.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+#[error("the motion {0:?} is not finite")]
+pub struct NonFiniteMotion(pub Pose2);
+
 impl RadialModel {
     /// Moves the model by the robot's motion: `new_robot_in_old` is the robot frame after the motion,
-    /// as a pose in the robot frame before it (odometry).
-    pub fn motion_update(&mut self, new_robot_in_old: &Pose2) {
+    /// as a pose in the robot frame before it (odometry). A motion that is not finite is refused and
+    /// leaves the model as it was.
+    pub fn motion_update(&mut self, new_robot_in_old: &Pose2) -> Result<(), NonFiniteMotion> {
+        let Pose2 { x, y, theta } = *new_robot_in_old;
+        if !(x.is_finite() && y.is_finite() && theta.is_finite()) {
+            return Err(NonFiniteMotion(*new_robot_in_old));
+        }
         let old_to_new = new_robot_in_old.inverse();
         let bin_count = self.bin_count;
         let max_fill_gap = self.parameters.max_fill_gap;
@@ -44,6 +54,7 @@ impl RadialModel {
             }
             self.kind_entries_mut(kind).copy_from_slice(&rebinned);
         }
+        Ok(())
     }
 
     /// Fills the bins strictly between `first` and `second` (the shorter way round) where each bin's
@@ -94,6 +105,7 @@ mod tests {
     use super::*;
     use crate::RadialParameters;
     use SonarObjectKind::{Robot, Wall};
+    use proptest::prelude::*;
 
     fn model() -> RadialModel {
         RadialModel::new(RadialParameters::default()).unwrap()
@@ -108,14 +120,16 @@ mod tests {
     fn turning_left_moves_readings_right_and_walking_forward_brings_them_nearer() {
         let mut turned = model();
         put(&mut turned, Robot, Point2::new(1.0, 0.0), 0.0);
-        turned.motion_update(&Pose2::new(0.0, 0.0, 10f64.to_radians()));
+        turned.motion_update(&Pose2::new(0.0, 0.0, 10f64.to_radians())).unwrap();
         let bin = turned.bin_of(-10f64.to_radians());
         assert_eq!(turned.entries_of(Robot).map(|(bin, _)| bin).collect::<Vec<_>>(), [bin]);
         assert!((turned.entry(Robot, bin).unwrap().distance - 1.0).abs() < 1e-12);
 
         let mut walked = model();
         put(&mut walked, Robot, Point2::new(1.0, 0.0), 0.0);
-        walked.motion_update(&Pose2::new(0.4, 0.0, 0.0));
+        walked.motion_update(&Pose2::new(0.4, 0.0, 0.0)).unwrap();
+        assert!(walked.motion_update(&Pose2 { x: f64::NAN, y: 0.0, theta: 0.0 }).is_err());
+        assert!((walked.entry(Robot, 0).unwrap().distance - 0.6).abs() < 1e-12);
         let entry = walked.entry(Robot, 0).unwrap();
         assert!((entry.distance - 0.6).abs() < 1e-12 && (entry.point_in_robot.x - 0.6).abs() < 1e-12);
     }
@@ -128,7 +142,7 @@ mod tests {
             let angle = f64::from(step) * model.parameters().bin_spacing;
             put(&mut model, Wall, Point2::new(1.0, angle.tan()), 2.0 + f64::from(step.abs()));
         }
-        model.motion_update(&Pose2::new(0.6, 0.0, 0.0));
+        model.motion_update(&Pose2::new(0.6, 0.0, 0.0)).unwrap();
         let bins: Vec<usize> = model.entries_of(Wall).map(|(bin, _)| bin).collect();
         // From 0.4 m the wall's ends at y = +-0.577 m are 55 deg away: 11 bins each side, none missing.
         let expected: Vec<usize> = (0..=11).chain(61..72).collect();
@@ -152,7 +166,7 @@ mod tests {
             put(&mut model, Wall, Point2::new(-0.6 / angle.tan(), -0.6), 0.0);
         }
         for frame in 0..100 {
-            model.motion_update(&Pose2::new(0.006, 0.0, 0.0));
+            model.motion_update(&Pose2::new(0.006, 0.0, 0.0)).unwrap();
             let mut bins: Vec<usize> = model.entries_of(Wall).map(|(bin, _)| bin).collect();
             bins.sort_unstable();
             assert!(bins.windows(2).all(|pair| pair[1] == pair[0] + 1), "frame {frame}: {bins:?}");
@@ -168,10 +182,30 @@ mod tests {
             put(&mut model, Wall, Point2::new(0.6, 0.0), 0.0);
             put(&mut model, Wall, Point2::new(2.0 * spacing.cos(), 2.0 * spacing.sin()), 0.0);
             // A step of 0.5 m to the left puts them at -40 and -9 deg.
-            model.motion_update(&Pose2::new(0.0, 0.5, 0.0));
+            model.motion_update(&Pose2::new(0.0, 0.5, 0.0)).unwrap();
             model.entries_of(Wall).map(|(bin, _)| bin).collect::<Vec<_>>()
         };
         assert_eq!(sidestep(0.5), [64, 70]);
         assert_eq!(sidestep(2.0), (64..=70).collect::<Vec<_>>());
+    }
+
+    proptest! {
+        #[test]
+        fn after_any_motion_every_entry_sits_in_the_bin_of_its_own_angle(
+            points in prop::collection::vec((-3.0f64..3.0, -3.0f64..3.0), 1..40),
+            x in -0.3f64..0.3, y in -0.3f64..0.3, theta in -0.5f64..0.5,
+        ) {
+            let mut model = model();
+            for (px, py) in points {
+                put(&mut model, Wall, Point2::new(px, py), 1.0);
+            }
+            model.motion_update(&Pose2::new(x, y, theta)).unwrap();
+            for (bin, entry) in model.entries_of(Wall) {
+                let point = entry.point_in_robot;
+                prop_assert_eq!(model.bin_of(point.y.atan2(point.x)), bin);
+                prop_assert!((entry.distance - point.coords.norm()).abs() < 1e-12);
+                prop_assert_eq!(entry.seen_at, 1.0);
+            }
+        }
     }
 }
