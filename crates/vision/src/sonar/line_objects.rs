@@ -121,13 +121,15 @@ struct Stretch {
 
 /// Joins runs of fewer than `min_run_samples` samples to the stretch before them (leading ones to
 /// the stretch after them), and neighbours of one class into one stretch. A short white run between
-/// two green ones is kept: a field line far away is only a pixel or two wide.
+/// green ones (more than noise behind it) is kept: a field line far away is only a pixel or two wide.
 fn stretches(runs: &[LineRun], colors: &SonarColors, min_run_samples: u32, out: &mut Vec<Stretch>) {
     out.clear();
     let mut leading_noise: Option<(Point2<f64>, f64)> = None;
     for (index, run) in runs.iter().enumerate() {
         let is_green = |neighbour: Option<&LineRun>| neighbour.is_some_and(|neighbour| neighbour.class == colors.green);
-        let between_green = index > 0 && is_green(runs.get(index - 1)) && is_green(runs.get(index + 1));
+        // The carpet behind must be more than noise itself (else a speckle at a wall's foot would move it).
+        let carpet_behind = is_green(runs.get(index + 1)) && runs[index + 1].samples >= min_run_samples;
+        let between_green = index > 0 && is_green(runs.get(index - 1)) && carpet_behind;
         let noise = run.samples < min_run_samples && !(run.class == colors.white && between_green);
         match out.last_mut() {
             Some(last) if noise || last.class == run.class => last.far_range = run.far_range,
@@ -296,6 +298,10 @@ mod tests {
         assert_eq!(distance(&found, SonarObjectKind::Stripe), Some(1.0));
         assert_eq!(distance(&found, SonarObjectKind::Robot), None);
         assert!((found.clear_end.unwrap() - 2.11).abs() < 1e-12);
+        // A white speckle just before the wall, with only a speckle of carpet behind it, is noise.
+        let found = objects_of(&[(5, 20, 0.8), (6, 1, 0.06), (5, 1, 0.06), (6, 10, 0.9), (0, 5, 1.0)]);
+        assert_eq!(distance(&found, SonarObjectKind::Stripe), None);
+        assert!((distance(&found, SonarObjectKind::Wall).unwrap() - 1.12).abs() < 1e-12);
     }
 
     #[test]
