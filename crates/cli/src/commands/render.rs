@@ -28,10 +28,10 @@ pub struct RenderArgs {
     /// Head angles TILT,PAN,ROLL (default: level, tilt equal to the body angle so the camera looks horizontally).
     #[arg(long, value_name = "TILT,PAN,ROLL", allow_hyphen_values = true, value_parser = parse_head)]
     head: Option<[f64; 3]>,
-    /// Body-centre height in metres (default: the default stance's).
+    /// Body-centre height in metres; the default is the default stance's.
     #[arg(long, value_name = "H", allow_hyphen_values = true, value_parser = parse_metres, default_value_t = DEFAULT_STANCE_BODY_HEIGHT)]
     body_height: f64,
-    /// Body pitch, positive nose down (default: the default stance's).
+    /// Body pitch, positive nose down; the default is the default stance's.
     #[arg(long, value_name = "P", allow_hyphen_values = true, value_parser = parse_angle, default_value_t = DEFAULT_STANCE_BODY_ANGLE)]
     body_angle: f64,
     /// The ball's position X,Y (default: no ball).
