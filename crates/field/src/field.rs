@@ -162,6 +162,14 @@ impl Field {
             && ax + ay <= self.half_length() + self.half_width() - self.carpet.corner_cut
     }
 
+    /// The goal whose floor (behind the end wall, inside the goal box) holds the field-frame point `(x, y)`.
+    pub fn goal_containing(&self, x: f64, y: f64) -> Option<GoalEnd> {
+        let inside = x.abs() > self.half_length()
+            && x.abs() <= self.half_length() + self.goals.depth
+            && y.abs() <= self.goals.width / 2.0;
+        inside.then_some(if x > 0.0 { GoalEnd::Attacked } else { GoalEnd::Defended })
+    }
+
     fn validate(&self, path: &Path) -> Result<(), FieldError> {
         let invalid = |key: &str, value: String, reason: &str| FieldError::Invalid {
             path: path.to_owned(),
@@ -255,6 +263,10 @@ mod tests {
         assert!(!field.contains(2.19, 1.44));
         assert!(field.contains(1.69, 1.44));
         assert!(!field.contains(0.0, 1.46));
+        assert_eq!(field.goal_containing(2.4, 0.1), Some(GoalEnd::Attacked));
+        assert_eq!(field.goal_containing(-2.3, -0.29), Some(GoalEnd::Defended));
+        assert_eq!(field.goal_containing(2.4, 0.4), None);
+        assert_eq!(field.goal_containing(2.1, 0.0), None);
     }
 
     #[test]

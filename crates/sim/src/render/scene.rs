@@ -40,7 +40,7 @@ pub struct Viewer {
 /// Something placed where it cannot be.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SceneError {
-    /// A position is not on the carpet inside the walls.
+    /// A position is not on the carpet inside the walls (nor, for the ball, in a goal).
     #[error("{what} at ({x}, {y}) is off the field")]
     OffField {
         /// What was placed (`viewer pose`, `ball`, `robot 2`).
@@ -63,7 +63,7 @@ pub struct Scene {
 }
 
 impl Scene {
-    /// A scene; every position must be on the field.
+    /// A scene; every position must be on the field, except that the ball may also be in a goal.
     pub fn new(
         field: Field,
         head_geometry: HeadGeometry,
@@ -75,7 +75,9 @@ impl Scene {
             if field.contains(x, y) { Ok(()) } else { Err(SceneError::OffField { what, x, y }) }
         };
         check("viewer pose".to_owned(), viewer.robot_to_field.x, viewer.robot_to_field.y)?;
-        if let Some(ball) = ball_in_field {
+        if let Some(ball) = ball_in_field
+            && field.goal_containing(ball.x, ball.y).is_none()
+        {
             check("ball".to_owned(), ball.x, ball.y)?;
         }
         for (index, robot) in robots.iter().enumerate() {
@@ -146,6 +148,7 @@ mod tests {
         assert!(error.contains("viewer pose") && error.contains("(3, 0)"), "{error}");
         let error = scene(viewer_at(0.0, 0.0), Some(Point2::new(0.0, -1.6))).unwrap_err().to_string();
         assert!(error.contains("ball"), "{error}");
+        assert!(scene(viewer_at(0.0, 0.0), Some(Point2::new(2.35, 0.1))).is_ok(), "a ball in the goal");
     }
 
     #[test]

@@ -25,13 +25,6 @@ impl Ground {
         }
     }
 
-    /// True on the floor of either goal box, behind the end walls.
-    fn in_goal(&self, ax: f64, ay: f64) -> bool {
-        ax > self.field.half_length()
-            && ax <= self.field.half_length() + self.field.goals.depth
-            && ay <= self.field.goals.width / 2.0
-    }
-
     fn on_line(&self, ax: f64, ay: f64) -> bool {
         let half = self.half_line_width;
         let halfway = ax <= half;
@@ -50,7 +43,7 @@ impl Ground {
         let (ax, ay) = (x.abs(), y.abs());
         if self.field.contains(x, y) {
             if self.on_line(ax, ay) { (Surface::Line, fixed_ids::LINES) } else { (Surface::Carpet, fixed_ids::CARPET) }
-        } else if self.in_goal(ax, ay) {
+        } else if self.field.goal_containing(x, y).is_some() {
             (Surface::Carpet, fixed_ids::CARPET)
         } else {
             (Surface::OuterFloor, fixed_ids::OUTER_FLOOR)
