@@ -9,11 +9,7 @@ const CHUNK: usize = 64;
 /// `color_map` must hold exactly `width * height` bytes.
 pub fn classify(image: &YuvImage, table: &ThresholdTable, uv_order: UvOrder, color_map: &mut [u8]) {
     assert_eq!(color_map.len(), image.width() * image.height(), "colour map size must match the image");
-    let (first_chroma, second_chroma) = match uv_order {
-        UvOrder::Uv => (image.u_plane(), image.v_plane()),
-        UvOrder::Vu => (image.v_plane(), image.u_plane()),
-    };
-    let planes = (image.y_plane(), first_chroma, second_chroma);
+    let planes = image.planes_for(uv_order);
     let shifts = CellShifts::new(table.bits());
     #[cfg(target_arch = "x86_64")]
     if is_x86_feature_detected!("avx2") {

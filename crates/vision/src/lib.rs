@@ -11,6 +11,7 @@ mod color_lists;
 mod connect;
 mod file_error;
 mod image_file;
+mod learning;
 mod merge;
 mod region;
 mod runs;
@@ -24,6 +25,9 @@ pub use color_lists::{RegionId, separate_by_color, sort_largest_first};
 pub use connect::{RowRunMaps, encode_and_connect};
 pub use file_error::FileError;
 pub use image_file::{InputFormat, read_yuv_image};
+pub use learning::{
+    DEFAULT_CONFIDENCE, DEFAULT_FALLOFF, LearningError, MAX_LEARNING_BITS, ThresholdLearner, spread_exponentially,
+};
 pub use merge::{merge_regions, passes_density_test};
 pub use region::{Region, extract_regions, join_run_chains};
 pub use runs::{NO_RUN, Run};

@@ -37,6 +37,14 @@ impl TableBits {
     pub fn cell_count(&self) -> usize {
         1 << (self.y + self.u + self.v)
     }
+
+    /// The cell index of a full-resolution pixel value: its high bits, `[y][u][v]` with v fastest.
+    #[inline]
+    pub fn cell_index(&self, y: u8, u: u8, v: u8) -> usize {
+        ((y as usize >> (8 - self.y)) << (self.u + self.v))
+            | ((u as usize >> (8 - self.u)) << self.v)
+            | (v as usize >> (8 - self.v))
+    }
 }
 
 /// Which chroma band of the camera the table calls U. Real AIBO tools disagreed.
@@ -99,8 +107,7 @@ impl ThresholdTable {
     /// The cell index of a full-resolution pixel value.
     #[inline]
     pub fn cell_index(&self, y: u8, u: u8, v: u8) -> usize {
-        let TableBits { y: yb, u: ub, v: vb } = self.bits;
-        ((y as usize >> (8 - yb)) << (ub + vb)) | ((u as usize >> (8 - ub)) << vb) | (v as usize >> (8 - vb))
+        self.bits.cell_index(y, u, v)
     }
 
     /// The class of a pixel value.

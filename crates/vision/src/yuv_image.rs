@@ -1,6 +1,8 @@
 //! A YUV 4:4:4 image held as three planes, the form every input is converted to at the edge,
 //! and the BT.601 conversions to and from RGB.
 
+use crate::UvOrder;
+
 /// A planar YUV 4:4:4 image, rows top to bottom, `width * height` bytes per plane.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct YuvImage {
@@ -117,6 +119,15 @@ impl YuvImage {
     /// The V plane.
     pub fn v_plane(&self) -> &[u8] {
         &self.v
+    }
+
+    /// The Y plane and the two chroma planes in the order a threshold table indexes them: the
+    /// planes the table calls U and V.
+    pub fn planes_for(&self, uv_order: UvOrder) -> (&[u8], &[u8], &[u8]) {
+        match uv_order {
+            UvOrder::Uv => (&self.y, &self.u, &self.v),
+            UvOrder::Vu => (&self.y, &self.v, &self.u),
+        }
     }
 
     /// The image with its two chroma planes exchanged.

@@ -1,6 +1,7 @@
 //! The real AIBO files of `../shared/data/aibo`: every threshold map and colour file loads, both cell
 //! orders agree with their raw bytes, and segmenting the real frames with `7general.tm` + `default.col`
-//! gives pinned region lists.
+//! gives pinned region lists; a table learned from labels that a real table made agrees with it on a
+//! frame it did not learn from.
 
 mod flood_fill;
 mod shared_data;
@@ -9,8 +10,8 @@ use std::fmt::Write;
 use std::path::Path;
 
 use cmpack_vision::{
-    ColorClasses, ColorSegmenter, InputFormat, Segmentation, SegmenterOptions, TableBits, ThresholdTable,
-    read_yuv_image,
+    ColorClasses, ColorSegmenter, DEFAULT_FALLOFF, InputFormat, Segmentation, SegmenterOptions, TableBits,
+    ThresholdLearner, ThresholdTable, UvOrder, read_yuv_image,
 };
 
 #[test]
@@ -123,6 +124,34 @@ fn real_frames_before_merging_equal_a_flood_fill() {
             assert_eq!(found, expected, "{name}, colour {color}");
         }
     }
+}
+
+#[test]
+fn a_table_learned_from_a_real_tables_labels_agrees_with_it_on_an_unseen_frame() {
+    let Some(directory) = shared_data::aibo_data_dir("threshold learning") else { return };
+    let table = ThresholdTable::read_tm(&directory.join("7general.tm")).unwrap();
+    let classes = ColorClasses::read_col(&directory.join("default.col")).unwrap();
+    let teacher = ColorSegmenter::new(table, classes.clone(), SegmenterOptions::default());
+    let mut segmentation = Segmentation::new();
+    let frames: Vec<_> = shared_data::FRAMES
+        .iter()
+        .map(|name| read_yuv_image(&directory.join(name), InputFormat::YuvPng, None).unwrap())
+        .collect();
+    let mut learner = ThresholdLearner::new(TableBits::default(), classes.len(), UvOrder::Uv).unwrap();
+    for frame in &frames[..3] {
+        teacher.segment(frame, &mut segmentation);
+        learner.add_image(frame, segmentation.color_map()).unwrap();
+    }
+    let learned =
+        ColorSegmenter::new(learner.learn(DEFAULT_FALLOFF, &[]).unwrap(), classes, SegmenterOptions::default());
+    let unseen = &frames[3];
+    teacher.segment(unseen, &mut segmentation);
+    let taught = segmentation.color_map().to_vec();
+    learned.segment(unseen, &mut segmentation);
+    let agreeing = taught.iter().zip(segmentation.color_map()).filter(|(a, b)| a == b).count();
+    let agreement = agreeing as f64 / taught.len() as f64;
+    println!("learned table agrees with 7general.tm on {:.2}% of the unseen frame", 100.0 * agreement);
+    assert!(agreement >= 0.95, "agreement {agreement}");
 }
 
 const PINNED_MERGED: [&str; 4] = [

@@ -8,7 +8,7 @@ use anyhow::{Result, ensure};
 use clap::Args;
 use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions, Stage};
 
-use super::vision_input::{VisionInputArgs, read_images};
+use super::vision_input::{ImageInputArgs, TableArgs};
 
 /// Times the low-level vision per frame.
 #[derive(Debug, Args)]
@@ -17,7 +17,9 @@ pub struct BenchVisionArgs {
     #[arg(required = true)]
     images: Vec<PathBuf>,
     #[command(flatten)]
-    input: VisionInputArgs,
+    table: TableArgs,
+    #[command(flatten)]
+    input: ImageInputArgs,
     /// Passes over all frames (after one warm-up pass).
     #[arg(long, default_value_t = 2000)]
     iterations: u32,
@@ -27,8 +29,8 @@ impl BenchVisionArgs {
     /// Runs the timing and prints microseconds per frame for each stage, then `frames_per_second`.
     pub fn run(self) -> Result<()> {
         ensure!(self.iterations > 0, "--iterations must be at least 1");
-        let (table, classes) = self.input.read_table()?;
-        let frames = read_images(&self.input, &self.images)?;
+        let (table, classes) = self.table.read()?;
+        let frames = self.input.read_images(&self.images)?;
         let options = SegmenterOptions { uv_order: self.input.uv_order.into(), ..SegmenterOptions::default() };
         let segmenter = ColorSegmenter::new(table, classes, options);
         let mut segmentation = Segmentation::new();

@@ -2,6 +2,7 @@
 
 mod bench;
 mod bench_vision;
+mod learn;
 mod segment;
 mod vision_input;
 
@@ -13,6 +14,8 @@ use clap::Subcommand;
 pub enum Command {
     /// Segments an image with a CMVision threshold table (colour map, runs, regions).
     Segment(segment::SegmentArgs),
+    /// Learns a threshold table from labelled images.
+    Learn(learn::LearnArgs),
     /// Times parts of the system in process.
     #[command(subcommand)]
     Bench(bench::BenchTarget),
@@ -23,6 +26,7 @@ impl Command {
     pub fn run(self) -> Result<()> {
         match self {
             Command::Segment(args) => args.run(),
+            Command::Learn(args) => args.run(),
             Command::Bench(target) => target.run(),
         }
     }

@@ -7,7 +7,7 @@ use clap::Args;
 use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions, YuvImage};
 use serde::Serialize;
 
-use super::vision_input::VisionInputArgs;
+use super::vision_input::{ImageInputArgs, TableArgs};
 use crate::output::write_atomically;
 use crate::picture::{color_map_to_rgb, png_from_gray, png_from_rgb, side_by_side};
 
@@ -17,7 +17,9 @@ pub struct SegmentArgs {
     /// The image to segment.
     image: PathBuf,
     #[command(flatten)]
-    input: VisionInputArgs,
+    table: TableArgs,
+    #[command(flatten)]
+    input: ImageInputArgs,
     /// Minimum region area in pixels for every class, instead of the .col file's.
     #[arg(long, value_name = "N")]
     min_area: Option<u32>,
@@ -65,7 +67,7 @@ struct RegionRecord {
 impl SegmentArgs {
     /// Segments the image and writes what was asked for; nothing is written if anything fails.
     pub fn run(self) -> Result<()> {
-        let (table, mut classes) = self.input.read_table()?;
+        let (table, mut classes) = self.table.read()?;
         if let Some(min_area) = self.min_area {
             classes.set_min_area(min_area);
         }

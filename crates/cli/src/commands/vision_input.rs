@@ -60,15 +60,27 @@ impl From<UvOrderArg> for UvOrder {
     }
 }
 
-/// How to read the images and which table classifies them.
+/// Which threshold table and colour classes classify the images.
 #[derive(Debug, Args)]
-pub struct VisionInputArgs {
+pub struct TableArgs {
     /// CMVision threshold map (.tm, `YUV'8` or `YUV8` order).
     #[arg(long, value_name = "T.tm")]
     pub thresholds: PathBuf,
     /// CMVision colour classes (.col).
     #[arg(long, value_name = "C.col")]
     pub colors: PathBuf,
+}
+
+impl TableArgs {
+    /// Reads the threshold table and the colour classes.
+    pub fn read(&self) -> Result<(ThresholdTable, ColorClasses)> {
+        Ok((ThresholdTable::read_tm(&self.thresholds)?, ColorClasses::read_col(&self.colors)?))
+    }
+}
+
+/// How to read the images.
+#[derive(Debug, Args)]
+pub struct ImageInputArgs {
     /// Image format [default: from the extension: .yuv planar, .yuyv packed, .jpg/.jpeg rgb, else yuv-png].
     #[arg(long, value_enum, value_name = "F")]
     pub input_format: Option<InputFormatArg>,
@@ -80,16 +92,16 @@ pub struct VisionInputArgs {
     pub uv_order: UvOrderArg,
 }
 
-impl VisionInputArgs {
-    /// Reads the threshold table and the colour classes.
-    pub fn read_table(&self) -> Result<(ThresholdTable, ColorClasses)> {
-        Ok((ThresholdTable::read_tm(&self.thresholds)?, ColorClasses::read_col(&self.colors)?))
-    }
-
+impl ImageInputArgs {
     /// Reads one image in the chosen (or guessed) format.
     pub fn read_image(&self, path: &Path) -> Result<YuvImage> {
         let format = self.input_format.unwrap_or_else(|| InputFormatArg::guess(path));
         Ok(read_yuv_image(path, format.format(), self.size)?)
+    }
+
+    /// Reads a list of images; the error names the one that fails.
+    pub fn read_images(&self, paths: &[PathBuf]) -> Result<Vec<YuvImage>> {
+        paths.iter().map(|path| self.read_image(path)).collect()
     }
 }
 
@@ -103,11 +115,6 @@ pub fn parse_size(text: &str) -> Result<(usize, usize)> {
         Some((width, height)) if width > 0 && height > 0 => Ok((width, height)),
         _ => bail!("expected a size like 176x144, found `{text}`"),
     }
-}
-
-/// Reads a list of images, naming the one that fails.
-pub fn read_images(input: &VisionInputArgs, paths: &[PathBuf]) -> Result<Vec<YuvImage>> {
-    paths.iter().map(|path| input.read_image(path)).collect()
 }
 
 #[cfg(test)]
