@@ -22,8 +22,11 @@ fn segmenter() -> ColorSegmenter {
     )
 }
 
+/// An inclusive pixel box `(x1, y1, x2, y2)`.
+type PixelBox = (usize, usize, usize, usize);
+
 /// A frame with class-1 rectangles `(x1, y1, x2, y2)` (inclusive) on background.
-fn frame(width: usize, height: usize, boxes: &[(usize, usize, usize, usize)]) -> YuvImage {
+fn frame(width: usize, height: usize, boxes: &[PixelBox]) -> YuvImage {
     let mut y_plane = vec![16u8; width * height];
     for &(x1, y1, x2, y2) in boxes {
         for row in y1..=y2 {
@@ -37,7 +40,7 @@ fn frame(width: usize, height: usize, boxes: &[(usize, usize, usize, usize)]) ->
 fn every_size_finds_its_rectangles() {
     let segmenter = segmenter();
     let mut segmentation = Segmentation::new();
-    let cases: [(usize, usize, Vec<(usize, usize, usize, usize)>); 5] = [
+    let cases: [(usize, usize, Vec<PixelBox>); 5] = [
         (176, 144, vec![(10, 20, 30, 40), (100, 100, 175, 143)]),
         (1, 1, vec![(0, 0, 0, 0)]),
         (13, 3, vec![(12, 0, 12, 2), (0, 1, 3, 1)]),
