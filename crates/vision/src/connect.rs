@@ -3,9 +3,10 @@
 //! a tree union-find kept in place in the runs' `parent` fields; a last pass points every run at
 //! its region's root.
 //!
-//! Real frames change colour every few pixels, so the per-segment work is kept free of branches
-//! that depend on pixel data (a mispredicted branch costs more than the whole segment's work):
-//! every segment is written, and only the count of stored runs decides whether it stays.
+//! Real frames change colour every few pixels, and a mispredicted branch costs about as much as a
+//! segment's work, so the common path avoids branches on pixel data where it can: every segment is
+//! written and only the count of stored runs decides whether it stays, and the first run above is
+//! taken by a mask rather than a branch.
 
 use crate::{NO_RUN, Run};
 
