@@ -3,7 +3,7 @@
 use std::hint::black_box;
 
 use cmpack_aibo::{Leg, LegGeometry};
-use cmpack_motion::{LegAngles, LegKinematics, workspace_samples};
+use cmpack_motion::{BodyVelocity, GaitSet, LegAngles, LegKinematics, WalkEngine, WalkSettings, workspace_samples};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 
 fn inverse_kinematics(criterion: &mut Criterion) {
@@ -35,5 +35,14 @@ fn inverse_kinematics(criterion: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, inverse_kinematics);
+fn walk_engine_frame(criterion: &mut Criterion) {
+    let mut engine = WalkEngine::new(&LegGeometry::default(), GaitSet::default(), WalkSettings::default())
+        .expect("the shipped trot stands within reach");
+    engine.request(BodyVelocity::new(0.15, 0.05, 0.8));
+    criterion.bench_function("walk_engine/one_frame_trot_walking_and_turning", |bencher| {
+        bencher.iter(|| black_box(engine.step()))
+    });
+}
+
+criterion_group!(benches, inverse_kinematics, walk_engine_frame);
 criterion_main!(benches);
