@@ -35,9 +35,10 @@ impl JointRange {
         angle.cos * self.centre_cos + angle.sin * self.centre_sin >= self.half_width_cos - LIMIT_SLACK
     }
 
-    /// True when `angle` lies in the range (with slack).
-    pub fn contains_angle(&self, angle: f64) -> bool {
-        angle >= self.limit.min - LIMIT_SLACK && angle <= self.limit.max + LIMIT_SLACK
+    /// The same test for an angle given as `(scale cos, scale sin)` with `scale > 0`, or any
+    /// angle when `scale` is zero (the direction is then undetermined and every angle fits).
+    pub fn contains_scaled(&self, scaled_cos: f64, scaled_sin: f64, scale: f64) -> bool {
+        scaled_cos * self.centre_cos + scaled_sin * self.centre_sin >= (self.half_width_cos - LIMIT_SLACK) * scale
     }
 
     /// `angle` moved into the range; only for angles that passed a `contains` test, so that

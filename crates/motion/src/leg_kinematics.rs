@@ -130,28 +130,32 @@ impl LegKinematics {
         let q = paw_in_body - self.shoulder;
         let Some(knee_roots) = self.knee_roots(q) else { return };
         let knee_count = if knee_roots[0] == knee_roots[1] { 1 } else { 2 };
+        // |q_xz|^2: the rotator's (cos, sin) are (dot, cross) divided by it.
+        let rotator_scale = q.x * q.x + q.z * q.z;
         for knee in &knee_roots[..knee_count] {
             if !self.knee.contains_unit(*knee) {
                 continue;
             }
-            let knee_angle = self.knee.clamp(knee.angle());
             let limb = self.limb(*knee);
             let Some(swings) = SinCosEquation::new(-limb.z, limb.y).roots(q.y) else { continue };
             let swing_count = if swings[0] == swings[1] { 1 } else { 2 };
+            let mut knee_angle = None;
             for swing in &swings[..swing_count] {
                 let shoulder = UnitAngle { cos: swing.cos, sin: self.side * swing.sin };
                 if !self.shoulder_joint.contains_unit(shoulder) {
                     continue;
                 }
                 let swung = rotate_x(limb, *swing);
-                let rotator = fast_atan2(swung.z * q.x - swung.x * q.z, swung.x * q.x + swung.z * q.z);
-                if self.rotator.contains_angle(rotator) {
-                    found(LegAngles {
-                        rotator: self.rotator.clamp(rotator),
-                        shoulder: self.shoulder_joint.clamp(shoulder.angle()),
-                        knee: knee_angle,
-                    });
+                let (rotator_sin, rotator_cos) = (swung.z * q.x - swung.x * q.z, swung.x * q.x + swung.z * q.z);
+                if !self.rotator.contains_scaled(rotator_cos, rotator_sin, rotator_scale) {
+                    continue;
                 }
+                let knee_angle = *knee_angle.get_or_insert_with(|| self.knee.clamp(knee.angle()));
+                found(LegAngles {
+                    rotator: self.rotator.clamp(fast_atan2(rotator_sin, rotator_cos)),
+                    shoulder: self.shoulder_joint.clamp(shoulder.angle()),
+                    knee: knee_angle,
+                });
             }
         }
     }
