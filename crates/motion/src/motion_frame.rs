@@ -18,6 +18,14 @@ pub struct HeadAngles {
     pub roll: f64,
 }
 
+impl HeadAngles {
+    /// `self + (other - self) * fraction`, joint by joint.
+    pub fn lerp(self, other: HeadAngles, fraction: f64) -> HeadAngles {
+        let mix = |from: f64, to: f64| from + (to - from) * fraction;
+        HeadAngles { tilt: mix(self.tilt, other.tilt), pan: mix(self.pan, other.pan), roll: mix(self.roll, other.roll) }
+    }
+}
+
 /// One output frame.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct MotionFrame {

@@ -1,0 +1,271 @@
+//! Keyframe motion scripts (kicks, get-up) in text files: a line per keyframe with its time and
+//! the 15 joint angles (12 leg joints, then head tilt, pan and roll); between keyframes every joint
+//! eases from rest to rest, so a script never jumps.
+
+use std::path::{Path, PathBuf};
+
+use cmpack_aibo::{Ers210Body, JointLimit, Leg, LegJoint};
+
+use crate::hermite::smooth_step;
+use crate::leg_angles::{BodyLegAngles, LegAngles};
+use crate::motion_frame::HeadAngles;
+use crate::parameter_file::ParameterFileError;
+
+/// Numbers on a keyframe line: the time, 12 leg joints, 3 head joints.
+const NUMBERS_PER_LINE: usize = 16;
+/// The head columns' names, after the leg columns.
+const HEAD_COLUMNS: [&str; 3] = ["head_tilt", "head_pan", "head_roll"];
+
+/// One keyframe: every joint's angle at a time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Keyframe {
+    /// Seconds from the script's start.
+    pub time: f64,
+    /// The leg joints, ordered like `Leg::ALL`.
+    pub leg_angles: BodyLegAngles,
+    /// The head joints.
+    pub head: HeadAngles,
+}
+
+/// A parsed, checked script: at least one keyframe, the first at time 0, times increasing, every
+/// angle within its joint's limits.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MotionScript {
+    name: String,
+    keyframes: Vec<Keyframe>,
+}
+
+/// The scripts shipped in `crates/motion/scripts/`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BuiltinScript {
+    /// Both front legs strike forward.
+    ForwardKick,
+    /// The left front leg pushes the ball to the left.
+    SideKickLeft,
+    /// The right front leg pushes the ball to the right.
+    SideKickRight,
+    /// The head sweeps across the ball.
+    HeadKick,
+    /// Rolls upright from lying on the right side.
+    GetUp,
+}
+
+impl BuiltinScript {
+    /// Every shipped script.
+    pub const ALL: [BuiltinScript; 5] = [
+        BuiltinScript::ForwardKick,
+        BuiltinScript::SideKickLeft,
+        BuiltinScript::SideKickRight,
+        BuiltinScript::HeadKick,
+        BuiltinScript::GetUp,
+    ];
+
+    /// The script's name (its file is `scripts/<name>.txt`).
+    pub fn name(self) -> &'static str {
+        match self {
+            BuiltinScript::ForwardKick => "forward_kick",
+            BuiltinScript::SideKickLeft => "side_kick_left",
+            BuiltinScript::SideKickRight => "side_kick_right",
+            BuiltinScript::HeadKick => "head_kick",
+            BuiltinScript::GetUp => "get_up",
+        }
+    }
+
+    /// The script named `name`, if shipped.
+    pub fn from_name(name: &str) -> Option<BuiltinScript> {
+        BuiltinScript::ALL.into_iter().find(|script| script.name() == name)
+    }
+
+    fn file_text(self) -> &'static str {
+        match self {
+            BuiltinScript::ForwardKick => include_str!("../scripts/forward_kick.txt"),
+            BuiltinScript::SideKickLeft => include_str!("../scripts/side_kick_left.txt"),
+            BuiltinScript::SideKickRight => include_str!("../scripts/side_kick_right.txt"),
+            BuiltinScript::HeadKick => include_str!("../scripts/head_kick.txt"),
+            BuiltinScript::GetUp => include_str!("../scripts/get_up.txt"),
+        }
+    }
+}
+
+impl MotionScript {
+    /// A shipped script, checked against the default ERS-210 limits (this crate's tests load each).
+    pub fn builtin(script: BuiltinScript) -> MotionScript {
+        let path = format!("scripts/{}.txt", script.name());
+        match MotionScript::parse(script.file_text(), Path::new(&path), &Ers210Body::default()) {
+            Ok(parsed) => parsed,
+            Err(error) => unreachable!("the shipped script is tested to load: {error}"),
+        }
+    }
+
+    /// Reads a script file; its name is the file's stem.
+    pub fn from_file(path: &Path, body: &Ers210Body) -> Result<MotionScript, ParameterFileError> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|source| ParameterFileError::Read { path: path.to_owned(), source })?;
+        MotionScript::parse(&text, path, body)
+    }
+
+    /// Parses script `text` read from `path` (named in errors, with the line and the column at fault).
+    pub fn parse(text: &str, path: &Path, body: &Ers210Body) -> Result<MotionScript, ParameterFileError> {
+        let invalid = |line: usize, field: &str, message: String| ParameterFileError::Invalid {
+            path: PathBuf::from(path),
+            line: Some(line),
+            field: field.to_owned(),
+            message,
+        };
+        let columns = column_names();
+        let limits = column_limits(body);
+        let mut keyframes: Vec<Keyframe> = Vec::new();
+        for (index, line) in text.lines().enumerate() {
+            let number = index + 1;
+            let content = line.split('#').next().unwrap_or("").trim();
+            if content.is_empty() {
+                continue;
+            }
+            let words: Vec<&str> = content.split_whitespace().collect();
+            if words.len() != NUMBERS_PER_LINE {
+                return Err(invalid(
+                    number,
+                    "keyframe",
+                    format!("expected {NUMBERS_PER_LINE} numbers (time and 15 angles), found {}", words.len()),
+                ));
+            }
+            let mut values = [0.0; NUMBERS_PER_LINE];
+            for (column, word) in words.iter().enumerate() {
+                let value: f64 = word
+                    .parse()
+                    .ok()
+                    .filter(|value: &f64| value.is_finite())
+                    .ok_or_else(|| invalid(number, &columns[column], format!("`{word}` is not a finite number")))?;
+                if let Some(limit) = limits[column]
+                    && !limit.contains(value)
+                {
+                    return Err(invalid(
+                        number,
+                        &columns[column],
+                        format!("{value} rad is outside the joint's limits [{:.4}, {:.4}] rad", limit.min, limit.max),
+                    ));
+                }
+                values[column] = value;
+            }
+            let time = values[0];
+            match keyframes.last() {
+                None if time != 0.0 => {
+                    return Err(invalid(number, "time", "the first keyframe must be at time 0".into()));
+                }
+                Some(previous) if time <= previous.time => {
+                    return Err(invalid(number, "time", format!("{time} s does not come after {} s", previous.time)));
+                }
+                _ => {}
+            }
+            keyframes.push(Keyframe {
+                time,
+                leg_angles: std::array::from_fn(|leg| {
+                    LegAngles::from_array(std::array::from_fn(|joint| values[1 + 3 * leg + joint]))
+                }),
+                head: HeadAngles { tilt: values[13], pan: values[14], roll: values[15] },
+            });
+        }
+        if keyframes.is_empty() {
+            return Err(invalid(1, "keyframe", "the script has no keyframes".into()));
+        }
+        let name = path.file_stem().map_or_else(|| "script".to_owned(), |stem| stem.to_string_lossy().into_owned());
+        Ok(MotionScript { name, keyframes })
+    }
+
+    /// The script's name.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The keyframes, in time order.
+    pub fn keyframes(&self) -> &[Keyframe] {
+        &self.keyframes
+    }
+
+    /// Time of the last keyframe, seconds.
+    pub fn duration(&self) -> f64 {
+        self.keyframes.last().map_or(0.0, |last| last.time)
+    }
+
+    /// Every joint at `time` seconds from the start (held at the ends).
+    pub fn sample(&self, time: f64) -> Keyframe {
+        let after = self.keyframes.partition_point(|keyframe| keyframe.time <= time);
+        if after == 0 || after == self.keyframes.len() {
+            let held = if after == 0 { self.keyframes[0] } else { self.keyframes[after - 1] };
+            return Keyframe { time, ..held };
+        }
+        let (from, to) = (&self.keyframes[after - 1], &self.keyframes[after]);
+        let ease = smooth_step((time - from.time) / (to.time - from.time));
+        Keyframe {
+            time,
+            leg_angles: std::array::from_fn(|leg| from.leg_angles[leg].lerp(to.leg_angles[leg], ease)),
+            head: from.head.lerp(to.head, ease),
+        }
+    }
+}
+
+/// `time`, then `lf_rotator` ... `rh_knee`, then the head columns.
+fn column_names() -> Vec<String> {
+    let mut names = vec!["time".to_owned()];
+    for leg in Leg::ALL {
+        names.extend(LegJoint::ALL.map(|joint| format!("{}_{}", leg.name(), joint.name())));
+    }
+    names.extend(HEAD_COLUMNS.map(str::to_owned));
+    names
+}
+
+/// Each column's joint limit (none for the time).
+fn column_limits(body: &Ers210Body) -> [Option<JointLimit>; NUMBERS_PER_LINE] {
+    let legs = &body.legs;
+    let leg_limits = [legs.rotator, legs.shoulder, legs.knee];
+    let head = [body.head.tilt, body.head.pan, body.head.roll];
+    std::array::from_fn(|column| match column {
+        0 => None,
+        1..=12 => Some(leg_limits[(column - 1) % 3]),
+        _ => Some(head[column - 13]),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_shipped_script_loads_and_ends_where_it_starts() {
+        for script in BuiltinScript::ALL {
+            let parsed = MotionScript::builtin(script);
+            assert_eq!(parsed.name(), script.name());
+            assert!(parsed.duration() > 0.0);
+            let (first, last) = (parsed.keyframes()[0], *parsed.keyframes().last().unwrap());
+            assert_eq!(first.leg_angles, last.leg_angles, "{script:?} ends in the pose it starts from");
+        }
+    }
+
+    #[test]
+    fn sampling_eases_between_keyframes_and_holds_at_the_ends() {
+        let script = MotionScript::builtin(BuiltinScript::ForwardKick);
+        let [first, second] = [script.keyframes()[0], script.keyframes()[1]];
+        let halfway = script.sample((first.time + second.time) / 2.0);
+        let expected = (first.leg_angles[0].knee + second.leg_angles[0].knee) / 2.0;
+        assert!((halfway.leg_angles[0].knee - expected).abs() < 1e-12);
+        assert_eq!(script.sample(-1.0).leg_angles, first.leg_angles);
+        assert_eq!(script.sample(100.0).leg_angles, script.keyframes().last().unwrap().leg_angles);
+    }
+
+    #[test]
+    fn bad_lines_name_file_line_and_column() {
+        let body = Ers210Body::default();
+        let good = "0.0 0 0 0  0 0 0  0 0 0  0 0 0  0 0 0\n";
+        let error = |text: &str| MotionScript::parse(text, Path::new("kick.txt"), &body).unwrap_err().to_string();
+        assert_eq!(
+            error(&format!("{good}0.5 0 0 3.0  0 0 0  0 0 0  0 0 0  0 0 0\n")),
+            "kick.txt:2: lf_knee: 3 rad is outside the joint's limits [-0.4712, 2.5656] rad"
+        );
+        assert!(
+            error(&format!("# c\n{good}0.5 0 0 x 0 0 0 0 0 0 0 0 0 0 0 0\n")).starts_with("kick.txt:3: lf_knee: `x`")
+        );
+        assert!(error(&format!("{good}{good}")).starts_with("kick.txt:2: time:"));
+        assert!(error("0.0 1 2\n").starts_with("kick.txt:1: keyframe: expected 16 numbers"));
+        assert!(error("# nothing\n").contains("no keyframes"));
+    }
+}
