@@ -2,36 +2,15 @@
 
 use std::hint::black_box;
 
-use cmpack_aibo::{Leg, LegGeometry};
-use cmpack_motion::{BodyVelocity, GaitSet, LegAngles, LegKinematics, WalkEngine, WalkSettings, workspace_samples};
+use cmpack_aibo::LegGeometry;
+use cmpack_motion::{BodyVelocity, GaitSet, IkWorkload, WalkEngine, WalkSettings};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 
 fn inverse_kinematics(criterion: &mut Criterion) {
-    let geometry = LegGeometry::default();
-    let legs: Vec<_> = Leg::ALL
-        .iter()
-        .map(|&leg| {
-            let kinematics = LegKinematics::new(leg, &geometry);
-            let targets: Vec<_> = workspace_samples(&kinematics, 12).into_iter().map(|(_, paw)| paw).collect();
-            (kinematics, targets)
-        })
-        .collect();
-    let solutions: usize = legs.iter().map(|(_, targets)| targets.len()).sum();
+    let workload = IkWorkload::new(&LegGeometry::default(), 12);
     let mut group = criterion.benchmark_group("ik");
-    group.throughput(Throughput::Elements(solutions as u64));
-    group.bench_function("workspace_lattice_all_legs", |bencher| {
-        bencher.iter(|| {
-            for (kinematics, targets) in &legs {
-                let mut near = LegAngles::default();
-                for target in targets {
-                    if let Ok(angles) = kinematics.inverse(black_box(*target), near) {
-                        near = angles;
-                    }
-                }
-                black_box(near);
-            }
-        })
-    });
+    group.throughput(Throughput::Elements(workload.solutions_per_pass() as u64));
+    group.bench_function("workspace_lattice_all_legs", |bencher| bencher.iter(|| black_box(workload.solve_pass())));
     group.finish();
 }
 

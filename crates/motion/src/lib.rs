@@ -48,4 +48,4 @@ pub use trig_equation::{SinCosEquation, UnitAngle};
 pub use walk_engine::WalkEngine;
 pub use walk_parameters::{BuiltinGait, LegWalkParameters, WalkParameters};
 pub use walk_settings::WalkSettings;
-pub use workspace_samples::workspace_samples;
+pub use workspace_samples::{IkWorkload, workspace_samples};

@@ -25,3 +25,46 @@ pub fn workspace_samples(kinematics: &LegKinematics, samples_per_joint: usize) -
     }
     samples
 }
+
+/// The IK benchmark's work: every leg's lattice targets, solved in order with each solution as
+/// the next one's current angles (as a walking leg would).
+#[derive(Debug, Clone)]
+pub struct IkWorkload {
+    legs: Vec<(LegKinematics, Vec<Vector3<f64>>)>,
+}
+
+impl IkWorkload {
+    /// The lattice targets of the four legs of `geometry`.
+    pub fn new(geometry: &cmpack_aibo::LegGeometry, samples_per_joint: usize) -> Self {
+        let legs = LegKinematics::all(geometry)
+            .into_iter()
+            .map(|kinematics| {
+                let targets =
+                    workspace_samples(&kinematics, samples_per_joint).into_iter().map(|(_, paw)| paw).collect();
+                (kinematics, targets)
+            })
+            .collect();
+        Self { legs }
+    }
+
+    /// Targets solved by one pass.
+    pub fn solutions_per_pass(&self) -> usize {
+        self.legs.iter().map(|(_, targets)| targets.len()).sum()
+    }
+
+    /// Solves every target once; returns the sum of the knee angles, so that the work cannot be
+    /// optimised away.
+    pub fn solve_pass(&self) -> f64 {
+        let mut knee_sum = 0.0;
+        for (kinematics, targets) in &self.legs {
+            let mut near = LegAngles::default();
+            for target in targets {
+                if let Ok(angles) = kinematics.inverse(std::hint::black_box(*target), near) {
+                    near = angles;
+                    knee_sum += angles.knee;
+                }
+            }
+        }
+        knee_sum
+    }
+}

@@ -1,0 +1,37 @@
+//! `cmpack plot`: figures, one subcommand each.
+
+use std::path::PathBuf;
+
+use anyhow::Result;
+use clap::Subcommand;
+
+use super::plot_gait;
+use super::walk_setup::WalkSetupArgs;
+
+/// Which figure to draw.
+#[derive(Debug, Subcommand)]
+pub enum PlotKind {
+    /// The gait's timing diagram (the CMPack'02 report's Figure 12: when each paw is in the air over
+    /// two cycles) and the paw paths seen from the side while walking. A `.svg` output is labelled;
+    /// a `.png` has no text (this build draws bitmaps without a font renderer): rows top to bottom
+    /// lf, rf, lh, rh; paths red lf, blue rf, green lh, magenta rh.
+    Gait {
+        /// Output file, `.png` or `.svg`.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Velocity VX,VY,W at which the paw paths are drawn: forward and left (m/s), turn (rad/s).
+        #[arg(long, value_parser = super::leg_arguments::parse_triple, allow_hyphen_values = true, default_value = "0.2,0,0")]
+        velocity: [f64; 3],
+        #[command(flatten)]
+        setup: WalkSetupArgs,
+    },
+}
+
+impl PlotKind {
+    /// Draws the figure.
+    pub fn run(self) -> Result<()> {
+        match self {
+            PlotKind::Gait { output, velocity, setup } => plot_gait::run(&output, velocity, &setup),
+        }
+    }
+}

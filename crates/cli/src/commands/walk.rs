@@ -1,0 +1,60 @@
+//! `cmpack walk`: the walk engine at a requested velocity for a while.
+
+use std::path::PathBuf;
+
+use anyhow::{Result, bail};
+use clap::Args;
+use cmpack_motion::{BodyVelocity, TraceRecorder};
+
+use super::leg_arguments::parse_triple;
+use super::trace_output::{RunKind, report};
+use super::walk_setup::WalkSetupArgs;
+
+/// How close (m/s or rad/s per component) the body's velocity must come to the request to count
+/// as reached.
+const VELOCITY_TOLERANCE: f64 = 0.005;
+
+/// Arguments of `cmpack walk`.
+#[derive(Debug, Args)]
+pub struct WalkArgs {
+    /// Requested velocity VX,VY,W: forward and left (m/s), turn (rad/s).
+    #[arg(long, value_parser = parse_triple, allow_hyphen_values = true)]
+    velocity: [f64; 3],
+    /// Simulated time to walk, seconds.
+    #[arg(long)]
+    seconds: f64,
+    /// Write a CSV row per 8 ms frame here.
+    #[arg(long)]
+    trace: Option<PathBuf>,
+    #[command(flatten)]
+    setup: WalkSetupArgs,
+}
+
+/// Walks, prints the figures and writes the trace.
+pub fn run(args: WalkArgs) -> Result<()> {
+    if !(args.seconds.is_finite() && args.seconds > 0.0) {
+        bail!("--seconds must be a positive number, not {}", args.seconds);
+    }
+    let mut engine = args.setup.engine()?;
+    let [forward, sideways, turn] = args.velocity;
+    engine.request(BodyVelocity::new(forward, sideways, turn));
+    let requested = engine.requested_velocity();
+    if requested != BodyVelocity::new(forward, sideways, turn) {
+        println!("velocity_limited_to: {:.4},{:.4},{:.4}", requested.forward, requested.sideways, requested.turn);
+    }
+    let mut recorder = TraceRecorder::new(engine.kinematics().clone());
+    let frames = (args.seconds / engine.settings().frame_period).round() as usize;
+    let mut unreachable = 0;
+    for _ in 0..frames {
+        let frame = engine.step();
+        for error in frame.unreachable.iter().flatten() {
+            if unreachable == 0 {
+                eprintln!("warning: at {:.3} s: {error}; the leg keeps its angles", frame.time);
+            }
+            unreachable += 1;
+        }
+        recorder.record(&frame);
+    }
+    println!("unreachable_leg_frames: {unreachable}");
+    report(&recorder, RunKind::Walk { requested, tolerance: VELOCITY_TOLERANCE }, args.trace.as_deref())
+}
