@@ -34,6 +34,11 @@ pub struct IkWorkload {
 }
 
 impl IkWorkload {
+    /// Given targets (in the body frame) for each leg model, solved in the order given.
+    pub fn from_targets(legs: Vec<(LegKinematics, Vec<Vector3<f64>>)>) -> Self {
+        Self { legs }
+    }
+
     /// The lattice targets of the four legs of `geometry`.
     pub fn new(geometry: &cmpack_aibo::LegGeometry, samples_per_joint: usize) -> Self {
         let legs = LegKinematics::all(geometry)
