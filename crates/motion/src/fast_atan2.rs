@@ -29,6 +29,7 @@ const ATAN_OF_SIXTEENTHS: [f64; 17] = [
 
 /// The angle of `(x, y)` in (-pi, pi], like `y.atan2(x)`; zero and non-finite inputs go to
 /// `f64::atan2` itself.
+#[inline]
 pub fn fast_atan2(y: f64, x: f64) -> f64 {
     let (abs_x, abs_y) = (x.abs(), y.abs());
     let larger = abs_x.max(abs_y);

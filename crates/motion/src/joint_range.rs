@@ -31,18 +31,21 @@ impl JointRange {
 
     /// True when the angle whose cosine and sine are given lies in the range (with slack):
     /// `cos(angle - centre) >= cos(half width)`.
+    #[inline]
     pub fn contains_unit(&self, angle: crate::trig_equation::UnitAngle) -> bool {
         angle.cos * self.centre_cos + angle.sin * self.centre_sin >= self.half_width_cos - LIMIT_SLACK
     }
 
     /// The same test for an angle given as `(scale cos, scale sin)` with `scale > 0`, or any
     /// angle when `scale` is zero (the direction is then undetermined and every angle fits).
+    #[inline]
     pub fn contains_scaled(&self, scaled_cos: f64, scaled_sin: f64, scale: f64) -> bool {
         scaled_cos * self.centre_cos + scaled_sin * self.centre_sin >= (self.half_width_cos - LIMIT_SLACK) * scale
     }
 
     /// `angle` moved into the range; only for angles that passed a `contains` test, so that
     /// rounding never yields an output a hair outside the limits.
+    #[inline]
     pub fn clamp(&self, angle: f64) -> f64 {
         angle.clamp(self.limit.min, self.limit.max)
     }

@@ -1,6 +1,6 @@
 //! The three joint angles of one leg, and of all four.
 
-use cmpack_aibo::{Leg, LegJoint};
+use cmpack_aibo::LegJoint;
 use serde::{Deserialize, Serialize};
 
 /// One leg's joint angles (rotator, shoulder, knee), radians, with the design's sign conventions
@@ -54,13 +54,3 @@ impl LegAngles {
 
 /// The 12 leg joint angles, indexed by leg in the order of [`Leg::ALL`] (`lf, rf, lh, rh`).
 pub type BodyLegAngles = [LegAngles; 4];
-
-/// The index of `leg` in arrays ordered like [`Leg::ALL`].
-pub fn leg_index(leg: Leg) -> usize {
-    match leg {
-        Leg::Lf => 0,
-        Leg::Rf => 1,
-        Leg::Lh => 2,
-        Leg::Rh => 3,
-    }
-}

@@ -115,12 +115,14 @@ impl LegKinematics {
     }
 
     /// The limb vector `u + R_y(k) l` for a knee angle.
+    #[inline]
     fn limb(&self, knee: UnitAngle) -> Vector3<f64> {
         let l = self.lower;
         self.upper + Vector3::new(l.x * knee.cos + l.z * knee.sin, l.y, -l.x * knee.sin + l.z * knee.cos)
     }
 
     /// The knee roots of the distance equation for a shoulder-to-paw vector `q`.
+    #[inline]
     fn knee_roots(&self, q: Vector3<f64>) -> Option<[UnitAngle; 2]> {
         self.knee_equation.roots(q.norm_squared() / 2.0 - self.knee_offset)
     }
@@ -189,6 +191,7 @@ impl LegKinematics {
 }
 
 /// `R_x(angle) * vector`.
+#[inline]
 fn rotate_x(vector: Vector3<f64>, angle: UnitAngle) -> Vector3<f64> {
     Vector3::new(vector.x, vector.y * angle.cos - vector.z * angle.sin, vector.y * angle.sin + vector.z * angle.cos)
 }

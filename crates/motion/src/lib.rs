@@ -34,7 +34,7 @@ pub use foot_placement::{PlacementInputs, SetDownTarget, set_down_target};
 pub use gait_blend::{GaitBlend, GaitSet};
 pub use hermite::{HermiteSegment, smooth_step};
 pub use ik_error::{IkError, UnreachableReason};
-pub use leg_angles::{BodyLegAngles, LegAngles, leg_index};
+pub use leg_angles::{BodyLegAngles, LegAngles};
 pub use leg_cycle::{LegCycle, LegStepInputs, phase_crossed};
 pub use leg_kinematics::LegKinematics;
 pub use motion_frame::{HeadAngles, MotionFrame};

@@ -16,6 +16,7 @@ pub struct UnitAngle {
 
 impl UnitAngle {
     /// The angle itself, in (-pi, pi].
+    #[inline]
     pub fn angle(self) -> f64 {
         crate::fast_atan2::fast_atan2(self.sin, self.cos)
     }
@@ -32,6 +33,7 @@ pub struct SinCosEquation {
 
 impl SinCosEquation {
     /// The equation with coefficients `a` (of `sin x`) and `b` (of `cos x`).
+    #[inline]
     pub fn new(a: f64, b: f64) -> Self {
         let radius_squared = a * a + b * b;
         Self { a, b, radius_squared, inverse_radius_squared: 1.0 / radius_squared }
@@ -44,6 +46,7 @@ impl SinCosEquation {
 
     /// The roots for `d`: none when `|d| > sqrt(a^2 + b^2)` (or `a = b = 0`), otherwise two
     /// (equal when the line is tangent to the circle).
+    #[inline]
     pub fn roots(&self, d: f64) -> Option<[UnitAngle; 2]> {
         let discriminant = self.radius_squared - d * d;
         if !(self.radius_squared > f64::MIN_POSITIVE && discriminant >= -TANGENT_SLACK * self.radius_squared) {

@@ -70,3 +70,24 @@ fn trot_turning_at_full_rate() {
 fn trot_walking_and_turning_together() {
     check(BodyVelocity::new(0.12, 0.05, 1.0).limited(&WalkSettings::default()));
 }
+
+#[test]
+fn switching_between_the_trot_and_the_large_rotation_set_mid_walk_stays_smooth() {
+    let geometry = LegGeometry::default();
+    let mut engine = WalkEngine::new(&geometry, GaitSet::default(), WalkSettings::default()).unwrap();
+    let mut recorder = TraceRecorder::new(engine.kinematics().clone());
+    for velocity in
+        [BodyVelocity::new(0.2, 0.0, 0.0), BodyVelocity::new(0.0, 0.0, 2.1), BodyVelocity::new(0.0, 0.17, 0.0)]
+    {
+        engine.request(velocity);
+        for _ in 0..250 {
+            let frame = engine.step();
+            assert!(frame.unreachable.iter().all(Option::is_none), "{:?}", frame.unreachable);
+            recorder.record(&frame);
+        }
+    }
+    let summary = TraceSummary::of(recorder.rows(), BodyVelocity::ZERO, 1, VELOCITY_TOLERANCE);
+    assert!(summary.max_stance_slip < MAX_STANCE_SLIP, "{summary:?}");
+    assert!(summary.max_joint_change_per_frame <= MAX_JOINT_CHANGE_PER_FRAME, "{summary:?}");
+    assert!(summary.min_paw_height >= -GROUND_SLACK, "{summary:?}");
+}
