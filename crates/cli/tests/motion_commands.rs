@@ -113,6 +113,7 @@ fn a_kick_plays_through_the_state_machine_and_traces_the_same_columns() {
     assert!(csv.header[0] == "t" && csv.header.last().unwrap() == "body_theta");
     let missing = cmpack(&["motion", "no_such_kick"]);
     assert_eq!(missing.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&missing.stderr).contains("forward_kick, side_kick_left"));
 }
 
 #[test]

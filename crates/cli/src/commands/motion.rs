@@ -35,7 +35,13 @@ pub struct MotionArgs {
 pub fn run(args: MotionArgs) -> Result<()> {
     let script = match BuiltinScript::from_name(&args.script) {
         Some(builtin) => MotionScript::builtin(builtin),
-        None => MotionScript::from_file(Path::new(&args.script), &Ers210Body::default())?,
+        None if Path::new(&args.script).is_file() => {
+            MotionScript::from_file(Path::new(&args.script), &Ers210Body::default())?
+        }
+        None => {
+            let shipped: Vec<_> = BuiltinScript::ALL.iter().map(|script| script.name()).collect();
+            bail!("`{}` is neither a shipped script ({}) nor a script file", args.script, shipped.join(", "));
+        }
     };
     let settings = match &args.motion_settings {
         Some(path) => MotionSettings::from_toml_file(path)?,
