@@ -23,6 +23,18 @@ fn figure(text: &str, key: &str) -> f64 {
 }
 
 #[test]
+fn a_body_file_changes_the_joint_limits_the_ik_respects() {
+    let directory = tempfile::tempdir().unwrap();
+    let body = directory.path().join("stiff_knees.toml");
+    std::fs::write(&body, "[legs]\nknee = { min = -0.1, max = 0.2 }\n").unwrap();
+    let target = ["ik", "--leg", "lf", "--target", "0.0706,0.075,-0.1116"];
+    stdout(&cmpack(&target));
+    let limited = cmpack(&[&target[..], &["--body", body.to_str().unwrap()]].concat());
+    assert_eq!(limited.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&limited.stderr).contains("limits"));
+}
+
+#[test]
 fn ik_then_fk_returns_the_target_and_unreachable_targets_fail_with_the_reason() {
     let angles = stdout(&cmpack(&["ik", "--leg", "rh", "--target", "-0.06,-0.075,-0.11", "--near", "-0.8,0.2,1.7"]));
     let triple = ["rotator", "shoulder", "knee"].map(|key| figure(&angles, key).to_string()).join(",");

@@ -2,9 +2,10 @@
 
 use anyhow::{Result, bail};
 use clap::Args;
-use cmpack_aibo::{Leg, LegGeometry, LegJoint};
+use cmpack_aibo::{Leg, LegJoint};
 use cmpack_motion::{LegAngles, LegKinematics};
 
+use super::body_argument::BodyArgs;
 use super::leg_arguments::{parse_leg, parse_triple};
 
 /// Arguments of `cmpack fk`.
@@ -16,11 +17,13 @@ pub struct FkArgs {
     /// Joint angles A,S,K (rotator, shoulder, knee), radians.
     #[arg(long, value_parser = parse_triple, allow_hyphen_values = true)]
     angles: [f64; 3],
+    #[command(flatten)]
+    body: BodyArgs,
 }
 
 /// Prints the paw position in the body frame; angles outside the joint limits are an error.
 pub fn run(args: FkArgs) -> Result<()> {
-    let kinematics = LegKinematics::new(args.leg, &LegGeometry::default());
+    let kinematics = LegKinematics::new(args.leg, &args.body.load()?.legs);
     let angles = LegAngles::from_array(args.angles);
     for (joint, limit) in LegJoint::ALL.into_iter().zip(kinematics.limits()) {
         if let Err(error) = limit.check(&format!("{} {}", args.leg.name(), joint.name()), angles.joint(joint)) {

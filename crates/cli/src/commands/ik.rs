@@ -2,10 +2,11 @@
 
 use anyhow::Result;
 use clap::Args;
-use cmpack_aibo::{Leg, LegGeometry};
+use cmpack_aibo::Leg;
 use cmpack_motion::{LegAngles, LegKinematics};
 use nalgebra::Vector3;
 
+use super::body_argument::BodyArgs;
 use super::leg_arguments::{parse_leg, parse_triple};
 
 /// Arguments of `cmpack ik`.
@@ -20,11 +21,13 @@ pub struct IkArgs {
     /// Current angles A,S,K (rotator, shoulder, knee), radians: the nearest solution wins.
     #[arg(long, value_parser = parse_triple, allow_hyphen_values = true, default_value = "0,0,0")]
     near: [f64; 3],
+    #[command(flatten)]
+    body: BodyArgs,
 }
 
 /// Prints the joint angles, or fails with why the target is unreachable.
 pub fn run(args: IkArgs) -> Result<()> {
-    let kinematics = LegKinematics::new(args.leg, &LegGeometry::default());
+    let kinematics = LegKinematics::new(args.leg, &args.body.load()?.legs);
     let angles = kinematics.inverse(Vector3::from(args.target), LegAngles::from_array(args.near))?;
     println!("rotator: {:.6}", angles.rotator);
     println!("shoulder: {:.6}", angles.shoulder);

@@ -1,6 +1,7 @@
 //! The subcommands, one file each.
 
 mod bench;
+mod body_argument;
 mod fk;
 mod ik;
 mod leg_arguments;

@@ -5,7 +5,6 @@ use std::sync::Arc;
 
 use anyhow::{Result, bail};
 use clap::Args;
-use cmpack_aibo::Ers210Body;
 use cmpack_motion::{
     BuiltinScript, MotionRequest, MotionScript, MotionSettings, MotionStateKind, MotionStateMachine, TraceRecorder,
 };
@@ -36,7 +35,7 @@ pub fn run(args: MotionArgs) -> Result<()> {
     let script = match BuiltinScript::from_name(&args.script) {
         Some(builtin) => MotionScript::builtin(builtin),
         None if Path::new(&args.script).is_file() => {
-            MotionScript::from_file(Path::new(&args.script), &Ers210Body::default())?
+            MotionScript::from_file(Path::new(&args.script), &args.setup.body()?)?
         }
         None => {
             let shipped: Vec<_> = BuiltinScript::ALL.iter().map(|script| script.name()).collect();

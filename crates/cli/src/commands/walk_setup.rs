@@ -5,8 +5,10 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use clap::Args;
-use cmpack_aibo::LegGeometry;
+use cmpack_aibo::Ers210Body;
 use cmpack_motion::{BuiltinGait, GaitSet, WalkEngine, WalkParameters, WalkSettings};
+
+use super::body_argument::BodyArgs;
 
 /// The options that choose the gait and the engine's settings.
 #[derive(Debug, Args)]
@@ -21,6 +23,8 @@ pub struct WalkSetupArgs {
     /// Walk-engine settings TOML file (limits, accelerations, blending); unset keys keep their defaults.
     #[arg(long)]
     settings: Option<PathBuf>,
+    #[command(flatten)]
+    body: BodyArgs,
 }
 
 impl WalkSetupArgs {
@@ -35,13 +39,18 @@ impl WalkSetupArgs {
         Ok(GaitSet { normal, large_rotation })
     }
 
+    /// The body numbers.
+    pub fn body(&self) -> Result<Ers210Body> {
+        self.body.load()
+    }
+
     /// The engine, standing at time 0.
     pub fn engine(&self) -> Result<WalkEngine> {
         let settings = match &self.settings {
             Some(path) => WalkSettings::from_toml_file(path)?,
             None => WalkSettings::default(),
         };
-        WalkEngine::new(&LegGeometry::default(), self.gaits()?, settings)
+        WalkEngine::new(&self.body()?.legs, self.gaits()?, settings)
             .context("the parameter set's standing pose is out of reach")
     }
 }
