@@ -9,9 +9,6 @@ use crate::air_path::AirPath;
 use crate::foot_placement::{PlacementInputs, set_down_target};
 use crate::walk_parameters::WalkParameters;
 
-/// Slack when comparing the frame time with the set-down time, seconds.
-const TIME_SLACK: f64 = 1e-9;
-
 /// One frame's worth of what every leg's state machine needs.
 #[derive(Debug, Clone, Copy)]
 pub struct LegStepInputs<'a> {
@@ -65,17 +62,16 @@ impl LegCycle {
                 if phase_crossed(inputs.previous_phase, inputs.phase, leg_parameters.lift_time) {
                     let [ground_x, ground_y] =
                         inputs.placement.velocity.ground_point_velocity([self.paw_in_walk.x, self.paw_in_walk.y]);
-                    self.air_path = Some(AirPath {
-                        start: self.paw_in_walk,
-                        start_velocity: Vector3::from(leg_parameters.lift_velocity)
-                            + Vector3::new(ground_x, ground_y, 0.0),
-                        lift_off_time: inputs.time,
-                        duration: inputs.parameters.air_fraction(self.leg) * inputs.parameters.period,
-                        apex_height: inputs.parameters.z_lift_bound(self.leg),
-                    });
+                    self.air_path = Some(AirPath::lift_off(
+                        self.paw_in_walk,
+                        Vector3::from(leg_parameters.lift_velocity) + Vector3::new(ground_x, ground_y, 0.0),
+                        inputs.time,
+                        inputs.parameters.air_fraction(self.leg) * inputs.parameters.period,
+                        inputs.parameters.z_lift_bound(self.leg),
+                    ));
                 }
             }
-            Some(path) => {
+            Some(ref mut path) => {
                 let stance_duration = (1.0 - inputs.parameters.air_fraction(self.leg)) * inputs.parameters.period;
                 let target = set_down_target(
                     leg_parameters,
@@ -83,11 +79,9 @@ impl LegCycle {
                     path.set_down_time() - inputs.time,
                     stance_duration,
                 );
-                if inputs.time >= path.set_down_time() - TIME_SLACK {
-                    self.paw_in_walk = target.position;
+                self.paw_in_walk = path.advance(inputs.time, target, inputs.placement.settings.target_freeze_time);
+                if path.is_down() {
                     self.air_path = None;
-                } else {
-                    self.paw_in_walk = path.position(inputs.time, target.position, target.velocity);
                 }
             }
         }

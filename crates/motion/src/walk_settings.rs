@@ -27,6 +27,8 @@ pub struct WalkSettings {
     pub turn_acceleration: f64,
     /// Fraction of its stance at which a paw passes its neutral point (0.5 = mid-stance).
     pub neutral_stance_fraction: f64,
+    /// In the last this many seconds before set-down a paw keeps its target, seconds.
+    pub target_freeze_time: f64,
     /// Integration steps when predicting the body's motion for foot placement.
     pub prediction_steps: u32,
     /// How long a switch between parameter sets takes, seconds.
@@ -46,6 +48,7 @@ impl Default for WalkSettings {
             sideways_acceleration: 0.5,
             turn_acceleration: 6.0,
             neutral_stance_fraction: 0.5,
+            target_freeze_time: 0.024,
             prediction_steps: 4,
             parameter_blend_time: 0.5,
             large_rotation_turn_rate: 1.2,
@@ -74,6 +77,9 @@ impl WalkSettings {
         ];
         if let Some((field, _)) = positive.iter().find(|(_, value)| !(value.is_finite() && *value > 0.0)) {
             return Err(InvalidField::new(*field, "must be a positive number"));
+        }
+        if !(self.target_freeze_time.is_finite() && self.target_freeze_time >= 0.0) {
+            return Err(InvalidField::new("target_freeze_time", "must be a number of seconds, zero or more"));
         }
         if !(0.0..=1.0).contains(&self.neutral_stance_fraction) {
             return Err(InvalidField::new("neutral_stance_fraction", "must be a fraction in [0, 1]"));
