@@ -88,20 +88,23 @@ where
     if labelled {
         timing.caption("paws in the air over two walk cycles", ("sans-serif", 18));
     }
-    let mut timing = timing.build_cartesian_2d(0.0..2.0, 0.0..4.0).map_err(failed)?;
+    let mut timing = timing.build_cartesian_2d(0.0..2.0, -0.5..3.5).map_err(failed)?;
     let row_of = |index: usize| 3.0 - index as f64;
     let mut timing_mesh = timing.configure_mesh();
     timing_mesh.disable_y_mesh();
     if labelled {
-        timing_mesh.x_desc("cycle").y_labels(4).y_label_formatter(&|value: &f64| {
-            let index = 3 - (value.floor() as usize).min(3);
-            Leg::ALL[index].name().to_owned()
+        timing_mesh.x_desc("cycle").y_labels(5).y_label_formatter(&|value: &f64| {
+            let row = value.round();
+            if (value - row).abs() > 1e-6 || !(0.0..=3.0).contains(&row) {
+                return String::new();
+            }
+            Leg::ALL[3 - row as usize].name().to_owned()
         });
     } else {
         timing_mesh.x_labels(0).y_labels(0);
     }
     timing_mesh.draw().map_err(failed)?;
-    timing.draw_series(std::iter::once(Rectangle::new([(0.0, 0.0), (2.0, 4.0)], BLACK))).map_err(failed)?;
+    timing.draw_series(std::iter::once(Rectangle::new([(0.0, -0.5), (2.0, 3.5)], BLACK))).map_err(failed)?;
     for (index, leg) in Leg::ALL.into_iter().enumerate() {
         let parameters = figure.parameters.leg(leg);
         let air = figure.parameters.air_fraction(leg);
@@ -109,7 +112,7 @@ where
             let start = f64::from(cycle) + parameters.lift_time;
             let row = row_of(index);
             Rectangle::new(
-                [(start.max(0.0), row + 0.2), ((start + air).clamp(0.0, 2.0), row + 0.8)],
+                [(start.max(0.0), row - 0.3), ((start + air).clamp(0.0, 2.0), row + 0.3)],
                 LEG_COLOURS[index].filled(),
             )
         });
