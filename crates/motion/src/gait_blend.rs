@@ -38,11 +38,6 @@ impl GaitBlend {
         Self { from: parameters, to: parameters, started: f64::NEG_INFINITY, duration }
     }
 
-    /// The set being blended towards.
-    pub fn target(&self) -> &WalkParameters {
-        &self.to
-    }
-
     /// The parameters in force at simulation time `time`.
     pub fn current(&self, time: f64) -> WalkParameters {
         let fraction = (time - self.started) / self.duration;

@@ -2,10 +2,10 @@
 //! `paw_in_body = shoulder + R_y(a) * R_x(s') * (u + R_y(k) * l)` with `s' = s` on the left and
 //! `s' = -s` on the right (whose vectors are mirrored in y).
 //!
-//! The inverse follows the CMPack'02 report: the knee from `|p - shoulder|^2 = |u + R_y(k) l|^2`,
-//! then the shoulder from the y component, then the rotator, each step a root of
-//! `a sin x + b cos x = d`; roots outside the joint limits are pruned and the solution nearest the
-//! current angles wins.
+//! The inverse follows the CMPack'02 report: the knee from `|p - shoulder|^2 = |u + R_y(k) l|^2`
+//! and the shoulder from the y component, each the two roots of `a sin x + b cos x = d`, then the
+//! rotator, the one root that matches both the x and the z component; roots outside the joint
+//! limits are pruned and the solution nearest the current angles wins.
 
 use cmpack_aibo::{JointLimit, Leg, LegGeometry};
 use nalgebra::Vector3;
@@ -60,11 +60,6 @@ impl LegKinematics {
     /// Which leg this models.
     pub fn leg(&self) -> Leg {
         self.leg
-    }
-
-    /// The shoulder joint's position in the body frame, metres.
-    pub fn shoulder_in_body(&self) -> Vector3<f64> {
-        self.shoulder
     }
 
     /// The rotator, shoulder and knee limits.

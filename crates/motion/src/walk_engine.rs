@@ -95,16 +95,6 @@ impl WalkEngine {
         self.velocity
     }
 
-    /// Simulation time, seconds.
-    pub fn time(&self) -> f64 {
-        self.time
-    }
-
-    /// The walk phase in [0, 1).
-    pub fn phase(&self) -> f64 {
-        self.phase
-    }
-
     /// The settings in force.
     pub fn settings(&self) -> &WalkSettings {
         &self.settings

@@ -56,5 +56,7 @@ pub fn run(args: WalkArgs) -> Result<()> {
         recorder.record(&frame);
     }
     println!("unreachable_leg_frames: {unreachable}");
+    let reached = engine.velocity();
+    println!("final_velocity: {:.4},{:.4},{:.4}", reached.forward, reached.sideways, reached.turn);
     report(&recorder, RunKind::Walk { requested, tolerance: VELOCITY_TOLERANCE }, args.trace.as_deref())
 }
