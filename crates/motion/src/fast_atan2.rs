@@ -7,6 +7,12 @@ use std::f64::consts::{FRAC_PI_2, PI};
 /// Table steps per unit of the reduced argument in [0, 1].
 const STEPS: f64 = 16.0;
 
+/// `2^52`: added to a number in [0, 2^51), it rounds it to an integer in the low mantissa bits.
+const ROUNDING_BIAS: f64 = 4_503_599_627_370_496.0;
+
+/// The low mantissa bits that hold indices up to 16.
+const INDEX_MASK: u64 = 0x1f;
+
 /// For `c = i / 16`, the Taylor coefficients `atan^(k)(c) / k!` for `k = 0..8`; with
 /// `|r - c| <= 1/32` the first omitted term is below 1e-13.
 const ATAN_TAYLOR: [[f64; 8]; 17] = [
@@ -183,8 +189,11 @@ pub fn fast_atan2(y: f64, x: f64) -> f64 {
         return y.atan2(x);
     }
     let ratio = abs_x.min(abs_y) / larger;
-    let index = ((ratio * STEPS + 0.5) as usize).min(ATAN_TAYLOR.len() - 1);
-    let offset = ratio - index as f64 / STEPS;
+    // Adding 2^52 rounds ratio * 16 (in [0, 16]) to an integer held in the low mantissa bits,
+    // which gives the table index and its centre without float-integer conversions.
+    let rounded = ratio * STEPS + ROUNDING_BIAS;
+    let index = ((rounded.to_bits() & INDEX_MASK) as usize).min(ATAN_TAYLOR.len() - 1);
+    let offset = ratio - (rounded - ROUNDING_BIAS) / STEPS;
     let [a0, a1, a2, a3, a4, a5, a6, a7] = ATAN_TAYLOR[index];
     // Estrin's scheme: pairs, then pairs of pairs, for a short dependency chain.
     let offset2 = offset * offset;
