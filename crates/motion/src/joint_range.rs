@@ -13,7 +13,8 @@ pub struct JointRange {
     limit: JointLimit,
     centre_cos: f64,
     centre_sin: f64,
-    half_width_cos: f64,
+    /// `cos(half width)` less the slack: the least `cos(angle - centre)` inside the range.
+    least_centre_cos: f64,
 }
 
 impl JointRange {
@@ -21,7 +22,12 @@ impl JointRange {
     pub fn new(limit: JointLimit) -> Self {
         let centre = (limit.min + limit.max) / 2.0;
         let half_width = ((limit.max - limit.min) / 2.0).clamp(0.0, std::f64::consts::PI);
-        Self { limit, centre_cos: centre.cos(), centre_sin: centre.sin(), half_width_cos: half_width.cos() }
+        Self {
+            limit,
+            centre_cos: centre.cos(),
+            centre_sin: centre.sin(),
+            least_centre_cos: half_width.cos() - LIMIT_SLACK,
+        }
     }
 
     /// The limit itself.
@@ -33,14 +39,14 @@ impl JointRange {
     /// `cos(angle - centre) >= cos(half width)`.
     #[inline]
     pub fn contains_unit(&self, angle: crate::trig_equation::UnitAngle) -> bool {
-        angle.cos * self.centre_cos + angle.sin * self.centre_sin >= self.half_width_cos - LIMIT_SLACK
+        angle.cos * self.centre_cos + angle.sin * self.centre_sin >= self.least_centre_cos
     }
 
     /// The same test for an angle given as `(scale cos, scale sin)` with `scale > 0`, or any
     /// angle when `scale` is zero (the direction is then undetermined and every angle fits).
     #[inline]
     pub fn contains_scaled(&self, scaled_cos: f64, scaled_sin: f64, scale: f64) -> bool {
-        scaled_cos * self.centre_cos + scaled_sin * self.centre_sin >= (self.half_width_cos - LIMIT_SLACK) * scale
+        scaled_cos * self.centre_cos + scaled_sin * self.centre_sin >= self.least_centre_cos * scale
     }
 
     /// `angle` moved into the range; only for angles that passed a `contains` test, so that

@@ -92,11 +92,18 @@ impl LegKinematics {
     /// Inverse kinematics: the joint angles within limits that put the paw at `paw_in_body`,
     /// the solution nearest `near` when there are several.
     pub fn inverse(&self, paw_in_body: Vector3<f64>, near: LegAngles) -> Result<LegAngles, IkError> {
-        let mut best: Option<(f64, LegAngles)> = None;
-        self.for_each_solution(paw_in_body, |angles| {
-            let distance = angles.squared_distance(near);
-            if best.is_none_or(|(best_distance, _)| distance < best_distance) {
-                best = Some((distance, angles));
+        // The distance to `near` is only needed once a second solution turns up.
+        let mut best: Option<(Option<f64>, LegAngles)> = None;
+        self.for_each_solution(paw_in_body, |angles| match best {
+            None => best = Some((None, angles)),
+            Some((known_distance, best_angles)) => {
+                let best_distance = known_distance.unwrap_or_else(|| best_angles.squared_distance(near));
+                let distance = angles.squared_distance(near);
+                best = Some(if distance < best_distance {
+                    (Some(distance), angles)
+                } else {
+                    (Some(best_distance), best_angles)
+                });
             }
         });
         best.map(|(_, angles)| angles).ok_or_else(|| self.unreachable(paw_in_body))
