@@ -75,3 +75,53 @@ fn time_to_velocity(rows: &[TraceRow], requested: BodyVelocity, window: usize, t
     }
     reached
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use cmpack_geometry::Pose2;
+    use nalgebra::Vector3;
+
+    use crate::leg_angles::LegAngles;
+
+    /// Rows of a body moving forward at 0.1 m/s from 0.1 s on, whose first paw slides 3 mm
+    /// while down and whose second paw dips 1 mm under the ground.
+    fn rows() -> Vec<TraceRow> {
+        (0..50)
+            .map(|frame| {
+                let time = 0.008 * f64::from(frame);
+                let moving = (time - 0.1).max(0.0);
+                let mut paws = [Vector3::new(0.1, 0.07, 0.0); 4];
+                paws[0].x += 0.003 * f64::from(frame.min(10)) / 10.0;
+                paws[1].z = if frame == 20 { -0.001 } else { 0.0 };
+                let mut angles = [LegAngles::default(); 4];
+                angles[2].knee = if frame >= 30 { 0.05 } else { 0.0 };
+                TraceRow {
+                    time,
+                    leg_angles: angles,
+                    paws_in_ground: paws,
+                    legs_in_air: [false; 4],
+                    body_to_ground: Pose2::new(0.1 * moving, 0.0, 0.0),
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_figures_catch_slip_a_paw_underground_a_joint_jump_and_the_time_to_speed() {
+        let summary = TraceSummary::of(&rows(), BodyVelocity::new(0.1, 0.0, 0.0), 1, 1e-6);
+        assert!((summary.max_stance_slip - 0.003).abs() < 1e-12, "{summary:?}");
+        assert!((summary.min_paw_height + 0.001).abs() < 1e-12, "{summary:?}");
+        assert!((summary.max_joint_change_per_frame - 0.05).abs() < 1e-12, "{summary:?}");
+        let reached = summary.time_to_velocity.unwrap();
+        assert!((reached - 0.112).abs() < 1e-9, "{summary:?}");
+    }
+
+    #[test]
+    fn a_lift_off_starts_a_new_stance() {
+        let mut rows = rows();
+        rows[5].legs_in_air[0] = true;
+        let summary = TraceSummary::of(&rows, BodyVelocity::ZERO, 1, 1e-6);
+        assert!((summary.max_stance_slip - 0.0012).abs() < 1e-12, "{summary:?}");
+    }
+}
