@@ -4,6 +4,8 @@
 
 mod common;
 
+use std::f64::consts::PI;
+
 use cmpack_field::Field;
 use cmpack_geometry::Pose2;
 use cmpack_sim::render::{CameraEffects, Palette, RenderedView, RobotPlacement, Team, rendered_colour_classes};
@@ -16,14 +18,14 @@ use rand_pcg::Pcg64Mcg;
 /// around and somewhat down, usually a ball and a few robots.
 fn random_view(rng: &mut Pcg64Mcg, seed: u64) -> RenderedView {
     let field = Field::default();
-    let mut on_carpet = |rng: &mut Pcg64Mcg| loop {
+    let on_carpet = |rng: &mut Pcg64Mcg| loop {
         let (x, y) = (rng.random_range(-2.1..2.1), rng.random_range(-1.35..1.35));
         if field.contains(x, y) {
             return Point2::new(x, y);
         }
     };
     let viewer = on_carpet(rng);
-    let pose = Pose2::new(viewer.x, viewer.y, rng.random_range(-3.14..3.14));
+    let pose = Pose2::new(viewer.x, viewer.y, rng.random_range(-PI..PI));
     let head = [rng.random_range(-0.6..0.15), rng.random_range(-1.2..1.2), 0.0];
     let ball = rng.random_bool(0.7).then(|| on_carpet(rng));
     let robots = (0..rng.random_range(0..4))
@@ -31,7 +33,7 @@ fn random_view(rng: &mut Pcg64Mcg, seed: u64) -> RenderedView {
             team: if index % 2 == 0 { Team::Red } else { Team::Blue },
             robot_to_field: {
                 let at = on_carpet(rng);
-                Pose2::new(at.x, at.y, rng.random_range(-3.14..3.14))
+                Pose2::new(at.x, at.y, rng.random_range(-PI..PI))
             },
         })
         .collect();

@@ -1,11 +1,22 @@
 //! The subcommands, one file each.
 
 mod bench;
+mod bench_ik;
 mod bench_vision;
+mod body_argument;
+mod fk;
+mod ik;
 mod learn;
+mod leg_arguments;
+mod motion;
+mod plot;
+mod plot_gait;
 mod render;
 mod segment;
+mod trace_output;
 mod vision_input;
+mod walk;
+mod walk_setup;
 
 use anyhow::Result;
 use clap::Subcommand;
@@ -17,11 +28,22 @@ pub enum Command {
     Segment(segment::SegmentArgs),
     /// Learns a threshold table from labelled images.
     Learn(learn::LearnArgs),
-    /// Times parts of the system in process.
+    /// Renders a robot's camera view of the field, with labels and truth.
+    Render(render::RenderArgs),
+    /// Leg inverse kinematics: the joint angles that put a paw at a target (body frame, metres, radians).
+    Ik(ik::IkArgs),
+    /// Leg forward kinematics: where a paw is for given joint angles (body frame, metres, radians).
+    Fk(fk::FkArgs),
+    /// Runs the walk engine at a requested velocity and reports (or traces) what the legs do.
+    Walk(walk::WalkArgs),
+    /// Plays a motion script (kick, get-up) through the motion state machine.
+    Motion(motion::MotionArgs),
+    /// Draws a figure.
+    #[command(subcommand)]
+    Plot(plot::PlotKind),
+    /// Measures a speed budget in process.
     #[command(subcommand)]
     Bench(bench::BenchTarget),
-    /// Render a robot's camera view of the field, with labels and truth.
-    Render(render::RenderArgs),
 }
 
 impl Command {
@@ -30,8 +52,13 @@ impl Command {
         match self {
             Command::Segment(args) => args.run(),
             Command::Learn(args) => args.run(),
+            Command::Render(args) => args.run(),
+            Command::Ik(args) => ik::run(args),
+            Command::Fk(args) => fk::run(args),
+            Command::Walk(args) => walk::run(args),
+            Command::Motion(args) => motion::run(args),
+            Command::Plot(kind) => kind.run(),
             Command::Bench(target) => target.run(),
-            Command::Render(arguments) => arguments.run(),
         }
     }
 }
