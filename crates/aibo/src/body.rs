@@ -1,10 +1,10 @@
 //! The ERS-210 body numbers, with the design's defaults and a TOML loader.
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
+use cmpack_config::{TomlFileError, read_toml_file};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
-use thiserror::Error;
 
 use crate::{JointLimit, Leg};
 
@@ -127,34 +127,10 @@ pub struct Ers210Body {
     pub head: HeadGeometry,
 }
 
-/// A body file that could not be read or did not parse.
-#[derive(Debug, Error)]
-pub enum BodyFileError {
-    /// The file could not be read.
-    #[error("{path}: cannot read: {source}")]
-    Read {
-        /// The file.
-        path: PathBuf,
-        /// Why.
-        source: std::io::Error,
-    },
-    /// The file is not a valid body description (the message names line and column).
-    #[error("{path}: {message}")]
-    Parse {
-        /// The file.
-        path: PathBuf,
-        /// The parser's message, with line, column and the key at fault.
-        message: String,
-    },
-}
-
 impl Ers210Body {
     /// Reads a TOML body file; keys it does not set keep their defaults, unknown keys are an error.
-    pub fn from_toml_file(path: &Path) -> Result<Self, BodyFileError> {
-        let text =
-            std::fs::read_to_string(path).map_err(|source| BodyFileError::Read { path: path.to_owned(), source })?;
-        toml::from_str(&text)
-            .map_err(|error| BodyFileError::Parse { path: path.to_owned(), message: error.to_string() })
+    pub fn from_toml_file(path: &Path) -> Result<Self, TomlFileError> {
+        read_toml_file(path)
     }
 }
 
@@ -172,10 +148,12 @@ mod tests {
 
     #[test]
     fn a_partial_file_keeps_other_defaults_and_unknown_keys_fail() {
-        let body: Ers210Body = toml::from_str("[head]\nimage_width = 208\n").unwrap();
+        let body: Ers210Body = cmpack_config::parse_toml("[head]\nimage_width = 208\n", Path::new("b.toml")).unwrap();
         assert_eq!(body.head.image_width, 208);
         assert_eq!(body.head.image_height, 144);
-        let error = toml::from_str::<Ers210Body>("[head]\nwidth = 208\n").unwrap_err().to_string();
+        let error = cmpack_config::parse_toml::<Ers210Body>("[head]\nwidth = 208\n", Path::new("b.toml"))
+            .unwrap_err()
+            .to_string();
         assert!(error.contains("width") && error.contains("line 2"), "{error}");
     }
 }

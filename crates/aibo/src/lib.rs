@@ -10,7 +10,7 @@ mod joint_limits;
 mod leg;
 mod ray;
 
-pub use body::{BodyFileError, Ers210Body, HeadGeometry, LegGeometry, LegVectors};
+pub use body::{Ers210Body, HeadGeometry, LegGeometry, LegVectors};
 pub use camera_chain::{CameraModel, camera_to_robot};
 pub use head_pose::{BodyPosture, DEFAULT_STANCE_BODY_ANGLE, DEFAULT_STANCE_BODY_HEIGHT, HeadAngles, PostureError};
 pub use horizon::HorizonLine;
