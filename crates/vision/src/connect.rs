@@ -4,19 +4,23 @@
 //! its region's root.
 //!
 //! Real frames change colour every few pixels, and a mispredicted branch costs about as much as a
-//! segment's work, so the common path avoids branches on pixel data where it can: every segment is
+//! segment's work, so the common path avoids branches on pixel data: the segment starts and the
+//! pixels that match the pixel above are bit masks made for a whole row at once, every segment is
 //! written and only the count of stored runs decides whether it stays, and the first run above is
 //! taken by a mask rather than a branch.
 
+use crate::row_masks::{RowMasks, bits_in_one_word, for_each_stretch_start};
 use crate::{NO_RUN, Run};
 
 /// Map entries written at once for a segment; longer segments fill the rest separately.
 const FILL_SPAN: usize = 8;
 
-/// Scratch space reused from frame to frame: per-pixel maps of the row above and the current row
-/// (for each column, the index of the first stored run of that row ending after it).
+/// Scratch space reused from frame to frame: the current row's masks, and per-pixel maps of the row
+/// above and the current row (for each column, the index of the first stored run of that row ending
+/// after it).
 #[derive(Debug, Clone, Default)]
 pub struct RowRunMaps {
+    masks: RowMasks,
     above: Vec<u32>,
     current: Vec<u32>,
 }
@@ -44,21 +48,23 @@ pub fn encode_and_connect(
         if runs.len() < count + width {
             runs.resize((count + width).max(2 * runs.len()), Run::default());
         }
-        let mut start = 0;
-        while start < width {
-            let color = row[start];
-            let end = run_end(row, start, color);
-            let index = count as u32;
-            fill_map(&mut maps.current, start, end, index);
-            runs[count] =
-                Run { x: start as u16, y: y as u16, width: (end - start) as u16, color, parent: index, next: NO_RUN };
-            if y > 0 && color != 0 {
-                let row_above = &color_map[(y - 1) * width..];
-                join_with_row_above(runs, count, row_above, &maps.above);
+        let row_above = y.checked_sub(1).map(|above| &color_map[above * width..(above + 1) * width]);
+        maps.masks.compute(row, row_above);
+        let masks = &maps.masks;
+        let mut encoder = RowEncoder { row, y, masks, map_above: &maps.above, map: &mut maps.current };
+        let mut segment_start = 0;
+        for (word_index, &starts_word) in masks.starts.iter().enumerate() {
+            // Pixel 0's start is the first segment's, already under way.
+            let mut starts = if word_index == 0 { starts_word & !1 } else { starts_word };
+            while starts != 0 {
+                let next_start = word_index * 64 + starts.trailing_zeros() as usize;
+                starts &= starts - 1;
+                count += encoder.encode(runs, segment_start, next_start, count);
+                segment_start = next_start;
             }
-            count += usize::from(color != 0 || end == width);
-            start = end;
         }
+        encoder.encode(runs, segment_start, width, count);
+        count += 1;
         std::mem::swap(&mut maps.above, &mut maps.current);
     }
     for index in 0..count {
@@ -68,22 +74,68 @@ pub fn encode_and_connect(
     count
 }
 
-/// One past the last pixel of the run of `color` starting at `start`; compares eight pixels at a time.
-#[inline(always)]
-fn run_end(row: &[u8], start: usize, color: u8) -> usize {
-    let repeated = u64::from_ne_bytes([color; 8]);
-    let mut x = start + 1;
-    while let Some(chunk) = row.get(x..x + 8) {
-        let differing = u64::from_le_bytes(chunk.try_into().expect("eight bytes")) ^ repeated;
-        if differing != 0 {
-            return x + (differing.trailing_zeros() / 8) as usize;
+/// One row being encoded.
+struct RowEncoder<'a> {
+    row: &'a [u8],
+    y: usize,
+    masks: &'a RowMasks,
+    /// The run of each pixel of the row above.
+    map_above: &'a [u32],
+    /// The run of each pixel of this row, being filled.
+    map: &'a mut [u32],
+}
+
+impl RowEncoder<'_> {
+    /// Writes the segment `[start, end)` as run `index`, joined to the row above, and returns 1 when it
+    /// is kept (it is not background), else 0 (the next segment overwrites it; the row's last segment
+    /// is kept by the caller).
+    #[inline(always)]
+    fn encode(&mut self, runs: &mut [Run], start: usize, end: usize, index: usize) -> usize {
+        let color = self.row[start];
+        let own = index as u32;
+        fill_map(self.map, start, end, own);
+        let parent = if self.y > 0 { self.parent_from_row_above(runs, start, end, own) } else { own };
+        // Written whole, once: reading back a run just written field by field would stall.
+        runs[index] =
+            Run { x: start as u16, y: self.y as u16, width: (end - start) as u16, color, parent, next: NO_RUN };
+        usize::from(color != 0)
+    }
+
+    /// Joins the segment `[start, end)` (to be run `own`) with the runs of the row above that overlap it
+    /// and have its colour, and returns its parent (`own` when there are none). Each stretch of
+    /// pixels matching the pixel above is one run above, found through the map at its first pixel.
+    #[inline(always)]
+    fn parent_from_row_above(&self, runs: &mut [Run], start: usize, end: usize, own: u32) -> u32 {
+        let Some(matching) = bits_in_one_word(&self.masks.same_as_above, start, end - start) else {
+            return self.join_stretches(runs, start, end, own, own);
+        };
+        // The first stretch, taken by a mask: `if matching != 0 { its run's parent } else { own }`.
+        // With no match, `trailing_zeros` is 64 and the masked offset 0: a valid pixel, then ignored.
+        let first = start + (matching.trailing_zeros() as usize & 63);
+        let first_parent = runs[(self.map_above[first] as usize).min(own as usize)].parent;
+        let take = 0u32.wrapping_sub(u32::from(matching != 0));
+        let parent = own ^ ((own ^ first_parent) & take);
+        let stretch_starts = matching & !(matching << 1);
+        if stretch_starts & stretch_starts.wrapping_sub(1) == 0 {
+            return parent;
         }
-        x += 8;
+        self.join_stretches(runs, start, end, own, parent)
     }
-    while x < row.len() && row[x] == color {
-        x += 1;
+
+    /// The general case: every stretch in `[start, end)`, joined one by one into `parent`.
+    fn join_stretches(&self, runs: &mut [Run], start: usize, end: usize, own: u32, mut parent: u32) -> u32 {
+        for_each_stretch_start(&self.masks.same_as_above, start, end, |x| {
+            let above = self.map_above[x] as usize;
+            let above_parent = runs[above].parent;
+            if parent == own {
+                parent = above_parent;
+            } else if parent != above_parent {
+                parent = union(runs, parent, above_parent);
+                runs[above].parent = parent;
+            }
+        });
+        parent
     }
-    x
 }
 
 /// Maps every pixel of the segment `[start, end)`, stored or not, to `index`: the next stored run.
@@ -92,76 +144,6 @@ fn fill_map(map: &mut [u32], start: usize, end: usize, index: u32) {
     map[start..start + FILL_SPAN].copy_from_slice(&[index; FILL_SPAN]);
     if end - start > FILL_SPAN {
         map[start + FILL_SPAN..end].fill(index);
-    }
-}
-
-/// Joins run `index` with the runs of the row above that overlap it and have its colour.
-///
-/// Each same-colour stretch of pixels above the run is one run above, found through `map_above`
-/// at the stretch's first overlapping pixel. Stretches are found eight pixels at a time by comparing
-/// bytes of `row_above` (the colour map from the row above on). The first stretch is taken without a
-/// data-dependent branch; further stretches (a run bridging two runs above) are unions.
-#[inline(always)]
-fn join_with_row_above(runs: &mut [Run], index: usize, row_above: &[u8], map_above: &[u32]) {
-    let run = runs[index];
-    let own = index as u32;
-    let (start, width) = (run.x as usize, run.width as usize);
-    let mut stretch_starts = same_colour_stretch_starts(row_above, start, width.min(8), run.color, false);
-    let first = start + (stretch_starts.trailing_zeros() / 8) as usize;
-    let first_above_parent = runs[(map_above[first] as usize).min(index)].parent;
-    // `parent = if stretch_starts != 0 { first_above_parent } else { own }`, without a branch.
-    let take_mask = 0u32.wrapping_sub(u32::from(stretch_starts != 0));
-    let mut parent = own ^ ((own ^ first_above_parent) & take_mask);
-    stretch_starts &= stretch_starts.wrapping_sub(1);
-    let mut offset = 0;
-    loop {
-        while stretch_starts != 0 {
-            let above = map_above[start + offset + (stretch_starts.trailing_zeros() / 8) as usize] as usize;
-            let above_parent = runs[above].parent;
-            if parent == own {
-                parent = above_parent;
-            } else if parent != above_parent {
-                parent = union(runs, parent, above_parent);
-                runs[above].parent = parent;
-            }
-            stretch_starts &= stretch_starts - 1;
-        }
-        offset += 8;
-        if offset >= width {
-            break;
-        }
-        let previous_matches = row_above[start + offset - 1] == run.color;
-        stretch_starts =
-            same_colour_stretch_starts(row_above, start + offset, (width - offset).min(8), run.color, previous_matches);
-    }
-    runs[index].parent = parent;
-}
-
-/// Marks (with 0x80 in the byte) each pixel among the `count <= 8` from `start` of `row` that has
-/// `color` while its left neighbour does not (`left_matches` tells for the first one).
-#[inline(always)]
-fn same_colour_stretch_starts(row: &[u8], start: usize, count: usize, color: u8, left_matches: bool) -> u64 {
-    const HIGH_BITS: u64 = 0x8080_8080_8080_8080;
-    const LOW_SEVEN: u64 = 0x7f7f_7f7f_7f7f_7f7f;
-    let word = load_eight(row, start) ^ u64::from_ne_bytes([color; 8]);
-    // A byte's high bit is set exactly when the byte is non-zero.
-    let nonzero = (((word & LOW_SEVEN) + LOW_SEVEN) | word) & HIGH_BITS;
-    let in_range = HIGH_BITS >> (8 * (8 - count));
-    let matches = !nonzero & in_range;
-    matches & !((matches << 8) | if left_matches { 0x80 } else { 0 })
-}
-
-/// Eight bytes of `bytes` from `start`, little-endian, zero past the end.
-#[inline(always)]
-fn load_eight(bytes: &[u8], start: usize) -> u64 {
-    match bytes.get(start..start + 8) {
-        Some(chunk) => u64::from_le_bytes(chunk.try_into().expect("eight bytes")),
-        None => {
-            let mut padded = [0u8; 8];
-            let available = &bytes[start.min(bytes.len())..];
-            padded[..available.len().min(8)].copy_from_slice(&available[..available.len().min(8)]);
-            u64::from_le_bytes(padded)
-        }
     }
 }
 

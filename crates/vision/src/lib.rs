@@ -14,6 +14,7 @@ mod image_file;
 mod learning;
 mod merge;
 mod region;
+mod row_masks;
 mod runs;
 mod segmenter;
 mod threshold_table;
