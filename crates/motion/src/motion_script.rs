@@ -5,11 +5,11 @@
 use std::path::{Path, PathBuf};
 
 use cmpack_aibo::{Ers210Body, JointLimit, Leg, LegJoint};
+use cmpack_config::TomlFileError;
 
 use crate::hermite::smooth_step;
 use crate::leg_angles::{BodyLegAngles, LegAngles};
 use crate::motion_frame::HeadAngles;
-use crate::parameter_file::ParameterFileError;
 
 /// Numbers on a keyframe line: the time, 12 leg joints, 3 head joints.
 const NUMBERS_PER_LINE: usize = 16;
@@ -98,15 +98,15 @@ impl MotionScript {
     }
 
     /// Reads a script file; its name is the file's stem.
-    pub fn from_file(path: &Path, body: &Ers210Body) -> Result<MotionScript, ParameterFileError> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|source| ParameterFileError::Read { path: path.to_owned(), source })?;
+    pub fn from_file(path: &Path, body: &Ers210Body) -> Result<MotionScript, TomlFileError> {
+        let text =
+            std::fs::read_to_string(path).map_err(|source| TomlFileError::Read { path: path.to_owned(), source })?;
         MotionScript::parse(&text, path, body)
     }
 
     /// Parses script `text` read from `path` (named in errors, with the line and the column at fault).
-    pub fn parse(text: &str, path: &Path, body: &Ers210Body) -> Result<MotionScript, ParameterFileError> {
-        let invalid = |line: usize, field: &str, message: String| ParameterFileError::Invalid {
+    pub fn parse(text: &str, path: &Path, body: &Ers210Body) -> Result<MotionScript, TomlFileError> {
+        let invalid = |line: usize, field: &str, message: String| TomlFileError::Invalid {
             path: PathBuf::from(path),
             line: Some(line),
             field: field.to_owned(),

@@ -2,9 +2,8 @@
 
 use std::path::Path;
 
+use cmpack_config::{InvalidField, TomlFileError, read_validated_toml_file};
 use serde::{Deserialize, Serialize};
-
-use crate::parameter_file::{InvalidField, ParameterFileError, read_toml_file};
 
 /// How the state machine moves between poses; a TOML file may set any subset.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -27,8 +26,8 @@ impl Default for MotionSettings {
 
 impl MotionSettings {
     /// Reads settings from a TOML file; missing keys keep their defaults, unknown keys are errors.
-    pub fn from_toml_file(path: &Path) -> Result<MotionSettings, ParameterFileError> {
-        read_toml_file(path, MotionSettings::validate)
+    pub fn from_toml_file(path: &Path) -> Result<MotionSettings, TomlFileError> {
+        read_validated_toml_file(path, MotionSettings::validate)
     }
 
     /// Checks that every number is usable; the error names the field.

@@ -5,9 +5,8 @@
 use std::path::Path;
 
 use cmpack_aibo::Leg;
+use cmpack_config::{InvalidField, TomlFileError, parse_validated_toml, read_validated_toml_file};
 use serde::{Deserialize, Serialize};
-
-use crate::parameter_file::{InvalidField, ParameterFileError, parse_toml, read_toml_file};
 
 /// One leg's 11 walk parameters. Positions are in the walk frame (origin on the ground under the
 /// body centre, x forward, y left, z up); velocities are relative to the ground, in that frame's axes.
@@ -101,15 +100,15 @@ impl WalkParameters {
     /// A shipped parameter set (its file is checked by this crate's tests).
     pub fn builtin(gait: BuiltinGait) -> WalkParameters {
         let path = format!("params/{}.toml", gait.name());
-        match parse_toml(gait.file_text(), Path::new(&path), WalkParameters::validate) {
+        match parse_validated_toml(gait.file_text(), Path::new(&path), WalkParameters::validate) {
             Ok(parameters) => parameters,
             Err(error) => unreachable!("the shipped parameter file is tested to load: {error}"),
         }
     }
 
     /// Reads a complete parameter set from a TOML file (all 51 numbers; unknown keys are errors).
-    pub fn from_toml_file(path: &Path) -> Result<WalkParameters, ParameterFileError> {
-        read_toml_file(path, WalkParameters::validate)
+    pub fn from_toml_file(path: &Path) -> Result<WalkParameters, TomlFileError> {
+        read_validated_toml_file(path, WalkParameters::validate)
     }
 
     /// One leg's parameters.
@@ -242,7 +241,8 @@ mod tests {
     #[test]
     fn a_bad_value_is_reported_at_its_line() {
         let text = include_str!("../params/trot.toml").replace("lift_time = 0.5", "lift_time = 1.5");
-        let error = parse_toml(&text, Path::new("bad.toml"), WalkParameters::validate).unwrap_err().to_string();
+        let error =
+            parse_validated_toml(&text, Path::new("bad.toml"), WalkParameters::validate).unwrap_err().to_string();
         let line = text.lines().position(|line| line.contains("lift_time = 1.5")).unwrap() + 1;
         assert!(error.starts_with(&format!("bad.toml:{line}: ")) && error.contains("lift_time"), "{error}");
     }
@@ -250,7 +250,8 @@ mod tests {
     #[test]
     fn an_unknown_key_is_an_error_naming_it() {
         let text = format!("{}\nbody_hieght = 0.1\n", include_str!("../params/trot.toml"));
-        let error = parse_toml(&text, Path::new("bad.toml"), WalkParameters::validate).unwrap_err().to_string();
+        let error =
+            parse_validated_toml(&text, Path::new("bad.toml"), WalkParameters::validate).unwrap_err().to_string();
         assert!(error.contains("bad.toml") && error.contains("body_hieght") && error.contains("line"), "{error}");
     }
 

@@ -3,9 +3,8 @@
 
 use std::path::Path;
 
+use cmpack_config::{InvalidField, TomlFileError, read_validated_toml_file};
 use serde::{Deserialize, Serialize};
-
-use crate::parameter_file::{InvalidField, ParameterFileError, read_toml_file};
 
 /// Walk-engine settings; a TOML file may set any subset (the rest keep these defaults).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -58,8 +57,8 @@ impl Default for WalkSettings {
 
 impl WalkSettings {
     /// Reads settings from a TOML file; missing keys keep their defaults, unknown keys are errors.
-    pub fn from_toml_file(path: &Path) -> Result<WalkSettings, ParameterFileError> {
-        read_toml_file(path, WalkSettings::validate)
+    pub fn from_toml_file(path: &Path) -> Result<WalkSettings, TomlFileError> {
+        read_validated_toml_file(path, WalkSettings::validate)
     }
 
     /// Checks that every number is usable; the error names the field.
@@ -94,17 +93,21 @@ impl WalkSettings {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::parameter_file::parse_toml;
+    use cmpack_config::parse_validated_toml;
 
     #[test]
     fn a_partial_file_keeps_the_defaults_and_bad_values_name_their_line() {
         let settings: WalkSettings =
-            parse_toml("turn_acceleration = 3.0\n", Path::new("s.toml"), WalkSettings::validate).unwrap();
+            parse_validated_toml("turn_acceleration = 3.0\n", Path::new("s.toml"), WalkSettings::validate).unwrap();
         assert_eq!(settings.turn_acceleration, 3.0);
         assert_eq!(settings.max_forward_speed, 0.2);
-        let error = parse_toml::<WalkSettings>("\nframe_period = -1.0\n", Path::new("s.toml"), WalkSettings::validate)
-            .unwrap_err()
-            .to_string();
+        let error = parse_validated_toml::<WalkSettings>(
+            "\nframe_period = -1.0\n",
+            Path::new("s.toml"),
+            WalkSettings::validate,
+        )
+        .unwrap_err()
+        .to_string();
         assert_eq!(error, "s.toml:2: frame_period: must be a positive number");
     }
 }
