@@ -1,22 +1,27 @@
-//! `cmpack bench`: in-process timings of the system's parts.
+//! `cmpack bench`: speed budgets measured in process on this machine.
 
 use anyhow::Result;
 use clap::Subcommand;
 
+use super::bench_ik::BenchIkArgs;
 use super::bench_vision::BenchVisionArgs;
 
-/// What to time.
+/// What to measure.
 #[derive(Debug, Subcommand)]
 pub enum BenchTarget {
     /// The low-level vision pipeline, stage by stage, per frame.
     Vision(BenchVisionArgs),
+    /// Closed-form leg IK solutions per second on one core (targets spread over each leg's
+    /// workspace); build with --release for meaningful figures.
+    Ik(BenchIkArgs),
 }
 
 impl BenchTarget {
-    /// Runs the chosen benchmark.
+    /// Runs the chosen benchmark and prints its figures.
     pub fn run(self) -> Result<()> {
         match self {
             BenchTarget::Vision(args) => args.run(),
+            BenchTarget::Ik(args) => args.run(),
         }
     }
 }

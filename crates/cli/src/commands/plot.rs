@@ -1,21 +1,41 @@
-//! `cmpack plot`: pictures of what parts of the system do, one subcommand each.
+//! `cmpack plot`: figures, one subcommand each.
+
+use std::path::PathBuf;
 
 use anyhow::Result;
 use clap::Subcommand;
 
+use super::plot_gait;
 use super::plot_radial::RadialPlotArgs;
+use super::walk_setup::WalkSetupArgs;
 
-/// What to plot.
+/// Which figure to draw.
 #[derive(Debug, Subcommand)]
 pub enum PlotKind {
-    /// The radial model a robot builds walking between two walls with its head scanning.
+    /// The gait's timing diagram (the CMPack'02 report's Figure 12: when each paw is in the air over
+    /// two cycles) and the paw paths seen from the side while walking. A `.svg` output is labelled;
+    /// a `.png` has no text (this build draws bitmaps without a font renderer): rows top to bottom
+    /// lf, rf, lh, rh; paths red lf, blue rf, green lh, magenta rh.
+    Gait {
+        /// Output file, `.png` or `.svg`.
+        #[arg(short, long)]
+        output: PathBuf,
+        /// Velocity VX,VY,W at which the paw paths are drawn: forward and left (m/s), turn (rad/s).
+        #[arg(long, value_parser = super::leg_arguments::parse_triple, allow_hyphen_values = true, default_value = "0.2,0,0")]
+        velocity: [f64; 3],
+        #[command(flatten)]
+        setup: WalkSetupArgs,
+    },
+    /// The radial model a robot builds walking between two white walls with its head scanning (the
+    /// report's Figure 7): robot box, walls seen, 0.5 m and 1 m circles, the field the last frame saw.
     Radial(RadialPlotArgs),
 }
 
 impl PlotKind {
-    /// Makes the chosen plot.
+    /// Draws the figure.
     pub fn run(self) -> Result<()> {
         match self {
+            PlotKind::Gait { output, velocity, setup } => plot_gait::run(&output, velocity, &setup),
             PlotKind::Radial(arguments) => arguments.run(),
         }
     }

@@ -13,7 +13,7 @@ use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions};
 use serde::Serialize;
 
 use super::render::parse_head;
-use super::vision_input::VisionInputArgs;
+use super::vision_input::{ImageInputArgs, TableArgs};
 use crate::output::write_atomically;
 use crate::sonar_picture::draw_sonar_lines;
 use crate::values::{parse_angle, parse_metres};
@@ -25,7 +25,9 @@ pub struct SonarArgs {
     /// The image (as `cmpack segment` reads them); its size must be the camera model's, 176x144.
     image: PathBuf,
     #[command(flatten)]
-    input: VisionInputArgs,
+    table: TableArgs,
+    #[command(flatten)]
+    input: ImageInputArgs,
     /// Head angles TILT,PAN,ROLL when the image was taken.
     #[arg(long, value_name = "TILT,PAN,ROLL", allow_hyphen_values = true, value_parser = parse_head)]
     head: [f64; 3],
@@ -103,7 +105,7 @@ impl SonarArgs {
             Some(path) => SonarParameters::from_toml_file(path)?,
             None => SonarParameters::default(),
         };
-        let (table, classes) = self.input.read_table()?;
+        let (table, classes) = self.table.read()?;
         let image = self.input.read_image(&self.image)?;
         let (width, height) = (camera.intrinsics.width as usize, camera.intrinsics.height as usize);
         if (image.width(), image.height()) != (width, height) {
