@@ -38,6 +38,10 @@ fn bad_values_exit_2_and_write_nothing() {
     let output = cmpack(&["plot", "radial", "--radial-parameters", parameters.to_str().unwrap(), "-o", path]);
     assert_eq!(output.status.code(), Some(2));
     assert!(stderr(&output).contains("max_agee"), "{}", stderr(&output));
+    std::fs::write(&parameters, "erase_margin = 0.7\n").unwrap();
+    let output = cmpack(&["plot", "radial", "--radial-parameters", parameters.to_str().unwrap(), "-o", path]);
+    assert_eq!(output.status.code(), Some(2));
+    assert!(stderr(&output).contains("radial.toml:1: erase_margin"), "{}", stderr(&output));
     let output = cmpack(&["plot", "radial", "--corridor-width", "0.5", "-o", path]);
     assert_eq!(output.status.code(), Some(2));
     assert!(stderr(&output).contains("corridor"), "{}", stderr(&output));

@@ -93,6 +93,6 @@ fn bad_head_angles_image_sizes_and_parameter_files_exit_2_naming_the_problem() {
     let output =
         sonar(&image, &["--head", "0,0,0", "--sonar-parameters", parameters.to_str().unwrap(), "-o", json_text]);
     assert_eq!(output.status.code(), Some(2));
-    assert!(stderr(&output).contains("line_spacing"), "{}", stderr(&output));
+    assert!(stderr(&output).contains("sonar.toml:1: line_spacing"), "{}", stderr(&output));
     assert!(!json.exists());
 }

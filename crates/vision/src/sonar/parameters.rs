@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use cmpack_config::{TomlFileError, read_toml_file};
+use cmpack_config::{InvalidField, TomlFileError, read_validated_toml_file};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -64,10 +64,23 @@ pub enum SonarParameterError {
     },
 }
 
+impl SonarParameterError {
+    /// The parameter at fault, as written in a file.
+    pub fn field(&self) -> &'static str {
+        match self {
+            SonarParameterError::LineSpacing(_) => "line_spacing",
+            SonarParameterError::Ranges { .. } => "max_range",
+            SonarParameterError::NotPositive { name, .. } => name,
+        }
+    }
+}
+
 impl SonarParameters {
-    /// Reads a TOML parameter file over the defaults (not yet checked: see [`validate`](Self::validate)).
+    /// Reads a TOML parameter file over the defaults and checks it; a bad value is reported at its line.
     pub fn from_toml_file(path: &Path) -> Result<Self, TomlFileError> {
-        read_toml_file(path)
+        read_validated_toml_file(path, |parameters: &Self| {
+            parameters.validate().map_err(|error| InvalidField::new(error.field(), error.to_string()))
+        })
     }
 
     /// Checks every parameter's range.
@@ -118,6 +131,17 @@ mod tests {
         assert!(matches!(inverted.validate(), Err(SonarParameterError::Ranges { .. })));
         let stripe = SonarParameters { stripe_max_width: f64::NAN, ..defaults };
         assert!(stripe.validate().unwrap_err().to_string().contains("stripe_max_width"));
+    }
+
+    #[test]
+    fn a_file_with_a_bad_value_is_refused_at_its_line() {
+        let directory = std::env::temp_dir().join(format!("cmpack-sonar-parameters-{}", std::process::id()));
+        std::fs::create_dir_all(&directory).unwrap();
+        let path = directory.join("sonar.toml");
+        std::fs::write(&path, "max_range = 3.0\nline_spacing = 0.1\n").unwrap();
+        let message = SonarParameters::from_toml_file(&path).unwrap_err().to_string();
+        std::fs::remove_dir_all(&directory).unwrap();
+        assert!(message.contains("sonar.toml:2: line_spacing"), "{message}");
     }
 
     #[test]

@@ -2,7 +2,7 @@
 
 use std::path::Path;
 
-use cmpack_config::{TomlFileError, read_toml_file};
+use cmpack_config::{InvalidField, TomlFileError, read_validated_toml_file};
 use cmpack_vision::sonar::line_count;
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
@@ -49,10 +49,23 @@ pub enum RadialParameterError {
     },
 }
 
+impl RadialParameterError {
+    /// The parameter at fault, as written in a file.
+    pub fn field(&self) -> &'static str {
+        match self {
+            RadialParameterError::BinSpacing(_) => "bin_spacing",
+            RadialParameterError::EraseMargin(_) => "erase_margin",
+            RadialParameterError::NotPositive { name, .. } => name,
+        }
+    }
+}
+
 impl RadialParameters {
-    /// Reads a TOML parameter file over the defaults (not yet checked: see [`validate`](Self::validate)).
+    /// Reads a TOML parameter file over the defaults and checks it; a bad value is reported at its line.
     pub fn from_toml_file(path: &Path) -> Result<Self, TomlFileError> {
-        read_toml_file(path)
+        read_validated_toml_file(path, |parameters: &Self| {
+            parameters.validate().map(|_| ()).map_err(|error| InvalidField::new(error.field(), error.to_string()))
+        })
     }
 
     /// Checks every parameter's range, and gives the number of bins.
