@@ -1,5 +1,7 @@
 //! Writing output files so that an error never leaves a half-written file behind:
-//! each file is written to a temporary sibling, then renamed over the target.
+//! each file is written to a temporary sibling, then renamed over the target. A target that
+//! exists and is not a regular file (`/dev/null`, a pipe, a terminal) is written to directly:
+//! renaming over it would replace the device with a file.
 
 use std::path::Path;
 
@@ -7,6 +9,9 @@ use anyhow::{Context, Result};
 
 /// Writes `bytes` to `path` atomically (temporary file in the same directory, then rename).
 pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
+    if std::fs::metadata(path).is_ok_and(|metadata| !metadata.is_file() && !metadata.is_dir()) {
+        return std::fs::write(path, bytes).with_context(|| format!("{}: cannot write", path.display()));
+    }
     let file_name = path.file_name().with_context(|| format!("{}: not a file path", path.display()))?;
     let mut temporary_name = std::ffi::OsString::from(".");
     temporary_name.push(file_name);
@@ -30,6 +35,15 @@ mod tests {
         write_atomically(&target, b"{}").unwrap();
         assert_eq!(std::fs::read(&target).unwrap(), b"{}");
         assert_eq!(std::fs::read_dir(directory.path()).unwrap().count(), 1);
+    }
+
+    #[cfg(unix)]
+    #[test]
+    fn a_device_stays_a_device() {
+        use std::os::unix::fs::FileTypeExt;
+        let null = Path::new("/dev/null");
+        write_atomically(null, b"discarded").unwrap();
+        assert!(std::fs::metadata(null).unwrap().file_type().is_char_device(), "/dev/null was replaced");
     }
 
     #[test]
