@@ -12,6 +12,7 @@ mod connect;
 mod file_error;
 mod image_file;
 mod merge;
+pub mod objects;
 mod region;
 mod runs;
 mod segmenter;

@@ -92,6 +92,26 @@ impl ColorSegmenter {
         out.color_map.resize(width * height, 0);
         classify(image, &self.table, self.options.uv_order, &mut out.color_map);
         after_stage(Stage::Classify);
+        self.segment_classified(out, after_stage);
+    }
+
+    /// Segments an already classified colour map of `width` x `height` class indices (row by row),
+    /// as [`ColorSegmenter::segment`] does after its classify stage. Indices past the colour classes
+    /// count as background.
+    pub fn segment_color_map(&self, color_map: &[u8], width: usize, height: usize, out: &mut Segmentation) {
+        let pixels = (width * height).min(color_map.len());
+        out.width = width;
+        out.height = if width == 0 { 0 } else { pixels / width };
+        out.color_map.clear();
+        let class_count = self.classes.len();
+        out.color_map.extend(
+            color_map[..out.width * out.height].iter().map(|&class| if usize::from(class) < class_count { class } else { 0 }),
+        );
+        self.segment_classified(out, |_| {});
+    }
+
+    fn segment_classified(&self, out: &mut Segmentation, mut after_stage: impl FnMut(Stage)) {
+        let (width, height) = (out.width, out.height);
         out.run_count = encode_and_connect(&out.color_map, width, height, &mut out.runs, &mut out.row_maps);
         after_stage(Stage::EncodeAndConnect);
         extract_regions(&mut out.runs[..out.run_count], &mut out.region_of_root, &mut out.regions);

@@ -1,0 +1,24 @@
+//! The high-level vision of the CMPack'02 report (section 1.2): the ball, the markers, the goals and
+//! the robots, each found from the regions of a segmentation and located in the robot frame
+//! through the camera chain.
+
+mod ball;
+mod ball_filters;
+mod confidence;
+mod parameters;
+mod ring_histogram;
+#[cfg(test)]
+mod test_maps;
+mod view_geometry;
+mod visual_object;
+
+pub use ball::{BallCircle, BallDetector, ball_by_size, ball_on_plane, touches_image_edge};
+pub use ball_filters::{
+    circle_fill_confidence, divergence_confidence, fringe_confidence, passes_size_filter, squareness_confidence,
+    surround_confidence,
+};
+pub use confidence::{falling_ramp, gaussian_falloff};
+pub use parameters::{BallParameters, ObjectParameters};
+pub use ring_histogram::ColorHistogram;
+pub use view_geometry::{bearing_of_pixel, color_at, elevation_of_pixel, locate_vertical_segment};
+pub use visual_object::VisualObject;

@@ -1,0 +1,100 @@
+//! Every constant of the high-level vision's filters, as a TOML file read over built-in defaults
+//! (`config/vision/objects.toml` holds the defaults). Pixel counts are in pixels of the frame; angles in radians.
+
+use std::path::Path;
+
+use cmpack_config::{TomlFileError, read_toml_file};
+use serde::{Deserialize, Serialize};
+
+/// The parameters of all the detectors.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct ObjectParameters {
+    /// The ball detector's.
+    pub ball: BallParameters,
+}
+
+impl ObjectParameters {
+    /// Reads a parameter file; keys it leaves out keep their defaults, unknown keys are an error.
+    pub fn from_toml_file(path: &Path) -> Result<Self, TomlFileError> {
+        read_toml_file(path)
+    }
+}
+
+/// The ball detector's filters.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct BallParameters {
+    /// How many of the largest orange regions are judged.
+    pub candidates: usize,
+    /// Size filter: the least box width, pixels.
+    pub min_width: u32,
+    /// Size filter: the least box height, pixels.
+    pub min_height: u32,
+    /// Size filter: the least area, pixels.
+    pub min_area: u32,
+    /// Squareness: fall-off of `1 - short side / long side`.
+    pub squareness_sigma: f64,
+    /// Squareness: the same for a box touching the image edge (the ball may be cut).
+    pub squareness_sigma_at_edge: f64,
+    /// Circle filter: fall-off of `area / (circle area in the box) - 1`.
+    pub circle_fill_sigma: f64,
+    /// Circle filter: the same for a box touching the image edge.
+    pub circle_fill_sigma_at_edge: f64,
+    /// The histogram filters look at the pixels exactly this far outside the box, pixels.
+    pub ring_offset: u32,
+    /// Fringe filter: only applies if at least this fraction of the ring is yellow.
+    pub fringe_min_yellow_fraction: f64,
+    /// Fringe filter: confidence falls from 1 at no red to 0 at this fraction of red in the ring.
+    pub fringe_red_fraction_at_zero: f64,
+    /// Surround filter: confidence falls from 1 to 0 as the fraction of the ring that is field, wall
+    /// or robot falls from this value to zero.
+    pub surround_full_fraction: f64,
+    /// Surround filter: confidence falls from 1 at no yellow to 0 at this fraction of yellow in the ring.
+    pub surround_yellow_fraction_at_zero: f64,
+    /// Divergence filter: fall-off of the relative difference between the two location methods' distances.
+    pub divergence_sigma: f64,
+    /// Confidence added per pixel of area (the report's area / 1000).
+    pub confidence_per_pixel: f64,
+    /// A ball seen more than this far above the camera's horizontal is rejected, radians (5 deg).
+    pub max_elevation: f64,
+    /// Balls less confident than this are not reported.
+    pub min_confidence: f64,
+}
+
+impl Default for BallParameters {
+    fn default() -> Self {
+        Self {
+            candidates: 10,
+            min_width: 3,
+            min_height: 3,
+            min_area: 7,
+            squareness_sigma: 0.25,
+            squareness_sigma_at_edge: 0.6,
+            circle_fill_sigma: 0.2,
+            circle_fill_sigma_at_edge: 0.45,
+            ring_offset: 3,
+            fringe_min_yellow_fraction: 0.05,
+            fringe_red_fraction_at_zero: 0.5,
+            surround_full_fraction: 0.5,
+            surround_yellow_fraction_at_zero: 0.6,
+            divergence_sigma: 0.3,
+            confidence_per_pixel: 0.001,
+            max_elevation: 5f64.to_radians(),
+            min_confidence: 0.3,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_shipped_file_holds_the_defaults_and_unknown_keys_are_refused() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../config/vision/objects.toml");
+        assert_eq!(ObjectParameters::from_toml_file(&path).unwrap(), ObjectParameters::default());
+        let error = cmpack_config::parse_toml::<ObjectParameters>("[ball]\nsize = 3\n", Path::new("p.toml"));
+        assert!(error.unwrap_err().to_string().contains("size"));
+    }
+}
