@@ -101,11 +101,13 @@ impl ColorSegmenter {
     pub fn segment_color_map(&self, color_map: &[u8], width: usize, height: usize, out: &mut Segmentation) {
         let pixels = (width * height).min(color_map.len());
         out.width = width;
-        out.height = if width == 0 { 0 } else { pixels / width };
+        out.height = pixels.checked_div(width).unwrap_or(0);
         out.color_map.clear();
         let class_count = self.classes.len();
         out.color_map.extend(
-            color_map[..out.width * out.height].iter().map(|&class| if usize::from(class) < class_count { class } else { 0 }),
+            color_map[..out.width * out.height]
+                .iter()
+                .map(|&class| if usize::from(class) < class_count { class } else { 0 }),
         );
         self.segment_classified(out, |_| {});
     }

@@ -139,9 +139,8 @@ mod tests {
         let centre = camera.project(&ball).unwrap();
         let edge = camera.project(&(ball + nalgebra::Vector3::new(0.0, RADIUS, 0.0))).unwrap();
         let pixel_radius = (edge - centre).norm();
-        let inside = move |x: usize, y: usize| {
-            (Point2::new(x as f64 + 0.5, y as f64 + 0.5) - centre).norm() <= pixel_radius
-        };
+        let inside =
+            move |x: usize, y: usize| (Point2::new(x as f64 + 0.5, y as f64 + 0.5) - centre).norm() <= pixel_radius;
         segmentation_drawn(176, 144, ColourClass::Green, &[(ColourClass::Orange, &inside)])
     }
 
@@ -161,10 +160,15 @@ mod tests {
 
     #[test]
     fn a_ball_cut_by_the_image_edge_keeps_its_diameter_and_its_centre_is_outside_the_box() {
-        let rows = segmentation_drawn(20, 20, ColourClass::Green, &[(ColourClass::Orange, &|x, y| {
-            let (dx, dy) = (x as f64 + 0.5 - 2.0, y as f64 + 0.5 - 10.0);
-            dx * dx + dy * dy <= 36.0
-        })]);
+        let rows = segmentation_drawn(
+            20,
+            20,
+            ColourClass::Green,
+            &[(ColourClass::Orange, &|x, y| {
+                let (dx, dy) = (x as f64 + 0.5 - 2.0, y as f64 + 0.5 - 10.0);
+                dx * dx + dy * dy <= 36.0
+            })],
+        );
         let region = rows.regions_of(ColourClass::Orange.index()).next().unwrap();
         assert!(touches_image_edge(region, 20, 20));
         let circle = BallCircle::of_region(region, 20, 20);

@@ -43,7 +43,8 @@ pub fn surround_confidence(ring: &ColorHistogram, parameters: &BallParameters) -
     }
     let surround = [ColourClass::Green, ColourClass::White, ColourClass::Red, ColourClass::Blue];
     let surrounded = (ring.fraction_of(&surround) / parameters.surround_full_fraction).min(1.0);
-    let yellow = falling_ramp(ring.fraction_of(&[ColourClass::Yellow]), 0.0, parameters.surround_yellow_fraction_at_zero);
+    let yellow =
+        falling_ramp(ring.fraction_of(&[ColourClass::Yellow]), 0.0, parameters.surround_yellow_fraction_at_zero);
     surrounded * yellow
 }
 
@@ -83,7 +84,9 @@ mod tests {
         assert!(circle_fill_confidence(&disc, false, &parameters()) > 0.8);
         let bar = only_orange(&["oooooooooooo", "oooooooooooo", "oooooooooooo"]);
         assert!(squareness_confidence(&bar, false, &parameters()) < 0.02);
-        assert!(circle_fill_confidence(&bar, false, &parameters()) < circle_fill_confidence(&disc, false, &parameters()));
+        assert!(
+            circle_fill_confidence(&bar, false, &parameters()) < circle_fill_confidence(&disc, false, &parameters())
+        );
         let corner = only_orange(&["oooooo", "o.....", "o.....", "o.....", "o.....", "o....."]);
         assert!(circle_fill_confidence(&corner, false, &parameters()) < 0.05);
         assert!(squareness_confidence(&bar, true, &parameters()) > squareness_confidence(&bar, false, &parameters()));
@@ -91,15 +94,7 @@ mod tests {
 
     #[test]
     fn orange_between_red_and_yellow_is_fringe_and_a_ball_on_yellow_is_doubted() {
-        let fringe = segmentation_of(&[
-            "yyyyyyy",
-            "yyyyyyy",
-            "yyyyyyy",
-            "yyyooyy",
-            "rrrrrrr",
-            "rrrrrrr",
-            "rrrrrrr",
-        ]);
+        let fringe = segmentation_of(&["yyyyyyy", "yyyyyyy", "yyyyyyy", "yyyooyy", "rrrrrrr", "rrrrrrr", "rrrrrrr"]);
         let blob = fringe.regions_of(ColourClass::Orange.index()).next().unwrap();
         let ring = ColorHistogram::of_ring(&fringe, blob, 3);
         assert!(fringe_confidence(&ring, &parameters()) < 0.5);

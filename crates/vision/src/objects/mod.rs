@@ -5,6 +5,8 @@
 mod ball;
 mod ball_filters;
 mod confidence;
+mod marker;
+mod marker_filters;
 mod parameters;
 mod ring_histogram;
 #[cfg(test)]
@@ -18,7 +20,9 @@ pub use ball_filters::{
     surround_confidence,
 };
 pub use confidence::{falling_ramp, gaussian_falloff};
-pub use parameters::{BallParameters, ObjectParameters};
+pub use marker::{MARKER_PARTNER_COLOURS, MarkerDetector, MarkerPercept};
+pub use marker_filters::{ray_spread_confidence, separation_confidence, similar_size_confidence};
+pub use parameters::{BallParameters, MarkerParameters, ObjectParameters};
 pub use ring_histogram::ColorHistogram;
 pub use view_geometry::{bearing_of_pixel, color_at, elevation_of_pixel, locate_vertical_segment};
 pub use visual_object::VisualObject;

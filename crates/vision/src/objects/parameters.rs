@@ -12,6 +12,8 @@ use serde::{Deserialize, Serialize};
 pub struct ObjectParameters {
     /// The ball detector's.
     pub ball: BallParameters,
+    /// The marker detector's.
+    pub marker: MarkerParameters,
 }
 
 impl ObjectParameters {
@@ -81,6 +83,41 @@ impl Default for BallParameters {
             divergence_sigma: 0.3,
             confidence_per_pixel: 0.001,
             max_elevation: 5f64.to_radians(),
+            min_confidence: 0.3,
+        }
+    }
+}
+
+/// The marker detector's filters.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct MarkerParameters {
+    /// How many of the largest regions of each band colour are paired.
+    pub candidates: usize,
+    /// Bands smaller than this are not paired, pixels.
+    pub min_band_area: u32,
+    /// Spread filter: the angle between the two bands' ground-projected rays at which the confidence
+    /// (a cosine) reaches 0, radians (15 deg).
+    pub max_ray_spread: f64,
+    /// Size filter: fall-off of `1 - smaller area / larger area`.
+    pub size_difference_sigma: f64,
+    /// Separation filter: the expected average band area over the squared distance between the band centroids.
+    pub area_per_squared_separation: f64,
+    /// Separation filter: fall-off of the natural log of the measured over the expected ratio.
+    pub separation_log_sigma: f64,
+    /// Markers less confident than this are not reported.
+    pub min_confidence: f64,
+}
+
+impl Default for MarkerParameters {
+    fn default() -> Self {
+        Self {
+            candidates: 10,
+            min_band_area: 4,
+            max_ray_spread: 15f64.to_radians(),
+            size_difference_sigma: 0.35,
+            area_per_squared_separation: 1.0,
+            separation_log_sigma: 0.5,
             min_confidence: 0.3,
         }
     }

@@ -70,15 +70,8 @@ mod tests {
 
     #[test]
     fn the_ring_three_pixels_out_counts_only_its_own_pixels() {
-        let segmentation = segmentation_of(&[
-            "yyyyyyy",
-            "g.....r",
-            "g.....r",
-            "g..o..r",
-            "g.....r",
-            "g.....r",
-            "wwwwwww",
-        ]);
+        let segmentation =
+            segmentation_of(&["yyyyyyy", "g.....r", "g.....r", "g..o..r", "g.....r", "g.....r", "wwwwwww"]);
         let ball = segmentation.regions_of(ColourClass::Orange.index()).next().unwrap();
         let ring = ColorHistogram::of_ring(&segmentation, ball, 3);
         assert_eq!(ring.total(), 7 * 2 + 5 * 2);

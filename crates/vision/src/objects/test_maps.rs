@@ -1,6 +1,6 @@
 //! Helpers for the detectors' tests: small colour maps drawn as text, segmented, and cameras to look through them.
 
-use cmpack_aibo::{BodyPosture, CameraIntrinsics, CameraModel, HeadAngles, HeadGeometry};
+use cmpack_aibo::{BodyPosture, CameraModel, HeadAngles, HeadGeometry};
 use cmpack_field::ColourClass;
 
 use crate::{ColorClass, ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions, TableBits, ThresholdTable};
@@ -40,12 +40,15 @@ pub fn segmentation_of(rows: &[&str]) -> Segmentation {
     segmentation
 }
 
+/// Whether pixel (x, y) is inside a drawn shape.
+pub type PixelTest<'a> = dyn Fn(usize, usize) -> bool + 'a;
+
 /// Draws `class` into a `width` x `height` colour map over `background` wherever `inside(x, y)` holds, and segments it.
 pub fn segmentation_drawn(
     width: usize,
     height: usize,
     background: ColourClass,
-    shapes: &[(ColourClass, &dyn Fn(usize, usize) -> bool)],
+    shapes: &[(ColourClass, &PixelTest)],
 ) -> Segmentation {
     let mut color_map = vec![background.index(); width * height];
     for (class, inside) in shapes {
@@ -66,11 +69,4 @@ pub fn segmentation_drawn(
 pub fn full_frame_camera(tilt: f64, pan: f64, roll: f64) -> CameraModel {
     let head = HeadGeometry::default();
     CameraModel::new(&head, &BodyPosture::default(), &HeadAngles::new(tilt, pan, roll, &head).unwrap())
-}
-
-/// A camera like [`full_frame_camera`] whose image is only `width` x `height` pixels, with the same focal lengths.
-pub fn small_frame_camera(width: u32, height: u32, tilt: f64) -> CameraModel {
-    let mut camera = full_frame_camera(tilt, 0.0, 0.0);
-    camera.intrinsics = CameraIntrinsics { width, height, ..camera.intrinsics };
-    camera
 }
