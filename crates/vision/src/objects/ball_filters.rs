@@ -4,7 +4,7 @@ use cmpack_field::ColourClass;
 
 use crate::Region;
 use crate::objects::BallParameters;
-use crate::objects::confidence::{falling_ramp, gaussian_falloff};
+use crate::objects::confidence::{agreement_confidence, falling_ramp, gaussian_falloff};
 use crate::objects::ring_histogram::ColorHistogram;
 
 /// Whether the region's box is big enough to be judged at all.
@@ -50,11 +50,7 @@ pub fn surround_confidence(ring: &ColorHistogram, parameters: &BallParameters) -
 
 /// How well the two location methods agree: a fall-off of their relative difference in distance.
 pub fn divergence_confidence(size_distance: f64, plane_distance: f64, parameters: &BallParameters) -> f64 {
-    let scale = size_distance.max(plane_distance);
-    if scale <= 0.0 {
-        return 1.0;
-    }
-    gaussian_falloff((size_distance - plane_distance) / scale, parameters.divergence_sigma)
+    agreement_confidence(size_distance, plane_distance, parameters.divergence_sigma)
 }
 
 #[cfg(test)]

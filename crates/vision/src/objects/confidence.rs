@@ -19,6 +19,15 @@ pub fn falling_ramp(x: f64, start: f64, end: f64) -> f64 {
     ((end - x) / (end - start)).clamp(0.0, 1.0)
 }
 
+/// How well two positive estimates of one distance agree: a fall-off of their difference over the larger.
+pub fn agreement_confidence(first: f64, second: f64, sigma: f64) -> f64 {
+    let scale = first.max(second);
+    if scale <= 0.0 {
+        return 1.0;
+    }
+    gaussian_falloff((first - second) / scale, sigma)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -5,6 +5,9 @@
 mod ball;
 mod ball_filters;
 mod confidence;
+mod goal;
+mod goal_corners;
+mod goal_filters;
 mod marker;
 mod marker_filters;
 mod parameters;
@@ -19,10 +22,19 @@ pub use ball_filters::{
     circle_fill_confidence, divergence_confidence, fringe_confidence, passes_size_filter, squareness_confidence,
     surround_confidence,
 };
-pub use confidence::{falling_ramp, gaussian_falloff};
+pub use confidence::{agreement_confidence, falling_ramp, gaussian_falloff};
+pub use goal::{GOAL_COLOURS, GoalDetector, GoalPercept};
+pub use goal_corners::{
+    BOTTOM_LEFT, BOTTOM_RIGHT, CornerSearchLimits, GoalCorners, TOP_LEFT, TOP_RIGHT, ascend_to_corner,
+    find_goal_corners, image_right_of, scan_to_end, search_corner,
+};
+pub use goal_filters::{
+    clear_of_border, green_below_confidence, outside_confidence, probe_fraction, probes_along, ratio_confidence,
+    verticality_confidence,
+};
 pub use marker::{MARKER_PARTNER_COLOURS, MarkerDetector, MarkerPercept};
 pub use marker_filters::{ray_spread_confidence, separation_confidence, similar_size_confidence};
-pub use parameters::{BallParameters, MarkerParameters, ObjectParameters};
+pub use parameters::{BallParameters, GoalParameters, MarkerParameters, ObjectParameters};
 pub use ring_histogram::ColorHistogram;
 pub use view_geometry::{bearing_of_pixel, color_at, elevation_of_pixel, locate_vertical_segment};
 pub use visual_object::VisualObject;

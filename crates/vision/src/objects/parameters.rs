@@ -14,6 +14,8 @@ pub struct ObjectParameters {
     pub ball: BallParameters,
     /// The marker detector's.
     pub marker: MarkerParameters,
+    /// The goal detector's.
+    pub goal: GoalParameters,
 }
 
 impl ObjectParameters {
@@ -118,6 +120,60 @@ impl Default for MarkerParameters {
             size_difference_sigma: 0.35,
             area_per_squared_separation: 1.0,
             separation_log_sigma: 0.5,
+            min_confidence: 0.3,
+        }
+    }
+}
+
+/// The goal detector's corner search and filters.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct GoalParameters {
+    /// Goal regions smaller than this are not judged, pixels.
+    pub min_area: u32,
+    /// Pixels of another colour a scan line of the corner search steps over.
+    pub scan_gap: u32,
+    /// Steps the 45-degree corner search takes at most.
+    pub diagonal_steps: u32,
+    /// Centre: the least width/height ratio of the corner rectangle that is fully trusted.
+    pub min_ratio: f64,
+    /// Centre: the largest fully trusted width/height ratio.
+    pub max_ratio: f64,
+    /// Centre: fall-off of the natural log of how far the ratio is outside that range.
+    pub ratio_log_sigma: f64,
+    /// How far beyond an edge the probes for green (below) and for what lies outside look, pixels.
+    pub probe_offset: f64,
+    /// The fraction of green probes below the goal (or an edge's bottom corner) that is fully trusted.
+    pub green_full_fraction: f64,
+    /// Edges: fall-off of the angle between an edge and the image's robot-frame vertical, radians.
+    pub verticality_sigma: f64,
+    /// Edges: the fraction of probes just outside the edge that are neither goal colour nor a
+    /// uniform that is fully trusted.
+    pub outside_full_fraction: f64,
+    /// Edges: fall-off of the relative difference between the distance from the corners' vertical
+    /// separation and the distance from the bottom corner on the ground.
+    pub distance_divergence_sigma: f64,
+    /// A corner within this many pixels of the image's top border may be cut off, pixels.
+    pub border_margin: f64,
+    /// Goal objects less confident than this are not reported.
+    pub min_confidence: f64,
+}
+
+impl Default for GoalParameters {
+    fn default() -> Self {
+        Self {
+            min_area: 20,
+            scan_gap: 2,
+            diagonal_steps: 20,
+            min_ratio: 0.4,
+            max_ratio: 4.0,
+            ratio_log_sigma: 0.4,
+            probe_offset: 3.0,
+            green_full_fraction: 0.5,
+            verticality_sigma: 12f64.to_radians(),
+            outside_full_fraction: 0.5,
+            distance_divergence_sigma: 0.3,
+            border_margin: 1.0,
             min_confidence: 0.3,
         }
     }
