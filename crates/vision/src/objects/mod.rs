@@ -5,6 +5,7 @@
 mod ball;
 mod ball_filters;
 mod confidence;
+mod detector;
 mod goal;
 mod goal_corners;
 mod goal_filters;
@@ -12,6 +13,8 @@ mod marker;
 mod marker_filters;
 mod parameters;
 mod ring_histogram;
+mod robot;
+mod robot_merge;
 #[cfg(test)]
 mod test_maps;
 mod view_geometry;
@@ -23,6 +26,7 @@ pub use ball_filters::{
     surround_confidence,
 };
 pub use confidence::{agreement_confidence, falling_ramp, gaussian_falloff};
+pub use detector::{ObjectDetector, Percepts};
 pub use goal::{GOAL_COLOURS, GoalDetector, GoalPercept};
 pub use goal_corners::{
     BOTTOM_LEFT, BOTTOM_RIGHT, CornerSearchLimits, GoalCorners, TOP_LEFT, TOP_RIGHT, ascend_to_corner,
@@ -34,7 +38,9 @@ pub use goal_filters::{
 };
 pub use marker::{MARKER_PARTNER_COLOURS, MarkerDetector, MarkerPercept};
 pub use marker_filters::{ray_spread_confidence, separation_confidence, similar_size_confidence};
-pub use parameters::{BallParameters, GoalParameters, MarkerParameters, ObjectParameters};
+pub use parameters::{BallParameters, GoalParameters, MarkerParameters, ObjectParameters, RobotParameters};
 pub use ring_histogram::ColorHistogram;
+pub use robot::{RobotDetector, RobotPercept, UNIFORM_COLOURS};
+pub use robot_merge::{RowExtents, belong_together, group_patches};
 pub use view_geometry::{bearing_of_pixel, color_at, elevation_of_pixel, locate_vertical_segment};
 pub use visual_object::VisualObject;

@@ -16,6 +16,8 @@ pub struct ObjectParameters {
     pub marker: MarkerParameters,
     /// The goal detector's.
     pub goal: GoalParameters,
+    /// The robot detector's.
+    pub robot: RobotParameters,
 }
 
 impl ObjectParameters {
@@ -175,6 +177,42 @@ impl Default for GoalParameters {
             distance_divergence_sigma: 0.3,
             border_margin: 1.0,
             min_confidence: 0.3,
+        }
+    }
+}
+
+/// The robot detector's patch merging and distance.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct RobotParameters {
+    /// How many of the largest patches of each uniform colour are considered.
+    pub candidates: usize,
+    /// Patches smaller than this are ignored, pixels.
+    pub min_patch_area: u32,
+    /// Two patches sharing scanlines merge if their average horizontal gap is at most this times the
+    /// narrower box's width...
+    pub max_gap_per_width: f64,
+    /// ...and the median over the shared scanlines of the longest run of green between them is
+    /// shorter than this, pixels.
+    pub min_green_separation: u32,
+    /// A robot's uniform pixel count at 1 m; the distance is `sqrt(this / pixels)` metres.
+    pub uniform_pixels_at_one_metre: f64,
+    /// A robot with this many uniform pixels is fully trusted; fewer, proportionally less.
+    pub full_confidence_pixels: f64,
+    /// Robots less confident than this are not reported.
+    pub min_confidence: f64,
+}
+
+impl Default for RobotParameters {
+    fn default() -> Self {
+        Self {
+            candidates: 20,
+            min_patch_area: 4,
+            max_gap_per_width: 1.5,
+            min_green_separation: 2,
+            uniform_pixels_at_one_metre: 250.0,
+            full_confidence_pixels: 40.0,
+            min_confidence: 0.2,
         }
     }
 }
