@@ -2,7 +2,10 @@
 
 mod bench;
 mod bench_vision;
+mod percepts_document;
 mod render;
+mod see;
+mod see_drawing;
 mod segment;
 mod vision_input;
 
@@ -19,6 +22,8 @@ pub enum Command {
     Bench(bench::BenchTarget),
     /// Render a robot's camera view of the field, with labels and truth.
     Render(render::RenderArgs),
+    /// Finds the ball, markers, goals and robots in one frame, located in the robot frame.
+    See(see::SeeArgs),
 }
 
 impl Command {
@@ -28,6 +33,7 @@ impl Command {
             Command::Segment(args) => args.run(),
             Command::Bench(target) => target.run(),
             Command::Render(arguments) => arguments.run(),
+            Command::See(arguments) => arguments.run(),
         }
     }
 }

@@ -22,7 +22,7 @@ pub enum InputFormatArg {
 
 impl InputFormatArg {
     /// The format a file name suggests: `.yuv` planar, `.yuyv` packed, `.jpg`/`.jpeg` RGB, else YUV-in-PNG.
-    fn guess(path: &Path) -> Self {
+    pub fn guess(path: &Path) -> Self {
         let extension = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
         match extension.as_deref() {
             Some("yuv") => Self::YuvPlanar,
@@ -32,7 +32,7 @@ impl InputFormatArg {
         }
     }
 
-    fn format(self) -> InputFormat {
+    pub fn format(self) -> InputFormat {
         match self {
             Self::YuvPlanar => InputFormat::YuvPlanar,
             Self::Yuyv => InputFormat::Yuyv,

@@ -208,7 +208,7 @@ impl Default for RobotParameters {
         Self {
             candidates: 20,
             min_patch_area: 4,
-            max_gap_per_width: 1.5,
+            max_gap_per_width: 3.0,
             min_green_separation: 2,
             uniform_pixels_at_one_metre: 250.0,
             full_confidence_pixels: 40.0,

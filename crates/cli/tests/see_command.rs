@@ -1,0 +1,82 @@
+//! `cmpack see` end to end on a rendered frame: the percepts it writes match the scene, the drawing
+//! is the enlarged frame, and bad input exits 2 with a clear message and no output file.
+
+use std::process::{Command, Output};
+
+fn cmpack(arguments: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_cmpack")).args(arguments).output().unwrap()
+}
+
+fn stderr(output: &Output) -> String {
+    String::from_utf8_lossy(&output.stderr).into_owned()
+}
+
+/// Renders the view from the centre spot towards the yellow goal, with the ball 0.6 m ahead; returns the frame's path.
+fn rendered_frame(directory: &std::path::Path) -> String {
+    let frame = directory.join("view.yuv").to_str().unwrap().to_owned();
+    let output =
+        cmpack(&["render", "--pose", "0,0,0", "--ball", "0.6,0.1", "--seed", "3", "-o", "/dev/null", "--yuv", &frame]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    frame
+}
+
+#[test]
+fn the_ball_and_the_goal_ahead_are_found_where_they_are() {
+    let directory = tempfile::tempdir().unwrap();
+    let frame = rendered_frame(directory.path());
+    let percepts = directory.path().join("percepts.json");
+    let drawing = directory.path().join("drawing.png");
+    let output = cmpack(&[
+        "see",
+        &frame,
+        "--size",
+        "176x144",
+        "--head",
+        "0.083837,0,0",
+        "-o",
+        percepts.to_str().unwrap(),
+        "--draw",
+        drawing.to_str().unwrap(),
+    ]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let json: serde_json::Value = serde_json::from_slice(&std::fs::read(&percepts).unwrap()).unwrap();
+    let ball = &json["ball"];
+    let truth_distance = 0.6f64.hypot(0.1);
+    assert!((ball["distance"].as_f64().unwrap() - truth_distance).abs() < 0.05 * truth_distance, "{ball}");
+    assert!((ball["bearing"].as_f64().unwrap() - 0.1f64.atan2(0.6)).abs() < 2f64.to_radians(), "{ball}");
+    assert!(ball["confidence"].as_f64().unwrap() > 0.5);
+    let goal = &json["goals"][0];
+    assert_eq!(goal["color"], "yellow");
+    for (edge, y) in [("left_edge", 0.3f64), ("right_edge", -0.3)] {
+        let bearing = goal[edge]["bearing"].as_f64().unwrap();
+        assert!((bearing - y.atan2(2.2)).abs() < 1f64.to_radians(), "{edge}: {bearing}");
+    }
+    assert!(json["markers"].as_array().unwrap().is_empty(), "no marker is in view");
+    let picture = image::open(&drawing).unwrap();
+    assert_eq!((picture.width(), picture.height()), (3 * 176, 3 * 144));
+}
+
+#[test]
+fn bad_input_exits_2_naming_the_problem_and_writes_nothing() {
+    let directory = tempfile::tempdir().unwrap();
+    let frame = rendered_frame(directory.path());
+    let percepts = directory.path().join("percepts.json");
+    let run = |extra: &[&str]| {
+        let mut arguments = vec!["see", frame.as_str(), "-o", percepts.to_str().unwrap()];
+        arguments.extend_from_slice(extra);
+        cmpack(&arguments)
+    };
+    let output = run(&["--size", "176x144", "--head", "2,0,0"]);
+    assert_eq!(output.status.code(), Some(2));
+    assert!(stderr(&output).contains("head tilt"), "{}", stderr(&output));
+    let output = run(&["--size", "88x432", "--head", "0,0,0"]);
+    assert_eq!(output.status.code(), Some(2));
+    assert!(stderr(&output).contains("88x432"), "{}", stderr(&output));
+    let colors = directory.path().join("c.col");
+    std::fs::write(&colors, "0 (0 0 0) \"background\" 1 1.0\n1 (255 0 0) \"pink\" 1 1.0\n").unwrap();
+    let output =
+        run(&["--size", "176x144", "--head", "0,0,0", "--thresholds", &frame, "--colors", colors.to_str().unwrap()]);
+    assert_eq!(output.status.code(), Some(2));
+    assert!(stderr(&output).contains("\"orange\""), "{}", stderr(&output));
+    assert!(!percepts.exists());
+}
