@@ -2,6 +2,11 @@
 
 mod bench;
 mod bench_vision;
+mod eval;
+mod eval_scenes;
+mod eval_scoring;
+mod eval_tally;
+mod eval_vision;
 mod percepts_document;
 mod render;
 mod see;
@@ -22,6 +27,9 @@ pub enum Command {
     Bench(bench::BenchTarget),
     /// Render a robot's camera view of the field, with labels and truth.
     Render(render::RenderArgs),
+    /// Measures parts of the system against the simulator's truth.
+    #[command(subcommand)]
+    Eval(eval::EvalTarget),
     /// Finds the ball, markers, goals and robots in one frame, located in the robot frame.
     See(see::SeeArgs),
 }
@@ -34,6 +42,7 @@ impl Command {
             Command::Bench(target) => target.run(),
             Command::Render(arguments) => arguments.run(),
             Command::See(arguments) => arguments.run(),
+            Command::Eval(target) => target.run(),
         }
     }
 }
