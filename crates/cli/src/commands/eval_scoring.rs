@@ -67,7 +67,7 @@ impl VisionScores {
         self.add_ball(truth, percepts);
         self.add_markers(view, truth, percepts);
         self.add_goals(scene, view, truth, percepts);
-        self.add_robots(scene, truth, percepts);
+        self.add_robots(scene, view, truth, percepts);
     }
 
     fn add_ball(&mut self, truth: &ViewTruth, percepts: &Percepts) {
@@ -191,43 +191,68 @@ impl VisionScores {
         }
     }
 
-    fn add_robots(&mut self, scene: &Scene, truth: &ViewTruth, percepts: &Percepts) {
-        let mut visible: Vec<(Team, (f64, f64), bool, bool)> = Vec::new();
+    fn add_robots(&mut self, scene: &Scene, view: &RenderedView, truth: &ViewTruth, percepts: &Percepts) {
+        struct Visible {
+            team: Team,
+            place: (f64, f64),
+            span: (f64, f64),
+            eligible: bool,
+            matched: bool,
+        }
+        let mut visible: Vec<Visible> = Vec::new();
         for object in &truth.objects {
             let ObjectKind::RobotUniform { robot } = object.kind else { continue };
             let (Some(placement), Some(point)) = (scene.robots().get(robot), truth_point(object)) else { continue };
-            visible.push((
-                placement.team,
-                ground_distance_and_bearing(&point),
-                object.pixel_count >= ROBOT_MIN_PIXELS,
-                false,
-            ));
+            visible.push(Visible {
+                team: placement.team,
+                place: ground_distance_and_bearing(&point),
+                span: bearing_span(view, object),
+                eligible: object.pixel_count >= ROBOT_MIN_PIXELS,
+                matched: false,
+            });
         }
         for percept in &percepts.robots {
             self.robots.negatives += 1;
             let team = if percept.team == cmpack_field::ColourClass::Red { Team::Red } else { Team::Blue };
-            let off = |place: &(f64, f64)| cmpack_geometry::angle_difference(percept.object.bearing, place.1).abs();
+            let bearing = percept.object.bearing;
+            let outside = |candidate: &Visible| {
+                let (left, right) = candidate.span;
+                let beyond_left = cmpack_geometry::angle_difference(bearing, left);
+                let beyond_right = cmpack_geometry::angle_difference(right, bearing);
+                beyond_left.max(beyond_right).max(0.0)
+            };
             let nearest = visible
                 .iter_mut()
-                .filter(|candidate| candidate.0 == team && off(&candidate.1) < MATCH_BEARING)
-                .min_by(|a, b| off(&a.1).total_cmp(&off(&b.1)));
+                .filter(|candidate| candidate.team == team && outside(candidate) < MATCH_BEARING / 2.0)
+                .min_by(|a, b| outside(a).total_cmp(&outside(b)));
             match nearest {
                 Some(candidate) => {
-                    if candidate.2 && !candidate.3 {
-                        self.robots.add_errors(found(&percept.object), candidate.1);
+                    if candidate.eligible && !candidate.matched {
+                        self.robots.add_errors(found(&percept.object), candidate.place);
                     }
-                    candidate.3 = true;
+                    candidate.matched = true;
                 }
                 None => self.robots.false_positives += 1,
             }
         }
-        for (_, _, eligible, matched) in visible {
-            if eligible {
+        for candidate in visible {
+            if candidate.eligible {
                 self.robots.eligible += 1;
-                self.robots.detected += u32::from(matched);
+                self.robots.detected += u32::from(candidate.matched);
             }
         }
     }
+}
+
+/// The bearings, from the camera, of the left and right sides of an object's pixel box at its middle row.
+fn bearing_span(view: &RenderedView, object: &ObjectTruth) -> (f64, f64) {
+    let [x_min, y_min, x_max, y_max] = object.pixel_box.map(f64::from);
+    let row = (y_min + y_max + 1.0) / 2.0;
+    let bearing = |x: f64| {
+        let direction = view.camera.ray_through(&Point2::new(x, row)).direction;
+        direction.y.atan2(direction.x)
+    };
+    (bearing(x_min), bearing(x_max + 1.0))
 }
 
 /// The bottoms of a goal's two posts in the robot frame: the one seen on the left first.

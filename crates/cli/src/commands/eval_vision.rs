@@ -7,8 +7,8 @@
 //! checked on those, and a reported marker with no visible marker near its bearing is false; a goal
 //! edge must be found when both its corners are in the image and not hidden, and an edge reported
 //! far from its post's bearing is false; a goal centre must be found when 200 of the goal's pixels
-//! are visible; a robot when 30 of its uniform pixels are, and a robot reported with no robot of its
-//! team near its bearing is false.
+//! are visible; a robot when 30 of its uniform pixels are, and a robot reported outside the bearings
+//! its team's visible uniforms span (give or take 5 degrees) is false.
 
 use std::path::PathBuf;
 

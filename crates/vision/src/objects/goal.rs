@@ -10,7 +10,7 @@ use crate::objects::goal_corners::{
     BOTTOM_LEFT, BOTTOM_RIGHT, CornerSearchLimits, GoalCorners, TOP_LEFT, TOP_RIGHT, find_goal_corners, image_right_of,
 };
 use crate::objects::goal_filters::{
-    clear_of_border, green_below_confidence, outside_confidence, ratio_confidence, verticality_confidence,
+    clear_of_border, green_below_confidence, near_border, outside_confidence, ratio_confidence, verticality_confidence,
 };
 use crate::objects::view_geometry::{bearing_of_pixel, locate_vertical_segment};
 use crate::objects::{GoalParameters, VisualObject};
@@ -109,7 +109,13 @@ impl GoalDetector {
         let green = green_below_confidence(segmentation, bottom_left, bottom_right, down, parameters).unwrap_or(1.0);
         let confidence = ratio_confidence(width, height, parameters) * green;
         let (top, bottom) = (corners.a - down * 0.5, corners.b + down * 0.5);
-        let bottom_point = locate_vertical_segment(camera, &top, &bottom, self.goal_height)?;
+        let (width_px, height_px) = (segmentation.width(), segmentation.height());
+        let cut = |point: &Point2<f64>| near_border(point, width_px, height_px, parameters.border_margin);
+        let bottom_point = match (cut(&corners.a), cut(&corners.b)) {
+            (false, false) => locate_vertical_segment(camera, &top, &bottom, self.goal_height)?,
+            (true, false) => camera.point_on_plane(&bottom, 0.0)?,
+            (_, true) => return None,
+        };
         let lens = camera.position_in_robot();
         let distance = (bottom_point.x - lens.x).hypot(bottom_point.y - lens.y);
         let bearing = bearing_of_pixel(camera, centroid);
@@ -146,7 +152,7 @@ impl GoalDetector {
             return None;
         }
         let on_ground = camera.point_on_plane(&bottom, 0.0)?;
-        let top_cut = top.y <= parameters.border_margin + 1.0;
+        let top_cut = near_border(&corners.corners[top_index], width, height, parameters.border_margin);
         let lens = camera.position_in_robot();
         let ground_distance = (on_ground.x - lens.x).hypot(on_ground.y - lens.y);
         let (position, agreement) = match (top_cut, locate_vertical_segment(camera, &top, &bottom, self.goal_height)) {

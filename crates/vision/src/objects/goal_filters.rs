@@ -70,6 +70,13 @@ pub fn clear_of_border(top: &Point2<f64>, bottom: &Point2<f64>, width: usize, he
     clear_sideways(top) && clear_sideways(bottom) && bottom.y < height - margin
 }
 
+/// Whether `point` lies within `margin` (plus the half pixel to its centre) of any image border: what
+/// is seen there may go on beyond the image.
+pub fn near_border(point: &Point2<f64>, width: usize, height: usize, margin: f64) -> bool {
+    let reach = margin + 1.0;
+    point.x <= reach || point.y <= reach || point.x >= width as f64 - reach || point.y >= height as f64 - reach
+}
+
 /// Edge filter 2: the edge runs along the image's robot-frame vertical.
 pub fn verticality_confidence(
     top: &Point2<f64>,
@@ -138,6 +145,10 @@ mod tests {
         assert!(clear_of_border(&top, &bottom, 40, 30, 1.0));
         assert!(!clear_of_border(&Point2::new(0.5, 2.5), &bottom, 40, 30, 1.0));
         assert!(!clear_of_border(&top, &Point2::new(10.5, 29.5), 40, 30, 1.0));
+        assert!(
+            near_border(&Point2::new(10.5, 1.5), 40, 30, 1.0) && near_border(&Point2::new(38.5, 10.5), 40, 30, 1.0)
+        );
+        assert!(!near_border(&top, 40, 30, 1.0));
         assert!((verticality_confidence(&top, &bottom, &DOWN, &parameters()) - 1.0).abs() < 1e-12);
         let leaning = Point2::new(30.5, 20.5);
         assert!(verticality_confidence(&top, &leaning, &DOWN, &parameters()) < 0.05);

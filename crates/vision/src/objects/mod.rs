@@ -33,8 +33,8 @@ pub use goal_corners::{
     find_goal_corners, image_right_of, scan_to_end, search_corner,
 };
 pub use goal_filters::{
-    clear_of_border, green_below_confidence, outside_confidence, probe_fraction, probes_along, ratio_confidence,
-    verticality_confidence,
+    clear_of_border, green_below_confidence, near_border, outside_confidence, probe_fraction, probes_along,
+    ratio_confidence, verticality_confidence,
 };
 pub use marker::{MARKER_PARTNER_COLOURS, MarkerDetector, MarkerPercept};
 pub use marker_filters::{ray_spread_confidence, separation_confidence, similar_size_confidence};

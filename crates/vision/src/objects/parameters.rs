@@ -190,8 +190,8 @@ pub struct RobotParameters {
     /// Patches smaller than this are ignored, pixels.
     pub min_patch_area: u32,
     /// Two patches sharing scanlines merge if their average horizontal gap is at most this times the
-    /// narrower box's width...
-    pub max_gap_per_width: f64,
+    /// sum of the boxes' widths...
+    pub max_gap_per_widths: f64,
     /// ...and the median over the shared scanlines of the longest run of green between them is
     /// shorter than this, pixels.
     pub min_green_separation: u32,
@@ -208,7 +208,7 @@ impl Default for RobotParameters {
         Self {
             candidates: 20,
             min_patch_area: 4,
-            max_gap_per_width: 3.0,
+            max_gap_per_widths: 1.5,
             min_green_separation: 2,
             uniform_pixels_at_one_metre: 250.0,
             full_confidence_pixels: 40.0,

@@ -1,5 +1,5 @@
 //! Merging a robot's uniform patches: two same-colour patches that share scanlines belong to one
-//! robot if, over those scanlines, their average horizontal gap is small against the boxes' widths
+//! robot if, over those scanlines, their average horizontal gap is small against the sum of the boxes' widths
 //! and the median of each scanline's longest run of green between them is short (a few noise pixels
 //! do not split a robot; a thin band of field between two robots does).
 
@@ -74,10 +74,10 @@ pub fn belong_together(
         return false;
     }
     let average_gap = gaps as f64 / green_runs.len() as f64;
-    let narrower = f64::from(first.box_width().min(second.box_width()));
+    let widths = f64::from(first.box_width() + second.box_width());
     green_runs.sort_unstable();
     let median_green = green_runs[green_runs.len() / 2];
-    average_gap <= parameters.max_gap_per_width * narrower && median_green < parameters.min_green_separation
+    average_gap <= parameters.max_gap_per_widths * widths && median_green < parameters.min_green_separation
 }
 
 /// Groups the patches `ids` into robots: each group's ids, by union of the pairs that belong together.
@@ -142,7 +142,7 @@ mod tests {
 
     #[test]
     fn patches_far_apart_or_on_other_scanlines_are_separate() {
-        assert_eq!(groups(&["rr..........rr", "rr..........rr"]).len(), 2, "gap of 10 against widths of 2");
+        assert_eq!(groups(&["rr..........rr", "rr..........rr"]).len(), 2, "gap of 10 against widths of 2 and 2");
         assert_eq!(groups(&["rrr...", "rrr...", "...rrr", "...rrr"]).len(), 2, "no shared scanline");
     }
 
