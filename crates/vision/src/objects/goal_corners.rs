@@ -103,19 +103,16 @@ pub fn ascend_to_corner(
     (mut x, mut y): (i64, i64),
     outward: &Vector2<f64>,
 ) -> (i64, i64) {
-    let mut neighbours: Vec<(i64, i64, f64)> = [(-1, -1), (0, -1), (1, -1), (-1, 0), (1, 0), (-1, 1), (0, 1), (1, 1)]
-        .into_iter()
-        .map(|(dx, dy)| {
-            let offset = Vector2::new(dx as f64, dy as f64);
-            (dx, dy, offset.angle(outward))
-        })
-        .filter(|&(dx, dy, _)| Vector2::new(dx as f64, dy as f64).dot(outward) > 1e-9)
-        .collect();
+    let mut neighbours = [(-1, -1), (0, -1), (1, -1), (-1, 0), (1, 0), (-1, 1), (0, 1), (1, 1)].map(|(dx, dy)| {
+        let offset = Vector2::new(dx as f64, dy as f64);
+        (dx, dy, offset.angle(outward), offset.dot(outward) > 1e-9)
+    });
     neighbours.sort_by(|a, b| a.2.total_cmp(&b.2));
     let most_steps = segmentation.width() * segmentation.height();
     for _ in 0..most_steps {
-        let Some(&(dx, dy, _)) = neighbours.iter().find(|&&(dx, dy, _)| is_color(segmentation, color, x + dx, y + dy))
-        else {
+        let raises =
+            |&&(dx, dy, _, ascends): &&(i64, i64, f64, bool)| ascends && is_color(segmentation, color, x + dx, y + dy);
+        let Some(&(dx, dy, _, _)) = neighbours.iter().find(raises) else {
             break;
         };
         x += dx;
