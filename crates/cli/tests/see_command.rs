@@ -80,3 +80,37 @@ fn bad_input_exits_2_naming_the_problem_and_writes_nothing() {
     assert!(stderr(&output).contains("\"orange\""), "{}", stderr(&output));
     assert!(!percepts.exists());
 }
+
+#[test]
+fn the_halfway_marker_on_the_left_wall_is_identified_and_located() {
+    let directory = tempfile::tempdir().unwrap();
+    let frame = directory.path().join("marker.yuv");
+    let frame = frame.to_str().unwrap();
+    let render = cmpack(&[
+        "render",
+        "--pose",
+        "0.1,-0.2,85deg",
+        "--head",
+        "5deg,0,0",
+        "--seed",
+        "2",
+        "-o",
+        "/dev/null",
+        "--yuv",
+        frame,
+    ]);
+    assert!(render.status.success(), "{}", stderr(&render));
+    let percepts = directory.path().join("percepts.json");
+    let output = cmpack(&["see", frame, "--size", "176x144", "--head", "5deg,0,0", "-o", percepts.to_str().unwrap()]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let json: serde_json::Value = serde_json::from_slice(&std::fs::read(&percepts).unwrap()).unwrap();
+    let marker = &json["markers"][0];
+    assert_eq!((marker["id"].as_str(), marker["marker"].as_str()), (Some("pink/green"), Some("halfway-left")));
+    // The marker's axis stands at (0, 1.5) in the field: from (0.1, -0.2) facing 85 deg, 1.70 m at about 8.4 deg.
+    let (dx, dy) = (0.0f64 - 0.1, 1.5f64 + 0.2);
+    let heading = 85f64.to_radians();
+    let true_bearing = dy.atan2(dx) - heading;
+    let true_distance = dx.hypot(dy);
+    assert!((marker["bearing"].as_f64().unwrap() - true_bearing).abs() < 2f64.to_radians(), "{marker}");
+    assert!((marker["distance"].as_f64().unwrap() - true_distance).abs() < 0.05 * true_distance, "{marker}");
+}
