@@ -76,6 +76,23 @@ mod tests {
         assert!(locate_vertical_segment(&camera, &bottom_pixel, &top_pixel, 0.1).is_none());
     }
 
+    proptest::proptest! {
+        #[test]
+        fn any_vertical_segment_in_view_is_found_where_it_stands(
+            tilt in -1.2f64..0.7, pan in -1.5f64..1.5, roll in -0.4f64..0.4,
+            distance in 0.3f64..4.0, direction in -3.1f64..3.1, height in 0.0f64..0.4,
+        ) {
+            let camera = full_frame_camera(tilt, pan, roll);
+            let lens = camera.position_in_robot();
+            let bottom = Point3::new(lens.x + distance * direction.cos(), lens.y + distance * direction.sin(), height);
+            let top = bottom + nalgebra::Vector3::new(0.0, 0.0, 0.1);
+            if let (Some(top_pixel), Some(bottom_pixel)) = (camera.project(&top), camera.project(&bottom)) {
+                let found = locate_vertical_segment(&camera, &top_pixel, &bottom_pixel, 0.1).unwrap();
+                proptest::prop_assert!((found - bottom).norm() < 1e-6 * (1.0 + distance), "{} vs {}", found, bottom);
+            }
+        }
+    }
+
     #[test]
     fn bearings_and_elevations_of_the_image_centre_of_a_level_camera_are_zero() {
         let camera = full_frame_camera(cmpack_aibo::DEFAULT_STANCE_BODY_ANGLE, 0.0, 0.0);
