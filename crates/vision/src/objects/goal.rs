@@ -26,7 +26,7 @@ pub struct GoalPercept {
     pub color: ColourClass,
     /// The goal's centre, at half the goal's height.
     pub center: Option<VisualObject>,
-    /// The goal's left edge (seen from the robot), on the ground.
+    /// The goal's left edge (seen from the robot), on the ground; an edge's left and right angles are its bearing.
     pub left_edge: Option<VisualObject>,
     /// The goal's right edge, on the ground.
     pub right_edge: Option<VisualObject>,
