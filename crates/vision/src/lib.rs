@@ -13,6 +13,7 @@ mod file_error;
 mod image_file;
 mod learning;
 mod merge;
+pub mod objects;
 mod region;
 mod row_masks;
 mod runs;

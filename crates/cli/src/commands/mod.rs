@@ -4,15 +4,23 @@ mod bench;
 mod bench_ik;
 mod bench_vision;
 mod body_argument;
+mod eval;
+mod eval_scenes;
+mod eval_scoring;
+mod eval_tally;
+mod eval_vision;
 mod fk;
 mod ik;
 mod learn;
 mod leg_arguments;
 mod motion;
+mod percepts_document;
 mod plot;
 mod plot_gait;
 mod plot_radial;
 mod render;
+mod see;
+mod see_drawing;
 mod segment;
 mod sonar;
 mod trace_output;
@@ -48,6 +56,11 @@ pub enum Command {
     Bench(bench::BenchTarget),
     /// Runs the visual sonar on an image: scan lines, and per line the objects found and their distances.
     Sonar(sonar::SonarArgs),
+    /// Finds the ball, markers, goals and robots in one frame, located in the robot frame.
+    See(see::SeeArgs),
+    /// Measures parts of the system against the simulator's truth.
+    #[command(subcommand)]
+    Eval(eval::EvalTarget),
 }
 
 impl Command {
@@ -64,6 +77,8 @@ impl Command {
             Command::Plot(kind) => kind.run(),
             Command::Bench(target) => target.run(),
             Command::Sonar(arguments) => arguments.run(),
+            Command::See(arguments) => arguments.run(),
+            Command::Eval(target) => target.run(),
         }
     }
 }
