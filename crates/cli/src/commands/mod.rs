@@ -4,6 +4,7 @@ mod bench;
 mod bench_ik;
 mod bench_vision;
 mod body_argument;
+mod camera_pose_args;
 mod eval;
 mod eval_scenes;
 mod eval_scoring;

@@ -3,45 +3,29 @@
 
 use std::path::{Path, PathBuf};
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Result, bail};
 use clap::Args;
-use cmpack_aibo::{
-    BodyPosture, CameraModel, DEFAULT_STANCE_BODY_ANGLE, DEFAULT_STANCE_BODY_HEIGHT, HeadAngles, HeadGeometry,
-};
 use cmpack_field::{ColourClass, Field};
 use cmpack_sim::render::{RenderParameters, rendered_colour_classes, rendered_threshold_table};
 use cmpack_vision::objects::{ObjectDetector, ObjectParameters};
-use cmpack_vision::{
-    ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions, ThresholdTable, YuvImage, read_yuv_image,
-};
+use cmpack_vision::{ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions, ThresholdTable};
 
+use super::camera_pose_args::CameraPoseArgs;
 use super::percepts_document::PerceptsDocument;
 use super::see_drawing::{Drawing, draw_percepts};
-use super::vision_input::{InputFormatArg, parse_size};
+use super::vision_input::ImageInputArgs;
 use crate::output::write_atomically;
 use crate::picture::png_from_rgb;
-use crate::values::{parse_angle, parse_metres, parse_tuple};
 
 /// Finds the ball, markers, goals and robots in one frame (angles in radians, or degrees with a `deg` suffix).
 #[derive(Debug, Args)]
 pub struct SeeArgs {
     /// The frame.
     image: PathBuf,
-    /// Image format [default: from the extension: .yuv planar, .yuyv packed, .jpg/.jpeg rgb, else yuv-png].
-    #[arg(long, value_enum, value_name = "F")]
-    input_format: Option<InputFormatArg>,
-    /// Image size, required for raw formats, checked for PNG/JPEG.
-    #[arg(long, value_name = "WxH", value_parser = parse_size)]
-    size: Option<(usize, usize)>,
-    /// Head angles TILT,PAN,ROLL when the frame was taken.
-    #[arg(long, value_name = "TILT,PAN,ROLL", allow_hyphen_values = true, value_parser = parse_head)]
-    head: [f64; 3],
-    /// Body-centre height in metres; the default is the default stance's.
-    #[arg(long, value_name = "H", allow_hyphen_values = true, value_parser = parse_metres, default_value_t = DEFAULT_STANCE_BODY_HEIGHT)]
-    body_height: f64,
-    /// Body pitch, positive nose down; the default is the default stance's.
-    #[arg(long, value_name = "P", allow_hyphen_values = true, value_parser = parse_angle, default_value_t = DEFAULT_STANCE_BODY_ANGLE)]
-    body_angle: f64,
+    #[command(flatten)]
+    input: ImageInputArgs,
+    #[command(flatten)]
+    pose: CameraPoseArgs,
     /// CMVision threshold map (.tm) [default: the table for rendered frames]; needs --colors.
     #[arg(long, value_name = "T.tm", requires = "colors")]
     thresholds: Option<PathBuf>,
@@ -60,10 +44,6 @@ pub struct SeeArgs {
     /// Writes the percepts as JSON.
     #[arg(short = 'o', long = "output", value_name = "PERCEPTS.json")]
     output: Option<PathBuf>,
-}
-
-fn parse_head(text: &str) -> Result<[f64; 3], String> {
-    parse_tuple(text, "TILT,PAN,ROLL", [parse_angle, parse_angle, parse_angle])
 }
 
 /// The segmenter for frames rendered with the default renderer parameters.
@@ -101,15 +81,11 @@ impl SeeArgs {
             (Some(thresholds), Some(colors)) => {
                 let classes = ColorClasses::read_col(colors)?;
                 check_class_order(&classes, colors)?;
-                Ok(ColorSegmenter::new(ThresholdTable::read_tm(thresholds)?, classes, SegmenterOptions::default()))
+                let options = SegmenterOptions { uv_order: self.input.uv_order.into(), ..SegmenterOptions::default() };
+                Ok(ColorSegmenter::new(ThresholdTable::read_tm(thresholds)?, classes, options))
             }
             _ => Ok(rendered_frame_segmenter()),
         }
-    }
-
-    fn read_image(&self) -> Result<YuvImage> {
-        let format = self.input_format.unwrap_or_else(|| InputFormatArg::guess(&self.image));
-        Ok(read_yuv_image(&self.image, format.format(), self.size)?)
     }
 
     /// Sees the frame, writes what was asked for and prints a summary.
@@ -122,26 +98,13 @@ impl SeeArgs {
             Some(path) => ObjectParameters::from_toml_file(path)?,
             None => ObjectParameters::default(),
         };
-        let head_geometry = HeadGeometry::default();
-        let posture = BodyPosture::new(self.body_height, self.body_angle)?;
-        let [tilt, pan, roll] = self.head;
-        let head = HeadAngles::new(tilt, pan, roll, &head_geometry).context("--head")?;
+        let pose = self.pose.camera_pose()?;
         let segmenter = self.segmenter()?;
-        let image = self.read_image()?;
-        let camera = CameraModel::new(&head_geometry, &posture, &head);
-        if (camera.intrinsics.width as usize, camera.intrinsics.height as usize) != (image.width(), image.height()) {
-            bail!(
-                "{}: the frame is {}x{}, the camera's is {}x{}",
-                self.image.display(),
-                image.width(),
-                image.height(),
-                camera.intrinsics.width,
-                camera.intrinsics.height
-            );
-        }
+        let image = self.input.read_image(&self.image)?;
+        pose.check_frame_size(&image, &self.image)?;
         let mut segmentation = Segmentation::new();
         segmenter.segment(&image, &mut segmentation);
-        let percepts = ObjectDetector::new(parameters, &field).detect(&segmentation, &camera);
+        let percepts = ObjectDetector::new(parameters, &field).detect(&segmentation, &pose.camera);
         let document = PerceptsDocument::new(&percepts, &field);
         let mut outputs: Vec<(PathBuf, Vec<u8>)> = Vec::new();
         if let Some(path) = &self.output {

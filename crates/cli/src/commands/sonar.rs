@@ -3,20 +3,16 @@
 
 use std::path::PathBuf;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use clap::Args;
-use cmpack_aibo::{
-    BodyPosture, CameraModel, DEFAULT_STANCE_BODY_ANGLE, DEFAULT_STANCE_BODY_HEIGHT, HeadAngles, HeadGeometry,
-};
 use cmpack_vision::sonar::{SonarLine, SonarObject, SonarParameters, VisualSonar};
 use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions};
 use serde::Serialize;
 
-use super::render::parse_head;
+use super::camera_pose_args::CameraPoseArgs;
 use super::vision_input::{ImageInputArgs, TableArgs};
 use crate::output::write_atomically;
 use crate::sonar_picture::draw_sonar_lines;
-use crate::values::{parse_angle, parse_metres};
 
 /// Runs the visual sonar on an image taken with the given head pose (angles in radians, or degrees
 /// with a `deg` suffix).
@@ -28,15 +24,8 @@ pub struct SonarArgs {
     table: TableArgs,
     #[command(flatten)]
     input: ImageInputArgs,
-    /// Head angles TILT,PAN,ROLL when the image was taken.
-    #[arg(long, value_name = "TILT,PAN,ROLL", allow_hyphen_values = true, value_parser = parse_head)]
-    head: [f64; 3],
-    /// Body-centre height in metres.
-    #[arg(long, value_name = "H", allow_hyphen_values = true, value_parser = parse_metres, default_value_t = DEFAULT_STANCE_BODY_HEIGHT)]
-    body_height: f64,
-    /// Body pitch, positive nose down.
-    #[arg(long, value_name = "P", allow_hyphen_values = true, value_parser = parse_angle, default_value_t = DEFAULT_STANCE_BODY_ANGLE)]
-    body_angle: f64,
+    #[command(flatten)]
+    pose: CameraPoseArgs,
     /// A sonar parameter file (TOML; see config/vision/sonar.toml) instead of the built-in defaults.
     #[arg(long, value_name = "SONAR.toml")]
     sonar_parameters: Option<PathBuf>,
@@ -96,32 +85,21 @@ impl LineRecord {
 impl SonarArgs {
     /// Runs the sonar and writes what was asked for; nothing is written if anything fails.
     pub fn run(self) -> Result<()> {
-        let head_geometry = HeadGeometry::default();
-        let posture = BodyPosture::new(self.body_height, self.body_angle)?;
-        let [tilt, pan, roll] = self.head;
-        let head = HeadAngles::new(tilt, pan, roll, &head_geometry).context("--head")?;
-        let camera = CameraModel::new(&head_geometry, &posture, &head);
+        let pose = self.pose.camera_pose()?;
+        let (posture, head, camera) = (&pose.posture, &pose.head, &pose.camera);
         let parameters = match &self.sonar_parameters {
             Some(path) => SonarParameters::from_toml_file(path)?,
             None => SonarParameters::default(),
         };
         let (table, classes) = self.table.read()?;
         let image = self.input.read_image(&self.image)?;
-        let (width, height) = (camera.intrinsics.width as usize, camera.intrinsics.height as usize);
-        if (image.width(), image.height()) != (width, height) {
-            bail!(
-                "{}: the image is {}x{}, the camera model's is {width}x{height}",
-                self.image.display(),
-                image.width(),
-                image.height()
-            );
-        }
+        pose.check_frame_size(&image, &self.image)?;
         let options = SegmenterOptions { uv_order: self.input.uv_order.into(), merge_regions: false };
         let segmenter = ColorSegmenter::new(table, classes, options);
         let mut segmentation = Segmentation::new();
         segmenter.segment(&image, &mut segmentation);
         let mut sonar = VisualSonar::new(parameters, segmenter.classes()).context("the visual sonar")?;
-        let lines = sonar.observe(&camera, &segmentation);
+        let lines = sonar.observe(camera, &segmentation);
 
         let mut outputs: Vec<(PathBuf, Vec<u8>)> = Vec::new();
         if let Some(path) = &self.output {
