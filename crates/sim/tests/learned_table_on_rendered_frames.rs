@@ -4,40 +4,16 @@
 
 mod common;
 
-use std::f64::consts::PI;
-
 use cmpack_field::Field;
-use cmpack_geometry::Pose2;
-use cmpack_sim::render::{CameraEffects, Palette, RenderedView, RobotPlacement, Team, rendered_colour_classes};
+use cmpack_sim::random_scene;
+use cmpack_sim::render::{CameraEffects, Palette, RenderedView, rendered_colour_classes};
 use cmpack_vision::{DEFAULT_FALLOFF, TableBits, ThresholdLearner, ThresholdTable, UvOrder, YuvImage, classify};
-use nalgebra::Point2;
-use rand::{RngExt, SeedableRng};
+use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 
-/// A plausible game view: the viewer anywhere on the carpet facing anywhere, its head looking
-/// around and somewhat down, usually a ball and a few robots.
+/// A random game view (`random_scene`) rendered with the camera's noise, vignetting and shading.
 fn random_view(rng: &mut Pcg64Mcg, seed: u64) -> RenderedView {
-    let field = Field::default();
-    let on_carpet = |rng: &mut Pcg64Mcg| loop {
-        let (x, y) = (rng.random_range(-2.1..2.1), rng.random_range(-1.35..1.35));
-        if field.contains(x, y) {
-            return Point2::new(x, y);
-        }
-    };
-    let viewer = on_carpet(rng);
-    let pose = Pose2::new(viewer.x, viewer.y, rng.random_range(-PI..PI));
-    let head = [rng.random_range(-0.6..0.15), rng.random_range(-1.2..1.2), 0.0];
-    let ball = rng.random_bool(0.7).then(|| on_carpet(rng));
-    let robots = (0..rng.random_range(0..4))
-        .map(|index| RobotPlacement {
-            team: if index % 2 == 0 { Team::Red } else { Team::Blue },
-            robot_to_field: {
-                let at = on_carpet(rng);
-                Pose2::new(at.x, at.y, rng.random_range(-PI..PI))
-            },
-        })
-        .collect();
-    common::render(&common::scene(field.clone(), pose, head, ball, robots), CameraEffects::default(), seed)
+    common::render(&random_scene(&Field::default(), rng), CameraEffects::default(), seed)
 }
 
 fn image_of(view: &RenderedView) -> YuvImage {

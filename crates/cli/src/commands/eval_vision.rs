@@ -15,6 +15,7 @@ use std::path::PathBuf;
 use anyhow::{Result, ensure};
 use clap::Args;
 use cmpack_field::Field;
+use cmpack_sim::random_scene;
 use cmpack_sim::render::{RenderParameters, Renderer, ViewTruth};
 use cmpack_vision::Segmentation;
 use cmpack_vision::objects::{ObjectDetector, ObjectParameters};
@@ -22,7 +23,6 @@ use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 use serde::Serialize;
 
-use super::eval_scenes::random_scene;
 use super::eval_scoring::VisionScores;
 use super::eval_tally::TallySummary;
 use super::see::rendered_frame_segmenter;

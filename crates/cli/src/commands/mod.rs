@@ -6,7 +6,6 @@ mod bench_vision;
 mod body_argument;
 mod camera_pose_args;
 mod eval;
-mod eval_scenes;
 mod eval_scoring;
 mod eval_tally;
 mod eval_vision;

@@ -1,12 +1,12 @@
-//! Random, plausible game views for `cmpack eval vision`: the viewer anywhere on the field facing
+//! Random, plausible game views (for evaluating and training the vision): the viewer anywhere on the field facing
 //! anywhere, its head tilted, panned and a little rolled within its limits, the ball usually placed
 //! somewhere in view (often near the image edge, sometimes out of view or absent), and up to four
 //! other robots of either team standing about, in front of things or not.
 
+use crate::render::{RobotPlacement, Scene, Team, Viewer};
 use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
 use cmpack_field::Field;
 use cmpack_geometry::Pose2;
-use cmpack_sim::render::{RobotPlacement, Scene, Team, Viewer};
 use nalgebra::Point2;
 use rand::{Rng, RngExt};
 
