@@ -8,11 +8,9 @@ use std::hint::black_box;
 use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
 use cmpack_field::Field;
 use cmpack_geometry::Pose2;
-use cmpack_sim::render::{
-    RenderParameters, Renderer, RobotPlacement, Scene, Team, Viewer, rendered_colour_classes, rendered_threshold_table,
-};
+use cmpack_sim::render::{RenderParameters, Renderer, RobotPlacement, Scene, Team, Viewer};
 use cmpack_vision::objects::{ObjectDetector, ObjectParameters};
-use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions, YuvImage};
+use cmpack_vision::{ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions, ThresholdTable, YuvImage};
 use criterion::{Criterion, criterion_group, criterion_main};
 use nalgebra::Point2;
 use rand::SeedableRng;
@@ -54,9 +52,10 @@ fn frames() -> Vec<(&'static str, YuvImage, cmpack_aibo::CameraModel)> {
 }
 
 fn whole_vision(criterion: &mut Criterion) {
-    let parameters = RenderParameters::default();
-    let table = rendered_threshold_table(&parameters.palette, &parameters.effects);
-    let classes = rendered_colour_classes(&parameters.palette);
+    // The table shipped for rendered frames.
+    let shipped = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../config/vision");
+    let table = ThresholdTable::read_tm(&shipped.join("rendered.tm")).unwrap();
+    let classes = ColorClasses::read_col(&shipped.join("rendered.col")).unwrap();
     let segmenter = ColorSegmenter::new(table, classes, SegmenterOptions::default());
     let detector = ObjectDetector::new(ObjectParameters::default(), &Field::default());
     let mut segmentation = Segmentation::new();

@@ -11,15 +11,12 @@ use cmpack_field::Field;
 use cmpack_geometry::Pose2;
 use cmpack_sim::render::{RenderParameters, Renderer, Scene, Viewer};
 use cmpack_vision::sonar::{SonarLine, SonarParameters, VisualSonar};
-use cmpack_vision::{ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions, ThresholdTable};
+use cmpack_vision::{Segmentation, SegmenterOptions};
 use cmpack_world::{RadialModel, RadialParameters};
 use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 
-/// The threshold table shipped for rendered frames, built in.
-const RENDERED_TABLE: &[u8] = include_bytes!("../../../config/vision/rendered.tm");
-/// Its colour classes.
-const RENDERED_CLASSES: &str = include_str!("../../../config/vision/rendered.col");
+use crate::rendered_table::rendered_frame_segmenter;
 
 /// How the walk goes (SI units).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -86,10 +83,7 @@ impl CorridorWalk {
     /// Walks for `seconds` of simulation time, one frame each `1 / frame_rate` seconds.
     pub fn run(&self, seconds: f64, sonar_parameters: SonarParameters, radial: RadialParameters) -> Result<WalkResult> {
         let field = self.field()?;
-        let table = ThresholdTable::parse_tm(RENDERED_TABLE, Path::new("config/vision/rendered.tm"))?;
-        let classes = ColorClasses::parse_col(RENDERED_CLASSES, Path::new("config/vision/rendered.col"))?;
-        let segmenter =
-            ColorSegmenter::new(table, classes, SegmenterOptions { merge_regions: false, ..Default::default() });
+        let segmenter = rendered_frame_segmenter(SegmenterOptions { merge_regions: false, ..Default::default() })?;
         let mut sonar = VisualSonar::new(sonar_parameters, segmenter.classes())?;
         let mut model = RadialModel::new(radial)?;
         let mut renderer = Renderer::new(RenderParameters::default());

@@ -6,6 +6,7 @@ mod corridor_walk;
 mod output;
 mod picture;
 mod radial_picture;
+mod rendered_table;
 mod sonar_picture;
 mod values;
 

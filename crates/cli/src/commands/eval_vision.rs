@@ -17,16 +17,16 @@ use clap::Args;
 use cmpack_field::Field;
 use cmpack_sim::random_scene;
 use cmpack_sim::render::{RenderParameters, Renderer, ViewTruth};
-use cmpack_vision::Segmentation;
 use cmpack_vision::objects::{ObjectDetector, ObjectParameters};
+use cmpack_vision::{Segmentation, SegmenterOptions};
 use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 use serde::Serialize;
 
 use super::eval_scoring::VisionScores;
 use super::eval_tally::TallySummary;
-use super::see::rendered_frame_segmenter;
 use crate::output::write_atomically;
+use crate::rendered_table::rendered_frame_segmenter;
 
 /// Scores the high-level vision over random rendered views.
 #[derive(Debug, Args)]
@@ -67,7 +67,7 @@ impl EvalVisionArgs {
         };
         let field = Field::default();
         let detector = ObjectDetector::new(parameters, &field);
-        let segmenter = rendered_frame_segmenter();
+        let segmenter = rendered_frame_segmenter(SegmenterOptions::default())?;
         let mut renderer = Renderer::new(RenderParameters::default());
         let mut rng = Pcg64Mcg::seed_from_u64(self.seed);
         let mut segmentation = Segmentation::new();

@@ -6,7 +6,6 @@ use std::path::{Path, PathBuf};
 use anyhow::{Result, bail};
 use clap::Args;
 use cmpack_field::{ColourClass, Field};
-use cmpack_sim::render::{RenderParameters, rendered_colour_classes, rendered_threshold_table};
 use cmpack_vision::objects::{ObjectDetector, ObjectParameters};
 use cmpack_vision::{ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions, ThresholdTable};
 
@@ -16,6 +15,7 @@ use super::see_drawing::{Drawing, draw_percepts};
 use super::vision_input::ImageInputArgs;
 use crate::output::write_atomically;
 use crate::picture::png_from_rgb;
+use crate::rendered_table::rendered_frame_segmenter;
 
 /// Finds the ball, markers, goals and robots in one frame (angles in radians, or degrees with a `deg` suffix).
 #[derive(Debug, Args)]
@@ -44,13 +44,6 @@ pub struct SeeArgs {
     /// Writes the percepts as JSON.
     #[arg(short = 'o', long = "output", value_name = "PERCEPTS.json")]
     output: Option<PathBuf>,
-}
-
-/// The segmenter for frames rendered with the default renderer parameters.
-pub fn rendered_frame_segmenter() -> ColorSegmenter {
-    let parameters = RenderParameters::default();
-    let table = rendered_threshold_table(&parameters.palette, &parameters.effects);
-    ColorSegmenter::new(table, rendered_colour_classes(&parameters.palette), SegmenterOptions::default())
 }
 
 /// Refuses colour classes whose order differs from the field's, which the detectors rely on.
@@ -84,7 +77,7 @@ impl SeeArgs {
                 let options = SegmenterOptions { uv_order: self.input.uv_order.into(), ..SegmenterOptions::default() };
                 Ok(ColorSegmenter::new(ThresholdTable::read_tm(thresholds)?, classes, options))
             }
-            _ => Ok(rendered_frame_segmenter()),
+            _ => rendered_frame_segmenter(SegmenterOptions::default()),
         }
     }
 

@@ -3,6 +3,7 @@
 
 mod effects;
 mod frame;
+mod learned_threshold;
 mod objects;
 mod palette;
 mod palette_threshold;
@@ -17,6 +18,7 @@ mod truth;
 
 pub use effects::CameraEffects;
 pub use frame::{LabelImage, YuvFrame};
+pub use learned_threshold::{LEARNING_SEED, LEARNING_VIEWS, learned_threshold_table};
 pub use objects::{ObjectId, ObjectKind, SceneObject, SceneObjects, fixed_ids};
 pub use palette::{Palette, Surface};
 pub use palette_threshold::{
