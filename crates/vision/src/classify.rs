@@ -12,8 +12,8 @@ pub fn classify(image: &YuvImage, table: &ThresholdTable, uv_order: UvOrder, col
     let planes = image.planes_for(uv_order);
     let shifts = CellShifts::new(table.bits());
     #[cfg(target_arch = "x86_64")]
-    if is_x86_feature_detected!("avx2") {
-        let done = crate::classify_avx2::classify_eight_at_a_time(planes, shifts, table.padded_cells(), color_map);
+    if let Some(kernel) = crate::classify_gather::GatherKernel::available().next() {
+        let done = kernel.classify(planes, shifts, table.padded_cells(), color_map);
         let (y, u, v) = planes;
         classify_scalar((&y[done..], &u[done..], &v[done..]), shifts, table, &mut color_map[done..]);
         return;
@@ -48,7 +48,7 @@ pub(crate) struct CellShifts {
 }
 
 impl CellShifts {
-    fn new(bits: TableBits) -> Self {
+    pub(crate) fn new(bits: TableBits) -> Self {
         let TableBits { y, u, v } = bits;
         Self {
             y_drop: 8 - y as u32,

@@ -5,7 +5,7 @@
 //! buffers of a [`Segmentation`] have grown to the frame.
 
 mod classify;
-mod classify_avx2;
+mod classify_gather;
 mod color_classes;
 mod color_lists;
 mod connect;

@@ -1,0 +1,162 @@
+//! The colour-map lookup with vector gathers: a vector of cell indices computed at once, the table
+//! bytes fetched by one gather. AVX-512 does sixteen pixels a step, AVX2 eight; which one runs is
+//! decided at run time from what the processor has.
+
+#![cfg(target_arch = "x86_64")]
+
+use std::arch::x86_64::*;
+
+use crate::classify::CellShifts;
+use crate::threshold_table::GATHER_PADDING;
+
+/// A gather kernel.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum GatherKernel {
+    /// Sixteen pixels a step (AVX-512 F and BW).
+    Avx512,
+    /// Eight pixels a step (AVX2).
+    Avx2,
+}
+
+impl GatherKernel {
+    /// Whether this processor can run the kernel.
+    pub(crate) fn is_supported(self) -> bool {
+        match self {
+            GatherKernel::Avx512 => is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("avx512bw"),
+            GatherKernel::Avx2 => is_x86_feature_detected!("avx2"),
+        }
+    }
+
+    /// The kernels this processor can run, widest first.
+    pub(crate) fn available() -> impl Iterator<Item = GatherKernel> {
+        [GatherKernel::Avx512, GatherKernel::Avx2].into_iter().filter(|kernel| kernel.is_supported())
+    }
+
+    /// Classifies as many leading pixels as whole steps of the kernel cover and returns how many were
+    /// done; the caller does the rest.
+    ///
+    /// `padded_cells` must be the table's cells followed by [`GATHER_PADDING`] bytes, and every index
+    /// `shifts` can produce must be a cell index; `color_map` and the planes have the same length.
+    pub(crate) fn classify(
+        self,
+        (y_plane, u_plane, v_plane): (&[u8], &[u8], &[u8]),
+        shifts: CellShifts,
+        padded_cells: &[u8],
+        color_map: &mut [u8],
+    ) -> usize {
+        let pixel_count = color_map.len();
+        assert!(y_plane.len() == pixel_count && u_plane.len() == pixel_count && v_plane.len() == pixel_count);
+        assert!(padded_cells.len() >= shifts.cell_count() + GATHER_PADDING);
+        assert!(self.is_supported(), "{self:?} kernel on a processor without it");
+        let planes = (y_plane, u_plane, v_plane);
+        match self {
+            // SAFETY: the kernel's features are present (checked above), and the lengths checked
+            // above keep every access in bounds.
+            GatherKernel::Avx512 => unsafe { classify_avx512(planes, shifts, padded_cells, color_map) },
+            // SAFETY: as above.
+            GatherKernel::Avx2 => unsafe { classify_avx2(planes, shifts, padded_cells, color_map) },
+        }
+    }
+}
+
+#[target_feature(enable = "avx512f,avx512bw")]
+unsafe fn classify_avx512(
+    (y_plane, u_plane, v_plane): (&[u8], &[u8], &[u8]),
+    shifts: CellShifts,
+    padded_cells: &[u8],
+    color_map: &mut [u8],
+) -> usize {
+    let count = |bits: u32| _mm_cvtsi32_si128(bits as i32);
+    let (y_drop, u_drop, v_drop) = (count(shifts.y_drop), count(shifts.u_drop), count(shifts.v_drop));
+    let (y_shift, u_shift) = (count(shifts.y_shift), count(shifts.u_shift));
+    let whole = color_map.len() / 16 * 16;
+    for start in (0..whole).step_by(16) {
+        // SAFETY: `start + 16 <= len` for each plane and the colour map; each gather reads four bytes
+        // at a cell index, and the table is padded by three bytes past its last cell.
+        unsafe {
+            let widen = |plane: &[u8]| _mm512_cvtepu8_epi32(_mm_loadu_si128(plane.as_ptr().add(start).cast()));
+            let (y, u, v) = (widen(y_plane), widen(u_plane), widen(v_plane));
+            let index = _mm512_or_si512(
+                _mm512_or_si512(
+                    _mm512_sll_epi32(_mm512_srl_epi32(y, y_drop), y_shift),
+                    _mm512_sll_epi32(_mm512_srl_epi32(u, u_drop), u_shift),
+                ),
+                _mm512_srl_epi32(v, v_drop),
+            );
+            let gathered = _mm512_i32gather_epi32::<1>(index, padded_cells.as_ptr().cast());
+            // The low byte of each gathered word is the cell.
+            _mm_storeu_si128(color_map.as_mut_ptr().add(start).cast(), _mm512_cvtepi32_epi8(gathered));
+        }
+    }
+    whole
+}
+
+#[target_feature(enable = "avx2")]
+unsafe fn classify_avx2(
+    (y_plane, u_plane, v_plane): (&[u8], &[u8], &[u8]),
+    shifts: CellShifts,
+    padded_cells: &[u8],
+    color_map: &mut [u8],
+) -> usize {
+    let count = |bits: u32| _mm_cvtsi32_si128(bits as i32);
+    let (y_drop, u_drop, v_drop) = (count(shifts.y_drop), count(shifts.u_drop), count(shifts.v_drop));
+    let (y_shift, u_shift) = (count(shifts.y_shift), count(shifts.u_shift));
+    let low_byte = _mm256_set1_epi32(0xff);
+    let first_dwords_of_lanes = _mm256_setr_epi32(0, 4, 0, 0, 0, 0, 0, 0);
+    let whole = color_map.len() / 8 * 8;
+    for start in (0..whole).step_by(8) {
+        // SAFETY: `start + 8 <= len` for each plane and the colour map; each gather reads four bytes
+        // at a cell index, and the table is padded by three bytes past its last cell.
+        unsafe {
+            let widen = |plane: &[u8]| _mm256_cvtepu8_epi32(_mm_loadl_epi64(plane.as_ptr().add(start).cast()));
+            let (y, u, v) = (widen(y_plane), widen(u_plane), widen(v_plane));
+            let index = _mm256_or_si256(
+                _mm256_or_si256(
+                    _mm256_sll_epi32(_mm256_srl_epi32(y, y_drop), y_shift),
+                    _mm256_sll_epi32(_mm256_srl_epi32(u, u_drop), u_shift),
+                ),
+                _mm256_srl_epi32(v, v_drop),
+            );
+            let gathered = _mm256_i32gather_epi32::<1>(padded_cells.as_ptr().cast(), index);
+            let classes = _mm256_and_si256(gathered, low_byte);
+            let words = _mm256_packus_epi32(classes, classes);
+            let bytes = _mm256_packus_epi16(words, words);
+            let packed = _mm256_permutevar8x32_epi32(bytes, first_dwords_of_lanes);
+            _mm_storel_epi64(color_map.as_mut_ptr().add(start).cast(), _mm256_castsi256_si128(packed));
+        }
+    }
+    whole
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{TableBits, ThresholdTable};
+
+    #[test]
+    fn every_kernel_agrees_with_the_cell_lookup() {
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next_byte = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 24) as u8
+        };
+        let mut table = ThresholdTable::new(TableBits::new(4, 6, 6).unwrap());
+        for cell in table.cells_mut() {
+            *cell = next_byte() % 9;
+        }
+        let shifts = CellShifts::new(table.bits());
+        let mut plane = || (0..1000).map(|_| next_byte()).collect::<Vec<u8>>();
+        let (y, u, v) = (plane(), plane(), plane());
+        for kernel in GatherKernel::available() {
+            let mut color_map = vec![0xee; 1000];
+            let done = kernel.classify((&y, &u, &v), shifts, table.padded_cells(), &mut color_map);
+            assert!(done > 1000 - 16, "{kernel:?} did {done}");
+            for x in 0..done {
+                assert_eq!(color_map[x], table.class_of(y[x], u[x], v[x]), "{kernel:?}, pixel {x}");
+            }
+            assert!(color_map[done..].iter().all(|&class| class == 0xee), "{kernel:?} wrote past its steps");
+        }
+    }
+}
