@@ -9,15 +9,15 @@
 //! written and only the count of stored runs decides whether it stays, and the first run above is
 //! taken by a mask rather than a branch.
 
-use crate::row_masks::{RowMasks, bits_in_one_word, for_each_stretch_start};
+use crate::row_masks::{RowMasks, bits_from_unchecked, for_each_stretch_start, low_bits};
 use crate::{NO_RUN, Run};
 
 /// Map entries written at once for a segment; longer segments fill the rest separately.
-const FILL_SPAN: usize = 8;
+const FILL_SPAN: usize = 16;
 
-/// Scratch space reused from frame to frame: the current row's masks, and per-pixel maps of the row
-/// above and the current row (for each column, the index of the first stored run of that row ending
-/// after it).
+/// Scratch space reused from frame to frame: the colour map's row masks, and per-pixel maps of the
+/// row above and the current row (for each column, the index of the first stored run of that row
+/// ending after it).
 #[derive(Debug, Clone, Default)]
 pub struct RowRunMaps {
     masks: RowMasks,
@@ -39,21 +39,70 @@ pub fn encode_and_connect(
     runs: &mut Vec<Run>,
     maps: &mut RowRunMaps,
 ) -> usize {
+    let count = encode_and_join(color_map, width, height, runs, maps);
+    for index in 0..count {
+        let parent = runs[index].parent as usize;
+        runs[index].parent = runs[parent].parent;
+    }
+    count
+}
+
+/// As [`encode_and_connect`], but leaves each region a tree: every run's `parent` is a run of its
+/// region that comes before it (or itself, for the root), and following parents leads to the root.
+pub(crate) fn encode_and_join(
+    color_map: &[u8],
+    width: usize,
+    height: usize,
+    runs: &mut Vec<Run>,
+    maps: &mut RowRunMaps,
+) -> usize {
     assert_eq!(color_map.len(), width * height, "colour map size must match width x height");
+    if color_map.is_empty() {
+        return 0;
+    }
+    maps.masks.compute(color_map, width, height);
     for map in [&mut maps.above, &mut maps.current] {
         map.resize(width + FILL_SPAN, 0);
     }
+    #[cfg(target_arch = "x86_64")]
+    if is_x86_feature_detected!("bmi1") && is_x86_feature_detected!("bmi2") && is_x86_feature_detected!("avx2") {
+        // SAFETY: the features are present (checked just above).
+        return unsafe { encode_rows_with_bit_instructions(color_map, width, runs, maps) };
+    }
+    encode_rows(color_map, width, runs, maps)
+}
+
+/// [`encode_rows`] compiled for processors with BMI1, BMI2 and AVX2, whose bit instructions (`tzcnt`,
+/// `bzhi`, `shrx`) and wide stores the segment loop is made of.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "bmi1,bmi2,avx2")]
+unsafe fn encode_rows_with_bit_instructions(
+    color_map: &[u8],
+    width: usize,
+    runs: &mut Vec<Run>,
+    maps: &mut RowRunMaps,
+) -> usize {
+    encode_rows(color_map, width, runs, maps)
+}
+
+/// Encodes and joins every row, given the masks.
+#[inline(always)]
+fn encode_rows(color_map: &[u8], width: usize, runs: &mut Vec<Run>, maps: &mut RowRunMaps) -> usize {
     let mut count = 0;
     for (y, row) in color_map.chunks_exact(width).enumerate() {
         if runs.len() < count + width {
             runs.resize((count + width).max(2 * runs.len()), Run::default());
         }
-        let row_above = y.checked_sub(1).map(|above| &color_map[above * width..(above + 1) * width]);
-        maps.masks.compute(row, row_above);
         let masks = &maps.masks;
-        let mut encoder = RowEncoder { row, y, masks, map_above: &maps.above, map: &mut maps.current };
+        let mut encoder = RowEncoder {
+            row,
+            y: y as u16,
+            same_as_above: masks.same_as_above(y),
+            map_above: &maps.above,
+            map: &mut maps.current,
+        };
         let mut segment_start = 0;
-        for (word_index, &starts_word) in masks.starts.iter().enumerate() {
+        for (word_index, &starts_word) in masks.starts(y).iter().enumerate() {
             // Pixel 0's start is the first segment's, already under way.
             let mut starts = if word_index == 0 { starts_word & !1 } else { starts_word };
             while starts != 0 {
@@ -67,18 +116,15 @@ pub fn encode_and_connect(
         count += 1;
         std::mem::swap(&mut maps.above, &mut maps.current);
     }
-    for index in 0..count {
-        let parent = runs[index].parent as usize;
-        runs[index].parent = runs[parent].parent;
-    }
     count
 }
 
 /// One row being encoded.
 struct RowEncoder<'a> {
     row: &'a [u8],
-    y: usize,
-    masks: &'a RowMasks,
+    y: u16,
+    /// The row's same-as-above bits (all clear on the first row).
+    same_as_above: &'a [u64],
     /// The run of each pixel of the row above.
     map_above: &'a [u32],
     /// The run of each pixel of this row, being filled.
@@ -89,15 +135,25 @@ impl RowEncoder<'_> {
     /// Writes the segment `[start, end)` as run `index`, joined to the row above, and returns 1 when it
     /// is kept (it is not background), else 0 (the next segment overwrites it; the row's last segment
     /// is kept by the caller).
+    ///
+    /// Needs `start < end <= row.len()`, `index < runs.len()`, maps of `row.len() + FILL_SPAN`
+    /// entries holding run indices below `index` where the row above matches, and the row's
+    /// same-as-above words with their zero word; `encode_rows` keeps to this, and the indexing
+    /// below relies on it.
     #[inline(always)]
     fn encode(&mut self, runs: &mut [Run], start: usize, end: usize, index: usize) -> usize {
-        let color = self.row[start];
+        debug_assert!(start < end && end <= self.row.len() && index < runs.len());
+        debug_assert!(self.map.len() == self.row.len() + FILL_SPAN && self.map_above.len() == self.map.len());
+        debug_assert!(self.same_as_above.len() == self.row.len().div_ceil(64) + 1);
+        // SAFETY: `start < row.len()`.
+        let color = unsafe { *self.row.get_unchecked(start) };
         let own = index as u32;
         fill_map(self.map, start, end, own);
-        let parent = if self.y > 0 { self.parent_from_row_above(runs, start, end, own) } else { own };
+        let parent = self.parent_from_row_above(runs, start, end, own);
         // Written whole, once: reading back a run just written field by field would stall.
-        runs[index] =
-            Run { x: start as u16, y: self.y as u16, width: (end - start) as u16, color, parent, next: NO_RUN };
+        let run = Run { x: start as u16, y: self.y, width: (end - start) as u16, color, parent, next: NO_RUN };
+        // SAFETY: `index < runs.len()`.
+        unsafe { *runs.get_unchecked_mut(index) = run };
         usize::from(color != 0)
     }
 
@@ -106,17 +162,22 @@ impl RowEncoder<'_> {
     /// pixels matching the pixel above is one run above, found through the map at its first pixel.
     #[inline(always)]
     fn parent_from_row_above(&self, runs: &mut [Run], start: usize, end: usize, own: u32) -> u32 {
-        let Some(matching) = bits_in_one_word(&self.masks.same_as_above, start, end - start) else {
-            return self.join_stretches(runs, start, end, own, own);
-        };
+        let length = end - start;
+        // SAFETY: `start / 64 + 1` is at most the row's zero word.
+        let matching = low_bits(unsafe { bits_from_unchecked(self.same_as_above, start) }, length);
         // The first stretch, taken by a mask: `if matching != 0 { its run's parent } else { own }`.
         // With no match, `trailing_zeros` is 64 and the masked offset 0: a valid pixel, then ignored.
         let first = start + (matching.trailing_zeros() as usize & 63);
-        let first_parent = runs[(self.map_above[first] as usize).min(own as usize)].parent;
+        // SAFETY: `first < end <= row.len() < map_above.len()`, and the run index is at most `own`,
+        // which is below `runs.len()`.
+        let first_parent = unsafe {
+            let above = (*self.map_above.get_unchecked(first) as usize).min(own as usize);
+            runs.get_unchecked(above).parent
+        };
         let take = 0u32.wrapping_sub(u32::from(matching != 0));
         let parent = own ^ ((own ^ first_parent) & take);
         let stretch_starts = matching & !(matching << 1);
-        if stretch_starts & stretch_starts.wrapping_sub(1) == 0 {
+        if stretch_starts & stretch_starts.wrapping_sub(1) == 0 && length <= 64 {
             return parent;
         }
         self.join_stretches(runs, start, end, own, parent)
@@ -124,7 +185,7 @@ impl RowEncoder<'_> {
 
     /// The general case: every stretch in `[start, end)`, joined one by one into `parent`.
     fn join_stretches(&self, runs: &mut [Run], start: usize, end: usize, own: u32, mut parent: u32) -> u32 {
-        for_each_stretch_start(&self.masks.same_as_above, start, end, |x| {
+        for_each_stretch_start(self.same_as_above, start, end, |x| {
             let above = self.map_above[x] as usize;
             let above_parent = runs[above].parent;
             if parent == own {
@@ -139,9 +200,12 @@ impl RowEncoder<'_> {
 }
 
 /// Maps every pixel of the segment `[start, end)`, stored or not, to `index`: the next stored run.
+/// `map` has `FILL_SPAN` entries past the row end.
 #[inline(always)]
 fn fill_map(map: &mut [u32], start: usize, end: usize, index: u32) {
-    map[start..start + FILL_SPAN].copy_from_slice(&[index; FILL_SPAN]);
+    debug_assert!(start + FILL_SPAN <= map.len());
+    // SAFETY: `start` is a pixel of the row and the map has `FILL_SPAN` entries past the row end.
+    unsafe { map.get_unchecked_mut(start..start + FILL_SPAN) }.copy_from_slice(&[index; FILL_SPAN]);
     if end - start > FILL_SPAN {
         map[start + FILL_SPAN..end].fill(index);
     }

@@ -119,7 +119,9 @@ pub fn join_run_chains(head: &mut Region, tail: &Region, runs: &mut [Run]) {
 
 /// Builds one region per connected component of non-background runs (after
 /// [`encode_and_connect`](crate::encode_and_connect)), in order of their root runs, and chains each
-/// region's runs. `region_of_root` is scratch space: the region of each root run.
+/// region's runs. The runs' parents may also be trees whose parents come before their children;
+/// they are pointed at their roots on the way. `region_of_root` is scratch space: the region of
+/// each root run.
 pub fn extract_regions(runs: &mut [Run], region_of_root: &mut Vec<u32>, regions: &mut Vec<Region>) {
     regions.clear();
     if region_of_root.len() < runs.len() {
@@ -131,12 +133,15 @@ pub fn extract_regions(runs: &mut [Run], region_of_root: &mut Vec<u32>, regions:
             continue;
         }
         let run_index = index as u32;
-        if run.parent == run_index {
+        // The parent's own parent is already the root: it comes earlier and was resolved first.
+        let root = runs[run.parent as usize].parent;
+        runs[index].parent = root;
+        if root == run_index {
             region_of_root[index] = regions.len() as u32;
             regions.push(Region::from_run(&run, run_index));
         } else {
             // A root comes before its other runs, so its entry was written this frame.
-            let region = &mut regions[region_of_root[run.parent as usize] as usize];
+            let region = &mut regions[region_of_root[root as usize] as usize];
             region.add_lower_run(&run);
             runs[region.last_run as usize].next = run_index;
             region.last_run = run_index;

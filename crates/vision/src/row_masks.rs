@@ -1,11 +1,85 @@
-//! Per-row bit masks of the colour map, eight pixels at a time (one `u64` per eight bytes): where
-//! a segment (a maximal stretch of one colour) starts, and which pixels have the colour of the pixel
-//! above them. Bit `x % 64` of word `x / 64` stands for pixel `x`; bits past the row end are clear.
+//! Per-row bit masks of a whole colour map: where a segment (a maximal stretch of one colour on a
+//! row) starts, and which pixels have the colour of the pixel above them. Bit `x % 64` of a row's
+//! word `x / 64` stands for pixel `x`; bits past the row end are clear, and each row has one more
+//! word than it needs, always zero, so that 64 bits can be read from any pixel of the row.
 
 const HIGH_BITS: u64 = 0x8080_8080_8080_8080;
 const LOW_SEVEN: u64 = 0x7f7f_7f7f_7f7f_7f7f;
 /// Multiplying by this gathers bit `8i` of a word into bit `56 + i`.
 const GATHER_BYTE_BITS: u64 = 0x0102_0408_1020_4080;
+
+/// The masks of every row of a colour map, reused from frame to frame.
+#[derive(Debug, Clone, Default)]
+pub struct RowMasks {
+    /// Words per row, the zero word included.
+    stride: usize,
+    /// Pixels that start a segment (pixel 0 of every row does).
+    starts: Vec<u64>,
+    /// Non-background pixels with the same colour as the pixel above (none on the first row).
+    same_as_above: Vec<u64>,
+}
+
+impl RowMasks {
+    /// Computes the masks of a `width x height` colour map (`width > 0`).
+    pub fn compute(&mut self, color_map: &[u8], width: usize, height: usize) {
+        assert!(width > 0 && color_map.len() == width * height, "colour map size must match width x height");
+        self.stride = width.div_ceil(64) + 1;
+        for mask in [&mut self.starts, &mut self.same_as_above] {
+            mask.clear();
+            mask.resize(self.stride * height, 0);
+        }
+        #[cfg(target_arch = "x86_64")]
+        if sixty_four_at_a_time::is_supported() {
+            // SAFETY: the features are present (checked just above).
+            unsafe { sixty_four_at_a_time::mark(color_map, width, self) };
+            return;
+        }
+        for y in 0..height {
+            self.mark_row_portably(color_map, width, y, 0);
+        }
+    }
+
+    /// The start bits of row `y` (with its zero word).
+    #[inline(always)]
+    pub fn starts(&self, y: usize) -> &[u64] {
+        &self.starts[y * self.stride..(y + 1) * self.stride]
+    }
+
+    /// The same-as-above bits of row `y` (with its zero word).
+    #[inline(always)]
+    pub fn same_as_above(&self, y: usize) -> &[u64] {
+        &self.same_as_above[y * self.stride..(y + 1) * self.stride]
+    }
+
+    /// Marks row `y` from pixel `from` (a multiple of 64) to the row end, eight pixels at a time.
+    fn mark_row_portably(&mut self, color_map: &[u8], width: usize, y: usize, from: usize) {
+        let row = &color_map[y * width..(y + 1) * width];
+        let above = y.checked_sub(1).map(|above| &color_map[above * width..y * width]);
+        let words = y * self.stride..(y + 1) * self.stride;
+        let (starts, same_as_above) = (&mut self.starts[words.clone()], &mut self.same_as_above[words]);
+        let mut previous_byte = row[from.saturating_sub(1)] as u64;
+        for x in (from..width).step_by(8) {
+            let eight = load_eight(row, x);
+            let shift = x % 64;
+            starts[x / 64] |= nonzero_bytes(eight ^ ((eight << 8) | previous_byte)) << shift;
+            previous_byte = eight >> 56;
+            if let Some(above) = above {
+                let differs_from_above = nonzero_bytes(eight ^ load_eight(above, x));
+                same_as_above[x / 64] |= (!differs_from_above & nonzero_bytes(eight)) << shift;
+            }
+        }
+        starts[0] |= 1;
+        clear_past_row_end(starts, width);
+        clear_past_row_end(same_as_above, width);
+    }
+}
+
+/// Clears the bits of a row's words past pixel `width - 1`.
+fn clear_past_row_end(words: &mut [u64], width: usize) {
+    if !width.is_multiple_of(64) {
+        words[width / 64] &= (1u64 << (width % 64)) - 1;
+    }
+}
 
 /// One bit per byte of `word` (bit `i` for byte `i`), set where the byte is non-zero.
 #[inline(always)]
@@ -28,117 +102,80 @@ fn load_eight(bytes: &[u8], start: usize) -> u64 {
     }
 }
 
-/// The masks of one row, reused from row to row.
-#[derive(Debug, Clone, Default)]
-pub struct RowMasks {
-    /// Pixels that start a segment (pixel 0 always does).
-    pub starts: Vec<u64>,
-    /// Non-background pixels with the same colour as the pixel above (none on the first row).
-    pub same_as_above: Vec<u64>,
-}
-
-impl RowMasks {
-    /// Computes the masks of `row`, given the row above it if there is one.
-    pub fn compute(&mut self, row: &[u8], row_above: Option<&[u8]>) {
-        let words = row.len().div_ceil(64);
-        for mask in [&mut self.starts, &mut self.same_as_above] {
-            mask.clear();
-            mask.resize(words, 0);
-        }
-        let (starts, same_as_above) = (&mut self.starts[..], &mut self.same_as_above[..]);
-        #[cfg(target_arch = "x86_64")]
-        let sixteen_wise = sixteen_at_a_time::mark(row, row_above, starts, same_as_above);
-        #[cfg(not(target_arch = "x86_64"))]
-        let sixteen_wise = 0..0;
-        if sixteen_wise.is_empty() {
-            mark_eight_at_a_time(row, row_above, 0..row.len(), starts, same_as_above);
-        } else {
-            mark_eight_at_a_time(row, row_above, 0..sixteen_wise.start, starts, same_as_above);
-            mark_eight_at_a_time(row, row_above, sixteen_wise.end..row.len(), starts, same_as_above);
-        }
-        starts[0] |= 1;
-        if !row.len().is_multiple_of(64) {
-            let keep = (1u64 << (row.len() % 64)) - 1;
-            starts[words - 1] &= keep;
-            same_as_above[words - 1] &= keep;
-        }
-    }
-}
-
-/// Marks the pixels of `pixels` (a range starting at a multiple of 8) eight at a time, portably.
-fn mark_eight_at_a_time(
-    row: &[u8],
-    row_above: Option<&[u8]>,
-    pixels: std::ops::Range<usize>,
-    starts: &mut [u64],
-    same_as_above: &mut [u64],
-) {
-    let mut previous_byte = row[pixels.start.saturating_sub(1)] as u64;
-    for x in pixels.step_by(8) {
-        let eight = load_eight(row, x);
-        let shift = x % 64;
-        starts[x / 64] |= nonzero_bytes(eight ^ ((eight << 8) | previous_byte)) << shift;
-        previous_byte = eight >> 56;
-        if let Some(above) = row_above {
-            let differs_from_above = nonzero_bytes(eight ^ load_eight(above, x));
-            same_as_above[x / 64] |= (!differs_from_above & nonzero_bytes(eight)) << shift;
-        }
-    }
-}
-
-/// The masks sixteen pixels at a time with SSE2, which every x86-64 processor has.
+/// The masks a 64-pixel word at a time with AVX-512 BW byte compares.
 #[cfg(target_arch = "x86_64")]
-mod sixteen_at_a_time {
-    use std::arch::x86_64::{__m128i, _mm_cmpeq_epi8, _mm_loadu_si128, _mm_movemask_epi8, _mm_setzero_si128};
-    use std::ops::Range;
+mod sixty_four_at_a_time {
+    use std::arch::x86_64::{
+        _mm512_cmpeq_epi8_mask, _mm512_cmpneq_epi8_mask, _mm512_loadu_si512, _mm512_setzero_si512,
+    };
 
-    /// Sixteen bytes of `bytes` from `start`; `start + 16 <= bytes.len()`.
-    #[inline(always)]
-    fn load_sixteen(bytes: &[u8], start: usize) -> __m128i {
-        let chunk = &bytes[start..start + 16];
-        // SAFETY: `chunk` holds sixteen readable bytes; the load has no alignment requirement.
-        unsafe { _mm_loadu_si128(chunk.as_ptr().cast()) }
+    use super::{RowMasks, clear_past_row_end};
+
+    /// Whether this processor has the instructions.
+    pub fn is_supported() -> bool {
+        is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("avx512bw")
     }
 
-    /// One bit per byte, set where the bytes of `a` and `b` are equal.
-    #[inline(always)]
-    fn equal_bytes(a: __m128i, b: __m128i) -> u64 {
-        // SAFETY: SSE2 is part of every x86-64 processor; the intrinsics touch no memory.
-        unsafe { _mm_movemask_epi8(_mm_cmpeq_epi8(a, b)) as u16 as u64 }
-    }
-
-    /// Marks the whole blocks of sixteen pixels after the first (whose first pixel has no left
-    /// neighbour to load) and returns the pixels it marked (empty for rows under 32 pixels).
-    pub fn mark(row: &[u8], row_above: Option<&[u8]>, starts: &mut [u64], same_as_above: &mut [u64]) -> Range<usize> {
-        let blocks = row.len() / 16;
-        if blocks < 2 {
-            return 0..0;
+    /// Marks every row of the map. The first row, and the words whose 64 pixels would be read past
+    /// the end of the map, are marked portably.
+    #[target_feature(enable = "avx512f,avx512bw")]
+    pub unsafe fn mark(color_map: &[u8], width: usize, masks: &mut RowMasks) {
+        let height = color_map.len() / width;
+        if height > 0 {
+            masks.mark_row_portably(color_map, width, 0, 0);
         }
-        // SAFETY: SSE2 is part of every x86-64 processor.
-        let zero = unsafe { _mm_setzero_si128() };
-        for x in (16..blocks * 16).step_by(16) {
-            let pixels = load_sixteen(row, x);
-            let shift = x % 64;
-            starts[x / 64] |= (!equal_bytes(pixels, load_sixteen(row, x - 1)) & 0xffff) << shift;
-            if let Some(above) = row_above {
-                let colored = !equal_bytes(pixels, zero) & 0xffff;
-                same_as_above[x / 64] |= (equal_bytes(pixels, load_sixteen(above, x)) & colored) << shift;
+        for y in 1..height {
+            let row_words = y * masks.stride..(y + 1) * masks.stride;
+            for word in 0..width.div_ceil(64) {
+                let at = y * width + word * 64;
+                if at + 64 > color_map.len() {
+                    masks.mark_row_portably(color_map, width, y, word * 64);
+                    break;
+                }
+                // SAFETY: `at >= width >= 1` and `at + 64 <= len`, so the loads of `at - 1..at + 63`,
+                // `at..at + 64` and `at - width..at - width + 64` are in bounds. Pixels past the row end
+                // are the next row's, and their bits are cleared below. The loads need no alignment.
+                unsafe {
+                    let pixels = _mm512_loadu_si512(color_map.as_ptr().add(at).cast());
+                    let previous = _mm512_loadu_si512(color_map.as_ptr().add(at - 1).cast());
+                    let above = _mm512_loadu_si512(color_map.as_ptr().add(at - width).cast());
+                    masks.starts[row_words.start + word] = _mm512_cmpneq_epi8_mask(pixels, previous);
+                    masks.same_as_above[row_words.start + word] =
+                        _mm512_cmpeq_epi8_mask(pixels, above) & _mm512_cmpneq_epi8_mask(pixels, _mm512_setzero_si512());
+                }
             }
+            masks.starts[row_words.start] |= 1;
+            clear_past_row_end(&mut masks.starts[row_words.clone()], width);
+            clear_past_row_end(&mut masks.same_as_above[row_words], width);
         }
-        16..blocks * 16
     }
 }
 
-/// The bits of `words` for pixels `start..start + length`, shifted down so that pixel `start` is
-/// bit 0, when they lie in one word; `None` when they cross a word boundary.
+/// The bits of `words` for the pixels `start..start + 64` (zero past the row end), pixel `start` at
+/// bit 0. `start` must be a pixel of the row.
 #[inline(always)]
-pub fn bits_in_one_word(words: &[u64], start: usize, length: usize) -> Option<u64> {
-    let offset = start % 64;
-    if offset + length > 64 {
-        return None;
-    }
-    let low_mask = if length == 64 { u64::MAX } else { (1u64 << length) - 1 };
-    Some((words[start / 64] >> offset) & low_mask)
+pub fn bits_from(words: &[u64], start: usize) -> u64 {
+    assert!(start / 64 + 1 < words.len(), "pixel {start} is not in the row");
+    // SAFETY: checked just above.
+    unsafe { bits_from_unchecked(words, start) }
+}
+
+/// As [`bits_from`], without checking that the two words read exist.
+///
+/// # Safety
+/// `start / 64 + 1 < words.len()`.
+#[inline(always)]
+pub unsafe fn bits_from_unchecked(words: &[u64], start: usize) -> u64 {
+    let word = start / 64;
+    // SAFETY: the caller guarantees both words exist.
+    let (low, high) = unsafe { (*words.get_unchecked(word), *words.get_unchecked(word + 1)) };
+    ((((high as u128) << 64) | low as u128) >> (start % 64)) as u64
+}
+
+/// The low `count` bits of `bits` (all of them when `count >= 64`).
+#[inline(always)]
+pub fn low_bits(bits: u64, count: usize) -> u64 {
+    if count >= 64 { bits } else { bits & ((1u64 << count) - 1) }
 }
 
 /// Calls `on_start(x)` for each pixel `x` in `start..end` whose bit is set while the bit of `x - 1`
@@ -147,10 +184,8 @@ pub fn for_each_stretch_start(words: &[u64], start: usize, end: usize, mut on_st
     let mut carry = 0u64;
     let mut x = start;
     while x < end {
-        let offset = x % 64;
-        let length = (64 - offset).min(end - x);
-        let low_mask = if length == 64 { u64::MAX } else { (1u64 << length) - 1 };
-        let bits = (words[x / 64] >> offset) & low_mask;
+        let length = (end - x).min(64);
+        let bits = low_bits(bits_from(words, x), length);
         let mut stretch_starts = bits & !((bits << 1) | carry);
         while stretch_starts != 0 {
             on_start(x + stretch_starts.trailing_zeros() as usize);
@@ -169,32 +204,56 @@ mod tests {
         (0..length).filter(|&x| words[x / 64] >> (x % 64) & 1 == 1).collect()
     }
 
-    #[test]
-    fn starts_and_same_as_above_over_chunks_words_and_tails() {
-        let mut row = vec![0u8; 150];
-        row[3..9].fill(2); // crosses an eight-pixel chunk
-        row[60..70].fill(1); // crosses a 64-bit word
-        row[147] = 4; // in the tail
+    /// Row 1 of a three-row map and its neighbours, 150 pixels wide.
+    fn three_rows() -> Vec<u8> {
         let mut above = vec![0u8; 150];
         above[5..7].fill(2);
         above[63..66].fill(1);
         above[140..150].fill(4);
+        let mut row = vec![0u8; 150];
+        row[3..9].fill(2); // crosses an eight-pixel chunk
+        row[60..70].fill(1); // crosses a 64-bit word
+        row[147] = 4; // in the tail
+        let below = vec![9u8; 150];
+        [above, row, below].concat()
+    }
+
+    #[test]
+    fn starts_and_same_as_above_over_chunks_words_and_tails() {
+        let color_map = three_rows();
         let mut masks = RowMasks::default();
-        masks.compute(&row, None);
-        assert_eq!(set_bits(&masks.starts, 150), [0, 3, 9, 60, 70, 147, 148]);
-        assert_eq!(set_bits(&masks.same_as_above, 150), Vec::<usize>::new());
-        masks.compute(&row, Some(&above));
-        assert_eq!(set_bits(&masks.same_as_above, 150), [5, 6, 63, 64, 65, 147], "background never matches");
-        masks.compute(&[7; 5], Some(&[7; 5]));
-        assert_eq!((set_bits(&masks.starts, 5), set_bits(&masks.same_as_above, 5)), (vec![0], vec![0, 1, 2, 3, 4]));
+        masks.compute(&color_map, 150, 3);
+        assert_eq!(set_bits(masks.starts(1), 150), [0, 3, 9, 60, 70, 147, 148]);
+        assert_eq!(set_bits(masks.same_as_above(0), 150), Vec::<usize>::new());
+        assert_eq!(set_bits(masks.same_as_above(1), 150), [5, 6, 63, 64, 65, 147], "background never matches");
+        assert_eq!(set_bits(masks.starts(2), 150), [0]);
+        assert_eq!(masks.starts(2).len(), 4, "three words and the zero word");
+        masks.compute(&[7; 10], 5, 2);
+        assert_eq!((set_bits(masks.starts(1), 5), set_bits(masks.same_as_above(1), 5)), (vec![0], vec![0, 1, 2, 3, 4]));
+    }
+
+    #[test]
+    fn the_portable_marks_equal_the_vector_ones() {
+        for (width, height) in [(150, 3), (64, 4), (1, 5), (200, 2), (63, 3)] {
+            let color_map: Vec<u8> = (0..width * height).map(|i| ((i * 7919) % 13 % 3) as u8).collect();
+            let mut vector = RowMasks::default();
+            vector.compute(&color_map, width, height);
+            let mut portable = vector.clone();
+            portable.starts.fill(0);
+            portable.same_as_above.fill(0);
+            for y in 0..height {
+                portable.mark_row_portably(&color_map, width, y, 0);
+            }
+            assert_eq!((&portable.starts, &portable.same_as_above), (&vector.starts, &vector.same_as_above));
+        }
     }
 
     #[test]
     fn bits_and_stretches_in_ranges() {
-        let words = [0b1011_0110u64 | (1 << 63), 0b11];
-        assert_eq!(bits_in_one_word(&words, 1, 4), Some(0b1011));
-        assert_eq!(bits_in_one_word(&words, 60, 8), None);
-        assert_eq!(bits_in_one_word(&words, 0, 64), Some(words[0]));
+        let words = [0b1011_0110u64 | (1 << 63), 0b11, 0];
+        assert_eq!(low_bits(bits_from(&words, 1), 4), 0b1011);
+        assert_eq!(bits_from(&words, 63), 0b111);
+        assert_eq!(low_bits(bits_from(&words, 0), 64), words[0]);
         let mut starts = Vec::new();
         for_each_stretch_start(&words, 0, 128, |x| starts.push(x));
         assert_eq!(starts, [1, 4, 7, 63], "the stretch 63..66 crosses the word boundary once");

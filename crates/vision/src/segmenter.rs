@@ -2,9 +2,9 @@
 //! per-colour sorted lists and merging, into buffers that are reused from frame to frame.
 
 use crate::color_lists::{RegionId, separate_by_color};
+use crate::connect::encode_and_join;
 use crate::{
-    ColorClasses, Region, RowRunMaps, Run, ThresholdTable, UvOrder, YuvImage, classify, encode_and_connect,
-    extract_regions, merge_regions,
+    ColorClasses, Region, RowRunMaps, Run, ThresholdTable, UvOrder, YuvImage, classify, extract_regions, merge_regions,
 };
 
 /// The stages of the pipeline, in order.
@@ -114,7 +114,7 @@ impl ColorSegmenter {
 
     fn segment_classified(&self, out: &mut Segmentation, mut after_stage: impl FnMut(Stage)) {
         let (width, height) = (out.width, out.height);
-        out.run_count = encode_and_connect(&out.color_map, width, height, &mut out.runs, &mut out.row_maps);
+        out.run_count = encode_and_join(&out.color_map, width, height, &mut out.runs, &mut out.row_maps);
         after_stage(Stage::EncodeAndConnect);
         extract_regions(&mut out.runs[..out.run_count], &mut out.region_of_root, &mut out.regions);
         after_stage(Stage::ExtractRegions);
