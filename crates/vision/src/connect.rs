@@ -21,6 +21,8 @@ const FILL_SPAN: usize = 16;
 #[derive(Debug, Clone, Default)]
 pub struct RowRunMaps {
     masks: RowMasks,
+    /// The current row's segment starts, then the row width.
+    segment_starts: Vec<u32>,
     above: Vec<u32>,
     current: Vec<u32>,
 }
@@ -64,6 +66,7 @@ pub(crate) fn encode_and_join(
     for map in [&mut maps.above, &mut maps.current] {
         map.resize(width + FILL_SPAN, 0);
     }
+    maps.segment_starts.resize(width + 1, 0);
     #[cfg(target_arch = "x86_64")]
     if is_x86_feature_detected!("bmi1") && is_x86_feature_detected!("bmi2") && is_x86_feature_detected!("avx2") {
         // SAFETY: the features are present (checked just above).
@@ -101,18 +104,27 @@ fn encode_rows(color_map: &[u8], width: usize, runs: &mut Vec<Run>, maps: &mut R
             map_above: &maps.above,
             map: &mut maps.current,
         };
-        let mut segment_start = 0;
+        let segment_starts = &mut maps.segment_starts[..width + 1];
+        let mut segment_count = 0;
         for (word_index, &starts_word) in masks.starts(y).iter().enumerate() {
-            // Pixel 0's start is the first segment's, already under way.
-            let mut starts = if word_index == 0 { starts_word & !1 } else { starts_word };
+            let mut starts = starts_word;
             while starts != 0 {
-                let next_start = word_index * 64 + starts.trailing_zeros() as usize;
+                // SAFETY: a row has at most `width` segment starts, one per set bit.
+                unsafe {
+                    *segment_starts.get_unchecked_mut(segment_count) =
+                        (word_index * 64) as u32 + starts.trailing_zeros()
+                };
+                segment_count += 1;
                 starts &= starts - 1;
-                count += encoder.encode(runs, segment_start, next_start, count);
-                segment_start = next_start;
             }
         }
-        encoder.encode(runs, segment_start, width, count);
+        segment_starts[segment_count] = width as u32;
+        let segment_starts = &segment_starts[..segment_count + 1];
+        for pair in segment_starts[..segment_count].windows(2) {
+            count += encoder.encode(runs, pair[0] as usize, pair[1] as usize, count);
+        }
+        // The row's last segment is kept whatever its colour.
+        encoder.encode(runs, segment_starts[segment_count - 1] as usize, width, count);
         count += 1;
         std::mem::swap(&mut maps.above, &mut maps.current);
     }
@@ -165,7 +177,7 @@ impl RowEncoder<'_> {
         let length = end - start;
         // SAFETY: `start / 64 + 1` is at most the row's zero word.
         let matching = low_bits(unsafe { bits_from_unchecked(self.same_as_above, start) }, length);
-        // The first stretch, taken by a mask: `if matching != 0 { its run's parent } else { own }`.
+        // The first stretch's run: its parent is taken when anything matches.
         // With no match, `trailing_zeros` is 64 and the masked offset 0: a valid pixel, then ignored.
         let first = start + (matching.trailing_zeros() as usize & 63);
         // SAFETY: `first < end <= row.len() < map_above.len()`, and the run index is at most `own`,
@@ -174,8 +186,8 @@ impl RowEncoder<'_> {
             let above = (*self.map_above.get_unchecked(first) as usize).min(own as usize);
             runs.get_unchecked(above).parent
         };
-        let take = 0u32.wrapping_sub(u32::from(matching != 0));
-        let parent = own ^ ((own ^ first_parent) & take);
+        // Whether a segment matches above follows the noise of the frame: no branch can predict it.
+        let parent = std::hint::select_unpredictable(matching != 0, first_parent, own);
         let stretch_starts = matching & !(matching << 1);
         if stretch_starts & stretch_starts.wrapping_sub(1) == 0 && length <= 64 {
             return parent;
