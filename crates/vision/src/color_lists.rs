@@ -7,7 +7,13 @@ pub type RegionId = u32;
 
 /// Fills `lists[c]` with the ids of colour `c`'s regions of at least its class's `min_area` pixels,
 /// sorted by decreasing area (ties by id). `lists` gets one list per class; inner buffers are reused.
-pub fn separate_by_color(regions: &[Region], classes: &ColorClasses, lists: &mut Vec<Vec<RegionId>>) {
+/// `keys` is scratch space.
+pub fn separate_by_color(
+    regions: &[Region],
+    classes: &ColorClasses,
+    lists: &mut Vec<Vec<RegionId>>,
+    keys: &mut Vec<u64>,
+) {
     lists.resize_with(classes.len(), Vec::new);
     for list in lists.iter_mut() {
         list.clear();
@@ -19,13 +25,20 @@ pub fn separate_by_color(regions: &[Region], classes: &ColorClasses, lists: &mut
         }
     }
     for list in lists.iter_mut() {
-        sort_largest_first(list, regions);
+        sort_largest_first(list, regions, keys);
     }
 }
 
-/// Sorts region ids by decreasing area, ties by increasing id.
-pub fn sort_largest_first(list: &mut [RegionId], regions: &[Region]) {
-    list.sort_unstable_by(|&a, &b| regions[b as usize].area.cmp(&regions[a as usize].area).then(a.cmp(&b)));
+/// Sorts region ids by decreasing area, ties by increasing id. `keys` is scratch space: each id is
+/// sorted as one integer that holds its area's complement above the id, which is much quicker than
+/// comparing through the regions.
+pub fn sort_largest_first(list: &mut [RegionId], regions: &[Region], keys: &mut Vec<u64>) {
+    keys.clear();
+    keys.extend(list.iter().map(|&id| (u64::from(!regions[id as usize].area) << 32) | u64::from(id)));
+    keys.sort_unstable();
+    for (id, &key) in list.iter_mut().zip(keys.iter()) {
+        *id = key as u32;
+    }
 }
 
 #[cfg(test)]
@@ -40,7 +53,7 @@ mod tests {
         let region = |width| Region::from_run(&Run { x: 0, y: 0, width, color: 1, parent: 0, next: NO_RUN }, 0);
         let regions = [region(3), region(2), region(9), region(3)];
         let mut lists = Vec::new();
-        separate_by_color(&regions, &classes, &mut lists);
+        separate_by_color(&regions, &classes, &mut lists, &mut Vec::new());
         assert_eq!(lists, [vec![], vec![2, 0, 3]]);
     }
 }

@@ -17,14 +17,22 @@ const FILL_SPAN: usize = 16;
 
 /// Scratch space reused from frame to frame: the colour map's row masks, and per-pixel maps of the
 /// row above and the current row (for each column, the index of the first stored run of that row
-/// ending after it).
+/// ending after it). The two maps share one buffer, half a page apart: a store to one and a load
+/// from the other at the same pixel must not look alike to the processor's store forwarding, which
+/// compares only the low twelve address bits first.
 #[derive(Debug, Clone, Default)]
 pub struct RowRunMaps {
     masks: RowMasks,
     /// The current row's segment starts, then the row width.
     segment_starts: Vec<u32>,
-    above: Vec<u32>,
-    current: Vec<u32>,
+    /// The maps of even rows, then of odd rows, each `map_stride` entries.
+    maps: Vec<u32>,
+}
+
+/// The entries from one row's map to the other's: room for the row and `FILL_SPAN`, then as many as
+/// put the second map 2 KiB past a multiple of 4 KiB from the first.
+fn map_stride(width: usize) -> usize {
+    (width + FILL_SPAN).next_multiple_of(1024) + 512
 }
 
 /// Encodes a `width x height` colour map into the front of `runs` and connects them; returns how many
@@ -63,9 +71,7 @@ pub(crate) fn encode_and_join(
         return 0;
     }
     maps.masks.compute(color_map, width, height);
-    for map in [&mut maps.above, &mut maps.current] {
-        map.resize(width + FILL_SPAN, 0);
-    }
+    maps.maps.resize(2 * map_stride(width), 0);
     maps.segment_starts.resize(width + 1, 0);
     #[cfg(target_arch = "x86_64")]
     if is_x86_feature_detected!("bmi1") && is_x86_feature_detected!("bmi2") && is_x86_feature_detected!("avx2") {
@@ -97,13 +103,10 @@ fn encode_rows(color_map: &[u8], width: usize, runs: &mut Vec<Run>, maps: &mut R
             runs.resize((count + width).max(2 * runs.len()), Run::default());
         }
         let masks = &maps.masks;
-        let mut encoder = RowEncoder {
-            row,
-            y: y as u16,
-            same_as_above: masks.same_as_above(y),
-            map_above: &maps.above,
-            map: &mut maps.current,
-        };
+        let (even_rows, odd_rows) = maps.maps.split_at_mut(map_stride(width));
+        let (even_rows, odd_rows) = (&mut even_rows[..width + FILL_SPAN], &mut odd_rows[..width + FILL_SPAN]);
+        let (map_above, map) = if y % 2 == 0 { (&*odd_rows, even_rows) } else { (&*even_rows, odd_rows) };
+        let mut encoder = RowEncoder { row, y: y as u16, same_as_above: masks.same_as_above(y), map_above, map };
         let segment_starts = &mut maps.segment_starts[..width + 1];
         let mut segment_count = 0;
         for (word_index, &starts_word) in masks.starts(y).iter().enumerate() {
@@ -126,7 +129,6 @@ fn encode_rows(color_map: &[u8], width: usize, runs: &mut Vec<Run>, maps: &mut R
         // The row's last segment is kept whatever its colour.
         encoder.encode(runs, segment_starts[segment_count - 1] as usize, width, count);
         count += 1;
-        std::mem::swap(&mut maps.above, &mut maps.current);
     }
     count
 }

@@ -20,13 +20,14 @@ pub fn merge_regions(
     regions: &mut [Region],
     runs: &mut [Run],
     density: f64,
-    by_left_edge: &mut Vec<RegionId>,
+    by_left_edge: &mut Vec<u64>,
 ) -> usize {
     let mut merged_total = 0;
     loop {
+        // Each entry is a region's left edge above its id, so that the search reads no region.
         by_left_edge.clear();
-        by_left_edge.extend_from_slice(list);
-        by_left_edge.sort_unstable_by_key(|&id| (regions[id as usize].x1, id));
+        by_left_edge.extend(list.iter().map(|&id| (u64::from(regions[id as usize].x1) << 32) | u64::from(id)));
+        by_left_edge.sort_unstable();
         let mut merged = 0;
         for &keeper in list.iter() {
             if regions[keeper as usize].area == 0 {
@@ -39,7 +40,7 @@ pub fn merge_regions(
         }
         merged_total += merged;
         list.retain(|&id| regions[id as usize].area != 0);
-        sort_largest_first(list, regions);
+        sort_largest_first(list, regions, by_left_edge);
     }
 }
 
@@ -50,7 +51,7 @@ fn absorb_neighbours(
     regions: &mut [Region],
     runs: &mut [Run],
     density: f64,
-    by_left_edge: &[RegionId],
+    by_left_edge: &[u64],
 ) -> usize {
     let kept = keeper as usize;
     let pass_area = regions[kept].area;
@@ -66,13 +67,15 @@ fn absorb_neighbours(
             i64::MAX / 4
         };
         let (lowest_left, highest_left) = (region.x2 as i64 + 1 - widest, region.x1 as i64 + widest - 1);
-        let first = by_left_edge.partition_point(|&id| (regions[id as usize].x1 as i64) < lowest_left);
+        let lowest_key = (lowest_left.max(0) as u64) << 32;
+        let first = by_left_edge.partition_point(|&key| key < lowest_key);
         let mut grew = false;
-        for &candidate in &by_left_edge[first..] {
-            let other = regions[candidate as usize];
-            if other.x1 as i64 > highest_left {
+        for &key in &by_left_edge[first..] {
+            if (key >> 32) as i64 > highest_left {
                 break;
             }
+            let candidate = key as RegionId;
+            let other = regions[candidate as usize];
             if other.area == 0 || candidate == keeper || !comes_later(candidate, other.area) {
                 continue;
             }

@@ -118,12 +118,12 @@ impl ColorSegmenter {
         after_stage(Stage::EncodeAndConnect);
         extract_regions(&mut out.runs[..out.run_count], &mut out.region_of_root, &mut out.regions);
         after_stage(Stage::ExtractRegions);
-        separate_by_color(&out.regions, &self.classes, &mut out.lists);
+        separate_by_color(&out.regions, &self.classes, &mut out.lists, &mut out.order_keys);
         after_stage(Stage::SortRegions);
         if self.options.merge_regions {
             for (color, list) in out.lists.iter_mut().enumerate().skip(1) {
                 let density = self.classes.get(color as u8).map_or(1.0, |class| class.merge_density);
-                merge_regions(list, &mut out.regions, &mut out.runs[..out.run_count], density, &mut out.merge_scratch);
+                merge_regions(list, &mut out.regions, &mut out.runs[..out.run_count], density, &mut out.order_keys);
             }
         }
         after_stage(Stage::MergeRegions);
@@ -144,7 +144,8 @@ pub struct Segmentation {
     row_maps: RowRunMaps,
     region_of_root: Vec<u32>,
     lists: Vec<Vec<RegionId>>,
-    merge_scratch: Vec<RegionId>,
+    /// Sort keys, scratch space of the sorting and merging.
+    order_keys: Vec<u64>,
 }
 
 impl Segmentation {
