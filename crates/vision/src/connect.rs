@@ -191,13 +191,39 @@ impl RowEncoder<'_> {
         // Whether a segment matches above follows the noise of the frame: no branch can predict it.
         let parent = std::hint::select_unpredictable(matching != 0, first_parent, own);
         let stretch_starts = matching & !(matching << 1);
-        if stretch_starts & stretch_starts.wrapping_sub(1) == 0 && length <= 64 {
+        let later_stretch_starts = stretch_starts & stretch_starts.wrapping_sub(1);
+        if length > 64 {
+            return self.join_stretches(runs, start, end, own, parent);
+        }
+        if later_stretch_starts == 0 {
             return parent;
         }
-        self.join_stretches(runs, start, end, own, parent)
+        self.join_later_stretches(runs, start, later_stretch_starts, parent)
     }
 
-    /// The general case: every stretch in `[start, end)`, joined one by one into `parent`.
+    /// Joins into `parent` (the first stretch's) the runs above the later stretches of a segment of at
+    /// most 64 pixels from `start`, whose first pixels are the set bits of `later_stretch_starts`.
+    fn join_later_stretches(
+        &self,
+        runs: &mut [Run],
+        start: usize,
+        mut later_stretch_starts: u64,
+        mut parent: u32,
+    ) -> u32 {
+        while later_stretch_starts != 0 {
+            let above = self.map_above[start + later_stretch_starts.trailing_zeros() as usize] as usize;
+            later_stretch_starts &= later_stretch_starts - 1;
+            let above_parent = runs[above].parent;
+            if above_parent != parent {
+                parent = union(runs, parent, above_parent);
+                runs[above].parent = parent;
+            }
+        }
+        parent
+    }
+
+    /// The general case, for segments longer than 64 pixels: every stretch in `[start, end)`, joined
+    /// one by one into `parent`.
     fn join_stretches(&self, runs: &mut [Run], start: usize, end: usize, own: u32, mut parent: u32) -> u32 {
         for_each_stretch_start(self.same_as_above, start, end, |x| {
             let above = self.map_above[x] as usize;
