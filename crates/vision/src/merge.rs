@@ -24,9 +24,13 @@ pub fn merge_regions(
 ) -> usize {
     let mut merged_total = 0;
     loop {
-        // Each entry is a region's left edge above its id, so that the search reads no region.
+        // Each entry is a region's left edge, then its top row, then its id, so that the search and
+        // most refusals read no region.
         by_left_edge.clear();
-        by_left_edge.extend(list.iter().map(|&id| (u64::from(regions[id as usize].x1) << 32) | u64::from(id)));
+        by_left_edge.extend(list.iter().map(|&id| {
+            let region = &regions[id as usize];
+            (u64::from(region.x1) << 48) | (u64::from(region.y1) << 32) | u64::from(id)
+        }));
         by_left_edge.sort_unstable();
         let mut merged = 0;
         for &keeper in list.iter() {
@@ -59,20 +63,29 @@ fn absorb_neighbours(
     let mut absorbed_count = 0;
     loop {
         let region = regions[kept];
-        // Passing needs (A + a) > density * W * H with a <= pass_area and H >= the keeper's height,
-        // so the union is at most `widest` pixels wide.
-        let widest = if density > 0.0 {
-            ((region.area + pass_area) as f64 / (density * region.box_height() as f64)).floor() as i64 + 1
-        } else {
-            i64::MAX / 4
+        // Passing needs (A + a) > density * W * H with a <= pass_area, W >= the keeper's width and
+        // H >= its height, so the union is at most `widest` pixels wide and `tallest` high.
+        let longest = |across: u32| {
+            // The quotient is positive, so truncating it is its floor.
+            if density > 0.0 {
+                ((region.area + pass_area) as f64 / (density * across as f64)) as i64 + 1
+            } else {
+                i64::MAX / 4
+            }
         };
+        let (widest, tallest) = (longest(region.box_height()), longest(region.box_width()));
         let (lowest_left, highest_left) = (region.x2 as i64 + 1 - widest, region.x1 as i64 + widest - 1);
-        let lowest_key = (lowest_left.max(0) as u64) << 32;
+        let (lowest_top, highest_top) = (region.y2 as i64 + 1 - tallest, region.y1 as i64 + tallest - 1);
+        let lowest_key = (lowest_left.max(0) as u64) << 48;
         let first = by_left_edge.partition_point(|&key| key < lowest_key);
         let mut grew = false;
         for &key in &by_left_edge[first..] {
-            if (key >> 32) as i64 > highest_left {
+            if (key >> 48) as i64 > highest_left {
                 break;
+            }
+            let top = (key >> 32) as u16 as i64;
+            if top < lowest_top || top > highest_top {
+                continue;
             }
             let candidate = key as RegionId;
             let other = regions[candidate as usize];
