@@ -9,7 +9,9 @@
 //! written and only the count of stored runs decides whether it stays, and the first run above is
 //! taken by a mask rather than a branch.
 
-use crate::row_masks::{RowMasks, bits_from_unchecked, for_each_stretch_start, low_bits};
+#[cfg(target_arch = "x86_64")]
+use crate::row_masks::list_set_bits_avx512;
+use crate::row_masks::{LISTING_SLACK, RowMasks, bits_from_unchecked, for_each_stretch_start, list_set_bits, low_bits};
 use crate::{NO_RUN, Run};
 
 /// Map entries written at once for a segment; longer segments fill the rest separately.
@@ -72,13 +74,17 @@ pub(crate) fn encode_and_join(
     }
     maps.masks.compute(color_map, width, height);
     maps.maps.resize(2 * map_stride(width), 0);
-    maps.segment_starts.resize(width + 1, 0);
+    maps.segment_starts.resize(width + 1 + LISTING_SLACK, 0);
     #[cfg(target_arch = "x86_64")]
     if is_x86_feature_detected!("bmi1") && is_x86_feature_detected!("bmi2") && is_x86_feature_detected!("avx2") {
-        // SAFETY: the features are present (checked just above).
+        if is_x86_feature_detected!("avx512f") {
+            // SAFETY: the features are present (checked just above).
+            return unsafe { encode_rows_with_avx512(color_map, width, runs, maps) };
+        }
+        // SAFETY: as above.
         return unsafe { encode_rows_with_bit_instructions(color_map, width, runs, maps) };
     }
-    encode_rows(color_map, width, runs, maps)
+    encode_rows(color_map, width, runs, maps, list_set_bits)
 }
 
 /// [`encode_rows`] compiled for processors with BMI1, BMI2 and AVX2, whose bit instructions (`tzcnt`,
@@ -91,12 +97,26 @@ unsafe fn encode_rows_with_bit_instructions(
     runs: &mut Vec<Run>,
     maps: &mut RowRunMaps,
 ) -> usize {
-    encode_rows(color_map, width, runs, maps)
+    encode_rows(color_map, width, runs, maps, list_set_bits)
+}
+
+/// As [`encode_rows_with_bit_instructions`], with AVX-512 F as well, which lists each row's segment
+/// starts by compressing sixteen bits at a time.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "bmi1,bmi2,avx2,avx512f")]
+unsafe fn encode_rows_with_avx512(color_map: &[u8], width: usize, runs: &mut Vec<Run>, maps: &mut RowRunMaps) -> usize {
+    encode_rows(color_map, width, runs, maps, |words, pixels| list_set_bits_avx512(words, pixels))
 }
 
 /// Encodes and joins every row, given the masks.
 #[inline(always)]
-fn encode_rows(color_map: &[u8], width: usize, runs: &mut Vec<Run>, maps: &mut RowRunMaps) -> usize {
+fn encode_rows(
+    color_map: &[u8],
+    width: usize,
+    runs: &mut Vec<Run>,
+    maps: &mut RowRunMaps,
+    list_starts: impl Fn(&[u64], &mut [u32]) -> usize,
+) -> usize {
     let mut count = 0;
     for (y, row) in color_map.chunks_exact(width).enumerate() {
         if runs.len() < count + width {
@@ -107,20 +127,10 @@ fn encode_rows(color_map: &[u8], width: usize, runs: &mut Vec<Run>, maps: &mut R
         let (even_rows, odd_rows) = (&mut even_rows[..width + FILL_SPAN], &mut odd_rows[..width + FILL_SPAN]);
         let (map_above, map) = if y % 2 == 0 { (&*odd_rows, even_rows) } else { (&*even_rows, odd_rows) };
         let mut encoder = RowEncoder { row, y: y as u16, same_as_above: masks.same_as_above(y), map_above, map };
-        let segment_starts = &mut maps.segment_starts[..width + 1];
-        let mut segment_count = 0;
-        for (word_index, &starts_word) in masks.starts(y).iter().enumerate() {
-            let mut starts = starts_word;
-            while starts != 0 {
-                // SAFETY: a row has at most `width` segment starts, one per set bit.
-                unsafe {
-                    *segment_starts.get_unchecked_mut(segment_count) =
-                        (word_index * 64) as u32 + starts.trailing_zeros()
-                };
-                segment_count += 1;
-                starts &= starts - 1;
-            }
-        }
+        let segment_starts = &mut maps.segment_starts[..];
+        let row_starts = masks.starts(y);
+        // The row's words without its zero word.
+        let segment_count = list_starts(&row_starts[..row_starts.len() - 1], segment_starts);
         segment_starts[segment_count] = width as u32;
         let segment_starts = &segment_starts[..segment_count + 1];
         for pair in segment_starts[..segment_count].windows(2) {

@@ -178,6 +178,53 @@ pub fn low_bits(bits: u64, count: usize) -> u64 {
     if count >= 64 { bits } else { bits & ((1u64 << count) - 1) }
 }
 
+/// Entries of room that [`list_set_bits`] and its vector form need past the last pixel listed.
+pub const LISTING_SLACK: usize = 16;
+
+/// Writes the pixel of each set bit of `words` (bit `x % 64` of word `x / 64`), in increasing order,
+/// to the front of `pixels`, and returns how many there are. `pixels` needs room for every bit of
+/// `words` that could be set, `64 * words.len()`, or for the set bits and [`LISTING_SLACK`] more.
+#[inline(always)]
+pub fn list_set_bits(words: &[u64], pixels: &mut [u32]) -> usize {
+    let mut count = 0;
+    for (word_index, &word) in words.iter().enumerate() {
+        let mut bits = word;
+        while bits != 0 {
+            pixels[count] = (word_index * 64) as u32 + bits.trailing_zeros();
+            count += 1;
+            bits &= bits - 1;
+        }
+    }
+    count
+}
+
+/// [`list_set_bits`] sixteen bits at a time with the AVX-512 compress instruction, which needs no
+/// branch per bit. `pixels` must have room for the set bits and [`LISTING_SLACK`] more: each step
+/// stores sixteen lanes.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+#[inline]
+pub fn list_set_bits_avx512(words: &[u64], pixels: &mut [u32]) -> usize {
+    use std::arch::x86_64::{
+        _mm512_add_epi32, _mm512_maskz_compress_epi32, _mm512_set1_epi32, _mm512_setr_epi32, _mm512_storeu_si512,
+    };
+    let lanes = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    let mut count = 0;
+    for (word_index, &word) in words.iter().enumerate() {
+        for quarter in 0..4 {
+            let bits = (word >> (16 * quarter)) as u16;
+            let first_pixel = _mm512_set1_epi32((word_index * 64 + quarter * 16) as i32);
+            let listed = _mm512_maskz_compress_epi32(bits, _mm512_add_epi32(lanes, first_pixel));
+            assert!(count + LISTING_SLACK <= pixels.len(), "no room to list set bits");
+            // SAFETY: sixteen entries from `count` are in bounds (checked just above); the store
+            // needs no alignment.
+            unsafe { _mm512_storeu_si512(pixels.as_mut_ptr().add(count).cast(), listed) };
+            count += bits.count_ones() as usize;
+        }
+    }
+    count
+}
+
 /// Calls `on_start(x)` for each pixel `x` in `start..end` whose bit is set while the bit of `x - 1`
 /// is clear or `x == start`: the first pixel of every stretch of set bits within the range.
 pub fn for_each_stretch_start(words: &[u64], start: usize, end: usize, mut on_start: impl FnMut(usize)) {
@@ -245,6 +292,22 @@ mod tests {
                 portable.mark_row_portably(&color_map, width, y, 0);
             }
             assert_eq!((&portable.starts, &portable.same_as_above), (&vector.starts, &vector.same_as_above));
+        }
+    }
+
+    #[test]
+    fn set_bits_are_listed_in_order_by_both_forms() {
+        let words = [0x8000_0000_0001_0003u64, 0, u64::MAX];
+        let expected: Vec<u32> = [0, 1, 16, 63].into_iter().chain(128..192).collect();
+        let mut pixels = vec![0u32; 64 * 3];
+        let count = list_set_bits(&words, &mut pixels);
+        assert_eq!(&pixels[..count], &expected[..]);
+        #[cfg(target_arch = "x86_64")]
+        if is_x86_feature_detected!("avx512f") {
+            let mut pixels = vec![0u32; expected.len() + LISTING_SLACK];
+            // SAFETY: the feature is present (checked just above).
+            let count = unsafe { list_set_bits_avx512(&words, &mut pixels) };
+            assert_eq!(&pixels[..count], &expected[..]);
         }
     }
 
