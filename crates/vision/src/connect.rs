@@ -68,6 +68,18 @@ pub(crate) fn encode_and_join(
     runs: &mut Vec<Run>,
     maps: &mut RowRunMaps,
 ) -> usize {
+    encode_and_join_in(SegmentLoop::fastest(), color_map, width, height, runs, maps)
+}
+
+/// [`encode_and_join`] by the given build of the segment loop.
+fn encode_and_join_in(
+    build: SegmentLoop,
+    color_map: &[u8],
+    width: usize,
+    height: usize,
+    runs: &mut Vec<Run>,
+    maps: &mut RowRunMaps,
+) -> usize {
     assert_eq!(color_map.len(), width * height, "colour map size must match width x height");
     if color_map.is_empty() {
         return 0;
@@ -75,16 +87,63 @@ pub(crate) fn encode_and_join(
     maps.masks.compute(color_map, width, height);
     maps.maps.resize(2 * map_stride(width), 0);
     maps.segment_starts.resize(width + 1 + LISTING_SLACK, 0);
+    build.encode_rows(color_map, width, runs, maps)
+}
+
+/// The builds of the segment loop: the same code, compiled for what the processor has.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum SegmentLoop {
+    /// BMI1, BMI2, AVX2 and AVX-512 F.
     #[cfg(target_arch = "x86_64")]
-    if is_x86_feature_detected!("bmi1") && is_x86_feature_detected!("bmi2") && is_x86_feature_detected!("avx2") {
-        if is_x86_feature_detected!("avx512f") {
-            // SAFETY: the features are present (checked just above).
-            return unsafe { encode_rows_with_avx512(color_map, width, runs, maps) };
+    Avx512,
+    /// BMI1, BMI2 and AVX2.
+    #[cfg(target_arch = "x86_64")]
+    BitInstructions,
+    /// Any processor.
+    Portable,
+}
+
+impl SegmentLoop {
+    /// Every build, fastest first.
+    const ALL: &[SegmentLoop] = &[
+        #[cfg(target_arch = "x86_64")]
+        SegmentLoop::Avx512,
+        #[cfg(target_arch = "x86_64")]
+        SegmentLoop::BitInstructions,
+        SegmentLoop::Portable,
+    ];
+
+    /// Whether this processor can run the build.
+    fn is_supported(self) -> bool {
+        match self {
+            #[cfg(target_arch = "x86_64")]
+            SegmentLoop::Avx512 => SegmentLoop::BitInstructions.is_supported() && is_x86_feature_detected!("avx512f"),
+            #[cfg(target_arch = "x86_64")]
+            SegmentLoop::BitInstructions => {
+                is_x86_feature_detected!("bmi1") && is_x86_feature_detected!("bmi2") && is_x86_feature_detected!("avx2")
+            }
+            SegmentLoop::Portable => true,
         }
-        // SAFETY: as above.
-        return unsafe { encode_rows_with_bit_instructions(color_map, width, runs, maps) };
     }
-    encode_rows(color_map, width, runs, maps, list_set_bits)
+
+    /// The fastest build this processor can run.
+    fn fastest() -> SegmentLoop {
+        SegmentLoop::ALL.iter().copied().find(|build| build.is_supported()).unwrap_or(SegmentLoop::Portable)
+    }
+
+    /// Runs [`encode_rows`] in this build, which must be supported.
+    fn encode_rows(self, color_map: &[u8], width: usize, runs: &mut Vec<Run>, maps: &mut RowRunMaps) -> usize {
+        assert!(self.is_supported(), "{self:?} segment loop on a processor without it");
+        match self {
+            // SAFETY: the features are present (checked above).
+            #[cfg(target_arch = "x86_64")]
+            SegmentLoop::Avx512 => unsafe { encode_rows_with_avx512(color_map, width, runs, maps) },
+            // SAFETY: as above.
+            #[cfg(target_arch = "x86_64")]
+            SegmentLoop::BitInstructions => unsafe { encode_rows_with_bit_instructions(color_map, width, runs, maps) },
+            SegmentLoop::Portable => encode_rows(color_map, width, runs, maps, list_set_bits),
+        }
+    }
 }
 
 /// [`encode_rows`] compiled for processors with BMI1, BMI2 and AVX2, whose bit instructions (`tzcnt`,
@@ -312,6 +371,32 @@ mod tests {
         let runs = encode(&color_map, 37);
         assert_eq!(runs[..3], [(0, 0, 20, 5, 0), (20, 0, 1, 6, 1), (21, 0, 16, 5, 0)]);
         assert_eq!(runs[3], (0, 1, 37, 5, 0));
+    }
+
+    #[test]
+    fn every_build_of_the_segment_loop_encodes_alike() {
+        let (width, height) = (150, 40);
+        let mut state = 0x853c_49e6_748f_ea9b_u64;
+        let color_map: Vec<u8> = (0..width * height)
+            .map(|_| {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                // Mostly long stretches, some noise, some background.
+                [1, 1, 1, 2, 0, 3][(state >> 40) as usize % 6]
+            })
+            .collect();
+        let encode_with = |build: SegmentLoop| {
+            let (mut runs, mut maps) = (Vec::new(), RowRunMaps::default());
+            let count = encode_and_join_in(build, &color_map, width, height, &mut runs, &mut maps);
+            runs.truncate(count);
+            runs
+        };
+        let portable = encode_with(SegmentLoop::Portable);
+        assert!(portable.len() > 1000);
+        for &build in SegmentLoop::ALL.iter().filter(|build| build.is_supported()) {
+            assert_eq!(encode_with(build), portable, "{build:?}");
+        }
     }
 
     #[test]
