@@ -59,6 +59,15 @@ impl GatherKernel {
     }
 }
 
+/// The shift counts of `shifts` as vector shift operands: the Y, U and V drops, then the Y and U shifts.
+#[inline(always)]
+fn shift_operands(shifts: CellShifts) -> [__m128i; 5] {
+    [shifts.y_drop, shifts.u_drop, shifts.v_drop, shifts.y_shift, shifts.u_shift].map(|bits| {
+        // SAFETY: SSE2 is part of every x86-64 processor; the intrinsic touches no memory.
+        unsafe { _mm_cvtsi32_si128(bits as i32) }
+    })
+}
+
 #[target_feature(enable = "avx512f,avx512bw")]
 unsafe fn classify_avx512(
     (y_plane, u_plane, v_plane): (&[u8], &[u8], &[u8]),
@@ -66,9 +75,7 @@ unsafe fn classify_avx512(
     padded_cells: &[u8],
     color_map: &mut [u8],
 ) -> usize {
-    let count = |bits: u32| _mm_cvtsi32_si128(bits as i32);
-    let (y_drop, u_drop, v_drop) = (count(shifts.y_drop), count(shifts.u_drop), count(shifts.v_drop));
-    let (y_shift, u_shift) = (count(shifts.y_shift), count(shifts.u_shift));
+    let [y_drop, u_drop, v_drop, y_shift, u_shift] = shift_operands(shifts);
     let whole = color_map.len() / 16 * 16;
     for start in (0..whole).step_by(16) {
         // SAFETY: `start + 16 <= len` for each plane and the colour map; each gather reads four bytes
@@ -98,9 +105,7 @@ unsafe fn classify_avx2(
     padded_cells: &[u8],
     color_map: &mut [u8],
 ) -> usize {
-    let count = |bits: u32| _mm_cvtsi32_si128(bits as i32);
-    let (y_drop, u_drop, v_drop) = (count(shifts.y_drop), count(shifts.u_drop), count(shifts.v_drop));
-    let (y_shift, u_shift) = (count(shifts.y_shift), count(shifts.u_shift));
+    let [y_drop, u_drop, v_drop, y_shift, u_shift] = shift_operands(shifts);
     let low_byte = _mm256_set1_epi32(0xff);
     let first_dwords_of_lanes = _mm256_setr_epi32(0, 4, 0, 0, 0, 0, 0, 0);
     let whole = color_map.len() / 8 * 8;
