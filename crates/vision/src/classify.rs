@@ -128,13 +128,7 @@ mod tests {
 
     #[test]
     fn every_table_size_and_image_length_agrees_with_the_cell_lookup() {
-        let mut state = 0x2545_f491_4f6c_dd1d_u64;
-        let mut next_byte = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 24) as u8
-        };
+        let mut next_byte = crate::test_bytes::byte_source(0x2545_f491_4f6c_dd1d);
         for (y_bits, u_bits, v_bits) in [(4, 6, 6), (5, 6, 7), (2, 3, 1), (8, 8, 8)] {
             let mut table = ThresholdTable::new(TableBits::new(y_bits, u_bits, v_bits).unwrap());
             for cell in table.cells_mut() {

@@ -140,13 +140,7 @@ mod tests {
 
     #[test]
     fn every_kernel_agrees_with_the_cell_lookup() {
-        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
-        let mut next_byte = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 24) as u8
-        };
+        let mut next_byte = crate::test_bytes::byte_source(0x9e37_79b9_7f4a_7c15);
         let mut table = ThresholdTable::new(TableBits::new(4, 6, 6).unwrap());
         for cell in table.cells_mut() {
             *cell = next_byte() % 9;

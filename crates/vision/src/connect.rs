@@ -376,16 +376,9 @@ mod tests {
     #[test]
     fn every_build_of_the_segment_loop_encodes_alike() {
         let (width, height) = (150, 40);
-        let mut state = 0x853c_49e6_748f_ea9b_u64;
-        let color_map: Vec<u8> = (0..width * height)
-            .map(|_| {
-                state ^= state << 13;
-                state ^= state >> 7;
-                state ^= state << 17;
-                // Mostly long stretches, some noise, some background.
-                [1, 1, 1, 2, 0, 3][(state >> 40) as usize % 6]
-            })
-            .collect();
+        let mut next_byte = crate::test_bytes::byte_source(0x853c_49e6_748f_ea9b);
+        // Mostly one colour, some noise, some background.
+        let color_map: Vec<u8> = (0..width * height).map(|_| [1, 1, 1, 2, 0, 3][next_byte() as usize % 6]).collect();
         let encode_with = |build: SegmentLoop| {
             let (mut runs, mut maps) = (Vec::new(), RowRunMaps::default());
             let count = encode_and_join_in(build, &color_map, width, height, &mut runs, &mut maps);

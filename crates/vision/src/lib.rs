@@ -19,6 +19,8 @@ mod row_masks;
 mod runs;
 mod segmenter;
 pub mod sonar;
+#[cfg(test)]
+mod test_bytes;
 mod threshold_table;
 mod yuv_image;
 
