@@ -23,6 +23,8 @@ struct Cli {
 }
 
 fn main() -> ExitCode {
+    #[cfg(unix)]
+    end_quietly_on_closed_pipe();
     let cli = Cli::parse();
     match cli.command.run() {
         Ok(()) => ExitCode::SUCCESS,
@@ -30,5 +32,17 @@ fn main() -> ExitCode {
             eprintln!("error: {error:#}");
             ExitCode::from(2)
         }
+    }
+}
+
+/// Output piped into a reader that stops early (`cmpack walk ... | head`) ends the command quietly,
+/// as it ends other Unix tools, instead of failing on the closed pipe: the Rust runtime ignores
+/// SIGPIPE, which turns every later write into an error.
+#[cfg(unix)]
+fn end_quietly_on_closed_pipe() {
+    // SAFETY: restoring a signal's default disposition, before any other thread exists, touches no
+    // Rust state.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
 }
