@@ -18,8 +18,8 @@ use crate::{NO_RUN, Run};
 const FILL_SPAN: usize = 16;
 
 /// Scratch space reused from frame to frame: the colour map's row masks, and per-pixel maps of the
-/// row above and the current row (for each column, the index of the first stored run of that row
-/// ending after it). The two maps share one buffer, half a page apart: a store to one and a load
+/// row above and the current row (for each column, the parent its run was given: a run of the same
+/// region that comes earlier, or the run itself). The two maps share one buffer, half a page apart: a store to one and a load
 /// from the other at the same pixel must not look alike to the processor's store forwarding, which
 /// compares only the low twelve address bits first.
 #[derive(Debug, Clone, Default)]
@@ -208,9 +208,9 @@ struct RowEncoder<'a> {
     y: u16,
     /// The row's same-as-above bits (all clear on the first row).
     same_as_above: &'a [u64],
-    /// The run of each pixel of the row above.
+    /// The parent given to the run of each pixel of the row above.
     map_above: &'a [u32],
-    /// The run of each pixel of this row, being filled.
+    /// The parent given to the run of each pixel of this row, being filled.
     map: &'a mut [u32],
 }
 
@@ -231,8 +231,8 @@ impl RowEncoder<'_> {
         // SAFETY: `start < row.len()`.
         let color = unsafe { *self.row.get_unchecked(start) };
         let own = index as u32;
-        fill_map(self.map, start, end, own);
         let parent = self.parent_from_row_above(runs, start, end, own);
+        fill_map(self.map, start, end, parent);
         // Written whole, once: reading back a run just written field by field would stall.
         let run = Run { x: start as u16, y: self.y, width: (end - start) as u16, color, parent, next: NO_RUN };
         // SAFETY: `index < runs.len()`.
@@ -242,21 +242,19 @@ impl RowEncoder<'_> {
 
     /// Joins the segment `[start, end)` (to be run `own`) with the runs of the row above that overlap it
     /// and have its colour, and returns its parent (`own` when there are none). Each stretch of
-    /// pixels matching the pixel above is one run above, found through the map at its first pixel.
+    /// pixels matching the pixel above is one run above, whose parent the map holds at the stretch's
+    /// first pixel. Any run of a region serves as the parent of a new run of it (the parent only has
+    /// to come earlier), so the run above's own parent is taken without reading that run.
     #[inline(always)]
     fn parent_from_row_above(&self, runs: &mut [Run], start: usize, end: usize, own: u32) -> u32 {
         let length = end - start;
         // SAFETY: `start / 64 + 1` is at most the row's zero word.
         let matching = low_bits(unsafe { bits_from_unchecked(self.same_as_above, start) }, length);
-        // The first stretch's run: its parent is taken when anything matches.
+        // The first stretch's run above: its parent is taken when anything matches.
         // With no match, `trailing_zeros` is 64 and the masked offset 0: a valid pixel, then ignored.
         let first = start + (matching.trailing_zeros() as usize & 63);
-        // SAFETY: `first < end <= row.len() < map_above.len()`, and the run index is at most `own`,
-        // which is below `runs.len()`.
-        let first_parent = unsafe {
-            let above = (*self.map_above.get_unchecked(first) as usize).min(own as usize);
-            runs.get_unchecked(above).parent
-        };
+        // SAFETY: `first < end <= row.len() < map_above.len()`.
+        let first_parent = unsafe { *self.map_above.get_unchecked(first) };
         // Whether a segment matches above follows the noise of the frame: no branch can predict it.
         let parent = std::hint::select_unpredictable(matching != 0, first_parent, own);
         let stretch_starts = matching & !(matching << 1);
@@ -280,12 +278,10 @@ impl RowEncoder<'_> {
         mut parent: u32,
     ) -> u32 {
         while later_stretch_starts != 0 {
-            let above = self.map_above[start + later_stretch_starts.trailing_zeros() as usize] as usize;
+            let above_parent = self.map_above[start + later_stretch_starts.trailing_zeros() as usize];
             later_stretch_starts &= later_stretch_starts - 1;
-            let above_parent = runs[above].parent;
             if above_parent != parent {
                 parent = union(runs, parent, above_parent);
-                runs[above].parent = parent;
             }
         }
         parent
@@ -295,28 +291,26 @@ impl RowEncoder<'_> {
     /// one by one into `parent`.
     fn join_stretches(&self, runs: &mut [Run], start: usize, end: usize, own: u32, mut parent: u32) -> u32 {
         for_each_stretch_start(self.same_as_above, start, end, |x| {
-            let above = self.map_above[x] as usize;
-            let above_parent = runs[above].parent;
+            let above_parent = self.map_above[x];
             if parent == own {
                 parent = above_parent;
             } else if parent != above_parent {
                 parent = union(runs, parent, above_parent);
-                runs[above].parent = parent;
             }
         });
         parent
     }
 }
 
-/// Maps every pixel of the segment `[start, end)`, stored or not, to `index`: the next stored run.
-/// `map` has `FILL_SPAN` entries past the row end.
+/// Maps every pixel of the segment `[start, end)`, stored or not, to `parent`, its run's parent (a
+/// background segment's map entries are never read). `map` has `FILL_SPAN` entries past the row end.
 #[inline(always)]
-fn fill_map(map: &mut [u32], start: usize, end: usize, index: u32) {
+fn fill_map(map: &mut [u32], start: usize, end: usize, parent: u32) {
     debug_assert!(start + FILL_SPAN <= map.len());
     // SAFETY: `start` is a pixel of the row and the map has `FILL_SPAN` entries past the row end.
-    unsafe { map.get_unchecked_mut(start..start + FILL_SPAN) }.copy_from_slice(&[index; FILL_SPAN]);
+    unsafe { map.get_unchecked_mut(start..start + FILL_SPAN) }.copy_from_slice(&[parent; FILL_SPAN]);
     if end - start > FILL_SPAN {
-        map[start + FILL_SPAN..end].fill(index);
+        map[start + FILL_SPAN..end].fill(parent);
     }
 }
 
