@@ -120,12 +120,12 @@ pub fn join_run_chains(head: &mut Region, tail: &Region, runs: &mut [Run]) {
 /// Builds one region per connected component of non-background runs (after
 /// [`encode_and_connect`](crate::encode_and_connect)), in order of their root runs, and chains each
 /// region's runs. The runs' parents may also be trees whose parents come before their children;
-/// they are pointed at their roots on the way. `region_of_root` is scratch space: the region of
-/// each root run.
-pub fn extract_regions(runs: &mut [Run], region_of_root: &mut Vec<u32>, regions: &mut Vec<Region>) {
+/// they are pointed at their roots on the way. `region_of_run` is scratch space: the region of each
+/// run.
+pub fn extract_regions(runs: &mut [Run], region_of_run: &mut Vec<u32>, regions: &mut Vec<Region>) {
     regions.clear();
-    if region_of_root.len() < runs.len() {
-        region_of_root.resize(runs.len(), 0);
+    if region_of_run.len() < runs.len() {
+        region_of_run.resize(runs.len(), 0);
     }
     for index in 0..runs.len() {
         let run = runs[index];
@@ -133,15 +133,19 @@ pub fn extract_regions(runs: &mut [Run], region_of_root: &mut Vec<u32>, regions:
             continue;
         }
         let run_index = index as u32;
-        // The parent's own parent is already the root: it comes earlier and was resolved first.
-        let root = runs[run.parent as usize].parent;
-        runs[index].parent = root;
-        if root == run_index {
-            region_of_root[index] = regions.len() as u32;
+        // Only a root is its own parent (a union gives the losing root a parent).
+        if run.parent == run_index {
+            region_of_run[index] = regions.len() as u32;
             regions.push(Region::from_run(&run, run_index));
         } else {
-            // A root comes before its other runs, so its entry was written this frame.
-            let region = &mut regions[region_of_root[root as usize] as usize];
+            // The parent comes earlier, in the same region: its region and its root are known. The
+            // region is found from the parent directly, not through the root, to keep the chain of
+            // dependent loads short.
+            let parent = run.parent as usize;
+            let region_index = region_of_run[parent];
+            region_of_run[index] = region_index;
+            runs[index].parent = runs[parent].parent;
+            let region = &mut regions[region_index as usize];
             region.add_lower_run(&run);
             runs[region.last_run as usize].next = run_index;
             region.last_run = run_index;

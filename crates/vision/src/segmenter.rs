@@ -116,7 +116,7 @@ impl ColorSegmenter {
         let (width, height) = (out.width, out.height);
         out.run_count = encode_and_join(&out.color_map, width, height, &mut out.runs, &mut out.row_maps);
         after_stage(Stage::EncodeAndConnect);
-        extract_regions(&mut out.runs[..out.run_count], &mut out.region_of_root, &mut out.regions);
+        extract_regions(&mut out.runs[..out.run_count], &mut out.region_of_run, &mut out.regions);
         after_stage(Stage::ExtractRegions);
         separate_by_color(&out.regions, &self.classes, &mut out.lists, &mut out.order_keys);
         after_stage(Stage::SortRegions);
@@ -142,7 +142,7 @@ pub struct Segmentation {
     run_count: usize,
     regions: Vec<Region>,
     row_maps: RowRunMaps,
-    region_of_root: Vec<u32>,
+    region_of_run: Vec<u32>,
     lists: Vec<Vec<RegionId>>,
     /// Sort keys, scratch space of the sorting and merging.
     order_keys: Vec<u64>,
