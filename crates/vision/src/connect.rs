@@ -19,9 +19,9 @@ const FILL_SPAN: usize = 16;
 
 /// Scratch space reused from frame to frame: the colour map's row masks, and per-pixel maps of the
 /// row above and the current row (for each column, the parent its run was given: a run of the same
-/// region that comes earlier, or the run itself). The two maps share one buffer, half a page apart: a store to one and a load
-/// from the other at the same pixel must not look alike to the processor's store forwarding, which
-/// compares only the low twelve address bits first.
+/// region that comes earlier, or the run itself). The two maps share one buffer, half a page apart:
+/// a store to one and a load from the other at the same pixel must not look alike to the
+/// processor's store forwarding, which compares only the low twelve address bits first.
 #[derive(Debug, Clone, Default)]
 pub struct RowRunMaps {
     masks: RowMasks,

@@ -29,9 +29,8 @@ impl RowMasks {
             mask.resize(self.stride * height, 0);
         }
         #[cfg(target_arch = "x86_64")]
-        if sixty_four_at_a_time::is_supported() {
-            // SAFETY: the features are present (checked just above).
-            unsafe { sixty_four_at_a_time::mark(color_map, width, self) };
+        if let Some(kernel) = vector_marks::MaskKernel::available().next() {
+            kernel.mark(color_map, width, self);
             return;
         }
         for y in 0..height {
@@ -102,47 +101,118 @@ fn load_eight(bytes: &[u8], start: usize) -> u64 {
     }
 }
 
-/// The masks a 64-pixel word at a time with AVX-512 BW byte compares.
+/// The masks a 64-pixel word at a time with vector byte compares: one AVX-512 BW compare per word,
+/// or two AVX2 compares.
 #[cfg(target_arch = "x86_64")]
-mod sixty_four_at_a_time {
+mod vector_marks {
     use std::arch::x86_64::{
+        __m256i, _mm256_cmpeq_epi8, _mm256_loadu_si256, _mm256_movemask_epi8, _mm256_setzero_si256,
         _mm512_cmpeq_epi8_mask, _mm512_cmpneq_epi8_mask, _mm512_loadu_si512, _mm512_setzero_si512,
     };
 
     use super::{RowMasks, clear_past_row_end};
 
-    /// Whether this processor has the instructions.
-    pub fn is_supported() -> bool {
-        is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("avx512bw")
+    /// The vector kernels.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+    pub enum MaskKernel {
+        /// AVX-512 F and BW: a word per compare.
+        Avx512,
+        /// AVX2: half a word per compare.
+        Avx2,
     }
 
-    /// Marks every row of the map. The first row, and the words whose 64 pixels would be read past
-    /// the end of the map, are marked portably.
+    impl MaskKernel {
+        /// Whether this processor can run the kernel.
+        pub fn is_supported(self) -> bool {
+            match self {
+                MaskKernel::Avx512 => is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("avx512bw"),
+                MaskKernel::Avx2 => is_x86_feature_detected!("avx2"),
+            }
+        }
+
+        /// The kernels this processor can run, fastest first.
+        pub fn available() -> impl Iterator<Item = MaskKernel> {
+            [MaskKernel::Avx512, MaskKernel::Avx2].into_iter().filter(|kernel| kernel.is_supported())
+        }
+
+        /// Marks every row of the map, which must be `width` wide; the kernel must be supported.
+        pub fn mark(self, color_map: &[u8], width: usize, masks: &mut RowMasks) {
+            assert!(self.is_supported(), "{self:?} mask kernel on a processor without it");
+            match self {
+                // SAFETY: the features are present (checked above).
+                MaskKernel::Avx512 => unsafe { mark_avx512(color_map, width, masks) },
+                // SAFETY: as above.
+                MaskKernel::Avx2 => unsafe { mark_avx2(color_map, width, masks) },
+            }
+        }
+    }
+
     #[target_feature(enable = "avx512f,avx512bw")]
-    pub unsafe fn mark(color_map: &[u8], width: usize, masks: &mut RowMasks) {
+    unsafe fn mark_avx512(color_map: &[u8], width: usize, masks: &mut RowMasks) {
+        mark_rows(color_map, width, masks, |at| {
+            // SAFETY: `mark_rows` passes words whose loads are in bounds; they need no alignment.
+            unsafe {
+                let pixels = _mm512_loadu_si512(color_map.as_ptr().add(at).cast());
+                let previous = _mm512_loadu_si512(color_map.as_ptr().add(at - 1).cast());
+                let above = _mm512_loadu_si512(color_map.as_ptr().add(at - width).cast());
+                let colored = _mm512_cmpneq_epi8_mask(pixels, _mm512_setzero_si512());
+                (_mm512_cmpneq_epi8_mask(pixels, previous), _mm512_cmpeq_epi8_mask(pixels, above) & colored)
+            }
+        });
+    }
+
+    #[target_feature(enable = "avx2")]
+    unsafe fn mark_avx2(color_map: &[u8], width: usize, masks: &mut RowMasks) {
+        mark_rows(color_map, width, masks, |at| {
+            // Bits set where the 32 bytes from `a` and from `b` are equal.
+            let equal = |a: usize, b: usize| -> u64 {
+                // SAFETY: as below: `a` and `b` are within the word's loads.
+                unsafe {
+                    let load = |from: usize| _mm256_loadu_si256(color_map.as_ptr().add(from).cast::<__m256i>());
+                    u64::from(_mm256_movemask_epi8(_mm256_cmpeq_epi8(load(a), load(b))) as u32)
+                }
+            };
+            let zero_bytes = |from: usize| -> u64 {
+                // SAFETY: as below.
+                unsafe {
+                    let pixels = _mm256_loadu_si256(color_map.as_ptr().add(from).cast::<__m256i>());
+                    u64::from(_mm256_movemask_epi8(_mm256_cmpeq_epi8(pixels, _mm256_setzero_si256())) as u32)
+                }
+            };
+            // `mark_rows` passes words whose loads are in bounds; two halves make the word.
+            let half = |from: usize| {
+                let starts = !equal(from, from - 1) & 0xffff_ffff;
+                let same_as_above = equal(from, from - width) & !zero_bytes(from) & 0xffff_ffff;
+                (starts, same_as_above)
+            };
+            let ((low_starts, low_same), (high_starts, high_same)) = (half(at), half(at + 32));
+            (low_starts | (high_starts << 32), low_same | (high_same << 32))
+        });
+    }
+
+    /// Marks every row of the map with `word(at)`, which returns the start and same-as-above bits
+    /// of the 64 pixels from index `at` of the map. It is called only where the pixels `at - 1` to
+    /// `at + 63` and `at - width` to `at - width + 63` are all in the map; the first row, and the
+    /// words that would read past the end of the map, are marked portably.
+    #[inline(always)]
+    fn mark_rows(color_map: &[u8], width: usize, masks: &mut RowMasks, word: impl Fn(usize) -> (u64, u64)) {
         let height = color_map.len() / width;
         if height > 0 {
             masks.mark_row_portably(color_map, width, 0, 0);
         }
         for y in 1..height {
             let row_words = y * masks.stride..(y + 1) * masks.stride;
-            for word in 0..width.div_ceil(64) {
-                let at = y * width + word * 64;
+            for word_index in 0..width.div_ceil(64) {
+                let at = y * width + word_index * 64;
                 if at + 64 > color_map.len() {
-                    masks.mark_row_portably(color_map, width, y, word * 64);
+                    masks.mark_row_portably(color_map, width, y, word_index * 64);
                     break;
                 }
-                // SAFETY: `at >= width >= 1` and `at + 64 <= len`, so the loads of `at - 1..at + 63`,
-                // `at..at + 64` and `at - width..at - width + 64` are in bounds. Pixels past the row end
-                // are the next row's, and their bits are cleared below. The loads need no alignment.
-                unsafe {
-                    let pixels = _mm512_loadu_si512(color_map.as_ptr().add(at).cast());
-                    let previous = _mm512_loadu_si512(color_map.as_ptr().add(at - 1).cast());
-                    let above = _mm512_loadu_si512(color_map.as_ptr().add(at - width).cast());
-                    masks.starts[row_words.start + word] = _mm512_cmpneq_epi8_mask(pixels, previous);
-                    masks.same_as_above[row_words.start + word] =
-                        _mm512_cmpeq_epi8_mask(pixels, above) & _mm512_cmpneq_epi8_mask(pixels, _mm512_setzero_si512());
-                }
+                // `at >= width >= 1` and `at + 64 <= len`: the loads are in bounds. Pixels past the
+                // row end are the next row's, and their bits are cleared below.
+                let (starts, same_as_above) = word(at);
+                masks.starts[row_words.start + word_index] = starts;
+                masks.same_as_above[row_words.start + word_index] = same_as_above;
             }
             masks.starts[row_words.start] |= 1;
             clear_past_row_end(&mut masks.starts[row_words.clone()], width);
@@ -280,18 +350,28 @@ mod tests {
     }
 
     #[test]
-    fn the_portable_marks_equal_the_vector_ones() {
-        for (width, height) in [(150, 3), (64, 4), (1, 5), (200, 2), (63, 3)] {
+    fn every_vector_kernel_marks_as_the_portable_code_does() {
+        for (width, height) in [(150, 3), (64, 4), (1, 5), (200, 2), (63, 3), (97, 6)] {
             let color_map: Vec<u8> = (0..width * height).map(|i| ((i * 7919) % 13 % 3) as u8).collect();
-            let mut vector = RowMasks::default();
-            vector.compute(&color_map, width, height);
-            let mut portable = vector.clone();
+            let mut portable = RowMasks::default();
+            portable.compute(&color_map, width, height);
             portable.starts.fill(0);
             portable.same_as_above.fill(0);
             for y in 0..height {
                 portable.mark_row_portably(&color_map, width, y, 0);
             }
-            assert_eq!((&portable.starts, &portable.same_as_above), (&vector.starts, &vector.same_as_above));
+            #[cfg(target_arch = "x86_64")]
+            for kernel in vector_marks::MaskKernel::available() {
+                let mut vector = portable.clone();
+                vector.starts.fill(0);
+                vector.same_as_above.fill(0);
+                kernel.mark(&color_map, width, &mut vector);
+                assert_eq!(
+                    (&vector.starts, &vector.same_as_above),
+                    (&portable.starts, &portable.same_as_above),
+                    "{kernel:?} at {width}x{height}"
+                );
+            }
         }
     }
 
