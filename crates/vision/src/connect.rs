@@ -1,13 +1,13 @@
 //! Run-length encoding with connected components: each row of the colour map becomes runs, and
 //! each new run is joined to the overlapping same-colour runs of the row above (4-connectivity) by
 //! a tree union-find kept in place in the runs' `parent` fields; a last pass points every run at
-//! its region's root.
+//! its region's root (in the segmenter, region extraction does that on its own pass).
 //!
 //! Real frames change colour every few pixels, and a mispredicted branch costs about as much as a
 //! segment's work, so the common path avoids branches on pixel data: the segment starts and the
-//! pixels that match the pixel above are bit masks made for a whole row at once, every segment is
-//! written and only the count of stored runs decides whether it stays, and the first run above is
-//! taken by a mask rather than a branch.
+//! pixels that match the pixel above are bit masks made for the whole frame at once, every segment
+//! is written and only the count of stored runs decides whether it stays, and the parent from the
+//! row above is chosen by a select rather than a branch.
 
 #[cfg(target_arch = "x86_64")]
 use crate::row_masks::list_set_bits_avx512;
