@@ -139,9 +139,14 @@ mod tests {
                 let image = YuvImage::from_planes(pixel_count, 1, plane(), plane(), plane()).unwrap();
                 let mut color_map = vec![0; pixel_count];
                 classify(&image, &table, UvOrder::Uv, &mut color_map);
-                for (x, &class) in color_map.iter().enumerate() {
+                // The portable lookup too, which the vector kernels leave only the tails to here.
+                let mut portable_map = vec![0; pixel_count];
+                let planes = image.planes_for(UvOrder::Uv);
+                classify_scalar(planes, CellShifts::new(table.bits()), &table, &mut portable_map);
+                for (x, (&class, &portable)) in color_map.iter().zip(&portable_map).enumerate() {
                     let [y, u, v] = image.pixel(x, 0);
                     assert_eq!(class, table.class_of(y, u, v), "bits {y_bits},{u_bits},{v_bits}, pixel {x}");
+                    assert_eq!(portable, class, "portable lookup, bits {y_bits},{u_bits},{v_bits}, pixel {x}");
                 }
             }
         }
