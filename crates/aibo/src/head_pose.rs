@@ -6,15 +6,13 @@ use thiserror::Error;
 
 use crate::{HeadGeometry, JointLimitError};
 
-/// Body-centre height of the default trot stance, metres. Not yet tied to the walk engine's stance:
-/// it is the height at which the ERS-210's legs (0.064 m upper and about 0.066 m lower limb) stand
-/// bent at the knee as they do in a trot, with the front shoulders about 0.100 m and the hind
-/// shoulders about 0.110 m above the ground.
-pub const DEFAULT_STANCE_BODY_HEIGHT: f64 = 0.105;
+/// Body-centre height of the default walk stance, metres: that of the shipped trot parameters,
+/// which cmpack-motion's tests keep equal to this.
+pub const DEFAULT_STANCE_BODY_HEIGHT: f64 = 0.115;
 
-/// Body pitch of the default trot stance, radians, positive nose down: the 0.010 m by which the hind
-/// shoulders stand higher than the front ones over the 0.119 m between them, `atan(0.010 / 0.119)`.
-pub const DEFAULT_STANCE_BODY_ANGLE: f64 = 0.083_837;
+/// Body pitch of the default walk stance, radians, positive nose down: that of the shipped trot
+/// parameters, which cmpack-motion's tests keep equal to this.
+pub const DEFAULT_STANCE_BODY_ANGLE: f64 = 0.05;
 
 /// How the body stands: height of the body centre above the ground and body pitch.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -118,8 +116,7 @@ mod tests {
     }
 
     #[test]
-    fn the_default_stance_angle_is_the_shoulder_height_difference_over_their_distance() {
-        assert!((DEFAULT_STANCE_BODY_ANGLE - (0.010f64 / 0.119).atan()).abs() < 1e-6);
+    fn postures_must_be_possible_and_the_default_is_the_stance() {
         assert!(BodyPosture::new(0.0, 0.0).is_err());
         assert!(BodyPosture::new(0.1, 2.0).is_err());
         assert_eq!(BodyPosture::default().height(), DEFAULT_STANCE_BODY_HEIGHT);

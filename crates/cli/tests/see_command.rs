@@ -26,13 +26,15 @@ fn the_ball_and_the_goal_ahead_are_found_where_they_are() {
     let frame = rendered_frame(directory.path());
     let percepts = directory.path().join("percepts.json");
     let drawing = directory.path().join("drawing.png");
+    // The head `render` gives by default: level, its tilt undoing the default stance's pitch.
+    let level_head = format!("{},0,0", cmpack_aibo::DEFAULT_STANCE_BODY_ANGLE);
     let output = cmpack(&[
         "see",
         &frame,
         "--size",
         "176x144",
         "--head",
-        "0.083837,0,0",
+        &level_head,
         "-o",
         percepts.to_str().unwrap(),
         "--draw",

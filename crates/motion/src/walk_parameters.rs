@@ -239,6 +239,13 @@ mod tests {
     }
 
     #[test]
+    fn the_camera_chain_default_posture_is_the_trot_stance() {
+        let trot = WalkParameters::builtin(BuiltinGait::Trot);
+        assert_eq!(trot.body_height, cmpack_aibo::DEFAULT_STANCE_BODY_HEIGHT);
+        assert_eq!(trot.body_angle, cmpack_aibo::DEFAULT_STANCE_BODY_ANGLE);
+    }
+
+    #[test]
     fn a_bad_value_is_reported_at_its_line() {
         let text = include_str!("../params/trot.toml").replace("lift_time = 0.5", "lift_time = 1.5");
         let error =
