@@ -68,26 +68,7 @@ pub(crate) fn encode_and_join(
     runs: &mut Vec<Run>,
     maps: &mut RowRunMaps,
 ) -> usize {
-    encode_and_join_in(SegmentLoop::fastest(), color_map, width, height, runs, maps)
-}
-
-/// [`encode_and_join`] by the given build of the segment loop.
-fn encode_and_join_in(
-    build: SegmentLoop,
-    color_map: &[u8],
-    width: usize,
-    height: usize,
-    runs: &mut Vec<Run>,
-    maps: &mut RowRunMaps,
-) -> usize {
-    assert_eq!(color_map.len(), width * height, "colour map size must match width x height");
-    if color_map.is_empty() {
-        return 0;
-    }
-    maps.masks.compute(color_map, width, height);
-    maps.maps.resize(2 * map_stride(width), 0);
-    maps.segment_starts.resize(width + 1 + LISTING_SLACK, 0);
-    build.encode_rows(color_map, width, runs, maps)
+    SegmentLoop::fastest().encode_and_join(color_map, width, height, runs, maps)
 }
 
 /// The builds of the segment loop: the same code, compiled for what the processor has.
@@ -131,9 +112,23 @@ impl SegmentLoop {
         SegmentLoop::ALL.iter().copied().find(|build| build.is_supported()).unwrap_or(SegmentLoop::Portable)
     }
 
-    /// Runs [`encode_rows`] in this build, which must be supported.
-    fn encode_rows(self, color_map: &[u8], width: usize, runs: &mut Vec<Run>, maps: &mut RowRunMaps) -> usize {
+    /// [`encode_and_join`] by this build, which must be supported.
+    fn encode_and_join(
+        self,
+        color_map: &[u8],
+        width: usize,
+        height: usize,
+        runs: &mut Vec<Run>,
+        maps: &mut RowRunMaps,
+    ) -> usize {
         assert!(self.is_supported(), "{self:?} segment loop on a processor without it");
+        assert_eq!(color_map.len(), width * height, "colour map size must match width x height");
+        if color_map.is_empty() {
+            return 0;
+        }
+        maps.masks.compute(color_map, width, height);
+        maps.maps.resize(2 * map_stride(width), 0);
+        maps.segment_starts.resize(width + 1 + LISTING_SLACK, 0);
         match self {
             // SAFETY: the features are present (checked above).
             #[cfg(target_arch = "x86_64")]
@@ -220,7 +215,7 @@ impl RowEncoder<'_> {
     /// is kept by the caller).
     ///
     /// Needs `start < end <= row.len()`, `index < runs.len()`, maps of `row.len() + FILL_SPAN`
-    /// entries holding run indices below `index` where the row above matches, and the row's
+    /// entries holding parents (run indices below `index`) where the row above matches, and the row's
     /// same-as-above words with their zero word; `encode_rows` keeps to this, and the indexing
     /// below relies on it.
     #[inline(always)]
@@ -375,7 +370,7 @@ mod tests {
         let color_map: Vec<u8> = (0..width * height).map(|_| [1, 1, 1, 2, 0, 3][next_byte() as usize % 6]).collect();
         let encode_with = |build: SegmentLoop| {
             let (mut runs, mut maps) = (Vec::new(), RowRunMaps::default());
-            let count = encode_and_join_in(build, &color_map, width, height, &mut runs, &mut maps);
+            let count = build.encode_and_join(&color_map, width, height, &mut runs, &mut maps);
             runs.truncate(count);
             runs
         };
