@@ -15,6 +15,7 @@ mod learning;
 mod merge;
 pub mod objects;
 mod region;
+mod region_sums;
 mod row_masks;
 mod runs;
 mod segmenter;
@@ -34,7 +35,7 @@ pub use learning::{
     DEFAULT_CONFIDENCE, DEFAULT_FALLOFF, LearningError, MAX_LEARNING_BITS, ThresholdLearner, spread_exponentially,
 };
 pub use merge::{merge_regions, passes_density_test};
-pub use region::{Region, extract_regions, join_run_chains};
+pub use region::{Region, RegionScratch, extract_regions, join_run_chains};
 pub use runs::{NO_RUN, Run};
 pub use segmenter::{ColorSegmenter, Segmentation, SegmenterOptions, Stage};
 pub use threshold_table::{TableBits, ThresholdTable, TmCellOrder, UvOrder};

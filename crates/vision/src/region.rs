@@ -117,12 +117,33 @@ pub fn join_run_chains(head: &mut Region, tail: &Region, runs: &mut [Run]) {
     head.last_run = tail.last_run;
 }
 
+/// Scratch space of [`extract_regions`], reused from frame to frame.
+#[derive(Debug, Clone, Default)]
+pub struct RegionScratch {
+    /// The region of each run.
+    region_of_run: Vec<u32>,
+    #[cfg(target_arch = "x86_64")]
+    vectors: crate::region_sums::SumsScratch,
+}
+
 /// Builds one region per connected component of non-background runs (after
 /// [`encode_and_connect`](crate::encode_and_connect)), in order of their root runs, and chains each
 /// region's runs. The runs' parents may also be trees whose parents come before their children;
-/// they are pointed at their roots on the way. `region_of_run` is scratch space: the region of each
-/// run.
-pub fn extract_regions(runs: &mut [Run], region_of_run: &mut Vec<u32>, regions: &mut Vec<Region>) {
+/// they are pointed at their roots on the way (a parent after its run, or a background run with
+/// a parent other than itself, may be a panic). The runs must
+/// lie within a frame (no run ends past column 65535), as encoded runs do. Uses AVX-512 where the
+/// processor has it.
+pub fn extract_regions(runs: &mut [Run], scratch: &mut RegionScratch, regions: &mut Vec<Region>) {
+    #[cfg(target_arch = "x86_64")]
+    if crate::region_sums::vectors_available() {
+        crate::region_sums::extract_with_vectors(runs, &mut scratch.region_of_run, &mut scratch.vectors, regions);
+        return;
+    }
+    extract_regions_portably(runs, &mut scratch.region_of_run, regions);
+}
+
+/// [`extract_regions`] on any processor; `region_of_run` is scratch space.
+pub(crate) fn extract_regions_portably(runs: &mut [Run], region_of_run: &mut Vec<u32>, regions: &mut Vec<Region>) {
     regions.clear();
     if region_of_run.len() < runs.len() {
         region_of_run.resize(runs.len(), 0);
@@ -162,8 +183,9 @@ mod tests {
     fn an_l_shape_has_its_box_area_centroid_and_runs() {
         let color_map = [7, 0, 0, /**/ 7, 7, 7];
         let mut runs = Vec::new();
-        encode_and_connect(&color_map, 3, 2, &mut runs, &mut RowRunMaps::default());
-        let (mut scratch, mut regions) = (Vec::new(), Vec::new());
+        let count = encode_and_connect(&color_map, 3, 2, &mut runs, &mut RowRunMaps::default());
+        runs.truncate(count);
+        let (mut scratch, mut regions) = (RegionScratch::default(), Vec::new());
         extract_regions(&mut runs, &mut scratch, &mut regions);
         assert_eq!(regions.len(), 1);
         let region = regions[0];

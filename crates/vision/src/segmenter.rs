@@ -4,7 +4,8 @@
 use crate::color_lists::{RegionId, separate_by_color};
 use crate::connect::encode_and_join;
 use crate::{
-    ColorClasses, Region, RowRunMaps, Run, ThresholdTable, UvOrder, YuvImage, classify, extract_regions, merge_regions,
+    ColorClasses, Region, RegionScratch, RowRunMaps, Run, ThresholdTable, UvOrder, YuvImage, classify, extract_regions,
+    merge_regions,
 };
 
 /// The stages of the pipeline, in order.
@@ -116,7 +117,7 @@ impl ColorSegmenter {
         let (width, height) = (out.width, out.height);
         out.run_count = encode_and_join(&out.color_map, width, height, &mut out.runs, &mut out.row_maps);
         after_stage(Stage::EncodeAndConnect);
-        extract_regions(&mut out.runs[..out.run_count], &mut out.region_of_run, &mut out.regions);
+        extract_regions(&mut out.runs[..out.run_count], &mut out.region_scratch, &mut out.regions);
         after_stage(Stage::ExtractRegions);
         separate_by_color(&out.regions, &self.classes, &mut out.lists, &mut out.order_keys);
         after_stage(Stage::SortRegions);
@@ -142,7 +143,7 @@ pub struct Segmentation {
     run_count: usize,
     regions: Vec<Region>,
     row_maps: RowRunMaps,
-    region_of_run: Vec<u32>,
+    region_scratch: RegionScratch,
     lists: Vec<Vec<RegionId>>,
     /// Sort keys, scratch space of the sorting and merging.
     order_keys: Vec<u64>,
