@@ -29,6 +29,9 @@ pub struct RowRunMaps {
     segment_starts: Vec<u32>,
     /// The maps of even rows, then of odd rows, each `map_stride` entries.
     maps: Vec<u32>,
+    /// The vector loop's per-row scratch.
+    #[cfg(target_arch = "x86_64")]
+    vector_rows: crate::segment_vectors::SegmentRows,
 }
 
 /// The entries from one row's map to the other's: room for the row and `FILL_SPAN`, then as many as
@@ -74,6 +77,11 @@ pub(crate) fn encode_and_join(
 /// The builds of the segment loop: the same code, compiled for what the processor has.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum SegmentLoop {
+    /// Sixteen segments a step with AVX-512 (F, BW, CD, VPOPCNTDQ, VBMI2) for rows up to
+    /// [`MAX_VECTOR_WIDTH`](crate::segment_vectors::MAX_VECTOR_WIDTH) pixels; the `Avx512` build
+    /// for wider ones.
+    #[cfg(target_arch = "x86_64")]
+    Vectors,
     /// BMI1, BMI2, AVX2 and AVX-512 F.
     #[cfg(target_arch = "x86_64")]
     Avx512,
@@ -88,6 +96,8 @@ impl SegmentLoop {
     /// Every build, fastest first.
     const ALL: &[SegmentLoop] = &[
         #[cfg(target_arch = "x86_64")]
+        SegmentLoop::Vectors,
+        #[cfg(target_arch = "x86_64")]
         SegmentLoop::Avx512,
         #[cfg(target_arch = "x86_64")]
         SegmentLoop::BitInstructions,
@@ -97,6 +107,8 @@ impl SegmentLoop {
     /// Whether this processor can run the build.
     fn is_supported(self) -> bool {
         match self {
+            #[cfg(target_arch = "x86_64")]
+            SegmentLoop::Vectors => SegmentLoop::Avx512.is_supported() && crate::segment_vectors::vectors_available(),
             #[cfg(target_arch = "x86_64")]
             SegmentLoop::Avx512 => SegmentLoop::BitInstructions.is_supported() && is_x86_feature_detected!("avx512f"),
             #[cfg(target_arch = "x86_64")]
@@ -130,9 +142,24 @@ impl SegmentLoop {
         maps.maps.resize(2 * map_stride(width), 0);
         maps.segment_starts.resize(width + 1 + LISTING_SLACK, 0);
         match self {
+            // SAFETY: the features are present (checked above), and the row fits the loop.
+            #[cfg(target_arch = "x86_64")]
+            SegmentLoop::Vectors if width <= crate::segment_vectors::MAX_VECTOR_WIDTH => unsafe {
+                let RowRunMaps { masks, segment_starts, vector_rows, .. } = maps;
+                crate::segment_vectors::encode_rows_with_vectors(
+                    color_map,
+                    width,
+                    runs,
+                    masks,
+                    segment_starts,
+                    vector_rows,
+                )
+            },
             // SAFETY: the features are present (checked above).
             #[cfg(target_arch = "x86_64")]
-            SegmentLoop::Avx512 => unsafe { encode_rows_with_avx512(color_map, width, runs, maps) },
+            SegmentLoop::Avx512 | SegmentLoop::Vectors => unsafe {
+                encode_rows_with_avx512(color_map, width, runs, maps)
+            },
             // SAFETY: as above.
             #[cfg(target_arch = "x86_64")]
             SegmentLoop::BitInstructions => unsafe { encode_rows_with_bit_instructions(color_map, width, runs, maps) },
@@ -311,7 +338,7 @@ fn fill_map(map: &mut [u32], start: usize, end: usize, parent: u32) {
 
 /// Joins the trees holding runs `a` and `b`; the smaller root becomes the parent of the larger, which
 /// keeps every parent index below its child's.
-fn union(runs: &mut [Run], a: u32, b: u32) -> u32 {
+pub(crate) fn union(runs: &mut [Run], a: u32, b: u32) -> u32 {
     let (root_a, root_b) = (find_root(runs, a), find_root(runs, b));
     let (root, child) = if root_a < root_b { (root_a, root_b) } else { (root_b, root_a) };
     runs[child as usize].parent = root;
@@ -364,20 +391,49 @@ mod tests {
 
     #[test]
     fn every_build_of_the_segment_loop_encodes_alike() {
-        let (width, height) = (150, 40);
         let mut next_byte = crate::test_bytes::byte_source(0x853c_49e6_748f_ea9b);
-        // Mostly one colour, some noise, some background.
-        let color_map: Vec<u8> = (0..width * height).map(|_| [1, 1, 1, 2, 0, 3][next_byte() as usize % 6]).collect();
-        let encode_with = |build: SegmentLoop| {
-            let (mut runs, mut maps) = (Vec::new(), RowRunMaps::default());
-            let count = build.encode_and_join(&color_map, width, height, &mut runs, &mut maps);
-            runs.truncate(count);
-            runs
+        let mut noise = |palette: &[u8], pixels: usize| -> Vec<u8> {
+            (0..pixels).map(|_| palette[next_byte() as usize % palette.len()]).collect()
         };
-        let portable = encode_with(SegmentLoop::Portable);
-        assert!(portable.len() > 1000);
-        for &build in SegmentLoop::ALL.iter().filter(|build| build.is_supported()) {
-            assert_eq!(encode_with(build), portable, "{build:?}");
+        // A comb row (a segment per pixel) above rows of three-pixel segments, each touching two
+        // runs above, sixteen of them reaching past 32 runs above; then long segments under the
+        // comb, joined stretch by stretch.
+        let comb_rows = |width: usize| -> Vec<u8> {
+            let comb = (0..width).map(|x| [1, 2][x % 2]);
+            let threes = (0..width).map(|x| [1, 1, 1, 0][x % 4]);
+            let long = (0..width).map(|x| if x % 100 < 90 { 1 } else { 3 });
+            comb.clone().chain(threes).chain(comb).chain(long).collect()
+        };
+        let maps = [
+            // Mostly one colour, some noise, some background.
+            (150, noise(&[1, 1, 1, 2, 0, 3], 150 * 40)),
+            (150, comb_rows(150)),
+            (640, noise(&[1, 1, 2, 3, 0], 640 * 6)),
+            (960, [comb_rows(960), noise(&[1, 2], 960 * 2)].concat()),
+            // Wider than the vector loop takes.
+            (1000, noise(&[1, 1, 2, 0], 1000 * 3)),
+            (200, noise(&[1, 2, 3], 200 * 4)),
+            (5, noise(&[1, 2], 5 * 7)),
+        ];
+        // Each build reuses its buffers from map to map, as from frame to frame, wide to narrow.
+        let builds: Vec<SegmentLoop> = SegmentLoop::ALL.iter().copied().filter(|build| build.is_supported()).collect();
+        let mut buffers = vec![(Vec::new(), RowRunMaps::default()); builds.len()];
+        for (width, color_map) in maps {
+            let height = color_map.len() / width;
+            let mut portable = Vec::new();
+            let count = SegmentLoop::Portable.encode_and_join(
+                &color_map,
+                width,
+                height,
+                &mut portable,
+                &mut RowRunMaps::default(),
+            );
+            portable.truncate(count);
+            assert!(portable.len() > height);
+            for (&build, (runs, maps)) in builds.iter().zip(&mut buffers) {
+                let count = build.encode_and_join(&color_map, width, height, runs, maps);
+                assert_eq!(runs[..count], portable[..], "{build:?} at width {width}");
+            }
         }
     }
 

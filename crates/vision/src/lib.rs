@@ -18,6 +18,7 @@ mod region;
 mod region_sums;
 mod row_masks;
 mod runs;
+mod segment_vectors;
 mod segmenter;
 pub mod sonar;
 #[cfg(test)]

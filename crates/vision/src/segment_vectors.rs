@@ -1,0 +1,432 @@
+//! The segment loop sixteen segments at a time, with AVX-512. Each segment of a row (from its
+//! start bits) is a vector lane: its colour, its width, the same-as-above bits under it (a 64-bit
+//! window from the row's mask words, held in registers), and from the first of those the run above
+//! it, found by counting the segment starts of the row above. The parents given to the row above's
+//! segments are kept per segment, so no per-pixel map is filled. Segments that touch more than one
+//! run above, or are longer than the window, are joined one by one, as the scalar loop does, and
+//! the kept runs are compressed, laid out as [`Run`]s and stored four to a vector.
+//!
+//! Rows up to [`MAX_VECTOR_WIDTH`] pixels, whose mask words fit two registers.
+
+#![cfg(target_arch = "x86_64")]
+
+use std::arch::x86_64::*;
+
+use crate::connect::union;
+use crate::row_masks::{LISTING_SLACK, RowMasks, for_each_stretch_start, list_set_bits_avx512};
+use crate::{NO_RUN, Run};
+
+/// The widest row the vector loop takes: its mask words and zero word fill sixteen 64-bit lanes.
+pub(crate) const MAX_VECTOR_WIDTH: usize = 15 * 64;
+
+/// Segments a step.
+const LANES: usize = 16;
+
+/// Whether this processor can run [`encode_rows_with_vectors`].
+pub(crate) fn vectors_available() -> bool {
+    is_x86_feature_detected!("avx512f")
+        && is_x86_feature_detected!("avx512bw")
+        && is_x86_feature_detected!("avx512cd")
+        && is_x86_feature_detected!("avx512vpopcntdq")
+        && is_x86_feature_detected!("avx512vbmi2")
+        && is_x86_feature_detected!("popcnt")
+        && is_x86_feature_detected!("bmi1")
+        && is_x86_feature_detected!("bmi2")
+}
+
+/// Per-row scratch of the vector loop, reused from frame to frame.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct SegmentRows {
+    /// The parent given to each segment of the even rows, then of the odd rows.
+    parents: [Vec<u32>; 2],
+    /// The segments before each mask word of the even rows, then of the odd rows.
+    ranks: [[u32; 16]; 2],
+    /// The colour of each segment of the current row.
+    colors: Vec<u8>,
+}
+
+/// One row's mask words and segment counts, as the lookups of the loop read them.
+#[derive(Clone, Copy)]
+struct RowWords {
+    /// Words 0-7 and 8-15 (zero past the row's).
+    words: (__m512i, __m512i),
+    /// Segments before each word, as 64-bit lanes (words 0-7 and 8-15).
+    ranks: (__m512i, __m512i),
+}
+
+/// The 64-bit words or ranks at the word indices of `index` (eight 64-bit lanes, each below 16).
+#[inline(always)]
+fn pick(pair: (__m512i, __m512i), index: __m512i) -> __m512i {
+    // SAFETY: AVX-512 F is present wherever the loop runs; no memory is touched.
+    unsafe { _mm512_permutex2var_epi64(pair.0, index, pair.1) }
+}
+
+/// Encodes and joins every row of a colour map no wider than [`MAX_VECTOR_WIDTH`], given its
+/// masks, as the scalar segment loop does; returns the count of runs. `segment_starts` needs room
+/// for the row's segment starts, the row width and [`LISTING_SLACK`] more.
+///
+/// # Safety
+/// The features of [`vectors_available`] must be present.
+#[target_feature(enable = "avx2,bmi1,bmi2,popcnt,avx512f,avx512bw,avx512cd,avx512vpopcntdq,avx512vbmi2")]
+pub(crate) unsafe fn encode_rows_with_vectors(
+    color_map: &[u8],
+    width: usize,
+    runs: &mut Vec<Run>,
+    masks: &RowMasks,
+    segment_starts: &mut [u32],
+    rows: &mut SegmentRows,
+) -> usize {
+    assert!(width > 0 && width <= MAX_VECTOR_WIDTH && color_map.len().is_multiple_of(width));
+    assert!(segment_starts.len() >= width + 1 + LISTING_SLACK);
+    for parents in &mut rows.parents {
+        // Room for a step's sixteen, and for reading 32 from any segment's.
+        parents.resize(width + 32, 0);
+    }
+    rows.colors.resize(width + 64, 0);
+    let mut count = 0;
+    let mut above: Option<RowWords> = None;
+    for (y, row) in color_map.chunks_exact(width).enumerate() {
+        if runs.len() < count + width + LANES {
+            runs.resize((count + width + LANES).max(2 * runs.len()), Run::default());
+        }
+        let starts = masks.starts(y);
+        let segment_count = list_set_bits_avx512(&starts[..starts.len() - 1], segment_starts);
+        segment_starts[segment_count] = width as u32;
+        // SAFETY: the features are present (this function's contract).
+        let current = unsafe { row_words(starts, row, &mut rows.ranks[y % 2], &mut rows.colors) };
+        let same_as_above_row = masks.same_as_above(y);
+        let [even, odd] = &mut rows.parents;
+        let (parents_above, parents) = if y % 2 == 0 { (&*odd, even) } else { (&*even, odd) };
+        let row_encoder = VectorRow {
+            y: y as u16,
+            segment_count,
+            same_as_above: load_words(same_as_above_row),
+            same_as_above_row,
+            // The first row has nothing above: no segment matches, and the row itself stands for
+            // the row above where counts are taken but not used.
+            above: above.unwrap_or(current),
+            starts_above: if y > 0 { masks.starts(y - 1) } else { starts },
+            ranks_above: &rows.ranks[if y > 0 { (y + 1) % 2 } else { 0 }],
+            parents_above,
+        };
+        for first in (0..segment_count).step_by(LANES) {
+            // SAFETY: the features are present; the buffers have the sizes checked or given above.
+            count = unsafe { row_encoder.encode_lanes(runs, segment_starts, &rows.colors, first, parents, count) };
+        }
+        above = Some(current);
+    }
+    count
+}
+
+/// Loads a row's mask words (with its zero word, at most sixteen) into two registers.
+#[inline(always)]
+fn load_words(words: &[u64]) -> (__m512i, __m512i) {
+    assert!(words.len() <= 16);
+    let low = ((1u32 << words.len().min(8)) - 1) as u8;
+    let high = ((1u32 << words.len().saturating_sub(8)) - 1) as u8;
+    // SAFETY: the masks select words of the slice only; AVX-512 F is present wherever this runs.
+    unsafe {
+        (
+            _mm512_maskz_loadu_epi64(low, words.as_ptr().cast()),
+            _mm512_maskz_loadu_epi64(high, words.as_ptr().wrapping_add(8).cast()),
+        )
+    }
+}
+
+/// The row's start words and segment counts before each word (also written to `ranks`); writes
+/// the colour of each of its segments, in order, to the front of `colors`.
+///
+/// # Safety
+/// AVX-512 F, BW and VBMI2 must be present.
+#[target_feature(enable = "avx2,popcnt,avx512f,avx512bw,avx512vbmi2")]
+#[inline]
+unsafe fn row_words(starts: &[u64], row: &[u8], ranks: &mut [u32; 16], colors: &mut [u8]) -> RowWords {
+    let mut before = 0;
+    for (word_index, &word) in starts.iter().enumerate() {
+        ranks[word_index] = before;
+        if word_index * 64 < row.len() {
+            let pixels = (row.len() - word_index * 64).min(64);
+            let in_row = if pixels == 64 { u64::MAX } else { (1u64 << pixels) - 1 };
+            // SAFETY: the mask selects pixels of the row only, and `colors` has 64 entries of room
+            // past the row's segments (there are at most as many as pixels).
+            unsafe {
+                let bytes = _mm512_maskz_loadu_epi8(in_row, row.as_ptr().add(word_index * 64).cast());
+                let firsts = _mm512_maskz_compress_epi8(word, bytes);
+                _mm512_storeu_si512(colors.as_mut_ptr().add(before as usize).cast(), firsts);
+            }
+        }
+        before += word.count_ones();
+    }
+    // SAFETY: sixteen counts into sixteen lanes.
+    let rank_lanes = unsafe { _mm512_loadu_si512(ranks.as_ptr().cast()) };
+    let ranks = (
+        _mm512_cvtepu32_epi64(_mm512_castsi512_si256(rank_lanes)),
+        _mm512_cvtepu32_epi64(_mm512_extracti64x4_epi64::<1>(rank_lanes)),
+    );
+    RowWords { words: load_words(starts), ranks }
+}
+
+/// A row being encoded, with what it needs of the row above.
+struct VectorRow<'a> {
+    y: u16,
+    segment_count: usize,
+    /// The row's same-as-above words, in registers and in memory.
+    same_as_above: (__m512i, __m512i),
+    same_as_above_row: &'a [u64],
+    /// The row above's start words and counts, in registers.
+    above: RowWords,
+    /// The same, in memory, for the segments joined one by one.
+    starts_above: &'a [u64],
+    ranks_above: &'a [u32; 16],
+    /// The parent given to each segment of the row above.
+    parents_above: &'a [u32],
+}
+
+/// The 64-bit lane forms of a step's sixteen segments, low eight lanes then high eight.
+type Halves = (__m512i, __m512i);
+
+impl VectorRow<'_> {
+    /// Encodes the segments `first..first + 16` of the row (those that exist), storing the kept
+    /// ones as runs from `count`, and returns the new count. Each segment's parent is also written to
+    /// `parents`.
+    ///
+    /// # Safety
+    /// The features of [`vectors_available`] must be present; `segment_starts` must hold the row's
+    /// starts and width and be readable 17 entries from `first`, `colors` the row's colours and be
+    /// readable 16 entries from `first`, `parents` have 16 entries past the row's segments, and `runs`
+    /// 16 entries from `count`.
+    #[target_feature(enable = "avx2,bmi1,bmi2,popcnt,avx512f,avx512bw,avx512cd,avx512vpopcntdq,avx512vbmi2")]
+    #[inline]
+    unsafe fn encode_lanes(
+        &self,
+        runs: &mut [Run],
+        segment_starts: &[u32],
+        colors: &[u8],
+        first: usize,
+        parents: &mut [u32],
+        count: usize,
+    ) -> usize {
+        let lanes = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+        let present = self.segment_count - first;
+        let valid: __mmask16 = if present >= LANES { u16::MAX } else { (1u16 << present) - 1 };
+        assert!(first + LANES < segment_starts.len() && first + LANES <= parents.len());
+        assert!(count + LANES <= runs.len() && first + LANES <= colors.len());
+        // SAFETY: checked just above; lanes past the row's segments are not valid.
+        let (starts, ends, colors) = unsafe {
+            (
+                _mm512_loadu_si512(segment_starts.as_ptr().add(first).cast()),
+                _mm512_loadu_si512(segment_starts.as_ptr().add(first + 1).cast()),
+                _mm512_cvtepu8_epi32(_mm_loadu_si128(colors.as_ptr().add(first).cast())),
+            )
+        };
+        let widths = _mm512_sub_epi32(ends, starts);
+        let last_of_row: __mmask16 = if present <= LANES { 1 << (present - 1) } else { 0 };
+        let kept = (_mm512_test_epi32_mask(colors, colors) | last_of_row) & valid;
+
+        let widen = |lanes: __m512i| -> Halves {
+            (
+                _mm512_cvtepu32_epi64(_mm512_castsi512_si256(lanes)),
+                _mm512_cvtepu32_epi64(_mm512_extracti64x4_epi64::<1>(lanes)),
+            )
+        };
+        let (starts_wide, widths_wide) = (widen(starts), widen(widths));
+        let half = |start: __m512i, width: __m512i| self.match_half(start, width);
+        let (low, high) = (half(starts_wide.0, widths_wide.0), half(starts_wide.1, widths_wide.1));
+        let matched = (low.matched as u16 | (high.matched as u16) << 8) & valid;
+        let long = _mm512_mask_cmpgt_epu32_mask(valid, widths, _mm512_set1_epi32(64));
+        let one_by_one = ((low.several as u16 | (high.several as u16) << 8) & matched) | long;
+        let ranks = _mm512_inserti64x4::<1>(
+            _mm512_castsi256_si512(_mm512_cvtepi64_epi32(low.rank_above)),
+            _mm512_cvtepi64_epi32(high.rank_above),
+        );
+
+        // Each kept segment's run index, and its parent: the run above's, or itself.
+        let own = _mm512_add_epi32(_mm512_maskz_expand_epi32(kept, lanes), _mm512_set1_epi32(count as i32));
+        let mut parent_lanes = self.parents_above_at(ranks, matched, own, segment_starts[first] as usize);
+        if one_by_one != 0 {
+            let to_array = |lanes: __m512i| {
+                let mut array = [0u32; LANES];
+                // SAFETY: sixteen 32-bit lanes into sixteen entries.
+                unsafe { _mm512_storeu_si512(array.as_mut_ptr().cast(), lanes) };
+                array
+            };
+            let mut later = [0u64; LANES];
+            // SAFETY: eight 64-bit lanes into each half of sixteen entries.
+            unsafe {
+                _mm512_storeu_si512(later.as_mut_ptr().cast(), low.later);
+                _mm512_storeu_si512(later.as_mut_ptr().add(8).cast(), high.later);
+            }
+            let mut parents = to_array(parent_lanes);
+            let segments = OneByOne {
+                lanes: one_by_one,
+                starts: to_array(starts),
+                ends: to_array(ends),
+                own: to_array(own),
+                later,
+            };
+            // SAFETY: the features are present (this function's contract).
+            unsafe { self.join_one_by_one(runs, &segments, &mut parents) };
+            // SAFETY: sixteen entries into sixteen lanes.
+            parent_lanes = unsafe { _mm512_loadu_si512(parents.as_ptr().cast()) };
+        }
+        // SAFETY: `parents` has 16 entries from `first` (checked above).
+        unsafe { _mm512_storeu_si512(parents.as_mut_ptr().add(first).cast(), parent_lanes) };
+
+        // The kept runs, in order, as four words each: x and y, width and colour, parent, next.
+        const {
+            use std::mem::offset_of;
+            assert!(offset_of!(Run, x) == 0 && offset_of!(Run, y) == 2 && offset_of!(Run, width) == 4);
+            assert!(offset_of!(Run, color) == 6 && offset_of!(Run, parent) == 8 && offset_of!(Run, next) == 12);
+            assert!(size_of::<Run>() == 16);
+        }
+        let run_of_lane = _mm512_setr_epi32(0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15);
+        let spread = |lanes: __m512i| _mm512_permutexvar_epi32(run_of_lane, _mm512_maskz_compress_epi32(kept, lanes));
+        let words_0 = spread(_mm512_or_si512(starts, _mm512_set1_epi32((self.y as i32) << 16)));
+        let words_1 = spread(_mm512_or_si512(widths, _mm512_slli_epi32::<16>(colors)));
+        let words_2 = spread(parent_lanes);
+        let words_3 = _mm512_set1_epi32(NO_RUN as i32);
+        let (pairs_low, pairs_high) =
+            (_mm512_unpacklo_epi32(words_0, words_1), _mm512_unpackhi_epi32(words_0, words_1));
+        let (links_low, links_high) =
+            (_mm512_unpacklo_epi32(words_2, words_3), _mm512_unpackhi_epi32(words_2, words_3));
+        // SAFETY: `runs` has 16 entries from `count` (checked above); a run's sixteen bytes are its
+        // four words (`Run` is `repr(C)`), the padding byte written as zero.
+        unsafe {
+            let out = runs.as_mut_ptr().add(count).cast::<__m512i>();
+            _mm512_storeu_si512(out, _mm512_unpacklo_epi64(pairs_low, links_low));
+            _mm512_storeu_si512(out.add(1), _mm512_unpackhi_epi64(pairs_low, links_low));
+            _mm512_storeu_si512(out.add(2), _mm512_unpacklo_epi64(pairs_high, links_high));
+            _mm512_storeu_si512(out.add(3), _mm512_unpackhi_epi64(pairs_high, links_high));
+        }
+        count + kept.count_ones() as usize
+    }
+
+    /// For eight segments (64-bit lanes of starts and widths): which have pixels matching the pixel
+    /// above within their first 64, which of those touch more than one run above there, and the
+    /// segment index in the row above of the first matching pixel's run.
+    #[inline(always)]
+    fn match_half(&self, starts: __m512i, widths: __m512i) -> HalfMatch {
+        // SAFETY: AVX-512 F, CD and VPOPCNTDQ are present wherever the loop runs; no memory is touched.
+        unsafe {
+            let ones = _mm512_set1_epi64(-1);
+            let word_index = _mm512_srli_epi64::<6>(starts);
+            let shift = _mm512_and_si512(starts, _mm512_set1_epi64(63));
+            let next_word = _mm512_add_epi64(word_index, _mm512_set1_epi64(1));
+            let window = _mm512_or_si512(
+                _mm512_srlv_epi64(pick(self.same_as_above, word_index), shift),
+                _mm512_sllv_epi64(pick(self.same_as_above, next_word), _mm512_sub_epi64(_mm512_set1_epi64(64), shift)),
+            );
+            // Shifts of 64 or more give zero, so a segment of 64 pixels or more keeps all 64 bits.
+            let matching = _mm512_andnot_si512(_mm512_sllv_epi64(ones, widths), window);
+            let matched = _mm512_test_epi64_mask(matching, matching);
+            let stretch_starts = _mm512_andnot_si512(_mm512_slli_epi64::<1>(matching), matching);
+            let later = _mm512_and_si512(stretch_starts, _mm512_add_epi64(stretch_starts, ones));
+            let several = _mm512_test_epi64_mask(later, later);
+            let lowest = _mm512_and_si512(matching, _mm512_sub_epi64(_mm512_setzero_si512(), matching));
+            let first_match =
+                _mm512_add_epi64(starts, _mm512_sub_epi64(_mm512_set1_epi64(63), _mm512_lzcnt_epi64(lowest)));
+            // The run above is the segment holding that pixel: count the starts up to it.
+            let above_word = _mm512_srli_epi64::<6>(first_match);
+            let bit = _mm512_and_si512(first_match, _mm512_set1_epi64(63));
+            // Bits 0 to `bit`; `2 << 63` is zero, and zero minus one all bits.
+            let up_to = _mm512_add_epi64(_mm512_sllv_epi64(_mm512_set1_epi64(2), bit), ones);
+            let starts_up_to = _mm512_popcnt_epi64(_mm512_and_si512(pick(self.above.words, above_word), up_to));
+            let rank_above = _mm512_add_epi64(pick(self.above.ranks, above_word), _mm512_add_epi64(starts_up_to, ones));
+            HalfMatch { matched, several, later, rank_above }
+        }
+    }
+
+    /// Joins the segments of `segments.lanes` one by one with every run above they touch, in
+    /// order, as the scalar loop does, replacing their `parents`: a segment of at most 64 pixels
+    /// with the runs above its later stretches (its first stretch's gave its parent), a longer one
+    /// with the run above each stretch.
+    ///
+    /// # Safety
+    /// POPCNT, BMI1 and BMI2 must be present.
+    #[target_feature(enable = "popcnt,bmi1,bmi2")]
+    unsafe fn join_one_by_one(&self, runs: &mut [Run], segments: &OneByOne, parents: &mut [u32; LANES]) {
+        let mut remaining = segments.lanes;
+        while remaining != 0 {
+            let lane = remaining.trailing_zeros() as usize;
+            remaining &= remaining - 1;
+            let (start, end, own) = (segments.starts[lane] as usize, segments.ends[lane] as usize, segments.own[lane]);
+            let mut parent = parents[lane];
+            if end - start > 64 {
+                for_each_stretch_start(self.same_as_above_row, start, end, |x| {
+                    let above_parent = self.parent_above_at(x);
+                    if parent == own {
+                        parent = above_parent;
+                    } else if parent != above_parent {
+                        parent = union(runs, parent, above_parent);
+                    }
+                });
+            } else {
+                let mut later = segments.later[lane];
+                while later != 0 {
+                    let above_parent = self.parent_above_at(start + later.trailing_zeros() as usize);
+                    later &= later - 1;
+                    if above_parent != parent {
+                        parent = union(runs, parent, above_parent);
+                    }
+                }
+            }
+            parents[lane] = parent;
+        }
+    }
+
+    /// The parents given to the runs above of rank `ranks` in the `matched` lanes, `own` in the
+    /// others. The runs above the step's segments are all at or right of the one above the step's
+    /// first pixel, `first_pixel`, and usually within 32 runs of it: those are picked from two
+    /// registers, and only a step that reaches further gathers from memory.
+    #[inline(always)]
+    fn parents_above_at(&self, ranks: __m512i, matched: __mmask16, own: __m512i, first_pixel: usize) -> __m512i {
+        let base = self.rank_above_at(first_pixel);
+        assert!(base + 32 <= self.parents_above.len());
+        // SAFETY: AVX-512 F is present wherever the loop runs; the 32 entries from `base` are in
+        // bounds (checked above), and the matched lanes' ranks are segments of the row above.
+        unsafe {
+            let offsets = _mm512_sub_epi32(ranks, _mm512_set1_epi32(base as i32));
+            if _mm512_mask_cmpgt_epu32_mask(matched, offsets, _mm512_set1_epi32(31)) != 0 {
+                return _mm512_mask_i32gather_epi32::<4>(own, matched, ranks, self.parents_above.as_ptr().cast());
+            }
+            let window = self.parents_above.as_ptr().add(base);
+            let picked = _mm512_permutex2var_epi32(
+                _mm512_loadu_si512(window.cast()),
+                offsets,
+                _mm512_loadu_si512(window.add(16).cast()),
+            );
+            _mm512_mask_blend_epi32(matched, own, picked)
+        }
+    }
+
+    /// The segment of the row above holding pixel `x`.
+    #[inline(always)]
+    fn rank_above_at(&self, x: usize) -> usize {
+        let word = x / 64;
+        let up_to = u64::MAX >> (63 - x % 64);
+        (self.ranks_above[word] + (self.starts_above[word] & up_to).count_ones() - 1) as usize
+    }
+
+    /// The parent given to the run above pixel `x`.
+    fn parent_above_at(&self, x: usize) -> u32 {
+        self.parents_above[self.rank_above_at(x)]
+    }
+}
+
+/// What [`VectorRow::match_half`] finds for eight segments.
+struct HalfMatch {
+    matched: __mmask8,
+    several: __mmask8,
+    /// The first pixels of the matching stretches after the first, as bits from the start.
+    later: __m512i,
+    rank_above: __m512i,
+}
+
+/// A step's segments to be joined one by one, lane by lane.
+struct OneByOne {
+    lanes: __mmask16,
+    starts: [u32; LANES],
+    ends: [u32; LANES],
+    own: [u32; LANES],
+    later: [u64; LANES],
+}
