@@ -3,29 +3,31 @@
 use crate::Run;
 
 /// A connected region of one colour. Boxes are inclusive pixel indices; the pixel sums give an
-/// exact centroid, also after merging.
+/// exact centroid, also after merging. The layout is fixed (the vector extraction writes the
+/// first 32 bytes as one vector).
+#[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Region {
-    /// Colour-class index.
-    pub color: u8,
-    /// Leftmost column.
-    pub x1: u16,
-    /// Top row.
-    pub y1: u16,
-    /// Rightmost column.
-    pub x2: u16,
-    /// Bottom row.
-    pub y2: u16,
-    /// Number of pixels.
-    pub area: u32,
     /// Sum of the column indices of its pixels.
     pub sum_x: u64,
     /// Sum of the row indices of its pixels.
     pub sum_y: u64,
-    /// First run of its chain (follow `Run::next`).
-    pub first_run: u32,
+    /// Number of pixels.
+    pub area: u32,
     /// Last run of its chain.
     pub last_run: u32,
+    /// Leftmost column.
+    pub x1: u16,
+    /// Rightmost column.
+    pub x2: u16,
+    /// Bottom row.
+    pub y2: u16,
+    /// Top row.
+    pub y1: u16,
+    /// First run of its chain (follow `Run::next`).
+    pub first_run: u32,
+    /// Colour-class index.
+    pub color: u8,
 }
 
 impl Region {

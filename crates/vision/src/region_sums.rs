@@ -14,15 +14,19 @@ use crate::{NO_RUN, Region, Run};
 /// Runs whose records are made before they are added: small enough to stay in the first-level cache.
 const BLOCK: usize = 64;
 
+/// Runs a vector step takes.
+const LANES: usize = 16;
+
 /// Records written past the last region when a group's fresh records are laid out.
-const FRESH_SLACK: usize = 16;
+const FRESH_SLACK: usize = LANES;
 
 /// A region's statistics while its runs are added (or one run's, to be added), laid out for the
 /// vector operations: the sums and the area are added (the area as the low half of a 64-bit lane
 /// whose high half, the last run, is replaced), and the box's 16-bit fields are kept by an unsigned
 /// maximum, the left column and the top row flipped so that their minimums become maximums. The
 /// bottom row is a maximum because runs arrive in row order. A fresh record is all zero but for its
-/// last run, which is its root: the root is chained after itself, which ends the chain.
+/// last run, which is the frame's last run: a root "chains" itself after that run by writing it no
+/// next run, which it has anyway, being last.
 #[repr(C, align(32))]
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct RegionSums {
@@ -80,21 +84,43 @@ pub(crate) fn extract_with_vectors(
     scratch.block.resize(BLOCK, RegionSums::default());
     // SAFETY: the features are present (checked above) and the buffers have the sizes needed.
     let region_count = unsafe { add_all_runs(runs, region_of_run, scratch) };
-    let SumsScratch { sums, roots, colors, .. } = scratch;
-    regions.extend(sums[..region_count].iter().zip(roots.iter()).zip(colors.iter()).map(|((sums, &root), &color)| {
-        Region {
-            color: color as u8,
-            x1: u16::MAX - sums.flipped_x1,
-            y1: u16::MAX - sums.flipped_y1,
-            x2: sums.x2,
-            y2: sums.y2,
-            area: sums.area,
-            sum_x: sums.sum_x,
-            sum_y: sums.sum_y,
-            first_run: root,
-            last_run: sums.last_run,
+    // SAFETY: as above; the roots and colours have an entry per region.
+    unsafe { list_regions(&scratch.sums[..region_count], &scratch.roots, &scratch.colors, regions) };
+}
+
+/// Replaces `regions` with one region per record, given each region's root and colour: a record
+/// is the first 32 bytes of its region with the left column and top row flipped back.
+///
+/// # Safety
+/// AVX2 must be present; `roots` and `colors` need an entry per record.
+#[target_feature(enable = "avx2")]
+unsafe fn list_regions(sums: &[RegionSums], roots: &[u32], colors: &[u32], regions: &mut Vec<Region>) {
+    const {
+        use std::mem::offset_of;
+        assert!(offset_of!(Region, sum_x) == 0 && offset_of!(Region, sum_y) == 8 && offset_of!(Region, area) == 16);
+        assert!(offset_of!(Region, last_run) == 20 && offset_of!(Region, x1) == 24 && offset_of!(Region, x2) == 26);
+        assert!(offset_of!(Region, y2) == 28 && offset_of!(Region, y1) == 30 && offset_of!(Region, first_run) == 32);
+        assert!(offset_of!(Region, color) == 36 && size_of::<Region>() == 40);
+    }
+    assert!(roots.len() >= sums.len() && colors.len() >= sums.len());
+    regions.clear();
+    regions.reserve(sums.len());
+    let flip = _mm256_setr_epi32(0, 0, 0, 0, 0, 0, 0xffff, 0xffff_0000u32 as i32);
+    let out = regions.as_mut_ptr();
+    for (index, record) in sums.iter().enumerate() {
+        // SAFETY: the records are 32-byte aligned; `regions` has room for `sums.len()` regions,
+        // and each region's 40 bytes are written whole (its padding as zero) before the length is
+        // set; `roots` and `colors` are long enough (checked above).
+        unsafe {
+            let region = out.add(index).cast::<u8>();
+            let fields = _mm256_xor_si256(_mm256_load_si256((record as *const RegionSums).cast()), flip);
+            _mm256_storeu_si256(region.cast(), fields);
+            let root_and_color = *roots.get_unchecked(index) as u64 | (*colors.get_unchecked(index) as u64) << 32;
+            region.add(32).cast::<u64>().write_unaligned(root_and_color);
         }
-    }));
+    }
+    // SAFETY: every region up to the new length was written above.
+    unsafe { regions.set_len(sums.len()) };
 }
 
 /// Block by block, prepares the runs and adds them; returns the count of regions.
@@ -104,11 +130,14 @@ pub(crate) fn extract_with_vectors(
 #[target_feature(enable = "avx2,avx512f,avx512bw")]
 unsafe fn add_all_runs(runs: &mut [Run], region_of_run: &mut [u32], scratch: &mut SumsScratch) -> usize {
     let mut region_count = 0;
+    // Two fresh records: all zero but the last run (words 5 and 13), the frame's last run.
+    let fresh = _mm512_maskz_set1_epi32(0x2020, runs.len() as i32 - 1);
     for block_start in (0..runs.len()).step_by(BLOCK) {
         let block = block_start..(block_start + BLOCK).min(runs.len());
         // SAFETY: as this function's.
         unsafe {
-            region_count = prepare_block(&runs[block.clone()], block_start, region_of_run, scratch, region_count);
+            let block_runs = &runs[block.clone()];
+            region_count = prepare_block(block_runs, block_start, fresh, region_of_run, scratch, region_count);
             add_runs(runs, block, region_of_run, scratch);
         }
     }
@@ -117,7 +146,7 @@ unsafe fn add_all_runs(runs: &mut [Run], region_of_run: &mut [u32], scratch: &mu
 
 /// Points each run of `block` at its root, gives it its parent's region, adds its record
 /// (`scratch.block`, from the block's start) to the region's, and chains it after the region's
-/// last run (a root after itself, which leaves it ending the chain).
+/// last run (a root writes no next run to the frame's last run, which has none).
 ///
 /// # Safety
 /// AVX2 must be present; `block` must be within `runs`, whose parents come at or before their runs,
@@ -159,7 +188,7 @@ unsafe fn add_runs(
 /// Prepares the runs of `runs` (a block of at most [`BLOCK`], the first numbered `first_index`),
 /// sixteen at a time: writes each run's record to the front of `scratch.block` (the last sixteen
 /// may be partly garbage), gives each coloured root the next region (from `region_count`, which is
-/// returned advanced) with a fresh record, its root and colour, and each background root the
+/// returned advanced) with a fresh record (`fresh` holds two), its root and colour, and each background root the
 /// shared background record.
 ///
 /// A run's record is eight 32-bit words. The runs' fields are spread over sixteen vector lanes with
@@ -173,6 +202,7 @@ unsafe fn add_runs(
 unsafe fn prepare_block(
     runs: &[Run],
     first_index: usize,
+    fresh: __m512i,
     region_of_run: &mut [u32],
     scratch: &mut SumsScratch,
     mut region_count: usize,
@@ -233,17 +263,16 @@ unsafe fn prepare_block(
         // have `FRESH_SLACK` entries past the last region.
         unsafe {
             _mm512_mask_storeu_epi32(region_of_run.as_mut_ptr().add(group_start).cast(), roots, regions);
-            _mm512_mask_compressstoreu_epi32(scratch.roots.as_mut_ptr().add(region_count).cast(), new_regions, indices);
-            _mm512_mask_compressstoreu_epi32(scratch.colors.as_mut_ptr().add(region_count).cast(), new_regions, colors);
-            // Fresh records, two a store: all zero but the last run (word 5), the root.
-            let fresh_roots = _mm512_maskz_compress_epi32(new_regions, indices);
-            let fresh = scratch.sums.as_mut_ptr().add(region_count).cast::<__m512i>();
-            for pair in 0..8 {
-                let pick = _mm512_setr_epi32(0, 0, 0, 0, 0, 2 * pair, 0, 0, 0, 0, 0, 0, 0, 2 * pair + 1, 0, 0);
-                _mm512_storeu_si512(
-                    fresh.add(pair as usize),
-                    _mm512_maskz_permutexvar_epi32(0x2020, pick, fresh_roots),
-                );
+            // Compressed in registers and stored whole (past the new regions, into the slack):
+            // a compressing store to memory is much slower.
+            let (roots_out, colors_out) =
+                (scratch.roots.as_mut_ptr().add(region_count), scratch.colors.as_mut_ptr().add(region_count));
+            _mm512_storeu_si512(roots_out.cast(), _mm512_maskz_compress_epi32(new_regions, indices));
+            _mm512_storeu_si512(colors_out.cast(), _mm512_maskz_compress_epi32(new_regions, colors));
+            // Fresh records, two a store.
+            let fresh_records = scratch.sums.as_mut_ptr().add(region_count).cast::<__m512i>();
+            for pair in 0..LANES / 2 {
+                _mm512_storeu_si512(fresh_records.add(pair), fresh);
             }
         }
         region_count += new_regions.count_ones() as usize;
