@@ -1,10 +1,11 @@
 //! The segment loop sixteen segments at a time, with AVX-512. Each segment of a row (from its
-//! start bits) is a vector lane: its colour, its width, the same-as-above bits under it (a 64-bit
-//! window from the row's mask words, held in registers), and from the first of those the run above
-//! it, found by counting the segment starts of the row above. The parents given to the row above's
-//! segments are kept per segment, so no per-pixel map is filled. Segments that touch more than one
-//! run above, or are longer than the window, are joined one by one, as the scalar loop does, and
-//! the kept runs are compressed, laid out as [`Run`]s and stored four to a vector.
+//! start bits) is a 32-bit vector lane: its colour, its width, the same-as-above bits under its
+//! first [`WINDOW`] pixels (from the row's mask words, held in registers), and from the first of
+//! those the run above it, found by counting the segment starts of the row above. The parents given
+//! to the row above's segments are kept per segment, so no per-pixel map is filled. Segments that
+//! touch more than one run above, or are longer than the window, are joined one by one, as the
+//! scalar loop does, and the kept runs are compressed, laid out as [`Run`]s and stored four to a
+//! vector.
 //!
 //! Rows up to [`MAX_VECTOR_WIDTH`] pixels, whose mask words fit two registers.
 
@@ -21,6 +22,9 @@ pub(crate) const MAX_VECTOR_WIDTH: usize = 15 * 64;
 
 /// Segments a step.
 const LANES: usize = 16;
+
+/// Pixels of a segment a step looks at (one 32-bit lane); longer segments are joined one by one.
+const WINDOW: usize = 32;
 
 /// Whether this processor can run [`encode_rows_with_vectors`].
 pub(crate) fn vectors_available() -> bool {
@@ -39,26 +43,26 @@ pub(crate) fn vectors_available() -> bool {
 pub(crate) struct SegmentRows {
     /// The parent given to each segment of the even rows, then of the odd rows.
     parents: [Vec<u32>; 2],
-    /// The segments before each mask word of the even rows, then of the odd rows.
-    ranks: [[u32; 16]; 2],
+    /// The segments before each 32-bit half of a mask word, of the even rows, then of the odd rows.
+    ranks: [[u32; 32]; 2],
     /// The colour of each segment of the current row.
     colors: Vec<u8>,
 }
 
-/// One row's mask words and segment counts, as the lookups of the loop read them.
+/// One row's start words and segment counts, as the lookups of the loop read them.
 #[derive(Clone, Copy)]
 struct RowWords {
-    /// Words 0-7 and 8-15 (zero past the row's).
+    /// The mask words as 32-bit halves 0-15 and 16-31 (zero past the row's).
     words: (__m512i, __m512i),
-    /// Segments before each word, as 64-bit lanes (words 0-7 and 8-15).
+    /// Segments before each half.
     ranks: (__m512i, __m512i),
 }
 
-/// The 64-bit words or ranks at the word indices of `index` (eight 64-bit lanes, each below 16).
+/// The 32-bit halves (or their counts) at the half indices of `index` (each below 32).
 #[inline(always)]
 fn pick(pair: (__m512i, __m512i), index: __m512i) -> __m512i {
     // SAFETY: AVX-512 F is present wherever the loop runs; no memory is touched.
-    unsafe { _mm512_permutex2var_epi64(pair.0, index, pair.1) }
+    unsafe { _mm512_permutex2var_epi32(pair.0, index, pair.1) }
 }
 
 /// Encodes and joins every row of a colour map no wider than [`MAX_VECTOR_WIDTH`], given its
@@ -133,17 +137,18 @@ fn load_words(words: &[u64]) -> (__m512i, __m512i) {
     }
 }
 
-/// The row's start words and segment counts before each word (also written to `ranks`); writes
-/// the colour of each of its segments, in order, to the front of `colors`.
+/// The row's start words and segment counts before each 32-bit half (also written to `ranks`);
+/// writes the colour of each of its segments, in order, to the front of `colors`.
 ///
 /// # Safety
 /// AVX-512 F, BW and VBMI2 must be present.
 #[target_feature(enable = "avx2,popcnt,avx512f,avx512bw,avx512vbmi2")]
 #[inline]
-unsafe fn row_words(starts: &[u64], row: &[u8], ranks: &mut [u32; 16], colors: &mut [u8]) -> RowWords {
+unsafe fn row_words(starts: &[u64], row: &[u8], ranks: &mut [u32; 32], colors: &mut [u8]) -> RowWords {
     let mut before = 0;
     for (word_index, &word) in starts.iter().enumerate() {
-        ranks[word_index] = before;
+        ranks[2 * word_index] = before;
+        ranks[2 * word_index + 1] = before + (word as u32).count_ones();
         if word_index * 64 < row.len() {
             let pixels = (row.len() - word_index * 64).min(64);
             let in_row = if pixels == 64 { u64::MAX } else { (1u64 << pixels) - 1 };
@@ -157,12 +162,9 @@ unsafe fn row_words(starts: &[u64], row: &[u8], ranks: &mut [u32; 16], colors: &
         }
         before += word.count_ones();
     }
-    // SAFETY: sixteen counts into sixteen lanes.
-    let rank_lanes = unsafe { _mm512_loadu_si512(ranks.as_ptr().cast()) };
-    let ranks = (
-        _mm512_cvtepu32_epi64(_mm512_castsi512_si256(rank_lanes)),
-        _mm512_cvtepu32_epi64(_mm512_extracti64x4_epi64::<1>(rank_lanes)),
-    );
+    // SAFETY: 32 counts into two registers of sixteen lanes.
+    let ranks =
+        unsafe { (_mm512_loadu_si512(ranks.as_ptr().cast()), _mm512_loadu_si512(ranks.as_ptr().add(16).cast())) };
     RowWords { words: load_words(starts), ranks }
 }
 
@@ -177,13 +179,10 @@ struct VectorRow<'a> {
     above: RowWords,
     /// The same, in memory, for the segments joined one by one.
     starts_above: &'a [u64],
-    ranks_above: &'a [u32; 16],
+    ranks_above: &'a [u32; 32],
     /// The parent given to each segment of the row above.
     parents_above: &'a [u32],
 }
-
-/// The 64-bit lane forms of a step's sixteen segments, low eight lanes then high eight.
-type Halves = (__m512i, __m512i);
 
 impl VectorRow<'_> {
     /// Encodes the segments `first..first + 16` of the row (those that exist), storing the kept
@@ -223,26 +222,14 @@ impl VectorRow<'_> {
         let last_of_row: __mmask16 = if present <= LANES { 1 << (present - 1) } else { 0 };
         let kept = (_mm512_test_epi32_mask(colors, colors) | last_of_row) & valid;
 
-        let widen = |lanes: __m512i| -> Halves {
-            (
-                _mm512_cvtepu32_epi64(_mm512_castsi512_si256(lanes)),
-                _mm512_cvtepu32_epi64(_mm512_extracti64x4_epi64::<1>(lanes)),
-            )
-        };
-        let (starts_wide, widths_wide) = (widen(starts), widen(widths));
-        let half = |start: __m512i, width: __m512i| self.match_half(start, width);
-        let (low, high) = (half(starts_wide.0, widths_wide.0), half(starts_wide.1, widths_wide.1));
-        let matched = (low.matched as u16 | (high.matched as u16) << 8) & valid;
-        let long = _mm512_mask_cmpgt_epu32_mask(valid, widths, _mm512_set1_epi32(64));
-        let one_by_one = ((low.several as u16 | (high.several as u16) << 8) & matched) | long;
-        let ranks = _mm512_inserti64x4::<1>(
-            _mm512_castsi256_si512(_mm512_cvtepi64_epi32(low.rank_above)),
-            _mm512_cvtepi64_epi32(high.rank_above),
-        );
+        let Matches { matched, several, later, rank_above } = self.match_segments(starts, widths);
+        let matched = matched & valid;
+        let long = _mm512_mask_cmpgt_epu32_mask(valid, widths, _mm512_set1_epi32(WINDOW as i32));
+        let one_by_one = (several & matched) | long;
 
         // Each kept segment's run index, and its parent: the run above's, or itself.
         let own = _mm512_add_epi32(_mm512_maskz_expand_epi32(kept, lanes), _mm512_set1_epi32(count as i32));
-        let mut parent_lanes = self.parents_above_at(ranks, matched, own, segment_starts[first] as usize);
+        let mut parent_lanes = self.parents_above_at(rank_above, matched, own, segment_starts[first] as usize);
         if one_by_one != 0 {
             let to_array = |lanes: __m512i| {
                 let mut array = [0u32; LANES];
@@ -250,19 +237,13 @@ impl VectorRow<'_> {
                 unsafe { _mm512_storeu_si512(array.as_mut_ptr().cast(), lanes) };
                 array
             };
-            let mut later = [0u64; LANES];
-            // SAFETY: eight 64-bit lanes into each half of sixteen entries.
-            unsafe {
-                _mm512_storeu_si512(later.as_mut_ptr().cast(), low.later);
-                _mm512_storeu_si512(later.as_mut_ptr().add(8).cast(), high.later);
-            }
             let mut parents = to_array(parent_lanes);
             let segments = OneByOne {
                 lanes: one_by_one,
                 starts: to_array(starts),
                 ends: to_array(ends),
                 own: to_array(own),
-                later,
+                later: to_array(later),
             };
             // SAFETY: the features are present (this function's contract).
             unsafe { self.join_one_by_one(runs, &segments, &mut parents) };
@@ -301,45 +282,45 @@ impl VectorRow<'_> {
         count + kept.count_ones() as usize
     }
 
-    /// For eight segments (64-bit lanes of starts and widths): which have pixels matching the pixel
-    /// above within their first 64, which of those touch more than one run above there, and the
-    /// segment index in the row above of the first matching pixel's run.
+    /// For the step's segments (lanes of starts and widths): which have pixels matching the pixel
+    /// above within their first [`WINDOW`], which of those touch more than one run above there,
+    /// where the later ones start, and the segment index in the row above of the first match's run.
     #[inline(always)]
-    fn match_half(&self, starts: __m512i, widths: __m512i) -> HalfMatch {
+    fn match_segments(&self, starts: __m512i, widths: __m512i) -> Matches {
         // SAFETY: AVX-512 F, CD and VPOPCNTDQ are present wherever the loop runs; no memory is touched.
         unsafe {
-            let ones = _mm512_set1_epi64(-1);
-            let word_index = _mm512_srli_epi64::<6>(starts);
-            let shift = _mm512_and_si512(starts, _mm512_set1_epi64(63));
-            let next_word = _mm512_add_epi64(word_index, _mm512_set1_epi64(1));
+            let ones = _mm512_set1_epi32(-1);
+            let half = _mm512_srli_epi32::<5>(starts);
+            let shift = _mm512_and_si512(starts, _mm512_set1_epi32(31));
+            let next_half = _mm512_add_epi32(half, _mm512_set1_epi32(1));
             let window = _mm512_or_si512(
-                _mm512_srlv_epi64(pick(self.same_as_above, word_index), shift),
-                _mm512_sllv_epi64(pick(self.same_as_above, next_word), _mm512_sub_epi64(_mm512_set1_epi64(64), shift)),
+                _mm512_srlv_epi32(pick(self.same_as_above, half), shift),
+                _mm512_sllv_epi32(pick(self.same_as_above, next_half), _mm512_sub_epi32(_mm512_set1_epi32(32), shift)),
             );
-            // Shifts of 64 or more give zero, so a segment of 64 pixels or more keeps all 64 bits.
-            let matching = _mm512_andnot_si512(_mm512_sllv_epi64(ones, widths), window);
-            let matched = _mm512_test_epi64_mask(matching, matching);
-            let stretch_starts = _mm512_andnot_si512(_mm512_slli_epi64::<1>(matching), matching);
-            let later = _mm512_and_si512(stretch_starts, _mm512_add_epi64(stretch_starts, ones));
-            let several = _mm512_test_epi64_mask(later, later);
-            let lowest = _mm512_and_si512(matching, _mm512_sub_epi64(_mm512_setzero_si512(), matching));
+            // Shifts of 32 or more give zero, so a segment of 32 pixels or more keeps all 32 bits.
+            let matching = _mm512_andnot_si512(_mm512_sllv_epi32(ones, widths), window);
+            let matched = _mm512_test_epi32_mask(matching, matching);
+            let stretch_starts = _mm512_andnot_si512(_mm512_slli_epi32::<1>(matching), matching);
+            let later = _mm512_and_si512(stretch_starts, _mm512_add_epi32(stretch_starts, ones));
+            let several = _mm512_test_epi32_mask(later, later);
+            let lowest = _mm512_and_si512(matching, _mm512_sub_epi32(_mm512_setzero_si512(), matching));
             let first_match =
-                _mm512_add_epi64(starts, _mm512_sub_epi64(_mm512_set1_epi64(63), _mm512_lzcnt_epi64(lowest)));
+                _mm512_add_epi32(starts, _mm512_sub_epi32(_mm512_set1_epi32(31), _mm512_lzcnt_epi32(lowest)));
             // The run above is the segment holding that pixel: count the starts up to it.
-            let above_word = _mm512_srli_epi64::<6>(first_match);
-            let bit = _mm512_and_si512(first_match, _mm512_set1_epi64(63));
-            // Bits 0 to `bit`; `2 << 63` is zero, and zero minus one all bits.
-            let up_to = _mm512_add_epi64(_mm512_sllv_epi64(_mm512_set1_epi64(2), bit), ones);
-            let starts_up_to = _mm512_popcnt_epi64(_mm512_and_si512(pick(self.above.words, above_word), up_to));
-            let rank_above = _mm512_add_epi64(pick(self.above.ranks, above_word), _mm512_add_epi64(starts_up_to, ones));
-            HalfMatch { matched, several, later, rank_above }
+            let above_half = _mm512_srli_epi32::<5>(first_match);
+            let bit = _mm512_and_si512(first_match, _mm512_set1_epi32(31));
+            // Bits 0 to `bit`; `2 << 31` is zero, and zero minus one all bits.
+            let up_to = _mm512_add_epi32(_mm512_sllv_epi32(_mm512_set1_epi32(2), bit), ones);
+            let starts_up_to = _mm512_popcnt_epi32(_mm512_and_si512(pick(self.above.words, above_half), up_to));
+            let rank_above = _mm512_add_epi32(pick(self.above.ranks, above_half), _mm512_add_epi32(starts_up_to, ones));
+            Matches { matched, several, later, rank_above }
         }
     }
 
     /// Joins the segments of `segments.lanes` one by one with every run above they touch, in
-    /// order, as the scalar loop does, replacing their `parents`: a segment of at most 64 pixels
-    /// with the runs above its later stretches (its first stretch's gave its parent), a longer one
-    /// with the run above each stretch.
+    /// order, as the scalar loop does, replacing their `parents`: a segment within the window with
+    /// the runs above its later stretches (its first stretch's gave its parent), a longer one with
+    /// the run above each stretch.
     ///
     /// # Safety
     /// POPCNT, BMI1 and BMI2 must be present.
@@ -351,7 +332,7 @@ impl VectorRow<'_> {
             remaining &= remaining - 1;
             let (start, end, own) = (segments.starts[lane] as usize, segments.ends[lane] as usize, segments.own[lane]);
             let mut parent = parents[lane];
-            if end - start > 64 {
+            if end - start > WINDOW {
                 for_each_stretch_start(self.same_as_above_row, start, end, |x| {
                     let above_parent = self.parent_above_at(x);
                     if parent == own {
@@ -402,9 +383,9 @@ impl VectorRow<'_> {
     /// The segment of the row above holding pixel `x`.
     #[inline(always)]
     fn rank_above_at(&self, x: usize) -> usize {
-        let word = x / 64;
-        let up_to = u64::MAX >> (63 - x % 64);
-        (self.ranks_above[word] + (self.starts_above[word] & up_to).count_ones() - 1) as usize
+        let half = (self.starts_above[x / 64] >> (x & 32)) as u32;
+        let up_to = u32::MAX >> (31 - x % 32);
+        (self.ranks_above[x / 32] + (half & up_to).count_ones() - 1) as usize
     }
 
     /// The parent given to the run above pixel `x`.
@@ -413,10 +394,10 @@ impl VectorRow<'_> {
     }
 }
 
-/// What [`VectorRow::match_half`] finds for eight segments.
-struct HalfMatch {
-    matched: __mmask8,
-    several: __mmask8,
+/// What [`VectorRow::match_segments`] finds.
+struct Matches {
+    matched: __mmask16,
+    several: __mmask16,
     /// The first pixels of the matching stretches after the first, as bits from the start.
     later: __m512i,
     rank_above: __m512i,
@@ -428,5 +409,5 @@ struct OneByOne {
     starts: [u32; LANES],
     ends: [u32; LANES],
     own: [u32; LANES],
-    later: [u64; LANES],
+    later: [u32; LANES],
 }
