@@ -88,7 +88,6 @@ pub(crate) unsafe fn encode_rows_with_vectors(
     }
     rows.colors.resize(width + 64, 0);
     let mut count = 0;
-    let mut above: Option<RowWords> = None;
     for (y, row) in color_map.chunks_exact(width).enumerate() {
         if runs.len() < count + width + LANES {
             runs.resize((count + width + LANES).max(2 * runs.len()), Run::default());
@@ -97,7 +96,11 @@ pub(crate) unsafe fn encode_rows_with_vectors(
         let segment_count = list_set_bits_avx512(&starts[..starts.len() - 1], segment_starts);
         segment_starts[segment_count] = width as u32;
         // SAFETY: the features are present (this function's contract).
-        let current = unsafe { row_words(starts, row, &mut rows.ranks[y % 2], &mut rows.colors) };
+        unsafe { count_starts_and_list_colors(starts, row, &mut rows.ranks[y % 2], &mut rows.colors) };
+        // The first row has nothing above: no segment matches, and the row itself stands for the
+        // row above where counts are taken but not used.
+        let (starts_above, ranks_above) =
+            if y > 0 { (masks.starts(y - 1), &rows.ranks[(y + 1) % 2]) } else { (starts, &rows.ranks[0]) };
         let same_as_above_row = masks.same_as_above(y);
         let [even, odd] = &mut rows.parents;
         let (parents_above, parents) = if y % 2 == 0 { (&*odd, even) } else { (&*even, odd) };
@@ -106,18 +109,15 @@ pub(crate) unsafe fn encode_rows_with_vectors(
             segment_count,
             same_as_above: load_words(same_as_above_row),
             same_as_above_row,
-            // The first row has nothing above: no segment matches, and the row itself stands for
-            // the row above where counts are taken but not used.
-            above: above.unwrap_or(current),
-            starts_above: if y > 0 { masks.starts(y - 1) } else { starts },
-            ranks_above: &rows.ranks[if y > 0 { (y + 1) % 2 } else { 0 }],
+            above: RowWords::load(starts_above, ranks_above),
+            starts_above,
+            ranks_above,
             parents_above,
         };
         for first in (0..segment_count).step_by(LANES) {
             // SAFETY: the features are present; the buffers have the sizes checked or given above.
             count = unsafe { row_encoder.encode_lanes(runs, segment_starts, &rows.colors, first, parents, count) };
         }
-        above = Some(current);
     }
     count
 }
@@ -137,14 +137,14 @@ fn load_words(words: &[u64]) -> (__m512i, __m512i) {
     }
 }
 
-/// The row's start words and segment counts before each 32-bit half (also written to `ranks`);
-/// writes the colour of each of its segments, in order, to the front of `colors`.
+/// Writes the row's segment counts before each 32-bit half of its start words to `ranks`, and
+/// the colour of each of its segments, in order, to the front of `colors`.
 ///
 /// # Safety
 /// AVX-512 F, BW and VBMI2 must be present.
 #[target_feature(enable = "avx2,popcnt,avx512f,avx512bw,avx512vbmi2")]
 #[inline]
-unsafe fn row_words(starts: &[u64], row: &[u8], ranks: &mut [u32; 32], colors: &mut [u8]) -> RowWords {
+unsafe fn count_starts_and_list_colors(starts: &[u64], row: &[u8], ranks: &mut [u32; 32], colors: &mut [u8]) {
     let mut before = 0;
     for (word_index, &word) in starts.iter().enumerate() {
         ranks[2 * word_index] = before;
@@ -162,10 +162,19 @@ unsafe fn row_words(starts: &[u64], row: &[u8], ranks: &mut [u32; 32], colors: &
         }
         before += word.count_ones();
     }
-    // SAFETY: 32 counts into two registers of sixteen lanes.
-    let ranks =
-        unsafe { (_mm512_loadu_si512(ranks.as_ptr().cast()), _mm512_loadu_si512(ranks.as_ptr().add(16).cast())) };
-    RowWords { words: load_words(starts), ranks }
+}
+
+impl RowWords {
+    /// A row's start words and the counts [`count_starts_and_list_colors`] wrote. Loaded a row
+    /// after the counts are written: loaded at once, the vector would wait for the scalar stores.
+    #[inline(always)]
+    fn load(starts: &[u64], ranks: &[u32; 32]) -> RowWords {
+        // SAFETY: 32 counts into two registers of sixteen lanes; AVX-512 F is present wherever the
+        // loop runs.
+        let ranks =
+            unsafe { (_mm512_loadu_si512(ranks.as_ptr().cast()), _mm512_loadu_si512(ranks.as_ptr().add(16).cast())) };
+        RowWords { words: load_words(starts), ranks }
+    }
 }
 
 /// A row being encoded, with what it needs of the row above.
@@ -247,8 +256,13 @@ impl VectorRow<'_> {
             };
             // SAFETY: the features are present (this function's contract).
             unsafe { self.join_one_by_one(runs, &segments, &mut parents) };
-            // SAFETY: sixteen entries into sixteen lanes.
-            parent_lanes = unsafe { _mm512_loadu_si512(parents.as_ptr().cast()) };
+            // Lane by lane: a vector load would wait for the scalar stores just made.
+            let mut joined = one_by_one;
+            while joined != 0 {
+                let lane = joined.trailing_zeros();
+                parent_lanes = _mm512_mask_set1_epi32(parent_lanes, 1 << lane, parents[lane as usize] as i32);
+                joined &= joined - 1;
+            }
         }
         // SAFETY: `parents` has 16 entries from `first` (checked above).
         unsafe { _mm512_storeu_si512(parents.as_mut_ptr().add(first).cast(), parent_lanes) };
