@@ -136,12 +136,28 @@ pub struct RegionScratch {
 /// lie within a frame (no run ends past column 65535), as encoded runs do. Uses AVX-512 where the
 /// processor has it.
 pub fn extract_regions(runs: &mut [Run], scratch: &mut RegionScratch, regions: &mut Vec<Region>) {
+    extract_regions_of_least_area(runs, scratch, &[0; 256], regions);
+}
+
+/// The least area of a region that [`extract_regions_of_least_area`] keeps, by colour-class index.
+pub type MinAreas = [u32; 256];
+
+/// As [`extract_regions`], keeping only the regions of at least `min_areas[color]` pixels, in the
+/// same order (the others' runs are still pointed at their roots and chained).
+pub fn extract_regions_of_least_area(
+    runs: &mut [Run],
+    scratch: &mut RegionScratch,
+    min_areas: &MinAreas,
+    regions: &mut Vec<Region>,
+) {
     #[cfg(target_arch = "x86_64")]
     if crate::region_sums::vectors_available() {
-        crate::region_sums::extract_with_vectors(runs, &mut scratch.region_of_run, &mut scratch.vectors, regions);
+        let RegionScratch { region_of_run, vectors } = scratch;
+        crate::region_sums::extract_with_vectors(runs, region_of_run, vectors, min_areas, regions);
         return;
     }
     extract_regions_portably(runs, &mut scratch.region_of_run, regions);
+    regions.retain(|region| region.area >= min_areas[region.color as usize]);
 }
 
 /// [`extract_regions`] on any processor; `region_of_run` is scratch space.

@@ -9,7 +9,7 @@
 
 use std::arch::x86_64::*;
 
-use crate::{NO_RUN, Region, Run};
+use crate::{MinAreas, NO_RUN, Region, Run};
 
 /// Runs whose records are made before they are added: small enough to stay in the first-level cache.
 const BLOCK: usize = 64;
@@ -58,11 +58,13 @@ pub(crate) fn vectors_available() -> bool {
     is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("avx512bw")
 }
 
-/// As [`crate::extract_regions`], on a processor with AVX-512 F and BW (see [`vectors_available`]).
+/// As [`crate::extract_regions_of_least_area`], on a processor with AVX-512 F and BW (see
+/// [`vectors_available`]).
 pub(crate) fn extract_with_vectors(
     runs: &mut [Run],
     region_of_run: &mut Vec<u32>,
     scratch: &mut SumsScratch,
+    min_areas: &MinAreas,
     regions: &mut Vec<Region>,
 ) {
     assert!(vectors_available(), "vector region extraction on a processor without AVX-512");
@@ -85,16 +87,23 @@ pub(crate) fn extract_with_vectors(
     // SAFETY: the features are present (checked above) and the buffers have the sizes needed.
     let region_count = unsafe { add_all_runs(runs, region_of_run, scratch) };
     // SAFETY: as above; the roots and colours have an entry per region.
-    unsafe { list_regions(&scratch.sums[..region_count], &scratch.roots, &scratch.colors, regions) };
+    unsafe { list_regions(&scratch.sums[..region_count], &scratch.roots, &scratch.colors, min_areas, regions) };
 }
 
-/// Replaces `regions` with one region per record, given each region's root and colour: a record
-/// is the first 32 bytes of its region with the left column and top row flipped back.
+/// Replaces `regions` with a region per record of at least its colour's least area, given each
+/// region's root and colour: a record is the first 32 bytes of its region with the left column and
+/// top row flipped back. Each region is written, and kept only by counting it.
 ///
 /// # Safety
 /// AVX2 must be present; `roots` and `colors` need an entry per record.
 #[target_feature(enable = "avx2")]
-unsafe fn list_regions(sums: &[RegionSums], roots: &[u32], colors: &[u32], regions: &mut Vec<Region>) {
+unsafe fn list_regions(
+    sums: &[RegionSums],
+    roots: &[u32],
+    colors: &[u32],
+    min_areas: &MinAreas,
+    regions: &mut Vec<Region>,
+) {
     const {
         use std::mem::offset_of;
         assert!(offset_of!(Region, sum_x) == 0 && offset_of!(Region, sum_y) == 8 && offset_of!(Region, area) == 16);
@@ -107,20 +116,24 @@ unsafe fn list_regions(sums: &[RegionSums], roots: &[u32], colors: &[u32], regio
     regions.reserve(sums.len());
     let flip = _mm256_setr_epi32(0, 0, 0, 0, 0, 0, 0xffff, 0xffff_0000u32 as i32);
     let out = regions.as_mut_ptr();
+    let mut kept = 0;
     for (index, record) in sums.iter().enumerate() {
         // SAFETY: the records are 32-byte aligned; `regions` has room for `sums.len()` regions,
-        // and each region's 40 bytes are written whole (its padding as zero) before the length is
-        // set; `roots` and `colors` are long enough (checked above).
+        // and each kept region's 40 bytes are written whole (its padding as zero) before the
+        // length is set; `roots` and `colors` are long enough (checked above), and colours are
+        // bytes.
         unsafe {
-            let region = out.add(index).cast::<u8>();
+            let region = out.add(kept).cast::<u8>();
             let fields = _mm256_xor_si256(_mm256_load_si256((record as *const RegionSums).cast()), flip);
             _mm256_storeu_si256(region.cast(), fields);
-            let root_and_color = *roots.get_unchecked(index) as u64 | (*colors.get_unchecked(index) as u64) << 32;
+            let color = *colors.get_unchecked(index);
+            let root_and_color = *roots.get_unchecked(index) as u64 | (color as u64) << 32;
             region.add(32).cast::<u64>().write_unaligned(root_and_color);
+            kept += usize::from(record.area >= *min_areas.get_unchecked(color as usize & 0xff));
         }
     }
     // SAFETY: every region up to the new length was written above.
-    unsafe { regions.set_len(sums.len()) };
+    unsafe { regions.set_len(kept) };
 }
 
 /// Block by block, prepares the runs and adds them; returns the count of regions.
@@ -366,14 +379,22 @@ mod tests {
             let (mut vector_runs, mut vector) = (runs.clone(), Vec::new());
             // Twice over the same runs: the second pass starts from the first's roots and chains.
             for _ in 0..2 {
-                extract_with_vectors(&mut vector_runs, &mut region_of_run, &mut scratch, &mut vector);
+                extract_with_vectors(&mut vector_runs, &mut region_of_run, &mut scratch, &[0; 256], &mut vector);
                 assert_eq!(vector, portable, "{} runs", runs.len());
                 assert_eq!(vector_runs, portable_runs, "{} runs", runs.len());
             }
+            // Least areas keep the larger regions, in order.
+            let mut min_areas = [3; 256];
+            min_areas[2] = 5;
+            let (mut vector_runs, mut vector) = (runs.clone(), Vec::new());
+            extract_with_vectors(&mut vector_runs, &mut region_of_run, &mut scratch, &min_areas, &mut vector);
+            portable.retain(|region| region.area >= min_areas[region.color as usize]);
+            assert!(!portable.is_empty());
+            assert_eq!(vector, portable, "{} runs, least areas", runs.len());
         }
         // No runs, no regions (the last frame's are cleared).
         let mut regions = vec![Region::from_run(&Run { width: 1, color: 1, ..Run::default() }, 0)];
-        extract_with_vectors(&mut [], &mut region_of_run, &mut scratch, &mut regions);
+        extract_with_vectors(&mut [], &mut region_of_run, &mut scratch, &[0; 256], &mut regions);
         assert!(regions.is_empty());
     }
 }

@@ -4,8 +4,8 @@
 use crate::color_lists::{RegionId, separate_by_color};
 use crate::connect::encode_and_join;
 use crate::{
-    ColorClasses, Region, RegionScratch, RowRunMaps, Run, ThresholdTable, UvOrder, YuvImage, classify, extract_regions,
-    merge_regions,
+    ColorClasses, MinAreas, Region, RegionScratch, RowRunMaps, Run, ThresholdTable, UvOrder, YuvImage, classify,
+    extract_regions_of_least_area, merge_regions,
 };
 
 /// The stages of the pipeline, in order.
@@ -15,9 +15,9 @@ pub enum Stage {
     Classify,
     /// Run-length encoding with union-find over the runs.
     EncodeAndConnect,
-    /// Region statistics and run chains.
+    /// Region statistics and run chains; regions under their colour's minimum area dropped.
     ExtractRegions,
-    /// Per-colour lists, small regions dropped, largest first.
+    /// Per-colour lists, largest first.
     SortRegions,
     /// Density-based merging.
     MergeRegions,
@@ -61,13 +61,17 @@ pub struct ColorSegmenter {
     table: ThresholdTable,
     classes: ColorClasses,
     options: SegmenterOptions,
+    /// Each class's minimum region area (no region of a colour without a class is kept).
+    min_areas: Box<MinAreas>,
 }
 
 impl ColorSegmenter {
     /// Cells of `table` naming a class that `classes` lacks become background.
     pub fn new(mut table: ThresholdTable, classes: ColorClasses, options: SegmenterOptions) -> Self {
         table.clear_classes_from(classes.len());
-        Self { table, classes, options }
+        let min_areas =
+            Box::new(std::array::from_fn(|color| classes.get(color as u8).map_or(u32::MAX, |class| class.min_area)));
+        Self { table, classes, options, min_areas }
     }
 
     /// The table in use.
@@ -117,7 +121,9 @@ impl ColorSegmenter {
         let (width, height) = (out.width, out.height);
         out.run_count = encode_and_join(&out.color_map, width, height, &mut out.runs, &mut out.row_maps);
         after_stage(Stage::EncodeAndConnect);
-        extract_regions(&mut out.runs[..out.run_count], &mut out.region_scratch, &mut out.regions);
+        // Regions under their colour's minimum area are dropped here, before they are listed.
+        let runs = &mut out.runs[..out.run_count];
+        extract_regions_of_least_area(runs, &mut out.region_scratch, &self.min_areas, &mut out.regions);
         after_stage(Stage::ExtractRegions);
         separate_by_color(&out.regions, &self.classes, &mut out.lists, &mut out.order_keys);
         after_stage(Stage::SortRegions);

@@ -11,13 +11,13 @@ use cmpack_vision::{
 use flood_fill::{NaiveRegion, as_naive, flood_fill, largest_first};
 use proptest::prelude::*;
 
-fn classes_with(count: usize, densities: &[f64]) -> ColorClasses {
+fn classes_with(count: usize, densities: &[f64], min_area: u32) -> ColorClasses {
     ColorClasses::new(
         (0..count)
             .map(|index| ColorClass {
                 name: format!("c{index}"),
                 display_rgb: [0; 3],
-                min_area: 0,
+                min_area,
                 merge_density: densities[index % densities.len()],
             })
             .collect(),
@@ -50,10 +50,10 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(300))]
 
     #[test]
-    fn regions_before_merging_equal_a_flood_fill((table, image, class_count) in scene()) {
+    fn regions_before_merging_equal_a_flood_fill((table, image, class_count) in scene(), min_area in 0u32..4) {
         let segmenter = ColorSegmenter::new(
             table.clone(),
-            classes_with(class_count, &[0.5]),
+            classes_with(class_count, &[0.5], min_area),
             SegmenterOptions { merge_regions: false, ..SegmenterOptions::default() },
         );
         let mut segmentation = Segmentation::new();
@@ -71,7 +71,8 @@ proptest! {
 
         let (naive, labels) = flood_fill(&classes, width, height);
         for color in 1..class_count as u8 {
-            let expected = largest_first(&naive, color);
+            let mut expected = largest_first(&naive, color);
+            expected.retain(|(_, region)| region.area >= min_area);
             let found: Vec<NaiveRegion> = segmentation.regions_of(color).map(as_naive).collect();
             let expected_regions: Vec<NaiveRegion> = expected.iter().map(|(_, region)| region.clone()).collect();
             prop_assert_eq!(&found, &expected_regions);
@@ -94,7 +95,7 @@ proptest! {
         (table, image, class_count) in scene(),
         densities in proptest::collection::vec(0.05f64..1.0, 1..4),
     ) {
-        let classes = classes_with(class_count, &densities);
+        let classes = classes_with(class_count, &densities, 0);
         let unmerged = ColorSegmenter::new(
             table.clone(),
             classes.clone(),
