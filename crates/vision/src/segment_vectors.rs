@@ -237,7 +237,8 @@ impl VectorRow<'_> {
         let one_by_one = (several & matched) | long;
 
         // Each kept segment's run index, and its parent: the run above's, or itself.
-        let own = _mm512_add_epi32(_mm512_maskz_expand_epi32(kept, lanes), _mm512_set1_epi32(count as i32));
+        let ranks_kept = if kept == valid { lanes } else { _mm512_maskz_expand_epi32(kept, lanes) };
+        let own = _mm512_add_epi32(ranks_kept, _mm512_set1_epi32(count as i32));
         let mut parent_lanes = self.parents_above_at(rank_above, matched, own, segment_starts[first] as usize);
         if one_by_one != 0 {
             let to_array = |lanes: __m512i| {
@@ -274,24 +275,36 @@ impl VectorRow<'_> {
             assert!(offset_of!(Run, color) == 6 && offset_of!(Run, parent) == 8 && offset_of!(Run, next) == 12);
             assert!(size_of::<Run>() == 16);
         }
-        let run_of_lane = _mm512_setr_epi32(0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15);
-        let spread = |lanes: __m512i| _mm512_permutexvar_epi32(run_of_lane, _mm512_maskz_compress_epi32(kept, lanes));
-        let words_0 = spread(_mm512_or_si512(starts, _mm512_set1_epi32((self.y as i32) << 16)));
-        let words_1 = spread(_mm512_or_si512(widths, _mm512_slli_epi32::<16>(colors)));
-        let words_2 = spread(parent_lanes);
-        let words_3 = _mm512_set1_epi32(NO_RUN as i32);
-        let (pairs_low, pairs_high) =
-            (_mm512_unpacklo_epi32(words_0, words_1), _mm512_unpackhi_epi32(words_0, words_1));
-        let (links_low, links_high) =
-            (_mm512_unpacklo_epi32(words_2, words_3), _mm512_unpackhi_epi32(words_2, words_3));
+        // With no background segment in the step (as in most frames) every lane is kept in place.
+        let all_kept = kept == valid;
+        let compress = |lanes: __m512i| if all_kept { lanes } else { _mm512_maskz_compress_epi32(kept, lanes) };
+        let positions = compress(_mm512_or_si512(starts, _mm512_set1_epi32((self.y as i32) << 16)));
+        let sizes = compress(_mm512_or_si512(widths, _mm512_slli_epi32::<16>(colors)));
+        let parents_kept = compress(parent_lanes);
+        // Pairs of words per run, eight runs a vector: position and size, then parent and no next.
+        let (first_eight, last_eight) = (
+            _mm512_setr_epi32(0, 16, 1, 17, 2, 18, 3, 19, 4, 20, 5, 21, 6, 22, 7, 23),
+            _mm512_setr_epi32(8, 24, 9, 25, 10, 26, 11, 27, 12, 28, 13, 29, 14, 30, 15, 31),
+        );
+        let no_runs = _mm512_set1_epi32(NO_RUN as i32);
+        let fronts = (
+            _mm512_permutex2var_epi32(positions, first_eight, sizes),
+            _mm512_permutex2var_epi32(positions, last_eight, sizes),
+        );
+        let backs = (
+            _mm512_mask_permutexvar_epi32(no_runs, 0x5555, first_eight, parents_kept),
+            _mm512_mask_permutexvar_epi32(no_runs, 0x5555, last_eight, parents_kept),
+        );
+        let (first_four, last_four) =
+            (_mm512_setr_epi64(0, 8, 1, 9, 2, 10, 3, 11), _mm512_setr_epi64(4, 12, 5, 13, 6, 14, 7, 15));
         // SAFETY: `runs` has 16 entries from `count` (checked above); a run's sixteen bytes are its
         // four words (`Run` is `repr(C)`), the padding byte written as zero.
         unsafe {
             let out = runs.as_mut_ptr().add(count).cast::<__m512i>();
-            _mm512_storeu_si512(out, _mm512_unpacklo_epi64(pairs_low, links_low));
-            _mm512_storeu_si512(out.add(1), _mm512_unpackhi_epi64(pairs_low, links_low));
-            _mm512_storeu_si512(out.add(2), _mm512_unpacklo_epi64(pairs_high, links_high));
-            _mm512_storeu_si512(out.add(3), _mm512_unpackhi_epi64(pairs_high, links_high));
+            _mm512_storeu_si512(out, _mm512_permutex2var_epi64(fronts.0, first_four, backs.0));
+            _mm512_storeu_si512(out.add(1), _mm512_permutex2var_epi64(fronts.0, last_four, backs.0));
+            _mm512_storeu_si512(out.add(2), _mm512_permutex2var_epi64(fronts.1, first_four, backs.1));
+            _mm512_storeu_si512(out.add(3), _mm512_permutex2var_epi64(fronts.1, last_four, backs.1));
         }
         count + kept.count_ones() as usize
     }
