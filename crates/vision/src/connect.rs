@@ -7,7 +7,10 @@
 //! segment's work, so the common path avoids branches on pixel data: the segment starts and the
 //! pixels that match the pixel above are bit masks made for the whole frame at once, every segment
 //! is written and only the count of stored runs decides whether it stays, and the parent from the
-//! row above is chosen by a select rather than a branch.
+//! row above is chosen by a select rather than a branch. On processors with the AVX-512 the vector
+//! loop needs, rows up to 960 pixels are encoded sixteen segments at a time instead
+//! (`segment_vectors`); this file's loop is the scalar one, and the reference the vector one is
+//! tested against.
 
 #[cfg(target_arch = "x86_64")]
 use crate::row_masks::list_set_bits_avx512;
@@ -17,8 +20,8 @@ use crate::{NO_RUN, Run};
 /// Map entries written at once for a segment; longer segments fill the rest separately.
 const FILL_SPAN: usize = 16;
 
-/// Scratch space reused from frame to frame: the colour map's row masks, and per-pixel maps of the
-/// row above and the current row (for each column, the parent its run was given: a run of the same
+/// Scratch space reused from frame to frame: the colour map's row masks, the vector loop's per-row
+/// buffers, and (for the scalar loop) per-pixel maps of the row above and the current row (for each column, the parent its run was given: a run of the same
 /// region that comes earlier, or the run itself). The two maps share one buffer, half a page apart:
 /// a store to one and a load from the other at the same pixel must not look alike to the
 /// processor's store forwarding, which compares only the low twelve address bits first.

@@ -191,7 +191,8 @@ unsafe fn add_runs(
             let widest = _mm256_max_epu16(before, run_sums);
             let after = _mm256_blend_epi32::<0b1100_0000>(_mm256_blend_epi32::<0b0010_0000>(added, run_sums), widest);
             _mm256_store_si256(record.cast(), after);
-            // A root, chained after itself, ends its chain; a later run is chained after the last.
+            // A later run is chained after its region's last; a root writes no next run to the
+            // frame's last run (its fresh record's last run), which has none anyway.
             let link = index as u32 | (NO_RUN & 0u32.wrapping_sub(u32::from(parent == index)));
             runs.get_unchecked_mut(last_run).next = link;
         }
