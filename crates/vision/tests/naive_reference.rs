@@ -27,8 +27,20 @@ fn classes_with(count: usize, densities: &[f64], min_area: u32) -> ColorClasses 
 /// A random small table, a random image drawn mostly from a few pixel values (so that regions grow
 /// large), and the number of classes.
 fn scene() -> impl Strategy<Value = (ThresholdTable, YuvImage, usize)> {
+    scene_of(1..48, 1..40)
+}
+
+/// As [`scene`], with rows of several 64-pixel mask words.
+fn wide_scene() -> impl Strategy<Value = (ThresholdTable, YuvImage, usize)> {
+    scene_of(65..330, 1..10)
+}
+
+fn scene_of(
+    widths: std::ops::Range<usize>,
+    heights: std::ops::Range<usize>,
+) -> impl Strategy<Value = (ThresholdTable, YuvImage, usize)> {
     let bits = (1u8..=3, 1u8..=3, 1u8..=3);
-    (bits, 2usize..6, 1usize..48, 1usize..40).prop_flat_map(|((y_bits, u_bits, v_bits), class_count, width, height)| {
+    (bits, 2usize..6, widths, heights).prop_flat_map(|((y_bits, u_bits, v_bits), class_count, width, height)| {
         let bits = TableBits::new(y_bits, u_bits, v_bits).unwrap();
         let cells = proptest::collection::vec(0u8..(class_count as u8 + 2), bits.cell_count());
         let palette = proptest::collection::vec(any::<[u8; 3]>(), 1..5);
@@ -46,48 +58,65 @@ fn scene() -> impl Strategy<Value = (ThresholdTable, YuvImage, usize)> {
     })
 }
 
+/// The segmenter's regions before merging, and their runs, against the flood fill of the same
+/// classification, keeping regions of at least `min_area` pixels.
+fn regions_match_a_flood_fill(
+    table: &ThresholdTable,
+    image: &YuvImage,
+    class_count: usize,
+    min_area: u32,
+) -> Result<(), TestCaseError> {
+    let segmenter = ColorSegmenter::new(
+        table.clone(),
+        classes_with(class_count, &[0.5], min_area),
+        SegmenterOptions { merge_regions: false, ..SegmenterOptions::default() },
+    );
+    let mut segmentation = Segmentation::new();
+    segmenter.segment(image, &mut segmentation);
+
+    // Classes the colour file lacks are background, as in CMVision.
+    let (width, height) = (image.width(), image.height());
+    let classes: Vec<u8> = (0..width * height)
+        .map(|i| {
+            let class = table.class_of(image.y_plane()[i], image.u_plane()[i], image.v_plane()[i]);
+            if (class as usize) < class_count { class } else { 0 }
+        })
+        .collect();
+    prop_assert_eq!(segmentation.color_map(), &classes[..]);
+
+    let (naive, labels) = flood_fill(&classes, width, height);
+    for color in 1..class_count as u8 {
+        let mut expected = largest_first(&naive, color);
+        expected.retain(|(_, region)| region.area >= min_area);
+        let found: Vec<NaiveRegion> = segmentation.regions_of(color).map(as_naive).collect();
+        let expected_regions: Vec<NaiveRegion> = expected.iter().map(|(_, region)| region.clone()).collect();
+        prop_assert_eq!(&found, &expected_regions);
+        // Each region's chain of runs covers exactly its own pixels.
+        for (region, (naive_id, _)) in segmentation.regions_of(color).zip(&expected) {
+            let mut covered = 0;
+            for run in segmentation.runs_of(region) {
+                for x in run.x as usize..run.end() as usize {
+                    prop_assert_eq!(labels[run.y as usize * width + x], *naive_id);
+                }
+                covered += run.width as u32;
+            }
+            prop_assert_eq!(covered, region.area);
+        }
+    }
+    Ok(())
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(300))]
 
     #[test]
     fn regions_before_merging_equal_a_flood_fill((table, image, class_count) in scene(), min_area in 0u32..4) {
-        let segmenter = ColorSegmenter::new(
-            table.clone(),
-            classes_with(class_count, &[0.5], min_area),
-            SegmenterOptions { merge_regions: false, ..SegmenterOptions::default() },
-        );
-        let mut segmentation = Segmentation::new();
-        segmenter.segment(&image, &mut segmentation);
+        regions_match_a_flood_fill(&table, &image, class_count, min_area)?;
+    }
 
-        // Classes the colour file lacks are background, as in CMVision.
-        let (width, height) = (image.width(), image.height());
-        let classes: Vec<u8> = (0..width * height)
-            .map(|i| {
-                let class = table.class_of(image.y_plane()[i], image.u_plane()[i], image.v_plane()[i]);
-                if (class as usize) < class_count { class } else { 0 }
-            })
-            .collect();
-        prop_assert_eq!(segmentation.color_map(), &classes[..]);
-
-        let (naive, labels) = flood_fill(&classes, width, height);
-        for color in 1..class_count as u8 {
-            let mut expected = largest_first(&naive, color);
-            expected.retain(|(_, region)| region.area >= min_area);
-            let found: Vec<NaiveRegion> = segmentation.regions_of(color).map(as_naive).collect();
-            let expected_regions: Vec<NaiveRegion> = expected.iter().map(|(_, region)| region.clone()).collect();
-            prop_assert_eq!(&found, &expected_regions);
-            // Each region's chain of runs covers exactly its own pixels.
-            for (region, (naive_id, _)) in segmentation.regions_of(color).zip(&expected) {
-                let mut covered = 0;
-                for run in segmentation.runs_of(region) {
-                    for x in run.x as usize..run.end() as usize {
-                        prop_assert_eq!(labels[run.y as usize * width + x], *naive_id);
-                    }
-                    covered += run.width as u32;
-                }
-                prop_assert_eq!(covered, region.area);
-            }
-        }
+    #[test]
+    fn wide_rows_equal_a_flood_fill((table, image, class_count) in wide_scene(), min_area in 0u32..4) {
+        regions_match_a_flood_fill(&table, &image, class_count, min_area)?;
     }
 
     #[test]
