@@ -148,15 +148,8 @@ impl SegmentLoop {
             // SAFETY: the features are present (checked above), and the row fits the loop.
             #[cfg(target_arch = "x86_64")]
             SegmentLoop::Vectors if width <= crate::segment_vectors::MAX_VECTOR_WIDTH => unsafe {
-                let RowRunMaps { masks, segment_starts, vector_rows, .. } = maps;
-                crate::segment_vectors::encode_rows_with_vectors(
-                    color_map,
-                    width,
-                    runs,
-                    masks,
-                    segment_starts,
-                    vector_rows,
-                )
+                let RowRunMaps { masks, vector_rows, .. } = maps;
+                crate::segment_vectors::encode_rows_with_vectors(color_map, width, runs, masks, vector_rows)
             },
             // SAFETY: the features are present (checked above).
             #[cfg(target_arch = "x86_64")]
