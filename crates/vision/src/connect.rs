@@ -29,7 +29,7 @@ const FILL_SPAN: usize = 16;
 pub struct RowRunMaps {
     masks: RowMasks,
     /// The current row's segment starts, then the row width.
-    segment_starts: Vec<u32>,
+    segment_starts: Vec<u16>,
     /// The maps of even rows, then of odd rows, each `map_stride` entries.
     maps: Vec<u32>,
     /// The vector loop's per-row scratch.
@@ -85,7 +85,7 @@ enum SegmentLoop {
     /// for wider ones.
     #[cfg(target_arch = "x86_64")]
     Vectors,
-    /// BMI1, BMI2, AVX2 and AVX-512 F.
+    /// BMI1, BMI2, AVX2, POPCNT and AVX-512 F, BW and VBMI2.
     #[cfg(target_arch = "x86_64")]
     Avx512,
     /// BMI1, BMI2 and AVX2.
@@ -113,7 +113,13 @@ impl SegmentLoop {
             #[cfg(target_arch = "x86_64")]
             SegmentLoop::Vectors => SegmentLoop::Avx512.is_supported() && crate::segment_vectors::vectors_available(),
             #[cfg(target_arch = "x86_64")]
-            SegmentLoop::Avx512 => SegmentLoop::BitInstructions.is_supported() && is_x86_feature_detected!("avx512f"),
+            SegmentLoop::Avx512 => {
+                SegmentLoop::BitInstructions.is_supported()
+                    && is_x86_feature_detected!("popcnt")
+                    && is_x86_feature_detected!("avx512f")
+                    && is_x86_feature_detected!("avx512bw")
+                    && is_x86_feature_detected!("avx512vbmi2")
+            }
             #[cfg(target_arch = "x86_64")]
             SegmentLoop::BitInstructions => {
                 is_x86_feature_detected!("bmi1") && is_x86_feature_detected!("bmi2") && is_x86_feature_detected!("avx2")
@@ -148,8 +154,15 @@ impl SegmentLoop {
             // SAFETY: the features are present (checked above), and the row fits the loop.
             #[cfg(target_arch = "x86_64")]
             SegmentLoop::Vectors if width <= crate::segment_vectors::MAX_VECTOR_WIDTH => unsafe {
-                let RowRunMaps { masks, vector_rows, .. } = maps;
-                crate::segment_vectors::encode_rows_with_vectors(color_map, width, runs, masks, vector_rows)
+                let RowRunMaps { masks, segment_starts, vector_rows, .. } = maps;
+                crate::segment_vectors::encode_rows_with_vectors(
+                    color_map,
+                    width,
+                    runs,
+                    masks,
+                    segment_starts,
+                    vector_rows,
+                )
             },
             // SAFETY: the features are present (checked above).
             #[cfg(target_arch = "x86_64")]
@@ -177,10 +190,10 @@ unsafe fn encode_rows_with_bit_instructions(
     encode_rows(color_map, width, runs, maps, list_set_bits)
 }
 
-/// As [`encode_rows_with_bit_instructions`], with AVX-512 F as well, which lists each row's segment
-/// starts by compressing sixteen bits at a time.
+/// As [`encode_rows_with_bit_instructions`], with AVX-512 as well, which lists each row's segment
+/// starts by compressing 32 bits at a time.
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "bmi1,bmi2,avx2,avx512f")]
+#[target_feature(enable = "bmi1,bmi2,avx2,popcnt,avx512f,avx512bw,avx512vbmi2")]
 unsafe fn encode_rows_with_avx512(color_map: &[u8], width: usize, runs: &mut Vec<Run>, maps: &mut RowRunMaps) -> usize {
     encode_rows(color_map, width, runs, maps, |words, pixels| list_set_bits_avx512(words, pixels))
 }
@@ -192,7 +205,7 @@ fn encode_rows(
     width: usize,
     runs: &mut Vec<Run>,
     maps: &mut RowRunMaps,
-    list_starts: impl Fn(&[u64], &mut [u32]) -> usize,
+    list_starts: impl Fn(&[u64], &mut [u16]) -> usize,
 ) -> usize {
     let mut count = 0;
     for (y, row) in color_map.chunks_exact(width).enumerate() {
@@ -208,7 +221,7 @@ fn encode_rows(
         let row_starts = masks.starts(y);
         // The row's words without its zero word.
         let segment_count = list_starts(&row_starts[..row_starts.len() - 1], segment_starts);
-        segment_starts[segment_count] = width as u32;
+        segment_starts[segment_count] = width as u16;
         let segment_starts = &segment_starts[..segment_count + 1];
         for pair in segment_starts[..segment_count].windows(2) {
             count += encoder.encode(runs, pair[0] as usize, pair[1] as usize, count);

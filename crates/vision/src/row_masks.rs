@@ -249,18 +249,19 @@ pub fn low_bits(bits: u64, count: usize) -> u64 {
 }
 
 /// Entries of room that [`list_set_bits`] and its vector form need past the last pixel listed.
-pub const LISTING_SLACK: usize = 16;
+pub const LISTING_SLACK: usize = 32;
 
-/// Writes the pixel of each set bit of `words` (bit `x % 64` of word `x / 64`), in increasing order,
-/// to the front of `pixels`, and returns how many there are. `pixels` needs room for every bit of
-/// `words` that could be set, `64 * words.len()`, or for the set bits and [`LISTING_SLACK`] more.
+/// Writes the pixel of each set bit of `words` (bit `x % 64` of word `x / 64`, pixels below 65536),
+/// in increasing order, to the front of `pixels`, and returns how many there are. `pixels` needs
+/// room for every bit of `words` that could be set, `64 * words.len()`, or for the set bits and
+/// [`LISTING_SLACK`] more.
 #[inline(always)]
-pub fn list_set_bits(words: &[u64], pixels: &mut [u32]) -> usize {
+pub fn list_set_bits(words: &[u64], pixels: &mut [u16]) -> usize {
     let mut count = 0;
     for (word_index, &word) in words.iter().enumerate() {
         let mut bits = word;
         while bits != 0 {
-            pixels[count] = (word_index * 64) as u32 + bits.trailing_zeros();
+            pixels[count] = (word_index * 64) as u16 + bits.trailing_zeros() as u16;
             count += 1;
             bits &= bits - 1;
         }
@@ -268,26 +269,30 @@ pub fn list_set_bits(words: &[u64], pixels: &mut [u32]) -> usize {
     count
 }
 
-/// [`list_set_bits`] sixteen bits at a time with the AVX-512 compress instruction, which needs no
-/// branch per bit. `pixels` must have room for the set bits and [`LISTING_SLACK`] more: each step
-/// stores sixteen lanes.
+/// [`list_set_bits`] 32 bits at a time with the AVX-512 compress of 16-bit lanes (VBMI2), which
+/// needs no branch per bit. `pixels` must have room for the set bits and [`LISTING_SLACK`] more:
+/// each step stores 32 lanes.
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
+#[target_feature(enable = "popcnt,avx512f,avx512bw,avx512vbmi2")]
 #[inline]
-pub fn list_set_bits_avx512(words: &[u64], pixels: &mut [u32]) -> usize {
+pub fn list_set_bits_avx512(words: &[u64], pixels: &mut [u16]) -> usize {
     use std::arch::x86_64::{
-        _mm512_add_epi32, _mm512_maskz_compress_epi32, _mm512_set1_epi32, _mm512_setr_epi32, _mm512_storeu_si512,
+        _mm512_add_epi16, _mm512_maskz_compress_epi16, _mm512_set_epi16, _mm512_set1_epi16, _mm512_storeu_si512,
     };
-    let lanes = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    let lanes = _mm512_set_epi16(
+        31, 30, 29, 28, 27, 26, 25, 24, 23, 22, 21, 20, 19, 18, 17, 16, 15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2,
+        1, 0,
+    );
     let mut count = 0;
     for (word_index, &word) in words.iter().enumerate() {
-        for quarter in 0..4 {
-            let bits = (word >> (16 * quarter)) as u16;
-            let first_pixel = _mm512_set1_epi32((word_index * 64 + quarter * 16) as i32);
-            let listed = _mm512_maskz_compress_epi32(bits, _mm512_add_epi32(lanes, first_pixel));
+        for half in 0..2 {
+            let bits = (word >> (32 * half)) as u32;
+            // Pixels reach 65535: the lanes' sums wrap as 16-bit values.
+            let first_pixel = _mm512_set1_epi16((word_index * 64 + half * 32) as u16 as i16);
+            let listed = _mm512_maskz_compress_epi16(bits, _mm512_add_epi16(lanes, first_pixel));
             assert!(count + LISTING_SLACK <= pixels.len(), "no room to list set bits");
-            // SAFETY: sixteen entries from `count` are in bounds (checked just above); the store
-            // needs no alignment.
+            // SAFETY: 32 entries from `count` are in bounds (checked just above); the store needs
+            // no alignment.
             unsafe { _mm512_storeu_si512(pixels.as_mut_ptr().add(count).cast(), listed) };
             count += bits.count_ones() as usize;
         }
@@ -377,15 +382,18 @@ mod tests {
 
     #[test]
     fn set_bits_are_listed_in_order_by_both_forms() {
-        let words = [0x8000_0000_0001_0003u64, 0, u64::MAX];
-        let expected: Vec<u32> = [0, 1, 16, 63].into_iter().chain(128..192).collect();
-        let mut pixels = vec![0u32; 64 * 3];
+        let words = [0x8000_0000_0001_0003u64, 0, u64::MAX, 0x8000_0001_8000_0001];
+        let expected: Vec<u16> = [0, 1, 16, 63].into_iter().chain(128..192).chain([192, 223, 224, 255]).collect();
+        let mut pixels = vec![0u16; 64 * words.len()];
         let count = list_set_bits(&words, &mut pixels);
         assert_eq!(&pixels[..count], &expected[..]);
         #[cfg(target_arch = "x86_64")]
-        if is_x86_feature_detected!("avx512f") {
-            let mut pixels = vec![0u32; expected.len() + LISTING_SLACK];
-            // SAFETY: the feature is present (checked just above).
+        if is_x86_feature_detected!("avx512f")
+            && is_x86_feature_detected!("avx512bw")
+            && is_x86_feature_detected!("avx512vbmi2")
+        {
+            let mut pixels = vec![0u16; expected.len() + LISTING_SLACK];
+            // SAFETY: the features are present (checked just above).
             let count = unsafe { list_set_bits_avx512(&words, &mut pixels) };
             assert_eq!(&pixels[..count], &expected[..]);
         }

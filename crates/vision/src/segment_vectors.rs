@@ -14,7 +14,7 @@
 use std::arch::x86_64::*;
 
 use crate::connect::union;
-use crate::row_masks::{RowMasks, for_each_stretch_start};
+use crate::row_masks::{LISTING_SLACK, RowMasks, for_each_stretch_start, list_set_bits_avx512};
 use crate::{NO_RUN, Run};
 
 /// The widest row the vector loop takes: its mask words and zero word fill sixteen 64-bit lanes.
@@ -45,41 +45,8 @@ pub(crate) struct SegmentRows {
     parents: [Vec<u32>; 2],
     /// The segments before each 32-bit half of a mask word, of the even rows, then of the odd rows.
     ranks: [[u32; 32]; 2],
-    /// The current row's segment starts, then its width.
-    starts: Vec<u16>,
     /// The colour of each segment of the current row.
     colors: Vec<u8>,
-}
-
-/// Entries of room that [`list_starts`] needs past the last start it lists.
-const LISTING_SLACK: usize = 32;
-
-/// Writes the pixel of each set bit of a row's start `words` (bit `x % 64` of word `x / 64`), in
-/// increasing order, to the front of `starts`, 32 bits a step with a compress of 16-bit lanes, and
-/// returns how many there are. `starts` needs room for them and [`LISTING_SLACK`] more.
-///
-/// # Safety
-/// AVX-512 F, BW and VBMI2 must be present.
-#[target_feature(enable = "popcnt,avx512f,avx512bw,avx512vbmi2")]
-#[inline]
-unsafe fn list_starts(words: &[u64], starts: &mut [u16]) -> usize {
-    let lanes = _mm512_set_epi16(
-        31, 30, 29, 28, 27, 26, 25, 24, 23, 22, 21, 20, 19, 18, 17, 16, 15, 14, 13, 12, 11, 10, 9, 8, 7, 6, 5, 4, 3, 2,
-        1, 0,
-    );
-    let mut count = 0;
-    for (index, &word) in words.iter().enumerate() {
-        for half in 0..2 {
-            let bits = (word >> (32 * half)) as u32;
-            let first_pixel = _mm512_set1_epi16((index * 64 + half * 32) as i16);
-            let listed = _mm512_maskz_compress_epi16(bits, _mm512_add_epi16(lanes, first_pixel));
-            assert!(count + LISTING_SLACK <= starts.len(), "no room to list segment starts");
-            // SAFETY: 32 entries from `count` are in bounds (checked just above).
-            unsafe { _mm512_storeu_si512(starts.as_mut_ptr().add(count).cast(), listed) };
-            count += bits.count_ones() as usize;
-        }
-    }
-    count
 }
 
 /// One row's start words and segment counts, as the lookups of the loop read them.
@@ -99,7 +66,8 @@ fn pick(pair: (__m512i, __m512i), index: __m512i) -> __m512i {
 }
 
 /// Encodes and joins every row of a colour map no wider than [`MAX_VECTOR_WIDTH`], given its
-/// masks, as the scalar segment loop does; returns the count of runs.
+/// masks, as the scalar segment loop does; returns the count of runs. `segment_starts` needs room
+/// for a row's segment starts, its width and [`LISTING_SLACK`] more.
 ///
 /// # Safety
 /// The features of [`vectors_available`] must be present.
@@ -109,10 +77,11 @@ pub(crate) unsafe fn encode_rows_with_vectors(
     width: usize,
     runs: &mut Vec<Run>,
     masks: &RowMasks,
+    segment_starts: &mut [u16],
     rows: &mut SegmentRows,
 ) -> usize {
     assert!(width > 0 && width <= MAX_VECTOR_WIDTH && color_map.len().is_multiple_of(width));
-    rows.starts.resize(width + 1 + LISTING_SLACK, 0);
+    assert!(segment_starts.len() >= width + 1 + LISTING_SLACK);
     for parents in &mut rows.parents {
         // Room for a step's sixteen, and for reading 32 from any segment's.
         parents.resize(width + 32, 0);
@@ -124,9 +93,8 @@ pub(crate) unsafe fn encode_rows_with_vectors(
             runs.resize((count + width + LANES).max(2 * runs.len()), Run::default());
         }
         let starts = masks.starts(y);
-        // SAFETY: the features are present (this function's contract).
-        let segment_count = unsafe { list_starts(&starts[..starts.len() - 1], &mut rows.starts) };
-        rows.starts[segment_count] = width as u16;
+        let segment_count = list_set_bits_avx512(&starts[..starts.len() - 1], segment_starts);
+        segment_starts[segment_count] = width as u16;
         // SAFETY: the features are present (this function's contract).
         unsafe { count_starts_and_list_colors(starts, row, &mut rows.ranks[y % 2], &mut rows.colors) };
         // The first row has nothing above: no segment matches, and the row itself stands for the
@@ -148,7 +116,7 @@ pub(crate) unsafe fn encode_rows_with_vectors(
         };
         for first in (0..segment_count).step_by(LANES) {
             // SAFETY: the features are present; the buffers have the sizes checked or given above.
-            count = unsafe { row_encoder.encode_lanes(runs, &rows.starts, &rows.colors, first, parents, count) };
+            count = unsafe { row_encoder.encode_lanes(runs, segment_starts, &rows.colors, first, parents, count) };
         }
     }
     count
@@ -469,26 +437,4 @@ struct OneByOne {
     ends: [u32; LANES],
     own: [u32; LANES],
     later: [u32; LANES],
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::row_masks::list_set_bits;
-
-    #[test]
-    fn segment_starts_are_listed_as_the_portable_listing_lists_them() {
-        if !vectors_available() {
-            eprintln!("skipped: this processor lacks the vector loop's AVX-512");
-            return;
-        }
-        let words = [0x8000_0001_8000_0001u64, 0, u64::MAX, 0x0123_4567_89ab_cdef, 1 << 63];
-        let mut expected = vec![0u32; 64 * words.len()];
-        let count = list_set_bits(&words, &mut expected);
-        let mut starts = vec![0u16; count + LISTING_SLACK];
-        // SAFETY: the features are present (checked above).
-        assert_eq!(unsafe { list_starts(&words, &mut starts) }, count);
-        let listed: Vec<u32> = starts[..count].iter().map(|&start| u32::from(start)).collect();
-        assert_eq!(listed, expected[..count]);
-    }
 }
