@@ -202,8 +202,8 @@ unsafe fn add_runs(
 /// Prepares the runs of `runs` (a block of at most [`BLOCK`], the first numbered `first_index`),
 /// sixteen at a time: writes each run's record to the front of `scratch.block` (the last sixteen
 /// may be partly garbage), gives each coloured root the next region (from `region_count`, which is
-/// returned advanced) with a fresh record (`fresh` holds two), its root and colour, and each background root the
-/// shared background record.
+/// returned advanced) with a fresh record (`fresh` holds two), its root and colour, and each
+/// background root the shared background record.
 ///
 /// A run's record is eight 32-bit words. The runs' fields are spread over sixteen vector lanes with
 /// lane `4l + k` holding run `4k + l`, so that after the two unpacking steps of a transposition the
