@@ -2,7 +2,8 @@
 
 /// A horizontal run of one colour on one row. `parent` links runs into regions (a tree during
 /// connection, the region's root run afterwards); `next` chains the runs of a region.
-/// The layout is fixed (the vector region extraction reads the first seven bytes).
+/// The layout is fixed: the vector segment loop writes runs as whole 16-byte words, and the vector
+/// region extraction reads their fields from them.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct Run {
