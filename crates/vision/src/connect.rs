@@ -148,7 +148,6 @@ impl SegmentLoop {
             return 0;
         }
         maps.masks.compute(color_map, width, height);
-        maps.maps.resize(2 * map_stride(width), 0);
         maps.segment_starts.resize(width + 1 + LISTING_SLACK, 0);
         match self {
             // SAFETY: the features are present (checked above), and the row fits the loop.
@@ -207,6 +206,8 @@ fn encode_rows(
     maps: &mut RowRunMaps,
     list_starts: impl Fn(&[u64], &mut [u16]) -> usize,
 ) -> usize {
+    // Only the scalar loop keeps per-pixel maps.
+    maps.maps.resize(2 * map_stride(width), 0);
     let mut count = 0;
     for (y, row) in color_map.chunks_exact(width).enumerate() {
         if runs.len() < count + width {

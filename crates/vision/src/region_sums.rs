@@ -78,8 +78,9 @@ pub(crate) fn extract_with_vectors(
     }
     let background = run_count + FRESH_SLACK;
     scratch.sums.resize(background + 1, RegionSums::default());
-    // Background runs are roots too, chained after each other; the frame's last run, where the
-    // first is chained, ends every chain it could be in anyway.
+    // Background runs are roots too, sharing this record: each writes no next run to the record's
+    // last run, the frame's last run at first and then the background run before it, neither of
+    // which has a next run.
     scratch.sums[background] = RegionSums { last_run: run_count as u32 - 1, ..RegionSums::default() };
     scratch.roots.resize(run_count + FRESH_SLACK, 0);
     scratch.colors.resize(run_count + FRESH_SLACK, 0);

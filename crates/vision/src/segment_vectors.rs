@@ -236,8 +236,10 @@ impl VectorRow<'_> {
         let long = _mm512_mask_cmpgt_epu32_mask(valid, widths, _mm512_set1_epi32(WINDOW as i32));
         let one_by_one = (several & matched) | long;
 
-        // Each kept segment's run index, and its parent: the run above's, or itself.
-        let ranks_kept = if kept == valid { lanes } else { _mm512_maskz_expand_epi32(kept, lanes) };
+        // Each kept segment's run index, and its parent: the run above's, or itself. With no
+        // background segment in the step (as in most frames) every lane is kept in place.
+        let all_kept = kept == valid;
+        let ranks_kept = if all_kept { lanes } else { _mm512_maskz_expand_epi32(kept, lanes) };
         let own = _mm512_add_epi32(ranks_kept, _mm512_set1_epi32(count as i32));
         let mut parent_lanes = self.parents_above_at(rank_above, matched, own, segment_starts[first] as usize);
         if one_by_one != 0 {
@@ -275,8 +277,6 @@ impl VectorRow<'_> {
             assert!(offset_of!(Run, color) == 6 && offset_of!(Run, parent) == 8 && offset_of!(Run, next) == 12);
             assert!(size_of::<Run>() == 16);
         }
-        // With no background segment in the step (as in most frames) every lane is kept in place.
-        let all_kept = kept == valid;
         let compress = |lanes: __m512i| if all_kept { lanes } else { _mm512_maskz_compress_epi32(kept, lanes) };
         let positions = compress(_mm512_or_si512(starts, _mm512_set1_epi32((self.y as i32) << 16)));
         let sizes = compress(_mm512_or_si512(widths, _mm512_slli_epi32::<16>(colors)));
@@ -345,7 +345,9 @@ impl VectorRow<'_> {
     }
 
     /// Joins the segments of `segments.lanes` one by one with every run above they touch, in
-    /// order, as the scalar loop does, replacing their `parents`: a segment within the window with
+    /// order, as the scalar loop's `join_stretches` and `join_later_stretches` do, replacing their
+    /// `parents` (written out again here rather than shared through a lookup closure, which the
+    /// compiler then leaves out of line, about 2 us a frame slower): a segment within the window with
     /// the runs above its later stretches (its first stretch's gave its parent), a longer one with
     /// the run above each stretch.
     ///
