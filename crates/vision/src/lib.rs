@@ -35,7 +35,7 @@ pub use image_file::{InputFormat, read_yuv_image};
 pub use learning::{
     DEFAULT_CONFIDENCE, DEFAULT_FALLOFF, LearningError, MAX_LEARNING_BITS, ThresholdLearner, spread_exponentially,
 };
-pub use merge::{merge_regions, passes_density_test};
+pub use merge::{MergeScratch, merge_regions, passes_density_test};
 pub use region::{MinAreas, Region, RegionScratch, extract_regions, extract_regions_of_least_area, join_run_chains};
 pub use runs::{NO_RUN, Run};
 pub use segmenter::{ColorSegmenter, Segmentation, SegmenterOptions, Stage};

@@ -9,42 +9,73 @@ pub fn passes_density_test(a: &Region, b: &Region, density: f64) -> bool {
     (a.area + b.area) as f64 > density * a.combined_box_area(b) as f64
 }
 
+/// Scratch space of [`merge_regions`], reused from call to call.
+#[derive(Debug, Clone, Default)]
+pub struct MergeScratch {
+    /// Each region's left edge, then its top row, then its id, in increasing order, so that the
+    /// search and most refusals read no region.
+    by_left_edge: Vec<u64>,
+    /// For each column up to the largest left edge and one more, the first entry of
+    /// `by_left_edge` whose left edge is at or right of it.
+    first_from_column: Vec<u32>,
+}
+
 /// Merges the regions of one colour's list (largest first) until no pair passes the density test,
 /// and returns how many regions were absorbed. Each pass offers every region, largest first, the
-/// regions after it in the list that lie close enough to pass at all (found by a search in the
-/// regions sorted by left edge, so that a frame of many small regions is not a quadratic cost); a
-/// merged region keeps growing in the same pass. Absorbed regions leave the list, which is then
-/// sorted again. `by_left_edge` is scratch space.
+/// regions after it in the list that lie close enough to pass at all (found from a table of the
+/// regions by left edge, so that a frame of many small regions is not a quadratic cost); a merged
+/// region keeps growing in the same pass. Absorbed regions leave the list, which is then sorted
+/// again.
 pub fn merge_regions(
     list: &mut Vec<RegionId>,
     regions: &mut [Region],
     runs: &mut [Run],
     density: f64,
-    by_left_edge: &mut Vec<u64>,
+    scratch: &mut MergeScratch,
 ) -> usize {
     let mut merged_total = 0;
     loop {
-        // Each entry is a region's left edge, then its top row, then its id, so that the search and
-        // most refusals read no region.
-        by_left_edge.clear();
-        by_left_edge.extend(list.iter().map(|&id| {
-            let region = &regions[id as usize];
-            (u64::from(region.x1) << 48) | (u64::from(region.y1) << 32) | u64::from(id)
-        }));
-        by_left_edge.sort_unstable();
+        scratch.index(list, regions);
         let mut merged = 0;
         for &keeper in list.iter() {
             if regions[keeper as usize].area == 0 {
                 continue;
             }
-            merged += absorb_neighbours(keeper, regions, runs, density, by_left_edge);
+            merged += absorb_neighbours(keeper, regions, runs, density, scratch);
         }
         if merged == 0 {
             return merged_total;
         }
         merged_total += merged;
         list.retain(|&id| regions[id as usize].area != 0);
-        sort_largest_first(list, regions, by_left_edge);
+        sort_largest_first(list, regions, &mut scratch.by_left_edge);
+    }
+}
+
+impl MergeScratch {
+    /// Indexes the regions of `list` by left edge.
+    fn index(&mut self, list: &[RegionId], regions: &[Region]) {
+        self.by_left_edge.clear();
+        self.by_left_edge.extend(list.iter().map(|&id| {
+            let region = &regions[id as usize];
+            (u64::from(region.x1) << 48) | (u64::from(region.y1) << 32) | u64::from(id)
+        }));
+        self.by_left_edge.sort_unstable();
+        self.first_from_column.clear();
+        for (entry, &key) in self.by_left_edge.iter().enumerate() {
+            let left = (key >> 48) as usize;
+            while self.first_from_column.len() <= left {
+                self.first_from_column.push(entry as u32);
+            }
+        }
+        self.first_from_column.push(self.by_left_edge.len() as u32);
+    }
+
+    /// The entries of `by_left_edge` from the first whose left edge is at or right of `column`.
+    fn entries_from_column(&self, column: i64) -> &[u64] {
+        let last = self.first_from_column.len() - 1;
+        let first = self.first_from_column[(column.max(0) as usize).min(last)];
+        &self.by_left_edge[first as usize..]
     }
 }
 
@@ -55,7 +86,7 @@ fn absorb_neighbours(
     regions: &mut [Region],
     runs: &mut [Run],
     density: f64,
-    by_left_edge: &[u64],
+    scratch: &MergeScratch,
 ) -> usize {
     let kept = keeper as usize;
     let pass_area = regions[kept].area;
@@ -76,10 +107,8 @@ fn absorb_neighbours(
         let (widest, tallest) = (longest(region.box_height()), longest(region.box_width()));
         let (lowest_left, highest_left) = (region.x2 as i64 + 1 - widest, region.x1 as i64 + widest - 1);
         let (lowest_top, highest_top) = (region.y2 as i64 + 1 - tallest, region.y1 as i64 + tallest - 1);
-        let lowest_key = (lowest_left.max(0) as u64) << 48;
-        let first = by_left_edge.partition_point(|&key| key < lowest_key);
         let mut grew = false;
-        for &key in &by_left_edge[first..] {
+        for &key in scratch.entries_from_column(lowest_left) {
             if (key >> 48) as i64 > highest_left {
                 break;
             }
@@ -125,7 +154,7 @@ mod tests {
         let mut regions = [block(0, 0, 4, 4, 0), block(5, 0, 4, 4, 1), block(40, 40, 3, 3, 2)];
         let mut runs = [Run { next: NO_RUN, ..Run::default() }; 3];
         let mut list = vec![0, 1, 2];
-        assert_eq!(merge_regions(&mut list, &mut regions, &mut runs, 0.75, &mut Vec::new()), 1);
+        assert_eq!(merge_regions(&mut list, &mut regions, &mut runs, 0.75, &mut MergeScratch::default()), 1);
         assert_eq!(list, [0, 2]);
         let merged = regions[0];
         assert_eq!((merged.x1, merged.x2, merged.y2, merged.area), (0, 8, 3, 32));
@@ -141,7 +170,7 @@ mod tests {
         assert!(!passes_density_test(&regions[0], &regions[1], 0.8));
         assert!(passes_density_test(&regions[0], &regions[2], 0.8));
         let mut list = vec![0, 1, 2];
-        assert_eq!(merge_regions(&mut list, &mut regions, &mut runs, 0.8, &mut Vec::new()), 2);
+        assert_eq!(merge_regions(&mut list, &mut regions, &mut runs, 0.8, &mut MergeScratch::default()), 2);
         assert_eq!(list, [0]);
         assert_eq!((regions[0].area, regions[0].x2, regions[0].y2), (185, 14, 13));
         assert_eq!(regions[0].runs(&runs).count(), 3);
@@ -151,6 +180,6 @@ mod tests {
     fn density_one_never_merges() {
         let mut regions = [block(0, 0, 2, 2, 0), block(2, 0, 2, 2, 1)];
         let mut runs = [Run { next: NO_RUN, ..Run::default() }; 2];
-        assert_eq!(merge_regions(&mut vec![0, 1], &mut regions, &mut runs, 1.0, &mut Vec::new()), 0);
+        assert_eq!(merge_regions(&mut vec![0, 1], &mut regions, &mut runs, 1.0, &mut MergeScratch::default()), 0);
     }
 }

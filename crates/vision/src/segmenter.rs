@@ -4,8 +4,8 @@
 use crate::color_lists::{RegionId, separate_by_color};
 use crate::connect::encode_and_join;
 use crate::{
-    ColorClasses, MinAreas, Region, RegionScratch, RowRunMaps, Run, ThresholdTable, UvOrder, YuvImage, classify,
-    extract_regions_of_least_area, merge_regions,
+    ColorClasses, MergeScratch, MinAreas, Region, RegionScratch, RowRunMaps, Run, ThresholdTable, UvOrder, YuvImage,
+    classify, extract_regions_of_least_area, merge_regions,
 };
 
 /// The stages of the pipeline, in order.
@@ -130,7 +130,7 @@ impl ColorSegmenter {
         if self.options.merge_regions {
             for (color, list) in out.lists.iter_mut().enumerate().skip(1) {
                 let density = self.classes.get(color as u8).map_or(1.0, |class| class.merge_density);
-                merge_regions(list, &mut out.regions, &mut out.runs[..out.run_count], density, &mut out.order_keys);
+                merge_regions(list, &mut out.regions, &mut out.runs[..out.run_count], density, &mut out.merge_scratch);
             }
         }
         after_stage(Stage::MergeRegions);
@@ -151,8 +151,9 @@ pub struct Segmentation {
     row_maps: RowRunMaps,
     region_scratch: RegionScratch,
     lists: Vec<Vec<RegionId>>,
-    /// Sort keys, scratch space of the sorting and merging.
+    /// Sort keys, scratch space of the sorting.
     order_keys: Vec<u64>,
+    merge_scratch: MergeScratch,
 }
 
 impl Segmentation {
