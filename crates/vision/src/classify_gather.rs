@@ -1,6 +1,6 @@
 //! The colour-map lookup with vector gathers: a vector of cell indices computed at once, the table
-//! bytes fetched by one gather. AVX-512 does sixteen pixels a step, AVX2 eight; which one runs is
-//! decided at run time from what the processor has.
+//! bytes fetched by one gather. AVX-512 does sixty-four pixels a step (four gathers), AVX2 eight;
+//! which one runs is decided at run time from what the processor has.
 
 #![cfg(target_arch = "x86_64")]
 
@@ -12,7 +12,7 @@ use crate::threshold_table::GATHER_PADDING;
 /// A gather kernel.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum GatherKernel {
-    /// Sixteen pixels a step (AVX-512 F and BW).
+    /// Sixty-four pixels a step (AVX-512 F and BW).
     Avx512,
     /// Eight pixels a step (AVX2).
     Avx2,
@@ -68,6 +68,11 @@ fn shift_operands(shifts: CellShifts) -> [__m128i; 5] {
     })
 }
 
+/// The table lookup sixty-four pixels a step, without widening the bytes: each 32-bit lane of the
+/// loaded planes holds four pixels, and sub-pixel `k` of every lane has its cell index made by
+/// rotating each plane's kept bits of byte `k` into their field and masking the field (rotations
+/// and masks, no shuffles, which this processor runs on one port only). The four gathers' classes
+/// are shifted back into bytes `k`, so the colour map comes out in pixel order.
 #[target_feature(enable = "avx512f,avx512bw")]
 unsafe fn classify_avx512(
     (y_plane, u_plane, v_plane): (&[u8], &[u8], &[u8]),
@@ -75,24 +80,47 @@ unsafe fn classify_avx512(
     padded_cells: &[u8],
     color_map: &mut [u8],
 ) -> usize {
-    let [y_drop, u_drop, v_drop, y_shift, u_shift] = shift_operands(shifts);
-    let whole = color_map.len() / 16 * 16;
-    for start in (0..whole).step_by(16) {
-        // SAFETY: `start + 16 <= len` for each plane and the colour map; each gather reads four bytes
-        // at a cell index, and the table is padded by three bytes past its last cell.
+    let CellShifts { y_drop, u_drop, v_drop, y_shift, u_shift } = shifts;
+    // For a plane whose value drops `drop` low bits into a field from bit `shift`: the field mask,
+    // and for each sub-pixel the left rotation taking its kept bits (`8k + drop` up) to the field.
+    let field_and_rotations = |drop: u32, shift: u32| {
+        let field = _mm512_set1_epi32((0xff_i32 >> drop) << shift);
+        let rotations: [__m512i; 4] =
+            std::array::from_fn(|k| _mm512_set1_epi32((shift as i32 - 8 * k as i32 - drop as i32).rem_euclid(32)));
+        (field, rotations)
+    };
+    let (y_field, y_rotations) = field_and_rotations(y_drop, y_shift);
+    let (u_field, u_rotations) = field_and_rotations(u_drop, u_shift);
+    let (v_field, v_rotations) = field_and_rotations(v_drop, 0);
+    let byte_shifts: [__m512i; 4] = std::array::from_fn(|k| _mm512_set1_epi32(8 * k as i32));
+    let low_byte = _mm512_set1_epi32(0xff);
+    // `(a & b) | c`, bit by bit.
+    const A_AND_B_OR_C: i32 = 0xea;
+    let whole = color_map.len() / 64 * 64;
+    for start in (0..whole).step_by(64) {
+        // SAFETY: `start + 64 <= len` for each plane and the colour map; each gather reads four
+        // bytes at a cell index, and the table is padded by three bytes past its last cell. The
+        // loads and the store need no alignment.
         unsafe {
-            let widen = |plane: &[u8]| _mm512_cvtepu8_epi32(_mm_loadu_si128(plane.as_ptr().add(start).cast()));
-            let (y, u, v) = (widen(y_plane), widen(u_plane), widen(v_plane));
-            let index = _mm512_or_si512(
-                _mm512_or_si512(
-                    _mm512_sll_epi32(_mm512_srl_epi32(y, y_drop), y_shift),
-                    _mm512_sll_epi32(_mm512_srl_epi32(u, u_drop), u_shift),
-                ),
-                _mm512_srl_epi32(v, v_drop),
-            );
-            let gathered = _mm512_i32gather_epi32::<1>(index, padded_cells.as_ptr().cast());
-            // The low byte of each gathered word is the cell.
-            _mm_storeu_si128(color_map.as_mut_ptr().add(start).cast(), _mm512_cvtepi32_epi8(gathered));
+            let load = |plane: &[u8]| _mm512_loadu_si512(plane.as_ptr().add(start).cast());
+            let (y, u, v) = (load(y_plane), load(u_plane), load(v_plane));
+            let mut classes = _mm512_setzero_si512();
+            for k in 0..4 {
+                let v_bits = _mm512_and_si512(_mm512_rolv_epi32(v, v_rotations[k]), v_field);
+                let uv_bits =
+                    _mm512_ternarylogic_epi32::<A_AND_B_OR_C>(_mm512_rolv_epi32(u, u_rotations[k]), u_field, v_bits);
+                let index =
+                    _mm512_ternarylogic_epi32::<A_AND_B_OR_C>(_mm512_rolv_epi32(y, y_rotations[k]), y_field, uv_bits);
+                let gathered = _mm512_i32gather_epi32::<1>(index, padded_cells.as_ptr().cast());
+                // The low byte of each gathered word is the cell: into byte `k` of its lane.
+                let byte_k = _mm512_sllv_epi32(low_byte, byte_shifts[k]);
+                classes = _mm512_ternarylogic_epi32::<A_AND_B_OR_C>(
+                    _mm512_sllv_epi32(gathered, byte_shifts[k]),
+                    byte_k,
+                    classes,
+                );
+            }
+            _mm512_storeu_si512(color_map.as_mut_ptr().add(start).cast(), classes);
         }
     }
     whole
@@ -151,7 +179,7 @@ mod tests {
         for kernel in GatherKernel::available() {
             let mut color_map = vec![0xee; 1000];
             let done = kernel.classify((&y, &u, &v), shifts, table.padded_cells(), &mut color_map);
-            assert!(done > 1000 - 16, "{kernel:?} did {done}");
+            assert!(done > 1000 - 64, "{kernel:?} did {done}");
             for x in 0..done {
                 assert_eq!(color_map[x], table.class_of(y[x], u[x], v[x]), "{kernel:?}, pixel {x}");
             }
