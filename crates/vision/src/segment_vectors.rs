@@ -318,12 +318,11 @@ impl VectorRow<'_> {
         unsafe {
             let ones = _mm512_set1_epi32(-1);
             let half = _mm512_srli_epi32::<5>(starts);
-            let shift = _mm512_and_si512(starts, _mm512_set1_epi32(31));
             let next_half = _mm512_add_epi32(half, _mm512_set1_epi32(1));
-            let window = _mm512_or_si512(
-                _mm512_srlv_epi32(pick(self.same_as_above, half), shift),
-                _mm512_sllv_epi32(pick(self.same_as_above, next_half), _mm512_sub_epi32(_mm512_set1_epi32(32), shift)),
-            );
+            // The two halves as one 64-bit value shifted right by the start's bit (the count is
+            // taken modulo 32).
+            let window =
+                _mm512_shrdv_epi32(pick(self.same_as_above, half), pick(self.same_as_above, next_half), starts);
             // Shifts of 32 or more give zero, so a segment of 32 pixels or more keeps all 32 bits.
             let matching = _mm512_andnot_si512(_mm512_sllv_epi32(ones, widths), window);
             let matched = _mm512_test_epi32_mask(matching, matching);
