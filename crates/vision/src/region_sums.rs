@@ -55,10 +55,10 @@ pub(crate) struct SumsScratch {
 
 /// Whether this processor can run [`extract_with_vectors`].
 pub(crate) fn vectors_available() -> bool {
-    is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("avx512bw")
+    is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("avx512bw") && is_x86_feature_detected!("popcnt")
 }
 
-/// As [`crate::extract_regions_of_least_area`], on a processor with AVX-512 F and BW (see
+/// As [`crate::extract_regions_of_least_area`], on a processor with AVX-512 F and BW and POPCNT (see
 /// [`vectors_available`]).
 pub(crate) fn extract_with_vectors(
     runs: &mut [Run],
@@ -140,8 +140,9 @@ unsafe fn list_regions(
 /// Block by block, prepares the runs and adds them; returns the count of regions.
 ///
 /// # Safety
-/// AVX-512 F and BW must be present; the buffers need the sizes [`extract_with_vectors`] gives them.
-#[target_feature(enable = "avx2,avx512f,avx512bw")]
+/// The features of [`vectors_available`] must be present; the buffers need the sizes
+/// [`extract_with_vectors`] gives them.
+#[target_feature(enable = "avx2,popcnt,avx512f,avx512bw")]
 unsafe fn add_all_runs(runs: &mut [Run], region_of_run: &mut [u32], scratch: &mut SumsScratch) -> usize {
     let mut region_count = 0;
     // Two fresh records: all zero but the last run (words 5 and 13), the frame's last run.
@@ -211,8 +212,9 @@ unsafe fn add_runs(
 /// four runs `4k..4k + 4` fall in one vector pair.
 ///
 /// # Safety
-/// AVX-512 F and BW must be present; the buffers need the sizes [`extract_with_vectors`] gives them.
-#[target_feature(enable = "avx2,avx512f,avx512bw")]
+/// The features of [`vectors_available`] must be present; the buffers need the sizes
+/// [`extract_with_vectors`] gives them.
+#[target_feature(enable = "avx2,popcnt,avx512f,avx512bw")]
 #[inline]
 unsafe fn prepare_block(
     runs: &[Run],
