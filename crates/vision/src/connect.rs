@@ -21,14 +21,15 @@ use crate::{NO_RUN, Run};
 const FILL_SPAN: usize = 16;
 
 /// Scratch space reused from frame to frame: the colour map's row masks, the vector loop's per-row
-/// buffers, and (for the scalar loop) per-pixel maps of the row above and the current row (for each column, the parent its run was given: a run of the same
-/// region that comes earlier, or the run itself). The two maps share one buffer, half a page apart:
-/// a store to one and a load from the other at the same pixel must not look alike to the
-/// processor's store forwarding, which compares only the low twelve address bits first.
+/// buffers, and for the scalar loop a row's segment starts and per-pixel maps of the row above and
+/// the current row (for each column, the parent its run was given: a run of the same region that
+/// comes earlier, or the run itself). The two maps share one buffer, half a page apart: a store to
+/// one and a load from the other at the same pixel must not look alike to the processor's store
+/// forwarding, which compares only the low twelve address bits first.
 #[derive(Debug, Clone, Default)]
 pub struct RowRunMaps {
     masks: RowMasks,
-    /// The current row's segment starts, then the row width.
+    /// The scalar loop's current row's segment starts, then the row width.
     segment_starts: Vec<u16>,
     /// The maps of even rows, then of odd rows, each `map_stride` entries.
     maps: Vec<u32>,
@@ -148,19 +149,16 @@ impl SegmentLoop {
             return 0;
         }
         maps.masks.compute(color_map, width, height);
-        maps.segment_starts.resize(width + 1 + LISTING_SLACK, 0);
         match self {
             // SAFETY: the features are present (checked above), and the row fits the loop.
             #[cfg(target_arch = "x86_64")]
             SegmentLoop::Vectors if width <= crate::segment_vectors::MAX_VECTOR_WIDTH => unsafe {
-                let RowRunMaps { masks, segment_starts, vector_rows, .. } = maps;
                 crate::segment_vectors::encode_rows_with_vectors(
                     color_map,
                     width,
                     runs,
-                    masks,
-                    segment_starts,
-                    vector_rows,
+                    &maps.masks,
+                    &mut maps.vector_rows,
                 )
             },
             // SAFETY: the features are present (checked above).
@@ -206,8 +204,9 @@ fn encode_rows(
     maps: &mut RowRunMaps,
     list_starts: impl Fn(&[u64], &mut [u16]) -> usize,
 ) -> usize {
-    // Only the scalar loop keeps per-pixel maps.
+    // Only the scalar loop keeps per-pixel maps and lists starts here.
     maps.maps.resize(2 * map_stride(width), 0);
+    maps.segment_starts.resize(width + 1 + LISTING_SLACK, 0);
     let mut count = 0;
     for (y, row) in color_map.chunks_exact(width).enumerate() {
         if runs.len() < count + width {

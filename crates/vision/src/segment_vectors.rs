@@ -38,15 +38,67 @@ pub(crate) fn vectors_available() -> bool {
         && is_x86_feature_detected!("bmi2")
 }
 
-/// Per-row scratch of the vector loop, reused from frame to frame.
+/// Per-row scratch of the vector loop, reused from frame to frame: three pages, so that no buffer
+/// crosses a page boundary wherever the allocator puts it (a vector load or store across pages is
+/// many times slower, and every row's listing and steps would cross it: encoding took 15 to 22 us
+/// on the same frame depending on where the buffers fell).
 #[derive(Debug, Clone, Default)]
 pub(crate) struct SegmentRows {
-    /// The parent given to each segment of the even rows, then of the odd rows.
-    parents: [Vec<u32>; 2],
-    /// The segments before each 32-bit half of a mask word, of the even rows, then of the odd rows.
-    ranks: [[u32; 32]; 2],
-    /// The colour of each segment of the current row.
-    colors: Vec<u8>,
+    pages: Vec<Page>,
+}
+
+/// A page of scratch.
+#[repr(C, align(4096))]
+#[derive(Debug, Clone, Copy)]
+struct Page([u8; PAGE]);
+
+/// The bytes of a [`Page`].
+const PAGE: usize = 4096;
+
+/// The vector loop's buffers for one frame, laid out in the pages of [`SegmentRows`].
+struct RowBuffers<'a> {
+    /// The current row's segment starts, then its width (page 0, first half).
+    segment_starts: &'a mut [u16],
+    /// The colour of each segment of the current row (page 0, third quarter).
+    colors: &'a mut [u8],
+    /// The segments before each 32-bit half of a mask word, of the even rows, then of the odd rows
+    /// (page 0, last quarter).
+    ranks: &'a mut [[u32; 32]],
+    /// The parent given to each segment of the even rows, then of the odd rows (pages 1 and 2).
+    parents: [&'a mut [u32]; 2],
+}
+
+impl SegmentRows {
+    /// The buffers, each with room for rows of up to [`MAX_VECTOR_WIDTH`] pixels: segment starts for
+    /// the row's and [`LISTING_SLACK`] more, colours for 64 more (whole-word stores), parents for
+    /// 32 more (the register window read from any segment's).
+    fn buffers(&mut self) -> RowBuffers<'_> {
+        const { assert!(2 * (MAX_VECTOR_WIDTH + 1 + LISTING_SLACK) <= PAGE / 2) };
+        const { assert!(MAX_VECTOR_WIDTH + 64 <= PAGE / 4 && 4 * (MAX_VECTOR_WIDTH + 32) <= PAGE) };
+        self.pages.resize(3, Page([0; PAGE]));
+        let [first, even, odd] = &mut self.pages[..] else { unreachable!("three pages") };
+        let (starts, rest) = first.0.split_at_mut(PAGE / 2);
+        let (colors, ranks) = rest.split_at_mut(PAGE / 4);
+        RowBuffers {
+            segment_starts: words_of(starts),
+            colors,
+            ranks: words_of::<u32>(&mut ranks[..2 * 32 * 4]).as_chunks_mut().0,
+            parents: [words_of(&mut even.0), words_of(&mut odd.0)],
+        }
+    }
+}
+
+/// Plain integers: every bit pattern is one.
+trait Word: Copy {}
+impl Word for u16 {}
+impl Word for u32 {}
+
+/// `bytes` as `T`s, `bytes` being aligned for `T` and a whole number of them.
+fn words_of<T: Word>(bytes: &mut [u8]) -> &mut [T] {
+    // SAFETY: every bit pattern is a valid `T` (a plain integer).
+    let (before, words, after) = unsafe { bytes.align_to_mut::<T>() };
+    assert!(before.is_empty() && after.is_empty(), "page buffers are aligned and whole");
+    words
 }
 
 /// One row's start words and segment counts, as the lookups of the loop read them.
@@ -66,8 +118,7 @@ fn pick(pair: (__m512i, __m512i), index: __m512i) -> __m512i {
 }
 
 /// Encodes and joins every row of a colour map no wider than [`MAX_VECTOR_WIDTH`], given its
-/// masks, as the scalar segment loop does; returns the count of runs. `segment_starts` needs room
-/// for a row's segment starts, its width and [`LISTING_SLACK`] more.
+/// masks, as the scalar segment loop does; returns the count of runs.
 ///
 /// # Safety
 /// The features of [`vectors_available`] must be present.
@@ -77,16 +128,10 @@ pub(crate) unsafe fn encode_rows_with_vectors(
     width: usize,
     runs: &mut Vec<Run>,
     masks: &RowMasks,
-    segment_starts: &mut [u16],
     rows: &mut SegmentRows,
 ) -> usize {
     assert!(width > 0 && width <= MAX_VECTOR_WIDTH && color_map.len().is_multiple_of(width));
-    assert!(segment_starts.len() >= width + 1 + LISTING_SLACK);
-    for parents in &mut rows.parents {
-        // Room for a step's sixteen, and for reading 32 from any segment's.
-        parents.resize(width + 32, 0);
-    }
-    rows.colors.resize(width + 64, 0);
+    let RowBuffers { segment_starts, colors, ranks, parents: [even, odd] } = rows.buffers();
     let mut count = 0;
     for (y, row) in color_map.chunks_exact(width).enumerate() {
         if runs.len() < count + width + LANES {
@@ -96,14 +141,13 @@ pub(crate) unsafe fn encode_rows_with_vectors(
         let segment_count = list_set_bits_avx512(&starts[..starts.len() - 1], segment_starts);
         segment_starts[segment_count] = width as u16;
         // SAFETY: the features are present (this function's contract).
-        unsafe { count_starts_and_list_colors(starts, row, &mut rows.ranks[y % 2], &mut rows.colors) };
+        unsafe { count_starts_and_list_colors(starts, row, &mut ranks[y % 2], colors) };
         // The first row has nothing above: no segment matches, and the row itself stands for the
         // row above where counts are taken but not used.
         let (starts_above, ranks_above) =
-            if y > 0 { (masks.starts(y - 1), &rows.ranks[(y + 1) % 2]) } else { (starts, &rows.ranks[0]) };
+            if y > 0 { (masks.starts(y - 1), &ranks[(y + 1) % 2]) } else { (starts, &ranks[0]) };
         let same_as_above_row = masks.same_as_above(y);
-        let [even, odd] = &mut rows.parents;
-        let (parents_above, parents) = if y % 2 == 0 { (&*odd, even) } else { (&*even, odd) };
+        let (parents_above, parents) = if y % 2 == 0 { (&*odd, &mut *even) } else { (&*even, &mut *odd) };
         let row_encoder = VectorRow {
             y: y as u16,
             segment_count,
@@ -116,7 +160,7 @@ pub(crate) unsafe fn encode_rows_with_vectors(
         };
         for first in (0..segment_count).step_by(LANES) {
             // SAFETY: the features are present; the buffers have the sizes checked or given above.
-            count = unsafe { row_encoder.encode_lanes(runs, segment_starts, &rows.colors, first, parents, count) };
+            count = unsafe { row_encoder.encode_lanes(runs, segment_starts, colors, first, parents, count) };
         }
     }
     count
