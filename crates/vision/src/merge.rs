@@ -177,6 +177,23 @@ mod tests {
     }
 
     #[test]
+    fn the_column_table_finds_candidates_far_right_and_none_past_the_last_left_edge() {
+        // Two halves of a block near column 60000, a block at the left edge, and one whose search
+        // starts right of every left edge.
+        let mut regions =
+            [block(60_000, 0, 4, 4, 0), block(60_005, 0, 4, 4, 1), block(0, 50, 3, 3, 2), block(65_000, 100, 2, 2, 3)];
+        let mut runs = [Run { next: NO_RUN, ..Run::default() }; 4];
+        let mut scratch = MergeScratch::default();
+        let mut list = vec![0, 1, 2, 3];
+        assert_eq!(merge_regions(&mut list, &mut regions, &mut runs, 0.75, &mut scratch), 1);
+        assert_eq!(list, [0, 2, 3]);
+        assert_eq!((regions[0].x1, regions[0].x2, regions[0].area), (60_000, 60_008, 32));
+        // The table is reused: a smaller frame's regions after a wide one's.
+        let mut small = [block(0, 0, 4, 4, 0), block(5, 0, 4, 4, 1)];
+        assert_eq!(merge_regions(&mut vec![0, 1], &mut small, &mut runs, 0.75, &mut scratch), 1);
+    }
+
+    #[test]
     fn density_one_never_merges() {
         let mut regions = [block(0, 0, 2, 2, 0), block(2, 0, 2, 2, 1)];
         let mut runs = [Run { next: NO_RUN, ..Run::default() }; 2];

@@ -75,7 +75,9 @@ impl SegmentRows {
     fn buffers(&mut self) -> RowBuffers<'_> {
         const { assert!(2 * (MAX_VECTOR_WIDTH + 1 + LISTING_SLACK) <= PAGE / 2) };
         const { assert!(MAX_VECTOR_WIDTH + 64 <= PAGE / 4 && 4 * (MAX_VECTOR_WIDTH + 32) <= PAGE) };
-        self.pages.resize(3, Page([0; PAGE]));
+        if self.pages.len() < 3 {
+            self.pages.resize(3, Page([0; PAGE]));
+        }
         let [first, even, odd] = &mut self.pages[..] else { unreachable!("three pages") };
         let (starts, rest) = first.0.split_at_mut(PAGE / 2);
         let (colors, ranks) = rest.split_at_mut(PAGE / 4);
