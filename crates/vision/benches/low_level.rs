@@ -1,6 +1,7 @@
 //! The whole low-level pipeline (table lookup to merged, sorted regions) per frame, on one core:
-//! on the four real ERS-7 frames with `7general.tm` + `default.col`, and on frames of growing size
-//! tiled from a real frame, so that cost per pixel can be compared across sizes.
+//! on the four real ERS-7 frames with `7general.tm` + `default.col` (each repeated, and the four in
+//! turn), and on frames of growing size tiled from a real frame, so that cost per pixel can be
+//! compared across sizes.
 
 #[path = "../tests/shared_data/mod.rs"]
 mod shared_data;
@@ -36,6 +37,17 @@ fn low_level(criterion: &mut Criterion) {
     for (name, frame) in shared_data::FRAMES.iter().zip(&frames) {
         real.bench_function(*name, |bencher| bencher.iter(|| segmenter.segment(black_box(frame), &mut segmentation)));
     }
+    // The four frames in turn, as a camera's stream: each frame then finds the branch predictors
+    // trained on other frames, which costs about 6 us a frame over segmenting one frame again and
+    // again as above. Throughput is per frame.
+    real.throughput(Throughput::Elements(frames.len() as u64));
+    real.bench_function("stream_of_four", |bencher| {
+        bencher.iter(|| {
+            for frame in &frames {
+                segmenter.segment(black_box(frame), &mut segmentation);
+            }
+        })
+    });
     real.finish();
 
     let mut sizes = criterion.benchmark_group("low_level/tiled_size");
