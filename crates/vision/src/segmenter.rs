@@ -153,6 +153,7 @@ pub struct Segmentation {
     lists: Vec<Vec<RegionId>>,
     /// Sort keys, scratch space of the sorting.
     order_keys: Vec<u64>,
+    /// Scratch space of the merging.
     merge_scratch: MergeScratch,
 }
 
