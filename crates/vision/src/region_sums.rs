@@ -17,8 +17,9 @@ const BLOCK: usize = 64;
 /// Runs a vector step takes.
 const LANES: usize = 16;
 
-/// Records written past the last region when a group's fresh records are laid out.
-const FRESH_SLACK: usize = LANES;
+/// Records written past the last region when a group's fresh records are laid out: one, then
+/// [`LANES`] from the next pair's start.
+const FRESH_SLACK: usize = LANES + 1;
 
 /// A region's statistics while its runs are added (or one run's, to be added), laid out for the
 /// vector operations: the sums and the area are added (the area as the low half of a 64-bit lane
@@ -43,14 +44,26 @@ pub(crate) struct RegionSums {
 /// Scratch space of the vector extraction, reused from frame to frame.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct SumsScratch {
-    /// One record per region, [`FRESH_SLACK`] more, then the one all background runs share.
-    sums: Vec<RegionSums>,
+    /// In pairs: one record per region, at least [`FRESH_SLACK`] more, then the one all background
+    /// runs share (the last).
+    sums: Vec<RecordPair>,
     /// The root run of each region, then [`FRESH_SLACK`] more.
     roots: Vec<u32>,
     /// The colour of each region, then [`FRESH_SLACK`] more.
     colors: Vec<u32>,
-    /// The records of one block's runs.
-    block: Vec<RegionSums>,
+    /// The records of one block's runs, in pairs.
+    block: Vec<RecordPair>,
+}
+
+/// Two records, aligned to a cache line, so that vector stores of two records never split one.
+#[repr(C, align(64))]
+#[derive(Debug, Clone, Copy, Default)]
+struct RecordPair([RegionSums; 2]);
+
+/// The records of `pairs`, in order.
+fn records(pairs: &mut [RecordPair]) -> &mut [RegionSums] {
+    // SAFETY: a pair is two records and nothing else (`repr(C)`, 64 bytes).
+    unsafe { std::slice::from_raw_parts_mut(pairs.as_mut_ptr().cast(), 2 * pairs.len()) }
 }
 
 /// Whether this processor can run [`extract_with_vectors`].
@@ -76,19 +89,22 @@ pub(crate) fn extract_with_vectors(
     if region_of_run.len() < run_count {
         region_of_run.resize(run_count, 0);
     }
-    let background = run_count + FRESH_SLACK;
-    scratch.sums.resize(background + 1, RegionSums::default());
+    scratch.sums.resize((run_count + FRESH_SLACK + 1).div_ceil(2), RecordPair::default());
+    let background = records(&mut scratch.sums).len() - 1;
     // Background runs are roots too, sharing this record: each writes no next run to the record's
     // last run, the frame's last run at first and then the background run before it, neither of
     // which has a next run.
-    scratch.sums[background] = RegionSums { last_run: run_count as u32 - 1, ..RegionSums::default() };
+    records(&mut scratch.sums)[background] = RegionSums { last_run: run_count as u32 - 1, ..RegionSums::default() };
     scratch.roots.resize(run_count + FRESH_SLACK, 0);
     scratch.colors.resize(run_count + FRESH_SLACK, 0);
-    scratch.block.resize(BLOCK, RegionSums::default());
+    scratch.block.resize(BLOCK / 2, RecordPair::default());
     // SAFETY: the features are present (checked above) and the buffers have the sizes needed.
     let region_count = unsafe { add_all_runs(runs, region_of_run, scratch) };
     // SAFETY: as above; the roots and colours have an entry per region.
-    unsafe { list_regions(&scratch.sums[..region_count], &scratch.roots, &scratch.colors, min_areas, regions) };
+    unsafe {
+        let records = &records(&mut scratch.sums)[..region_count];
+        list_regions(records, &scratch.roots, &scratch.colors, min_areas, regions);
+    }
 }
 
 /// Replaces `regions` with a region per record of at least its colour's least area, given each
@@ -174,7 +190,7 @@ unsafe fn add_runs(
     region_of_run: &mut [u32],
     scratch: &mut SumsScratch,
 ) {
-    let sums = scratch.sums.as_mut_ptr();
+    let sums = records(&mut scratch.sums).as_mut_ptr();
     let block_start = block.start;
     for index in block {
         // SAFETY: `index` is a run, and its parent has been visited (or is itself, a root whose
@@ -188,7 +204,8 @@ unsafe fn add_runs(
             let record = sums.add(region);
             let before = _mm256_load_si256(record.cast());
             let last_run = (*record).last_run as usize;
-            let run_sums = _mm256_load_si256(scratch.block.as_ptr().add(index - block_start).cast());
+            let run_sums =
+                _mm256_load_si256(scratch.block.as_ptr().cast::<RegionSums>().add(index - block_start).cast());
             let added = _mm256_add_epi64(before, run_sums);
             let widest = _mm256_max_epu16(before, run_sums);
             let after = _mm256_blend_epi32::<0b1100_0000>(_mm256_blend_epi32::<0b0010_0000>(added, run_sums), widest);
@@ -225,14 +242,14 @@ unsafe fn prepare_block(
     mut region_count: usize,
 ) -> usize {
     const { assert!(size_of::<Run>() == 16 && size_of::<RegionSums>() == 32) };
-    assert!(runs.len() <= BLOCK && scratch.block.len() >= BLOCK);
+    assert!(runs.len() <= BLOCK && 2 * scratch.block.len() >= BLOCK);
     // Regions number at most the coloured roots before the block.
     assert!(first_index + runs.len() <= region_of_run.len() && region_count <= first_index);
     assert!(
-        scratch.roots.len().min(scratch.colors.len()).min(scratch.sums.len() - 1)
+        scratch.roots.len().min(scratch.colors.len()).min(records(&mut scratch.sums).len() - 1)
             >= first_index + runs.len() + FRESH_SLACK
     );
-    let background = scratch.sums.len() - 1;
+    let background = records(&mut scratch.sums).len() - 1;
     let low_halves = _mm512_set1_epi32(0xffff);
     let zero = _mm512_setzero_si512();
     let in_run_order = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
@@ -286,10 +303,13 @@ unsafe fn prepare_block(
                 (scratch.roots.as_mut_ptr().add(region_count), scratch.colors.as_mut_ptr().add(region_count));
             _mm512_storeu_si512(roots_out.cast(), _mm512_maskz_compress_epi32(new_regions, indices));
             _mm512_storeu_si512(colors_out.cast(), _mm512_maskz_compress_epi32(new_regions, colors));
-            // Fresh records, two a store.
-            let fresh_records = scratch.sums.as_mut_ptr().add(region_count).cast::<__m512i>();
+            // Fresh records: one, then two a store from the next pair's start, so that no store
+            // splits a cache line (the records' pairs are aligned to lines).
+            let records = records(&mut scratch.sums).as_mut_ptr();
+            _mm256_store_si256(records.add(region_count).cast(), _mm512_castsi512_si256(fresh));
+            let fresh_pairs = records.add(region_count.next_multiple_of(2)).cast::<__m512i>();
             for pair in 0..LANES / 2 {
-                _mm512_storeu_si512(fresh_records.add(pair), fresh);
+                _mm512_store_si512(fresh_pairs.add(pair), fresh);
             }
         }
         region_count += new_regions.count_ones() as usize;
@@ -329,7 +349,7 @@ unsafe fn prepare_block(
         for (k, (first, second)) in halves.into_iter().enumerate() {
             // SAFETY: records `16 * group + 4 * k` to `+ 4` are within the block's `BLOCK`.
             unsafe {
-                let out = scratch.block.as_mut_ptr().add(16 * group + 4 * k).cast::<__m512i>();
+                let out = scratch.block.as_mut_ptr().cast::<RegionSums>().add(16 * group + 4 * k).cast::<__m512i>();
                 _mm512_storeu_si512(out, _mm512_permutex2var_epi64(first, lanes_0_1, second));
                 _mm512_storeu_si512(out.add(1), _mm512_permutex2var_epi64(first, lanes_2_3, second));
             }
