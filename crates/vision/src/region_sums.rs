@@ -109,11 +109,12 @@ pub(crate) fn extract_with_vectors(
 
 /// Replaces `regions` with a region per record of at least its colour's least area, given each
 /// region's root and colour: a record is the first 32 bytes of its region with the left column and
-/// top row flipped back. Each region is written, and kept only by counting it.
+/// top row flipped back. Sixteen records at a time, their areas and their colours' least areas are
+/// gathered and compared, and only the kept regions are written (on a noisy frame, one in fifteen).
 ///
 /// # Safety
-/// AVX2 must be present; `roots` and `colors` need an entry per record.
-#[target_feature(enable = "avx2")]
+/// AVX2 and AVX-512 F must be present; `roots` and `colors` need an entry per record.
+#[target_feature(enable = "avx2,avx512f")]
 unsafe fn list_regions(
     sums: &[RegionSums],
     roots: &[u32],
@@ -127,26 +128,51 @@ unsafe fn list_regions(
         assert!(offset_of!(Region, last_run) == 20 && offset_of!(Region, x1) == 24 && offset_of!(Region, x2) == 26);
         assert!(offset_of!(Region, y2) == 28 && offset_of!(Region, y1) == 30 && offset_of!(Region, first_run) == 32);
         assert!(offset_of!(Region, color) == 36 && size_of::<Region>() == 40);
+        assert!(offset_of!(RegionSums, area) == 16);
     }
     assert!(roots.len() >= sums.len() && colors.len() >= sums.len());
     regions.clear();
     regions.reserve(sums.len());
     let flip = _mm256_setr_epi32(0, 0, 0, 0, 0, 0, 0xffff, 0xffff_0000u32 as i32);
+    // The 32-bit word of each of sixteen records' area, from the first record.
+    let area_words = _mm512_setr_epi32(4, 12, 20, 28, 36, 44, 52, 60, 68, 76, 84, 92, 100, 108, 116, 124);
+    // SAFETY: the table has 256 entries.
+    let first_least = unsafe { _mm512_loadu_si512(min_areas.as_ptr().cast()) };
     let out = regions.as_mut_ptr();
     let mut kept = 0;
-    for (index, record) in sums.iter().enumerate() {
-        // SAFETY: the records are 32-byte aligned; `regions` has room for `sums.len()` regions,
-        // and each kept region's 40 bytes are written whole (its padding as zero) before the
-        // length is set; `roots` and `colors` are long enough (checked above), and colours are
-        // bytes.
-        unsafe {
-            let region = out.add(kept).cast::<u8>();
-            let fields = _mm256_xor_si256(_mm256_load_si256((record as *const RegionSums).cast()), flip);
-            _mm256_storeu_si256(region.cast(), fields);
-            let color = *colors.get_unchecked(index);
-            let root_and_color = *roots.get_unchecked(index) as u64 | (color as u64) << 32;
-            region.add(32).cast::<u64>().write_unaligned(root_and_color);
-            kept += usize::from(record.area >= *min_areas.get_unchecked(color as usize & 0xff));
+    for first in (0..sums.len()).step_by(LANES) {
+        let present = (sums.len() - first).min(LANES);
+        let valid: __mmask16 = if present == LANES { u16::MAX } else { (1 << present) - 1 };
+        // SAFETY: the valid lanes are records `first..first + present`, and their colours (checked
+        // above); colours are bytes, so their least areas are within the table.
+        let mut keep = unsafe {
+            let zero = _mm512_setzero_si512();
+            let base = sums.as_ptr().add(first).cast::<i32>();
+            let areas = _mm512_mask_i32gather_epi32::<4>(zero, valid, area_words, base);
+            let colors = _mm512_maskz_loadu_epi32(valid, colors.as_ptr().add(first).cast());
+            // The first sixteen colours' least areas from a register; others gathered.
+            let least = if _mm512_mask_cmpge_epu32_mask(valid, colors, _mm512_set1_epi32(16)) == 0 {
+                _mm512_permutexvar_epi32(colors, first_least)
+            } else {
+                let colors = _mm512_and_si512(colors, _mm512_set1_epi32(0xff));
+                _mm512_mask_i32gather_epi32::<4>(zero, valid, colors, min_areas.as_ptr().cast())
+            };
+            _mm512_mask_cmpge_epu32_mask(valid, areas, least)
+        };
+        while keep != 0 {
+            let index = first + keep.trailing_zeros() as usize;
+            keep &= keep - 1;
+            // SAFETY: the records are 32-byte aligned; `regions` has room for `sums.len()`
+            // regions, and each kept region's 40 bytes are written whole (its padding as zero)
+            // before the length is set; `index` is a record, with a root and colour.
+            unsafe {
+                let region = out.add(kept).cast::<u8>();
+                let fields = _mm256_xor_si256(_mm256_load_si256(sums.as_ptr().add(index).cast()), flip);
+                _mm256_storeu_si256(region.cast(), fields);
+                let root_and_color = *roots.get_unchecked(index) as u64 | (*colors.get_unchecked(index) as u64) << 32;
+                region.add(32).cast::<u64>().write_unaligned(root_and_color);
+            }
+            kept += 1;
         }
     }
     // SAFETY: every region up to the new length was written above.
@@ -370,8 +396,14 @@ mod tests {
     fn run_sets() -> Vec<Vec<Run>> {
         let mut next_byte = crate::test_bytes::byte_source(0x9e37_79b9_7f4a_7c15);
         let mut sets = Vec::new();
-        for (width, height, palette) in [(150, 40, &[1, 1, 1, 2, 0, 3][..]), (7, 3, &[0, 4][..]), (300, 9, &[2, 5][..])]
-        {
+        // Colours past the first sixteen too, whose least areas the listing gathers.
+        let maps = [
+            (150, 40, &[1, 1, 1, 2, 0, 3][..]),
+            (7, 3, &[0, 4][..]),
+            (300, 9, &[2, 5][..]),
+            (90, 30, &[2, 17, 200][..]),
+        ];
+        for (width, height, palette) in maps {
             let color_map: Vec<u8> =
                 (0..width * height).map(|_| palette[next_byte() as usize % palette.len()]).collect();
             let mut maps = RowRunMaps::default();
@@ -409,7 +441,7 @@ mod tests {
             }
             // Least areas keep the larger regions, in order.
             let mut min_areas = [3; 256];
-            min_areas[2] = 5;
+            (min_areas[2], min_areas[17], min_areas[200]) = (5, 2, 6);
             let (mut vector_runs, mut vector) = (runs.clone(), Vec::new());
             extract_with_vectors(&mut vector_runs, &mut region_of_run, &mut scratch, &min_areas, &mut vector);
             portable.retain(|region| region.area >= min_areas[region.color as usize]);
