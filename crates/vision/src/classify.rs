@@ -1,5 +1,6 @@
 //! Colour segmentation: every pixel's class from the threshold table (the report's cmap).
 
+use crate::flat_marks::FlatMarks;
 use crate::{TableBits, ThresholdTable, UvOrder, YuvImage};
 
 /// Pixels whose cell indices are computed together, so that the index arithmetic vectorises.
@@ -19,6 +20,42 @@ pub fn classify(image: &YuvImage, table: &ThresholdTable, uv_order: UvOrder, col
         return;
     }
     classify_scalar(planes, shifts, table, color_map);
+}
+
+/// As [`classify`], also marking the map's segment starts and same-as-above pixels into `marks`
+/// where the processor's kernel can mark them as it writes the map (AVX-512 VBMI, rows of 64 pixels
+/// or more); returns whether it did, the marks then being whole.
+pub(crate) fn classify_and_mark(
+    image: &YuvImage,
+    table: &ThresholdTable,
+    uv_order: UvOrder,
+    color_map: &mut [u8],
+    marks: &mut FlatMarks,
+) -> bool {
+    assert_eq!(color_map.len(), image.width() * image.height(), "colour map size must match the image");
+    #[cfg(target_arch = "x86_64")]
+    {
+        let planes = image.planes_for(uv_order);
+        let shifts = CellShifts::new(table.bits());
+        let marked = crate::classify_gather::classify_and_mark(
+            planes,
+            shifts,
+            table.padded_cells(),
+            color_map,
+            image.width(),
+            marks,
+        );
+        if let Some(done) = marked {
+            let (y, u, v) = planes;
+            classify_scalar((&y[done..], &u[done..], &v[done..]), shifts, table, &mut color_map[done..]);
+            marks.mark_rest(color_map, image.width(), done);
+            return true;
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = marks;
+    classify(image, table, uv_order, color_map);
+    false
 }
 
 /// The portable lookup.
@@ -150,5 +187,42 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn marking_while_classifying_marks_what_the_map_holds() {
+        let mut next_byte = crate::test_bytes::byte_source(0xbb67_ae85_84ca_a73b);
+        let mut table = ThresholdTable::new(TableBits::default());
+        for cell in table.cells_mut() {
+            *cell = next_byte() % 3;
+        }
+        let mut marks = FlatMarks::default();
+        // Rows of one step and more, maps of whole steps and with a tail, steps across the first
+        // row's end; the marks reused from map to map, wide to narrow.
+        for (width, height) in [(176, 144), (640, 3), (64, 3), (65, 4), (100, 1), (1100, 2), (70, 9)] {
+            // Pixels repeated one to four times, so that some neighbours share a colour.
+            let mut pixels: Vec<[u8; 3]> = Vec::with_capacity(width * height);
+            while pixels.len() < width * height {
+                let pixel = [next_byte(), next_byte(), next_byte()];
+                pixels.extend(std::iter::repeat_n(pixel, 1 + next_byte() as usize % 4));
+            }
+            pixels.truncate(width * height);
+            let plane = |k: usize| pixels.iter().map(|pixel| pixel[k]).collect::<Vec<u8>>();
+            let image = YuvImage::from_planes(width, height, plane(0), plane(1), plane(2)).unwrap();
+            let mut color_map = vec![0; width * height];
+            if !classify_and_mark(&image, &table, UvOrder::Uv, &mut color_map, &mut marks) {
+                eprintln!("skipped: this processor has no AVX-512 VBMI");
+                return;
+            }
+            let mut expected_map = vec![0; width * height];
+            classify(&image, &table, UvOrder::Uv, &mut expected_map);
+            assert_eq!(color_map, expected_map, "{width} x {height}");
+            assert_eq!(marks, crate::flat_marks::tests::marked_portably(&color_map, width), "{width} x {height}");
+        }
+        // Rows narrower than a step are classified but not marked.
+        let image = YuvImage::from_planes(63, 2, vec![1; 126], vec![2; 126], vec![3; 126]).unwrap();
+        let mut color_map = vec![9; 126];
+        assert!(!classify_and_mark(&image, &table, UvOrder::Uv, &mut color_map, &mut marks));
+        assert!(color_map.iter().all(|&class| class == table.class_of(1, 2, 3)));
     }
 }

@@ -7,6 +7,7 @@
 use std::arch::x86_64::*;
 
 use crate::classify::CellShifts;
+use crate::flat_marks::FlatMarks;
 use crate::threshold_table::GATHER_PADDING;
 
 /// A gather kernel.
@@ -59,6 +60,33 @@ impl GatherKernel {
     }
 }
 
+/// Classifies the whole 64-pixel steps of `color_map` with AVX-512 and marks them into `marks` as it
+/// goes (see [`classify_and_mark_avx512`]; `marks` is sized here), returning how many pixels were
+/// done; `None`, and nothing done, on a processor without AVX-512 VBMI or for rows narrower than a
+/// step. The arguments are as [`GatherKernel::classify`]'s, and `width` the rows' width.
+pub(crate) fn classify_and_mark(
+    (y_plane, u_plane, v_plane): (&[u8], &[u8], &[u8]),
+    shifts: CellShifts,
+    padded_cells: &[u8],
+    color_map: &mut [u8],
+    width: usize,
+    marks: &mut FlatMarks,
+) -> Option<usize> {
+    let pixel_count = color_map.len();
+    assert!(y_plane.len() == pixel_count && u_plane.len() == pixel_count && v_plane.len() == pixel_count);
+    assert!(padded_cells.len() >= shifts.cell_count() + GATHER_PADDING);
+    let supported = GatherKernel::Avx512.is_supported() && is_x86_feature_detected!("avx512vbmi");
+    if !supported || width < 64 {
+        return None;
+    }
+    marks.resize(pixel_count);
+    // SAFETY: the features are present and the rows wide enough (checked above); the lengths
+    // checked above keep every access in bounds, and the marks are sized for the map.
+    Some(unsafe {
+        classify_and_mark_avx512((y_plane, u_plane, v_plane), shifts, padded_cells, color_map, width, marks)
+    })
+}
+
 /// The shift counts of `shifts` as vector shift operands: the Y, U and V drops, then the Y and U shifts.
 #[inline(always)]
 fn shift_operands(shifts: CellShifts) -> [__m128i; 5] {
@@ -68,42 +96,61 @@ fn shift_operands(shifts: CellShifts) -> [__m128i; 5] {
     })
 }
 
-/// The table lookup sixty-four pixels a step, without widening the bytes: each 32-bit lane of the
+/// The table lookup sixty-four pixels at a time, without widening the bytes: each 32-bit lane of the
 /// loaded planes holds four pixels, and sub-pixel `k` of every lane has its cell index made by
 /// rotating each plane's kept bits of byte `k` into their field and masking the field (rotations
 /// and masks, no shuffles, which this processor runs on one port only). The four gathers' classes
-/// are shifted back into bytes `k`, so the colour map comes out in pixel order.
-#[target_feature(enable = "avx512f,avx512bw")]
-unsafe fn classify_avx512(
-    (y_plane, u_plane, v_plane): (&[u8], &[u8], &[u8]),
-    shifts: CellShifts,
-    padded_cells: &[u8],
-    color_map: &mut [u8],
-) -> usize {
-    let CellShifts { y_drop, u_drop, v_drop, y_shift, u_shift } = shifts;
-    // For a plane whose value drops `drop` low bits into a field from bit `shift`: the field mask,
-    // and for each sub-pixel the left rotation taking its kept bits (`8k + drop` up) to the field.
-    let field_and_rotations = |drop: u32, shift: u32| {
-        let field = _mm512_set1_epi32((0xff_i32 >> drop) << shift);
-        let rotations: [__m512i; 4] =
-            std::array::from_fn(|k| _mm512_set1_epi32((shift as i32 - 8 * k as i32 - drop as i32).rem_euclid(32)));
-        (field, rotations)
-    };
-    let (y_field, y_rotations) = field_and_rotations(y_drop, y_shift);
-    let (u_field, u_rotations) = field_and_rotations(u_drop, u_shift);
-    let (v_field, v_rotations) = field_and_rotations(v_drop, 0);
-    let byte_shifts: [__m512i; 4] = std::array::from_fn(|k| _mm512_set1_epi32(8 * k as i32));
-    let low_byte = _mm512_set1_epi32(0xff);
-    // `(a & b) | c`, bit by bit.
-    const A_AND_B_OR_C: i32 = 0xea;
-    let whole = color_map.len() / 64 * 64;
-    for start in (0..whole).step_by(64) {
-        // SAFETY: `start + 64 <= len` for each plane and the colour map; each gather reads four
-        // bytes at a cell index, and the table is padded by three bytes past its last cell. The
-        // loads and the store need no alignment.
+/// are shifted back into bytes `k`, so the classes come out in pixel order.
+#[derive(Clone, Copy)]
+struct Avx512Lookup {
+    /// Each plane's field mask, and for each sub-pixel the left rotation taking its kept bits
+    /// (`8k + drop` up) to the field.
+    fields: [(__m512i, [__m512i; 4]); 3],
+    /// Each sub-pixel's byte offset in its lane.
+    byte_shifts: [__m512i; 4],
+}
+
+impl Avx512Lookup {
+    #[target_feature(enable = "avx512f")]
+    fn new(shifts: CellShifts) -> Self {
+        let CellShifts { y_drop, u_drop, v_drop, y_shift, u_shift } = shifts;
+        let field_and_rotations = |drop: u32, shift: u32| {
+            let field = _mm512_set1_epi32((0xff_i32 >> drop) << shift);
+            let rotations: [__m512i; 4] =
+                std::array::from_fn(|k| _mm512_set1_epi32((shift as i32 - 8 * k as i32 - drop as i32).rem_euclid(32)));
+            (field, rotations)
+        };
+        Self {
+            fields: [
+                field_and_rotations(y_drop, y_shift),
+                field_and_rotations(u_drop, u_shift),
+                field_and_rotations(v_drop, 0),
+            ],
+            byte_shifts: std::array::from_fn(|k| _mm512_set1_epi32(8 * k as i32)),
+        }
+    }
+
+    /// The classes of the 64 pixels of the planes from `start`.
+    ///
+    /// # Safety
+    /// AVX-512 F must be present; each plane needs 64 bytes from `start`, and `padded_cells` three
+    /// bytes past every cell index the shifts make.
+    #[inline(always)]
+    unsafe fn classes(
+        &self,
+        (y_plane, u_plane, v_plane): (&[u8], &[u8], &[u8]),
+        start: usize,
+        padded_cells: &[u8],
+    ) -> __m512i {
+        // `(a & b) | c`, bit by bit.
+        const A_AND_B_OR_C: i32 = 0xea;
+        let [(y_field, y_rotations), (u_field, u_rotations), (v_field, v_rotations)] = self.fields;
+        // SAFETY: the caller guarantees the 64 bytes of each plane and the gathers' four bytes at a
+        // cell index; the loads need no alignment.
         unsafe {
             let load = |plane: &[u8]| _mm512_loadu_si512(plane.as_ptr().add(start).cast());
             let (y, u, v) = (load(y_plane), load(u_plane), load(v_plane));
+            let low_byte = _mm512_set1_epi32(0xff);
             let mut classes = _mm512_setzero_si512();
             for k in 0..4 {
                 let v_bits = _mm512_and_si512(_mm512_rolv_epi32(v, v_rotations[k]), v_field);
@@ -113,15 +160,86 @@ unsafe fn classify_avx512(
                     _mm512_ternarylogic_epi32::<A_AND_B_OR_C>(_mm512_rolv_epi32(y, y_rotations[k]), y_field, uv_bits);
                 let gathered = _mm512_i32gather_epi32::<1>(index, padded_cells.as_ptr().cast());
                 // The low byte of each gathered word is the cell: into byte `k` of its lane.
-                let byte_k = _mm512_sllv_epi32(low_byte, byte_shifts[k]);
+                let byte_k = _mm512_sllv_epi32(low_byte, self.byte_shifts[k]);
                 classes = _mm512_ternarylogic_epi32::<A_AND_B_OR_C>(
-                    _mm512_sllv_epi32(gathered, byte_shifts[k]),
+                    _mm512_sllv_epi32(gathered, self.byte_shifts[k]),
                     byte_k,
                     classes,
                 );
             }
+            classes
+        }
+    }
+}
+
+/// [`Avx512Lookup`] over the whole steps of the colour map.
+#[target_feature(enable = "avx512f,avx512bw")]
+unsafe fn classify_avx512(
+    planes: (&[u8], &[u8], &[u8]),
+    shifts: CellShifts,
+    padded_cells: &[u8],
+    color_map: &mut [u8],
+) -> usize {
+    let lookup = Avx512Lookup::new(shifts);
+    let whole = color_map.len() / 64 * 64;
+    for start in (0..whole).step_by(64) {
+        // SAFETY: `start + 64 <= len` for each plane (the caller's lengths) and the colour map; the
+        // table is padded (the caller's contract); the store needs no alignment.
+        unsafe {
+            let classes = lookup.classes(planes, start, padded_cells);
             _mm512_storeu_si512(color_map.as_mut_ptr().add(start).cast(), classes);
         }
+    }
+    whole
+}
+
+/// As [`classify_avx512`], also marking each step's pixels in `marks` (sized for the map): where
+/// each differs from the pixel before it, and, for steps that begin past the first row, where
+/// each is coloured and equals the pixel `width` before it, which an earlier step wrote. The
+/// steps on the first row get no same-as-above word.
+#[target_feature(enable = "avx512f,avx512bw,avx512vbmi")]
+unsafe fn classify_and_mark_avx512(
+    planes: (&[u8], &[u8], &[u8]),
+    shifts: CellShifts,
+    padded_cells: &[u8],
+    color_map: &mut [u8],
+    width: usize,
+    marks: &mut FlatMarks,
+) -> usize {
+    assert!(width >= 64, "an earlier step must have written the pixels above");
+    assert!(marks.starts.len() > color_map.len() / 64 && marks.same_as_above.len() == marks.starts.len());
+    let lookup = Avx512Lookup::new(shifts);
+    // Byte `i` of the pixels before: byte 63 of the step before, then bytes 0 to 62 of this one.
+    let one_back = _mm512_add_epi8(
+        _mm512_set1_epi8(63),
+        _mm512_set_epi8(
+            63, 62, 61, 60, 59, 58, 57, 56, 55, 54, 53, 52, 51, 50, 49, 48, 47, 46, 45, 44, 43, 42, 41, 40, 39, 38, 37,
+            36, 35, 34, 33, 32, 31, 30, 29, 28, 27, 26, 25, 24, 23, 22, 21, 20, 19, 18, 17, 16, 15, 14, 13, 12, 11, 10,
+            9, 8, 7, 6, 5, 4, 3, 2, 1, 0,
+        ),
+    );
+    let mut before = _mm512_setzero_si512();
+    let whole = color_map.len() / 64 * 64;
+    for start in (0..whole).step_by(64) {
+        // SAFETY: as in `classify_avx512`; the marks have a word per step (checked above), and the
+        // pixels `width` back, at or past 0, were stored by earlier steps (`width >= 64`).
+        unsafe {
+            let classes = lookup.classes(planes, start, padded_cells);
+            _mm512_storeu_si512(color_map.as_mut_ptr().add(start).cast(), classes);
+            let previous = _mm512_permutex2var_epi8(before, one_back, classes);
+            *marks.starts.get_unchecked_mut(start / 64) = _mm512_cmpneq_epi8_mask(classes, previous);
+            if start >= width {
+                let above = _mm512_loadu_si512(color_map.as_ptr().add(start - width).cast());
+                let colored = _mm512_test_epi8_mask(classes, classes);
+                *marks.same_as_above.get_unchecked_mut(start / 64) =
+                    _mm512_mask_cmpeq_epi8_mask(colored, classes, above);
+            }
+            before = classes;
+        }
+    }
+    // The frame's first pixel starts a segment (the first step compared it with nothing).
+    if whole > 0 {
+        marks.starts[0] |= 1;
     }
     whole
 }

@@ -12,6 +12,7 @@
 //! (`segment_vectors`); this file's loop is the scalar one, and the reference the vector one is
 //! tested against.
 
+use crate::flat_marks::FlatMarks;
 #[cfg(target_arch = "x86_64")]
 use crate::row_masks::list_set_bits_avx512;
 use crate::row_masks::{LISTING_SLACK, RowMasks, bits_from_unchecked, for_each_stretch_start, list_set_bits, low_bits};
@@ -29,6 +30,8 @@ const FILL_SPAN: usize = 16;
 #[derive(Debug, Clone, Default)]
 pub struct RowRunMaps {
     masks: RowMasks,
+    /// The flat marks the classification leaves when it marks as it goes.
+    flat_marks: FlatMarks,
     /// The scalar loop's current row's segment starts, then the row width.
     segment_starts: Vec<u16>,
     /// The maps of even rows, then of odd rows, each `map_stride` entries.
@@ -36,6 +39,13 @@ pub struct RowRunMaps {
     /// The vector loop's per-row scratch.
     #[cfg(target_arch = "x86_64")]
     vector_rows: crate::segment_vectors::SegmentRows,
+}
+
+impl RowRunMaps {
+    /// The flat marks, for a classification that marks as it goes (see [`MaskSource::FlatMarks`]).
+    pub(crate) fn flat_marks_mut(&mut self) -> &mut FlatMarks {
+        &mut self.flat_marks
+    }
 }
 
 /// The entries from one row's map to the other's: room for the row and `FILL_SPAN`, then as many as
@@ -75,7 +85,29 @@ pub(crate) fn encode_and_join(
     runs: &mut Vec<Run>,
     maps: &mut RowRunMaps,
 ) -> usize {
-    SegmentLoop::fastest().encode_and_join(color_map, width, height, runs, maps)
+    encode_and_join_with(color_map, width, height, runs, maps, MaskSource::ColorMap)
+}
+
+/// Where the segment loop's row masks come from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum MaskSource {
+    /// Marked from the colour map.
+    ColorMap,
+    /// Made from the flat marks (`RowRunMaps::flat_marks_mut`) that the classification made as it
+    /// wrote the colour map.
+    FlatMarks,
+}
+
+/// As [`encode_and_join`], with the row masks from `masks`.
+pub(crate) fn encode_and_join_with(
+    color_map: &[u8],
+    width: usize,
+    height: usize,
+    runs: &mut Vec<Run>,
+    maps: &mut RowRunMaps,
+    masks: MaskSource,
+) -> usize {
+    SegmentLoop::fastest().encode_and_join(color_map, width, height, runs, maps, masks)
 }
 
 /// The builds of the segment loop: the same code, compiled for what the processor has.
@@ -142,13 +174,17 @@ impl SegmentLoop {
         height: usize,
         runs: &mut Vec<Run>,
         maps: &mut RowRunMaps,
+        masks: MaskSource,
     ) -> usize {
         assert!(self.is_supported(), "{self:?} segment loop on a processor without it");
         assert_eq!(color_map.len(), width * height, "colour map size must match width x height");
         if color_map.is_empty() {
             return 0;
         }
-        maps.masks.compute(color_map, width, height);
+        match masks {
+            MaskSource::ColorMap => maps.masks.compute(color_map, width, height),
+            MaskSource::FlatMarks => maps.flat_marks.fill_rows(width, height, &mut maps.masks),
+        }
         match self {
             // SAFETY: the features are present (checked above), and the row fits the loop.
             #[cfg(target_arch = "x86_64")]
@@ -436,11 +472,12 @@ mod tests {
                 height,
                 &mut portable,
                 &mut RowRunMaps::default(),
+                MaskSource::ColorMap,
             );
             portable.truncate(count);
             assert!(portable.len() > height);
             for (&build, (runs, maps)) in builds.iter().zip(&mut buffers) {
-                let count = build.encode_and_join(&color_map, width, height, runs, maps);
+                let count = build.encode_and_join(&color_map, width, height, runs, maps, MaskSource::ColorMap);
                 assert_eq!(runs[..count], portable[..], "{build:?} at width {width}");
             }
         }

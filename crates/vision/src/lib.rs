@@ -10,6 +10,7 @@ mod color_classes;
 mod color_lists;
 mod connect;
 mod file_error;
+mod flat_marks;
 mod image_file;
 mod learning;
 mod merge;

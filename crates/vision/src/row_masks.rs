@@ -9,7 +9,7 @@ const LOW_SEVEN: u64 = 0x7f7f_7f7f_7f7f_7f7f;
 const GATHER_BYTE_BITS: u64 = 0x0102_0408_1020_4080;
 
 /// The masks of every row of a colour map, reused from frame to frame.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
 pub struct RowMasks {
     /// Words per row, the zero word included.
     stride: usize,
@@ -36,6 +36,17 @@ impl RowMasks {
         for y in 0..height {
             self.mark_row_portably(color_map, width, y, 0);
         }
+    }
+
+    /// Sizes the masks for a `width x height` colour map (`width > 0`) and returns their start and
+    /// same-as-above words, row by row with each row's zero word, for the caller to fill whole.
+    pub(crate) fn words_to_fill(&mut self, width: usize, height: usize) -> (&mut [u64], &mut [u64]) {
+        assert!(width > 0, "rows of no pixels");
+        self.stride = width.div_ceil(64) + 1;
+        for mask in [&mut self.starts, &mut self.same_as_above] {
+            mask.resize(self.stride * height, 0);
+        }
+        (&mut self.starts, &mut self.same_as_above)
     }
 
     /// The start bits of row `y` (with its zero word).
@@ -74,7 +85,7 @@ impl RowMasks {
 }
 
 /// Clears the bits of a row's words past pixel `width - 1`.
-fn clear_past_row_end(words: &mut [u64], width: usize) {
+pub(crate) fn clear_past_row_end(words: &mut [u64], width: usize) {
     if !width.is_multiple_of(64) {
         words[width / 64] &= (1u64 << (width % 64)) - 1;
     }

@@ -1,11 +1,12 @@
 //! The whole low-level pipeline: threshold table lookup, runs, connected components, regions,
 //! per-colour sorted lists and merging, into buffers that are reused from frame to frame.
 
+use crate::classify::classify_and_mark;
 use crate::color_lists::{RegionId, separate_by_color};
-use crate::connect::encode_and_join;
+use crate::connect::{MaskSource, encode_and_join_with};
 use crate::{
     ColorClasses, MergeScratch, MinAreas, Region, RegionScratch, RowRunMaps, Run, ThresholdTable, UvOrder, YuvImage,
-    classify, extract_regions_of_least_area, merge_regions,
+    extract_regions_of_least_area, merge_regions,
 };
 
 /// The stages of the pipeline, in order.
@@ -95,9 +96,10 @@ impl ColorSegmenter {
         out.width = width;
         out.height = height;
         out.color_map.resize(width * height, 0);
-        classify(image, &self.table, self.options.uv_order, &mut out.color_map);
+        let flat_marks = out.row_maps.flat_marks_mut();
+        let marked = classify_and_mark(image, &self.table, self.options.uv_order, &mut out.color_map, flat_marks);
         after_stage(Stage::Classify);
-        self.segment_classified(out, after_stage);
+        self.segment_classified(out, marked, after_stage);
     }
 
     /// Segments an already classified colour map of `width` x `height` class indices (row by row),
@@ -114,12 +116,16 @@ impl ColorSegmenter {
                 .iter()
                 .map(|&class| if usize::from(class) < class_count { class } else { 0 }),
         );
-        self.segment_classified(out, |_| {});
+        self.segment_classified(out, false, |_| {});
     }
 
-    fn segment_classified(&self, out: &mut Segmentation, mut after_stage: impl FnMut(Stage)) {
+    /// The stages after classification; `flat_marked` says whether the classification left its
+    /// flat marks in the row maps.
+    fn segment_classified(&self, out: &mut Segmentation, flat_marked: bool, mut after_stage: impl FnMut(Stage)) {
         let (width, height) = (out.width, out.height);
-        out.run_count = encode_and_join(&out.color_map, width, height, &mut out.runs, &mut out.row_maps);
+        let (color_map, runs, maps) = (&out.color_map, &mut out.runs, &mut out.row_maps);
+        let masks = if flat_marked { MaskSource::FlatMarks } else { MaskSource::ColorMap };
+        out.run_count = encode_and_join_with(color_map, width, height, runs, maps, masks);
         after_stage(Stage::EncodeAndConnect);
         // Regions under their colour's minimum area are dropped here, before they are listed.
         let runs = &mut out.runs[..out.run_count];
