@@ -150,7 +150,7 @@ pub fn extract_regions_of_least_area(
     regions: &mut Vec<Region>,
 ) {
     #[cfg(target_arch = "x86_64")]
-    if crate::region_sums::vectors_available() {
+    if crate::region_sums::vectors_available() && runs.len() <= crate::region_sums::MAX_VECTOR_RUNS {
         let RegionScratch { region_of_run, vectors } = scratch;
         crate::region_sums::extract_with_vectors(runs, region_of_run, vectors, min_areas, regions);
         return;

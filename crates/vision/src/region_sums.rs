@@ -21,13 +21,18 @@ const LANES: usize = 16;
 /// [`LANES`] from the next pair's start.
 const FRESH_SLACK: usize = LANES + 1;
 
+/// The most runs the vector extraction takes: their byte offsets (sixteen bytes a run) and their
+/// regions' (32 bytes a record) must fit 32 bits.
+pub(crate) const MAX_VECTOR_RUNS: usize = 1 << 26;
+
 /// A region's statistics while its runs are added (or one run's, to be added), laid out for the
 /// vector operations: the sums and the area are added (the area as the low half of a 64-bit lane
 /// whose high half, the last run, is replaced), and the box's 16-bit fields are kept by an unsigned
 /// maximum, the left column and the top row flipped so that their minimums become maximums. The
-/// bottom row is a maximum because runs arrive in row order. A fresh record is all zero but for its
-/// last run, which is the frame's last run: a root "chains" itself after that run by writing it no
-/// next run, which it has anyway, being last.
+/// bottom row is a maximum because runs arrive in row order. The last run is held as its byte
+/// offset in the runs (sixteen times its index), so that the adding loop need not scale it. A
+/// fresh record is all zero but for its last run, which is the frame's last run: a root "chains"
+/// itself after that run by writing it no next run, which it has anyway, being last.
 #[repr(C, align(32))]
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct RegionSums {
@@ -53,6 +58,9 @@ pub(crate) struct SumsScratch {
     colors: Vec<u32>,
     /// The records of one block's runs, in pairs.
     block: Vec<RecordPair>,
+    /// What each run of one block writes as the next run of its region's last: itself, or no run
+    /// for a root.
+    links: Vec<u32>,
 }
 
 /// Two records, aligned to a cache line, so that vector stores of two records never split one.
@@ -81,6 +89,7 @@ pub(crate) fn extract_with_vectors(
     regions: &mut Vec<Region>,
 ) {
     assert!(vectors_available(), "vector region extraction on a processor without AVX-512");
+    assert!(runs.len() <= MAX_VECTOR_RUNS, "too many runs for the vector extraction");
     regions.clear();
     let run_count = runs.len();
     if run_count == 0 {
@@ -94,10 +103,12 @@ pub(crate) fn extract_with_vectors(
     // Background runs are roots too, sharing this record: each writes no next run to the record's
     // last run, the frame's last run at first and then the background run before it, neither of
     // which has a next run.
-    records(&mut scratch.sums)[background] = RegionSums { last_run: run_count as u32 - 1, ..RegionSums::default() };
+    records(&mut scratch.sums)[background] =
+        RegionSums { last_run: 16 * (run_count as u32 - 1), ..RegionSums::default() };
     scratch.roots.resize(run_count + FRESH_SLACK, 0);
     scratch.colors.resize(run_count + FRESH_SLACK, 0);
     scratch.block.resize(BLOCK / 2, RecordPair::default());
+    scratch.links.resize(BLOCK, 0);
     // SAFETY: the features are present (checked above) and the buffers have the sizes needed.
     let region_count = unsafe { add_all_runs(runs, region_of_run, scratch) };
     // SAFETY: as above; the roots and colours have an entry per region.
@@ -134,6 +145,7 @@ unsafe fn list_regions(
     regions.clear();
     regions.reserve(sums.len());
     let flip = _mm256_setr_epi32(0, 0, 0, 0, 0, 0, 0xffff, 0xffff_0000u32 as i32);
+    let last_run_to_index = _mm256_setr_epi32(0, 0, 0, 0, 0, 4, 0, 0);
     // The 32-bit word of each of sixteen records' area, from the first record.
     let area_words = _mm512_setr_epi32(4, 12, 20, 28, 36, 44, 52, 60, 68, 76, 84, 92, 100, 108, 116, 124);
     // SAFETY: the table has 256 entries.
@@ -167,7 +179,9 @@ unsafe fn list_regions(
             // before the length is set; `index` is a record, with a root and colour.
             unsafe {
                 let region = out.add(kept).cast::<u8>();
-                let fields = _mm256_xor_si256(_mm256_load_si256(sums.as_ptr().add(index).cast()), flip);
+                let record = _mm256_load_si256(sums.as_ptr().add(index).cast());
+                // The box flipped back, the last run's byte offset made its index again.
+                let fields = _mm256_srlv_epi32(_mm256_xor_si256(record, flip), last_run_to_index);
                 _mm256_storeu_si256(region.cast(), fields);
                 let root_and_color = *roots.get_unchecked(index) as u64 | (*colors.get_unchecked(index) as u64) << 32;
                 region.add(32).cast::<u64>().write_unaligned(root_and_color);
@@ -188,7 +202,7 @@ unsafe fn list_regions(
 unsafe fn add_all_runs(runs: &mut [Run], region_of_run: &mut [u32], scratch: &mut SumsScratch) -> usize {
     let mut region_count = 0;
     // Two fresh records: all zero but the last run (words 5 and 13), the frame's last run.
-    let fresh = _mm512_maskz_set1_epi32(0x2020, runs.len() as i32 - 1);
+    let fresh = _mm512_maskz_set1_epi32(0x2020, (16 * (runs.len() - 1)) as i32);
     for block_start in (0..runs.len()).step_by(BLOCK) {
         let block = block_start..(block_start + BLOCK).min(runs.len());
         // SAFETY: as this function's.
@@ -203,7 +217,8 @@ unsafe fn add_all_runs(runs: &mut [Run], region_of_run: &mut [u32], scratch: &mu
 
 /// Points each run of `block` at its root, gives it its parent's region, adds its record
 /// (`scratch.block`, from the block's start) to the region's, and chains it after the region's
-/// last run (a root writes no next run to the frame's last run, which has none).
+/// last run (a root writes no next run to the frame's last run, which has none). Regions are held
+/// per run as their records' byte offsets, last runs as theirs in the runs.
 ///
 /// # Safety
 /// AVX2 must be present; `block` must be within `runs`, whose parents come at or before their runs,
@@ -216,20 +231,23 @@ unsafe fn add_runs(
     region_of_run: &mut [u32],
     scratch: &mut SumsScratch,
 ) {
-    let sums = records(&mut scratch.sums).as_mut_ptr();
+    const { assert!(std::mem::offset_of!(Run, next) == 12) };
+    let sums = records(&mut scratch.sums).as_mut_ptr().cast::<u8>();
+    let run_bytes = runs.as_mut_ptr().cast::<u8>();
     let block_start = block.start;
     for index in block {
         // SAFETY: `index` is a run, and its parent has been visited (or is itself, a root whose
-        // region was set by `prepare_block`): its parent is its root and its region is known. The
-        // records are 32-byte aligned.
+        // region was set by `prepare_block`): its parent is its root and its region's record
+        // offset is known. The records are 32-byte aligned; record and run offsets are within
+        // their buffers.
         unsafe {
             let parent = runs.get_unchecked(index).parent as usize;
             runs.get_unchecked_mut(index).parent = runs.get_unchecked(parent).parent;
-            let region = *region_of_run.get_unchecked(parent) as usize;
-            *region_of_run.get_unchecked_mut(index) = region as u32;
-            let record = sums.add(region);
+            let record_offset = *region_of_run.get_unchecked(parent);
+            *region_of_run.get_unchecked_mut(index) = record_offset;
+            let record = sums.add(record_offset as usize).cast::<RegionSums>();
             let before = _mm256_load_si256(record.cast());
-            let last_run = (*record).last_run as usize;
+            let last_run_offset = (*record).last_run as usize;
             let run_sums =
                 _mm256_load_si256(scratch.block.as_ptr().cast::<RegionSums>().add(index - block_start).cast());
             let added = _mm256_add_epi64(before, run_sums);
@@ -238,8 +256,8 @@ unsafe fn add_runs(
             _mm256_store_si256(record.cast(), after);
             // A later run is chained after its region's last; a root writes no next run to the
             // frame's last run (its fresh record's last run), which has none anyway.
-            let link = index as u32 | (NO_RUN & 0u32.wrapping_sub(u32::from(parent == index)));
-            runs.get_unchecked_mut(last_run).next = link;
+            let link = *scratch.links.get_unchecked(index - block_start);
+            run_bytes.add(last_run_offset + 12).cast::<u32>().write(link);
         }
     }
 }
@@ -268,7 +286,7 @@ unsafe fn prepare_block(
     mut region_count: usize,
 ) -> usize {
     const { assert!(size_of::<Run>() == 16 && size_of::<RegionSums>() == 32) };
-    assert!(runs.len() <= BLOCK && 2 * scratch.block.len() >= BLOCK);
+    assert!(runs.len() <= BLOCK && 2 * scratch.block.len() >= BLOCK && scratch.links.len() >= BLOCK);
     // Regions number at most the coloured roots before the block.
     assert!(first_index + runs.len() <= region_of_run.len() && region_count <= first_index);
     assert!(
@@ -319,10 +337,13 @@ unsafe fn prepare_block(
             _mm512_set1_epi32(region_count as i32),
         );
         let regions = _mm512_mask_blend_epi32(new_regions, _mm512_set1_epi32(background as i32), regions);
-        // SAFETY: the group's runs are within `region_of_run`, and the regions, roots and colours
-        // have `FRESH_SLACK` entries past the last region.
+        // SAFETY: the group's runs are within `region_of_run` and the block's links, and the
+        // regions, roots and colours have `FRESH_SLACK` entries past the last region.
         unsafe {
-            _mm512_mask_storeu_epi32(region_of_run.as_mut_ptr().add(group_start).cast(), roots, regions);
+            let record_offsets = _mm512_slli_epi32::<5>(regions);
+            _mm512_mask_storeu_epi32(region_of_run.as_mut_ptr().add(group_start).cast(), roots, record_offsets);
+            let links = _mm512_mask_mov_epi32(indices, roots, _mm512_set1_epi32(NO_RUN as i32));
+            _mm512_storeu_si512(scratch.links.as_mut_ptr().add(16 * group).cast(), links);
             // Compressed in registers and stored whole (past the new regions, into the slack):
             // a compressing store to memory is much slower.
             let (roots_out, colors_out) =
@@ -356,7 +377,7 @@ unsafe fn prepare_block(
         // 32 bits for runs within a frame.
         let sum_x = _mm512_srli_epi32::<1>(_mm512_mullo_epi32(widths, _mm512_add_epi32(x, x2)));
         let sum_y = _mm512_mullo_epi32(widths, y);
-        let last = _mm512_add_epi32(run_of_lane, _mm512_set1_epi32(group_start as i32));
+        let last = _mm512_slli_epi32::<4>(_mm512_add_epi32(run_of_lane, _mm512_set1_epi32(group_start as i32)));
         let column_box = _mm512_or_si512(_mm512_xor_si512(x, low_halves), _mm512_slli_epi32::<16>(x2));
         let row_box = _mm512_or_si512(y, _mm512_slli_epi32::<16>(_mm512_xor_si512(y, low_halves)));
         // Words 0-1, 2-3, 4-5 and 6-7 of the records of lanes 4l, 4l + 1 (`.0`) and 4l + 2, 4l + 3 (`.1`).
