@@ -58,9 +58,6 @@ pub(crate) struct SumsScratch {
     colors: Vec<u32>,
     /// The records of one block's runs, in pairs.
     block: Vec<RecordPair>,
-    /// What each run of one block writes as the next run of its region's last: itself, or no run
-    /// for a root.
-    links: Vec<u32>,
 }
 
 /// Two records, aligned to a cache line, so that vector stores of two records never split one.
@@ -100,15 +97,13 @@ pub(crate) fn extract_with_vectors(
     }
     scratch.sums.resize((run_count + FRESH_SLACK + 1).div_ceil(2), RecordPair::default());
     let background = records(&mut scratch.sums).len() - 1;
-    // Background runs are roots too, sharing this record: each writes no next run to the record's
-    // last run, the frame's last run at first and then the background run before it, neither of
-    // which has a next run.
+    // Background runs are roots too, sharing this record, whose last run stays the frame's last
+    // (their own records name that run, not themselves).
     records(&mut scratch.sums)[background] =
         RegionSums { last_run: 16 * (run_count as u32 - 1), ..RegionSums::default() };
     scratch.roots.resize(run_count + FRESH_SLACK, 0);
     scratch.colors.resize(run_count + FRESH_SLACK, 0);
     scratch.block.resize(BLOCK / 2, RecordPair::default());
-    scratch.links.resize(BLOCK, 0);
     // SAFETY: the features are present (checked above) and the buffers have the sizes needed.
     let region_count = unsafe { add_all_runs(runs, region_of_run, scratch) };
     // SAFETY: as above; the roots and colours have an entry per region.
@@ -193,7 +188,8 @@ unsafe fn list_regions(
     unsafe { regions.set_len(kept) };
 }
 
-/// Block by block, prepares the runs and adds them; returns the count of regions.
+/// Block by block, prepares the runs and adds them; returns the count of regions. Every root
+/// chains itself after the frame's last run, whose next run is put back to none at the end.
 ///
 /// # Safety
 /// The features of [`vectors_available`] must be present; the buffers need the sizes
@@ -202,7 +198,8 @@ unsafe fn list_regions(
 unsafe fn add_all_runs(runs: &mut [Run], region_of_run: &mut [u32], scratch: &mut SumsScratch) -> usize {
     let mut region_count = 0;
     // Two fresh records: all zero but the last run (words 5 and 13), the frame's last run.
-    let fresh = _mm512_maskz_set1_epi32(0x2020, (16 * (runs.len() - 1)) as i32);
+    let frame_last_run = (16 * (runs.len() - 1)) as i32;
+    let fresh = _mm512_maskz_set1_epi32(0x2020, frame_last_run);
     for block_start in (0..runs.len()).step_by(BLOCK) {
         let block = block_start..(block_start + BLOCK).min(runs.len());
         // SAFETY: as this function's.
@@ -212,13 +209,15 @@ unsafe fn add_all_runs(runs: &mut [Run], region_of_run: &mut [u32], scratch: &mu
             add_runs(runs, block, region_of_run, scratch);
         }
     }
+    // The last run comes after every other, so no run follows it in its region.
+    runs[runs.len() - 1].next = NO_RUN;
     region_count
 }
 
 /// Points each run of `block` at its root, gives it its parent's region, adds its record
 /// (`scratch.block`, from the block's start) to the region's, and chains it after the region's
-/// last run (a root writes no next run to the frame's last run, which has none). Regions are held
-/// per run as their records' byte offsets, last runs as theirs in the runs.
+/// last run (a root, and a background run, after the frame's last run). Regions are held per run
+/// as their records' byte offsets, last runs as theirs in the runs.
 ///
 /// # Safety
 /// AVX2 must be present; `block` must be within `runs`, whose parents come at or before their runs,
@@ -254,10 +253,10 @@ unsafe fn add_runs(
             let widest = _mm256_max_epu16(before, run_sums);
             let after = _mm256_blend_epi32::<0b1100_0000>(_mm256_blend_epi32::<0b0010_0000>(added, run_sums), widest);
             _mm256_store_si256(record.cast(), after);
-            // A later run is chained after its region's last; a root writes no next run to the
-            // frame's last run (its fresh record's last run), which has none anyway.
-            let link = *scratch.links.get_unchecked(index - block_start);
-            run_bytes.add(last_run_offset + 12).cast::<u32>().write(link);
+            // A later run is chained after its region's last; a root after the frame's last run
+            // (its fresh record's last run), as is a background run (the background record keeps
+            // that run as its last).
+            run_bytes.add(last_run_offset + 12).cast::<u32>().write(index as u32);
         }
     }
 }
@@ -286,7 +285,7 @@ unsafe fn prepare_block(
     mut region_count: usize,
 ) -> usize {
     const { assert!(size_of::<Run>() == 16 && size_of::<RegionSums>() == 32) };
-    assert!(runs.len() <= BLOCK && 2 * scratch.block.len() >= BLOCK && scratch.links.len() >= BLOCK);
+    assert!(runs.len() <= BLOCK && 2 * scratch.block.len() >= BLOCK);
     // Regions number at most the coloured roots before the block.
     assert!(first_index + runs.len() <= region_of_run.len() && region_count <= first_index);
     assert!(
@@ -298,6 +297,8 @@ unsafe fn prepare_block(
     let zero = _mm512_setzero_si512();
     let in_run_order = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
     let run_of_lane = _mm512_setr_epi32(0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15);
+    // The fresh records' last run in every lane.
+    let frame_last_run = _mm512_permutexvar_epi32(_mm512_set1_epi32(5), fresh);
     for (group, group_runs) in runs.chunks(16).enumerate() {
         let group_start = first_index + 16 * group;
         // Four runs a load: each run's x, y, width, colour and parent (not its padding byte or its
@@ -337,13 +338,11 @@ unsafe fn prepare_block(
             _mm512_set1_epi32(region_count as i32),
         );
         let regions = _mm512_mask_blend_epi32(new_regions, _mm512_set1_epi32(background as i32), regions);
-        // SAFETY: the group's runs are within `region_of_run` and the block's links, and the
-        // regions, roots and colours have `FRESH_SLACK` entries past the last region.
+        // SAFETY: the group's runs are within `region_of_run`, and the regions, roots and colours
+        // have `FRESH_SLACK` entries past the last region.
         unsafe {
             let record_offsets = _mm512_slli_epi32::<5>(regions);
             _mm512_mask_storeu_epi32(region_of_run.as_mut_ptr().add(group_start).cast(), roots, record_offsets);
-            let links = _mm512_mask_mov_epi32(indices, roots, _mm512_set1_epi32(NO_RUN as i32));
-            _mm512_storeu_si512(scratch.links.as_mut_ptr().add(16 * group).cast(), links);
             // Compressed in registers and stored whole (past the new regions, into the slack):
             // a compressing store to memory is much slower.
             let (roots_out, colors_out) =
@@ -369,7 +368,8 @@ unsafe fn prepare_block(
         let first_words = _mm512_setr_epi32(0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23);
         let second_words = _mm512_add_epi32(first_words, _mm512_set1_epi32(8));
         let x_and_y = _mm512_permutex2var_epi32(early, first_words, late);
-        let widths = _mm512_and_si512(_mm512_permutex2var_epi32(early, second_words, late), low_halves);
+        let sizes = _mm512_permutex2var_epi32(early, second_words, late);
+        let widths = _mm512_and_si512(sizes, low_halves);
         let x = _mm512_and_si512(x_and_y, low_halves);
         let y = _mm512_srli_epi32::<16>(x_and_y);
         let x2 = _mm512_sub_epi32(_mm512_add_epi32(x, widths), _mm512_set1_epi32(1));
@@ -377,7 +377,11 @@ unsafe fn prepare_block(
         // 32 bits for runs within a frame.
         let sum_x = _mm512_srli_epi32::<1>(_mm512_mullo_epi32(widths, _mm512_add_epi32(x, x2)));
         let sum_y = _mm512_mullo_epi32(widths, y);
+        // Each run is its record's last, but a background run names the frame's last run, so that
+        // the background record keeps that as its last.
         let last = _mm512_slli_epi32::<4>(_mm512_add_epi32(run_of_lane, _mm512_set1_epi32(group_start as i32)));
+        let background_lanes = _mm512_testn_epi32_mask(sizes, _mm512_set1_epi32(0xff_0000));
+        let last = _mm512_mask_mov_epi32(last, background_lanes, frame_last_run);
         let column_box = _mm512_or_si512(_mm512_xor_si512(x, low_halves), _mm512_slli_epi32::<16>(x2));
         let row_box = _mm512_or_si512(y, _mm512_slli_epi32::<16>(_mm512_xor_si512(y, low_halves)));
         // Words 0-1, 2-3, 4-5 and 6-7 of the records of lanes 4l, 4l + 1 (`.0`) and 4l + 2, 4l + 3 (`.1`).
