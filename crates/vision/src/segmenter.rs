@@ -12,7 +12,8 @@ use crate::{
 /// The stages of the pipeline, in order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Stage {
-    /// Threshold table lookup into the colour map.
+    /// Threshold table lookup into the colour map (with AVX-512 VBMI, also marking where segments
+    /// start and which pixels match the pixel above, for the next stage).
     Classify,
     /// Run-length encoding with union-find over the runs.
     EncodeAndConnect,
