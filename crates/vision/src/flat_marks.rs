@@ -5,6 +5,10 @@
 
 use crate::row_masks::{RowMasks, bits_from, clear_past_row_end};
 
+/// Zero words past the last word of pixels: the vector making of the rows loads 16 words from one
+/// word past any row's first.
+const FLAT_SLACK: usize = 17;
+
 /// The flat marks of one colour map, reused from frame to frame.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
 pub(crate) struct FlatMarks {
@@ -46,9 +50,7 @@ impl FlatMarks {
             self.same_as_above[pixel / 64] |= u64::from(same_as_above(color_map, width, pixel)) << (pixel % 64);
         }
     }
-}
 
-impl FlatMarks {
     /// Fills `masks` for a `width x height` colour map from these marks (made for it): each row's
     /// words are the flat words shifted to the row's first pixel, the first pixel marked as a start
     /// and the bits past the row end cleared.
@@ -137,10 +139,6 @@ impl FlatMarks {
 fn same_as_above(color_map: &[u8], width: usize, pixel: usize) -> bool {
     pixel >= width && color_map[pixel] != 0 && color_map[pixel] == color_map[pixel - width]
 }
-
-/// Zero words past the last word of pixels: the vector row making loads 16 words from one word
-/// past any row's first.
-const FLAT_SLACK: usize = 17;
 
 #[cfg(test)]
 pub(crate) mod tests {
