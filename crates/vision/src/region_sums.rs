@@ -3,7 +3,8 @@
 //! region (numbered in the order of the roots) with a fresh record. Then, run by run, each run's
 //! region is its parent's, and its record is added to the region's with one load, four vector
 //! operations and one store: nothing in that loop depends on whether a run is a root, so nothing
-//! branches on the frame's noise.
+//! branches on the frame's noise. Last, sixteen records at a time, the regions of at least their
+//! colour's least area are listed.
 
 #![cfg(target_arch = "x86_64")]
 
@@ -32,7 +33,7 @@ pub(crate) const MAX_VECTOR_RUNS: usize = 1 << 26;
 /// bottom row is a maximum because runs arrive in row order. The last run is held as its byte
 /// offset in the runs (sixteen times its index), so that the adding loop need not scale it. A
 /// fresh record is all zero but for its last run, which is the frame's last run: a root "chains"
-/// itself after that run by writing it no next run, which it has anyway, being last.
+/// itself after that run, whose next run is put back to none once every run is added.
 #[repr(C, align(32))]
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct RegionSums {
