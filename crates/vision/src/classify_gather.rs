@@ -40,16 +40,13 @@ impl GatherKernel {
     /// `shifts` can produce must be a cell index; `color_map` and the planes have the same length.
     pub(crate) fn classify(
         self,
-        (y_plane, u_plane, v_plane): (&[u8], &[u8], &[u8]),
+        planes: (&[u8], &[u8], &[u8]),
         shifts: CellShifts,
         padded_cells: &[u8],
         color_map: &mut [u8],
     ) -> usize {
-        let pixel_count = color_map.len();
-        assert!(y_plane.len() == pixel_count && u_plane.len() == pixel_count && v_plane.len() == pixel_count);
-        assert!(padded_cells.len() >= shifts.cell_count() + GATHER_PADDING);
+        check_arguments(planes, shifts, padded_cells, color_map);
         assert!(self.is_supported(), "{self:?} kernel on a processor without it");
-        let planes = (y_plane, u_plane, v_plane);
         match self {
             // SAFETY: the kernel's features are present (checked above), and the lengths checked
             // above keep every access in bounds.
@@ -65,26 +62,35 @@ impl GatherKernel {
 /// done; `None`, and nothing done, on a processor without AVX-512 VBMI or for rows narrower than a
 /// step. The arguments are as [`GatherKernel::classify`]'s, and `width` the rows' width.
 pub(crate) fn classify_and_mark(
-    (y_plane, u_plane, v_plane): (&[u8], &[u8], &[u8]),
+    planes: (&[u8], &[u8], &[u8]),
     shifts: CellShifts,
     padded_cells: &[u8],
     color_map: &mut [u8],
     width: usize,
     marks: &mut FlatMarks,
 ) -> Option<usize> {
-    let pixel_count = color_map.len();
-    assert!(y_plane.len() == pixel_count && u_plane.len() == pixel_count && v_plane.len() == pixel_count);
-    assert!(padded_cells.len() >= shifts.cell_count() + GATHER_PADDING);
+    check_arguments(planes, shifts, padded_cells, color_map);
     let supported = GatherKernel::Avx512.is_supported() && is_x86_feature_detected!("avx512vbmi");
     if !supported || width < 64 {
         return None;
     }
-    marks.resize(pixel_count);
+    marks.resize(color_map.len());
     // SAFETY: the features are present and the rows wide enough (checked above); the lengths
     // checked above keep every access in bounds, and the marks are sized for the map.
-    Some(unsafe {
-        classify_and_mark_avx512((y_plane, u_plane, v_plane), shifts, padded_cells, color_map, width, marks)
-    })
+    Some(unsafe { classify_and_mark_avx512(planes, shifts, padded_cells, color_map, width, marks) })
+}
+
+/// Checks what every kernel relies on: planes as long as the colour map, and the table's cells
+/// padded for the gathers' four-byte reads at every index the shifts can make.
+fn check_arguments(
+    (y_plane, u_plane, v_plane): (&[u8], &[u8], &[u8]),
+    shifts: CellShifts,
+    padded_cells: &[u8],
+    color_map: &[u8],
+) {
+    let pixel_count = color_map.len();
+    assert!(y_plane.len() == pixel_count && u_plane.len() == pixel_count && v_plane.len() == pixel_count);
+    assert!(padded_cells.len() >= shifts.cell_count() + GATHER_PADDING);
 }
 
 /// The shift counts of `shifts` as vector shift operands: the Y, U and V drops, then the Y and U shifts.
