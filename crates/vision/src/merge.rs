@@ -9,23 +9,29 @@ pub fn passes_density_test(a: &Region, b: &Region, density: f64) -> bool {
     (a.area + b.area) as f64 > density * a.combined_box_area(b) as f64
 }
 
+/// Candidates the filter takes at once.
+const FILTER_WIDTH: usize = 32;
+
 /// Scratch space of [`merge_regions`], reused from call to call.
 #[derive(Debug, Clone, Default)]
 pub struct MergeScratch {
-    /// Each region's left edge, then its top row, then its id, in increasing order, so that the
-    /// search and most refusals read no region.
-    by_left_edge: Vec<u64>,
-    /// For each column up to the largest left edge and one more, the first entry of
-    /// `by_left_edge` whose left edge is at or right of it.
-    first_from_column: Vec<u32>,
+    /// The left edge of each region of the list, in list order, then [`FILTER_WIDTH`] more, so
+    /// that candidates are filtered many at a time without reading the regions.
+    left_edges: Vec<u16>,
+    /// The top row of each region of the list, likewise.
+    top_rows: Vec<u16>,
+    /// The reach of each region of the list as a keeper at the start of a pass (none when nothing
+    /// can pass with it).
+    reaches: Vec<Option<Reach>>,
+    /// Sort keys for the list, sorted again after a pass that merged.
+    keys: Vec<u64>,
 }
 
 /// Merges the regions of one colour's list (largest first) until no pair passes the density test,
 /// and returns how many regions were absorbed. Each pass offers every region, largest first, the
-/// regions after it in the list that lie close enough to pass at all (found from a table of the
-/// regions by left edge, so that a frame of many small regions is not a quadratic cost); a merged
-/// region keeps growing in the same pass. Absorbed regions leave the list, which is then sorted
-/// again.
+/// regions after it in the list (smaller, or as large with a higher id), largest first, whose left
+/// edge and top row lie close enough to pass at all; a merged region keeps growing in the same
+/// pass. Absorbed regions leave the list, which is then sorted again.
 pub fn merge_regions(
     list: &mut Vec<RegionId>,
     regions: &mut [Region],
@@ -33,106 +39,188 @@ pub fn merge_regions(
     density: f64,
     scratch: &mut MergeScratch,
 ) -> usize {
+    let filter = CandidateFilter::fastest();
     let mut merged_total = 0;
     loop {
-        scratch.index(list, regions);
+        scratch.index(list, regions, density);
         let mut merged = 0;
-        for &keeper in list.iter() {
-            if regions[keeper as usize].area == 0 {
+        for position in 0..list.len() {
+            if regions[list[position] as usize].area == 0 {
                 continue;
             }
-            merged += absorb_neighbours(keeper, regions, runs, density, scratch);
+            merged += absorb_neighbours(list, position, regions, runs, density, scratch, filter);
         }
         if merged == 0 {
             return merged_total;
         }
         merged_total += merged;
         list.retain(|&id| regions[id as usize].area != 0);
-        sort_largest_first(list, regions, &mut scratch.by_left_edge);
+        sort_largest_first(list, regions, &mut scratch.keys);
     }
 }
 
 impl MergeScratch {
-    /// Indexes the regions of `list` by left edge.
-    fn index(&mut self, list: &[RegionId], regions: &[Region]) {
-        self.by_left_edge.clear();
-        self.by_left_edge.extend(list.iter().map(|&id| {
+    /// Lays out the left edges and top rows of `list`'s regions, and their reaches as keepers at
+    /// the start of a pass.
+    fn index(&mut self, list: &[RegionId], regions: &[Region], density: f64) {
+        self.left_edges.clear();
+        self.top_rows.clear();
+        self.reaches.clear();
+        for &id in list {
             let region = &regions[id as usize];
-            (u64::from(region.x1) << 48) | (u64::from(region.y1) << 32) | u64::from(id)
-        }));
-        self.by_left_edge.sort_unstable();
-        self.first_from_column.clear();
-        for (entry, &key) in self.by_left_edge.iter().enumerate() {
-            let left = (key >> 48) as usize;
-            while self.first_from_column.len() <= left {
-                self.first_from_column.push(entry as u32);
-            }
+            self.left_edges.push(region.x1);
+            self.top_rows.push(region.y1);
+            self.reaches.push(Reach::of(region, region.area, density));
         }
-        self.first_from_column.push(self.by_left_edge.len() as u32);
+        self.left_edges.extend([0; FILTER_WIDTH]);
+        self.top_rows.extend([0; FILTER_WIDTH]);
     }
 
-    /// The entries of `by_left_edge` from the first whose left edge is at or right of `column`.
-    fn entries_from_column(&self, column: i64) -> &[u64] {
-        let last = self.first_from_column.len() - 1;
-        let first = self.first_from_column[(column.max(0) as usize).min(last)];
-        &self.by_left_edge[first as usize..]
+    /// The [`FILTER_WIDTH`] left edges and top rows from list position `first`.
+    fn edges_from(&self, first: usize) -> (&[u16; FILTER_WIDTH], &[u16; FILTER_WIDTH]) {
+        let lefts = self.left_edges[first..first + FILTER_WIDTH].try_into().expect("padded by the filter's width");
+        let tops = self.top_rows[first..first + FILTER_WIDTH].try_into().expect("padded by the filter's width");
+        (lefts, tops)
     }
 }
 
-/// Offers `keeper` every later region of the pass (smaller, or as large with a higher id) whose
-/// left edge allows the density test to pass, until none merges. Absorbed regions get area 0.
-fn absorb_neighbours(
-    keeper: RegionId,
-    regions: &mut [Region],
-    runs: &mut [Run],
-    density: f64,
-    scratch: &MergeScratch,
-) -> usize {
-    let kept = keeper as usize;
-    let pass_area = regions[kept].area;
-    let comes_later = |id: RegionId, area: u32| area < pass_area || (area == pass_area && id > keeper);
-    let mut absorbed_count = 0;
-    loop {
-        let region = regions[kept];
-        // Passing needs (A + a) > density * W * H with a <= pass_area, W >= the keeper's width and
-        // H >= its height, so the union is at most `widest` pixels wide and `tallest` high.
+/// Where a region's left edge and top row must lie to pass the density test with a keeper: from
+/// the lowest, within a span (differences wrap, so that each is one unsigned compare).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct Reach {
+    lowest_left: u16,
+    left_span: u16,
+    lowest_top: u16,
+    top_span: u16,
+}
+
+impl Reach {
+    /// The reach of `region` for regions of at most `largest_area` pixels, or none when no such
+    /// region can pass with it. Passing needs (A + a) > density * W * H with a <= largest_area,
+    /// W >= the region's width and H >= its height, so the union is less than `widest` pixels wide
+    /// and `tallest` high; a region left of `x2 + 1 - widest` or right of `x1 + widest - 1` would
+    /// make it wider, and likewise for rows.
+    fn of(region: &Region, largest_area: u32, density: f64) -> Option<Reach> {
         let longest = |across: u32| {
             // The quotient is positive, so truncating it is its floor.
             if density > 0.0 {
-                ((region.area + pass_area) as f64 / (density * across as f64)) as i64 + 1
+                ((region.area as u64 + largest_area as u64) as f64 / (density * across as f64)) as i64 + 1
             } else {
                 i64::MAX / 4
             }
         };
         let (widest, tallest) = (longest(region.box_height()), longest(region.box_width()));
-        let (lowest_left, highest_left) = (region.x2 as i64 + 1 - widest, region.x1 as i64 + widest - 1);
-        let (lowest_top, highest_top) = (region.y2 as i64 + 1 - tallest, region.y1 as i64 + tallest - 1);
+        // Edges are 16-bit: a range is cut to them, and is empty if nothing is left.
+        let range = |low: i64, high: i64| {
+            let (low, high) = (low.max(0), high.min(u16::MAX.into()));
+            (low <= high).then(|| (low as u16, (high - low) as u16))
+        };
+        let (lowest_left, left_span) = range(region.x2 as i64 + 1 - widest, region.x1 as i64 + widest - 1)?;
+        let (lowest_top, top_span) = range(region.y2 as i64 + 1 - tallest, region.y1 as i64 + tallest - 1)?;
+        Some(Reach { lowest_left, left_span, lowest_top, top_span })
+    }
+}
+
+/// The builds of the candidate filter.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum CandidateFilter {
+    /// Two compares of 32 lanes (AVX-512 BW).
+    #[cfg(target_arch = "x86_64")]
+    Avx512,
+    /// Any processor.
+    Portable,
+}
+
+impl CandidateFilter {
+    /// The fastest build this processor can run.
+    fn fastest() -> CandidateFilter {
+        #[cfg(target_arch = "x86_64")]
+        if is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("avx512bw") {
+            return CandidateFilter::Avx512;
+        }
+        CandidateFilter::Portable
+    }
+
+    /// The regions among `lefts` and `tops` (as bits) whose left edge and top row are within `reach`.
+    #[inline]
+    fn within(self, lefts: &[u16; FILTER_WIDTH], tops: &[u16; FILTER_WIDTH], reach: &Reach) -> u32 {
+        match self {
+            // SAFETY: the build is chosen only where the features are present.
+            #[cfg(target_arch = "x86_64")]
+            CandidateFilter::Avx512 => unsafe { within_avx512(lefts, tops, reach) },
+            CandidateFilter::Portable => {
+                let mut inside = 0;
+                for bit in 0..FILTER_WIDTH {
+                    let left_in = lefts[bit].wrapping_sub(reach.lowest_left) <= reach.left_span;
+                    let top_in = tops[bit].wrapping_sub(reach.lowest_top) <= reach.top_span;
+                    inside |= u32::from(left_in & top_in) << bit;
+                }
+                inside
+            }
+        }
+    }
+}
+
+/// [`CandidateFilter::within`] by two compares of 32 lanes.
+///
+/// # Safety
+/// AVX-512 F and BW must be present.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512bw")]
+unsafe fn within_avx512(lefts: &[u16; FILTER_WIDTH], tops: &[u16; FILTER_WIDTH], reach: &Reach) -> u32 {
+    use std::arch::x86_64::*;
+    const { assert!(FILTER_WIDTH == 32) };
+    // SAFETY: 64 bytes from each array of 32 entries.
+    let (lefts, tops) =
+        unsafe { (_mm512_loadu_si512(lefts.as_ptr().cast()), _mm512_loadu_si512(tops.as_ptr().cast())) };
+    let left_offsets = _mm512_sub_epi16(lefts, _mm512_set1_epi16(reach.lowest_left as i16));
+    let top_offsets = _mm512_sub_epi16(tops, _mm512_set1_epi16(reach.lowest_top as i16));
+    let left_in = _mm512_cmple_epu16_mask(left_offsets, _mm512_set1_epi16(reach.left_span as i16));
+    _mm512_mask_cmple_epu16_mask(left_in, top_offsets, _mm512_set1_epi16(reach.top_span as i16))
+}
+
+/// Offers the keeper at `position` in `list` every later region of the list within its reach,
+/// in list order, until none merges. Absorbed regions get area 0.
+fn absorb_neighbours(
+    list: &[RegionId],
+    position: usize,
+    regions: &mut [Region],
+    runs: &mut [Run],
+    density: f64,
+    scratch: &MergeScratch,
+    filter: CandidateFilter,
+) -> usize {
+    let kept = list[position] as usize;
+    let pass_area = regions[kept].area;
+    let mut absorbed_count = 0;
+    let mut reach = scratch.reaches[position];
+    while let Some(within_reach) = reach {
         let mut grew = false;
-        for &key in scratch.entries_from_column(lowest_left) {
-            if (key >> 48) as i64 > highest_left {
-                break;
+        for first in (position + 1..list.len()).step_by(FILTER_WIDTH) {
+            let (lefts, tops) = scratch.edges_from(first);
+            let mut candidates = filter.within(lefts, tops, &within_reach);
+            if list.len() - first < FILTER_WIDTH {
+                candidates &= (1 << (list.len() - first)) - 1;
             }
-            let top = (key >> 32) as u16 as i64;
-            if top < lowest_top || top > highest_top {
-                continue;
-            }
-            let candidate = key as RegionId;
-            let other = regions[candidate as usize];
-            if other.area == 0 || candidate == keeper || !comes_later(candidate, other.area) {
-                continue;
-            }
-            if passes_density_test(&regions[kept], &other, density) {
-                regions[kept].absorb(&other);
-                join_run_chains(&mut regions[kept], &other, runs);
-                regions[candidate as usize].area = 0;
-                absorbed_count += 1;
-                grew = true;
+            while candidates != 0 {
+                let candidate = list[first + candidates.trailing_zeros() as usize] as usize;
+                candidates &= candidates - 1;
+                let other = regions[candidate];
+                if other.area != 0 && passes_density_test(&regions[kept], &other, density) {
+                    regions[kept].absorb(&other);
+                    join_run_chains(&mut regions[kept], &other, runs);
+                    regions[candidate].area = 0;
+                    absorbed_count += 1;
+                    grew = true;
+                }
             }
         }
         if !grew {
-            return absorbed_count;
+            break;
         }
+        reach = Reach::of(&regions[kept], pass_area, density);
     }
+    absorbed_count
 }
 
 #[cfg(test)]
@@ -177,7 +265,7 @@ mod tests {
     }
 
     #[test]
-    fn the_column_table_finds_candidates_far_right_and_none_past_the_last_left_edge() {
+    fn regions_far_right_merge_and_the_scratch_serves_a_smaller_list_next() {
         // Two halves of a block near column 60000, a block at the left edge, and one whose search
         // starts right of every left edge.
         let mut regions =
@@ -191,6 +279,60 @@ mod tests {
         // The table is reused: a smaller frame's regions after a wide one's.
         let mut small = [block(0, 0, 4, 4, 0), block(5, 0, 4, 4, 1)];
         assert_eq!(merge_regions(&mut vec![0, 1], &mut small, &mut runs, 0.75, &mut scratch), 1);
+    }
+
+    #[test]
+    fn a_keeper_takes_the_larger_of_two_candidates_that_exclude_each_other() {
+        // Each of `right` (12 pixels) and `below` (8) fills the keeper's box out exactly; all three
+        // fill 36 of 42 pixels, under 0.9. The larger is offered first, though `below` lies
+        // further left.
+        let (keeper, right, below) = (block(0, 0, 4, 4, 0), block(4, 0, 3, 4, 1), block(0, 4, 4, 2, 2));
+        let mut regions = [keeper, right, below];
+        let mut runs = [Run { next: NO_RUN, ..Run::default() }; 3];
+        assert!(passes_density_test(&keeper, &below, 0.9));
+        let mut list = vec![0, 1, 2];
+        assert_eq!(merge_regions(&mut list, &mut regions, &mut runs, 0.9, &mut MergeScratch::default()), 1);
+        assert_eq!(list, [0, 2]);
+        assert_eq!((regions[0].x2, regions[0].y2, regions[0].area), (6, 3, 28));
+    }
+
+    #[test]
+    fn a_region_out_of_reach_never_passes_and_both_filters_agree() {
+        let mut next_byte = crate::test_bytes::byte_source(0x2545_f491_4f6c_dd1d);
+        // Regions from within 40 pixels of `origin`, ending by column and row 65534 (a run ends
+        // within 16 bits).
+        let mut random_region = |origin: u16| {
+            let (x, y) = (origin + next_byte() as u16 % 40, origin + next_byte() as u16 % 40);
+            let width = (next_byte() as u16 % 12).min(u16::MAX - 1 - x) + 1;
+            let height = (next_byte() as u16 % 12).min(u16::MAX - 1 - y) + 1;
+            let mut region = block(x, y, width, height, 0);
+            region.area = 1 + (next_byte() as u32) % region.area;
+            region
+        };
+        let filters = [CandidateFilter::fastest(), CandidateFilter::Portable];
+        let (mut passing, mut mixed_masks) = (0, 0);
+        for round in 0..4000 {
+            let (origin, density) = ([0, 100, 65_480, 65_495][round % 4], [0.0, 0.3, 0.75, 0.95][round / 4 % 4]);
+            let keeper = random_region(origin);
+            let others: [Region; FILTER_WIDTH] = std::array::from_fn(|_| random_region(origin));
+            let largest_area = others.iter().map(|other| other.area).max().unwrap().max(keeper.area);
+            let reach = Reach::of(&keeper, largest_area, density);
+            for other in &others {
+                if passes_density_test(&keeper, other, density) {
+                    passing += 1;
+                    let reach = reach.expect("a passing region is within reach");
+                    assert!(other.x1.wrapping_sub(reach.lowest_left) <= reach.left_span, "{keeper:?} {other:?}");
+                    assert!(other.y1.wrapping_sub(reach.lowest_top) <= reach.top_span, "{keeper:?} {other:?}");
+                }
+            }
+            let Some(reach) = reach else { continue };
+            let lefts = others.map(|other| other.x1);
+            let tops = others.map(|other| other.y1);
+            let masks = filters.map(|filter| filter.within(&lefts, &tops, &reach));
+            assert_eq!(masks[0], masks[1], "{reach:?}");
+            mixed_masks += usize::from(masks[0] != 0 && masks[0] != u32::MAX);
+        }
+        assert!(passing > 1000 && mixed_masks > 1000, "{passing} passing pairs, {mixed_masks} mixed masks");
     }
 
     #[test]
