@@ -295,23 +295,16 @@ impl VectorRow<'_> {
                 unsafe { _mm512_storeu_si512(array.as_mut_ptr().cast(), lanes) };
                 array
             };
-            let mut parents = to_array(parent_lanes);
             let segments = OneByOne {
                 lanes: one_by_one,
                 starts: to_array(starts),
                 ends: to_array(ends),
                 own: to_array(own),
                 later: to_array(later),
+                parents: to_array(parent_lanes),
             };
             // SAFETY: the features are present (this function's contract).
-            unsafe { self.join_one_by_one(runs, &segments, &mut parents) };
-            // Lane by lane: a vector load would wait for the scalar stores just made.
-            let mut joined = one_by_one;
-            while joined != 0 {
-                let lane = joined.trailing_zeros();
-                parent_lanes = _mm512_mask_set1_epi32(parent_lanes, 1 << lane, parents[lane as usize] as i32);
-                joined &= joined - 1;
-            }
+            parent_lanes = unsafe { self.join_one_by_one(runs, &segments, parent_lanes) };
         }
         // SAFETY: `parents` has 16 entries from `first` (checked above).
         unsafe { _mm512_storeu_si512(parents.as_mut_ptr().add(first).cast(), parent_lanes) };
@@ -390,22 +383,24 @@ impl VectorRow<'_> {
     }
 
     /// Joins the segments of `segments.lanes` one by one with every run above they touch, in
-    /// order, as the scalar loop's `join_stretches` and `join_later_stretches` do, replacing their
-    /// `parents` (written out again here rather than shared through a lookup closure, which the
-    /// compiler then leaves out of line, about 2 us a frame slower): a segment within the window with
-    /// the runs above its later stretches (its first stretch's gave its parent), a longer one with
-    /// the run above each stretch.
+    /// order, as the scalar loop's `join_stretches` and `join_later_stretches` do (written out
+    /// again here rather than shared through a lookup closure, which the compiler then leaves out
+    /// of line, about 2 us a frame slower): a segment within the window with the runs above its
+    /// later stretches (its first stretch's gave its parent), a longer one with the run above each
+    /// stretch. Returns `parent_lanes` with those lanes' parents replaced as each is joined (in a
+    /// register: a vector load of them would wait for scalar stores, and a second pass over the
+    /// lanes costs its branches again).
     ///
     /// # Safety
-    /// POPCNT, BMI1 and BMI2 must be present.
-    #[target_feature(enable = "popcnt,bmi1,bmi2")]
-    unsafe fn join_one_by_one(&self, runs: &mut [Run], segments: &OneByOne, parents: &mut [u32; LANES]) {
+    /// POPCNT, BMI1, BMI2 and AVX-512 F must be present.
+    #[target_feature(enable = "popcnt,bmi1,bmi2,avx512f")]
+    unsafe fn join_one_by_one(&self, runs: &mut [Run], segments: &OneByOne, mut parent_lanes: __m512i) -> __m512i {
         let mut remaining = segments.lanes;
         while remaining != 0 {
             let lane = remaining.trailing_zeros() as usize;
             remaining &= remaining - 1;
             let (start, end, own) = (segments.starts[lane] as usize, segments.ends[lane] as usize, segments.own[lane]);
-            let mut parent = parents[lane];
+            let mut parent = segments.parents[lane];
             if end - start > WINDOW {
                 for_each_stretch_start(self.same_as_above_row, start, end, |x| {
                     let above_parent = self.parent_above_at(x);
@@ -425,8 +420,9 @@ impl VectorRow<'_> {
                     }
                 }
             }
-            parents[lane] = parent;
+            parent_lanes = _mm512_mask_set1_epi32(parent_lanes, 1 << lane, parent as i32);
         }
+        parent_lanes
     }
 
     /// The parents given to the runs above of rank `ranks` in the `matched` lanes, `own` in the
@@ -484,4 +480,6 @@ struct OneByOne {
     ends: [u32; LANES],
     own: [u32; LANES],
     later: [u32; LANES],
+    /// Each lane's parent before its joins (the first stretch's run above's, or its own).
+    parents: [u32; LANES],
 }
