@@ -447,12 +447,23 @@ mod tests {
             let comb = (0..width).map(|x| [1, 2][x % 2]);
             let threes = (0..width).map(|x| [1, 1, 1, 0][x % 4]);
             let long = (0..width).map(|x| if x % 100 < 90 { 1 } else { 3 });
-            comb.clone().chain(threes).chain(comb).chain(long).collect()
+            comb.clone().chain(threes).chain(comb.clone()).chain(long).collect()
+        };
+        // Segments of 33 to 64 pixels, wider than the vector window: under the comb (many runs
+        // above), and under a row that matches only past their first 32 pixels, in two stretches
+        // (the second the segment's last pixel).
+        let window_rows = |width: usize| -> Vec<u8> {
+            let comb = (0..width).map(|x| [1, 2][x % 2]);
+            let fifties = (0..width).map(|x| if x % 56 < 50 { 1 } else { 3 });
+            let late_match = (0..width).map(|x| if (34..40).contains(&(x % 64)) || x % 64 == 44 { 1 } else { 2 });
+            let forties = (0..width).map(|x| if x % 64 < 45 { 1 } else { 3 });
+            comb.chain(fifties).chain(late_match).chain(forties).collect()
         };
         let maps = [
             // Mostly one colour, some noise, some background.
             (150, noise(&[1, 1, 1, 2, 0, 3], 150 * 40)),
             (150, comb_rows(150)),
+            (200, window_rows(200)),
             (640, noise(&[1, 1, 2, 3, 0], 640 * 6)),
             (960, [comb_rows(960), noise(&[1, 2], 960 * 2)].concat()),
             // Wider than the vector loop takes.

@@ -14,7 +14,7 @@
 use std::arch::x86_64::*;
 
 use crate::connect::union;
-use crate::row_masks::{LISTING_SLACK, RowMasks, for_each_stretch_start, list_set_bits_avx512};
+use crate::row_masks::{LISTING_SLACK, RowMasks, bits_from, for_each_stretch_start, list_set_bits_avx512};
 use crate::{NO_RUN, Run};
 
 /// The widest row the vector loop takes: its mask words and zero word fill sixteen 64-bit lanes.
@@ -385,9 +385,9 @@ impl VectorRow<'_> {
     /// Joins the segments of `segments.lanes` one by one with every run above they touch, in
     /// order, as the scalar loop's `join_stretches` and `join_later_stretches` do (written out
     /// again here rather than shared through a lookup closure, which the compiler then leaves out
-    /// of line, about 2 us a frame slower): a segment within the window with the runs above its
-    /// later stretches (its first stretch's gave its parent), a longer one with the run above each
-    /// stretch. Returns `parent_lanes` with those lanes' parents replaced as each is joined (in a
+    /// of line, about 2 us a frame slower): a segment with the runs above its later stretches (its
+    /// first stretch's gave its parent, or gives it if that stretch starts past the window), all
+    /// its stretches taken from one word up to 64 pixels, stretch by stretch beyond. Returns `parent_lanes` with those lanes' parents replaced as each is joined (in a
     /// register: a vector load of them would wait for scalar stores, and a second pass over the
     /// lanes costs its branches again).
     ///
@@ -401,7 +401,8 @@ impl VectorRow<'_> {
             remaining &= remaining - 1;
             let (start, end, own) = (segments.starts[lane] as usize, segments.ends[lane] as usize, segments.own[lane]);
             let mut parent = segments.parents[lane];
-            if end - start > WINDOW {
+            let length = end - start;
+            if length > 64 {
                 for_each_stretch_start(self.same_as_above_row, start, end, |x| {
                     let above_parent = self.parent_above_at(x);
                     if parent == own {
@@ -411,7 +412,19 @@ impl VectorRow<'_> {
                     }
                 });
             } else {
-                let mut later = segments.later[lane];
+                let mut later = if length > WINDOW {
+                    // All the segment's stretches, in one word: the row's words end with a zero word.
+                    let matching = bits_from(self.same_as_above_row, start) & (u64::MAX >> (64 - length));
+                    let mut stretch_starts = matching & !(matching << 1);
+                    // Unmatched in the window, the first stretch (if any) gives the parent.
+                    if parent == own && stretch_starts != 0 {
+                        parent = self.parent_above_at(start + stretch_starts.trailing_zeros() as usize);
+                    }
+                    stretch_starts &= stretch_starts.wrapping_sub(1);
+                    stretch_starts
+                } else {
+                    segments.later[lane] as u64
+                };
                 while later != 0 {
                     let above_parent = self.parent_above_at(start + later.trailing_zeros() as usize);
                     later &= later - 1;
