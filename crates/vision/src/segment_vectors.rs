@@ -287,7 +287,7 @@ impl VectorRow<'_> {
         let all_kept = kept == valid;
         let ranks_kept = if all_kept { lanes } else { _mm512_maskz_expand_epi32(kept, lanes) };
         let own = _mm512_add_epi32(ranks_kept, _mm512_set1_epi32(count as i32));
-        let mut parent_lanes = self.parents_above_at(rank_above, matched, own, segment_starts[first] as usize);
+        let mut parent_lanes = self.parents_above_at(rank_above, matched, own);
         if one_by_one != 0 {
             let to_array = |lanes: __m512i| {
                 let mut array = [0u32; LANES];
@@ -350,7 +350,8 @@ impl VectorRow<'_> {
 
     /// For the step's segments (lanes of starts and widths): which have pixels matching the pixel
     /// above within their first [`WINDOW`], which of those touch more than one run above there,
-    /// where the later ones start, and the segment index in the row above of the first match's run.
+    /// where the later ones start, and the segment index in the row above of the first match's run
+    /// (of the run above the first pixel, where nothing matches).
     #[inline(always)]
     fn match_segments(&self, starts: __m512i, widths: __m512i) -> Matches {
         // SAFETY: AVX-512 F, CD and VPOPCNTDQ are present wherever the loop runs; no memory is touched.
@@ -369,8 +370,11 @@ impl VectorRow<'_> {
             let later = _mm512_and_si512(stretch_starts, _mm512_add_epi32(stretch_starts, ones));
             let several = _mm512_test_epi32_mask(later, later);
             let lowest = _mm512_and_si512(matching, _mm512_sub_epi32(_mm512_setzero_si512(), matching));
-            let first_match =
-                _mm512_add_epi32(starts, _mm512_sub_epi32(_mm512_set1_epi32(31), _mm512_lzcnt_epi32(lowest)));
+            // An unmatched lane takes its first pixel (`lowest` is zero, 32 leading zeros).
+            let first_match = _mm512_max_epi32(
+                _mm512_add_epi32(starts, _mm512_sub_epi32(_mm512_set1_epi32(31), _mm512_lzcnt_epi32(lowest))),
+                starts,
+            );
             // The run above is the segment holding that pixel: count the starts up to it.
             let above_half = _mm512_srli_epi32::<5>(first_match);
             let bit = _mm512_and_si512(first_match, _mm512_set1_epi32(31));
@@ -439,12 +443,14 @@ impl VectorRow<'_> {
     }
 
     /// The parents given to the runs above of rank `ranks` in the `matched` lanes, `own` in the
-    /// others. The runs above the step's segments are all at or right of the one above the step's
-    /// first pixel, `first_pixel`, and usually within 32 runs of it: those are picked from two
-    /// registers, and only a step that reaches further gathers from memory.
+    /// others. The ranks grow from lane to lane (an unmatched lane's is the run above its first
+    /// pixel), so the runs above the step's segments are all at or right of the first lane's, and
+    /// usually within 32 runs of it: those are picked from two registers, and only a step that
+    /// reaches further gathers from memory.
     #[inline(always)]
-    fn parents_above_at(&self, ranks: __m512i, matched: __mmask16, own: __m512i, first_pixel: usize) -> __m512i {
-        let base = self.rank_above_at(first_pixel);
+    fn parents_above_at(&self, ranks: __m512i, matched: __mmask16, own: __m512i) -> __m512i {
+        // SAFETY: AVX-512 F is present wherever the loop runs; no memory is touched.
+        let base = unsafe { _mm_cvtsi128_si32(_mm512_castsi512_si128(ranks)) } as u32 as usize;
         assert!(base + 32 <= self.parents_above.len());
         // SAFETY: AVX-512 F is present wherever the loop runs; the 32 entries from `base` are in
         // bounds (checked above), and the matched lanes' ranks are segments of the row above.
