@@ -113,7 +113,7 @@ pub(crate) fn encode_and_join_with(
 /// The builds of the segment loop: the same code, compiled for what the processor has.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum SegmentLoop {
-    /// Sixteen segments a step with AVX-512 (F, BW, CD, VPOPCNTDQ, VBMI2) for rows up to
+    /// Sixteen segments a step with AVX-512 (F, BW, VPOPCNTDQ, VBMI2) for rows up to
     /// [`MAX_VECTOR_WIDTH`](crate::segment_vectors::MAX_VECTOR_WIDTH) pixels; the `Avx512` build
     /// for wider ones.
     #[cfg(target_arch = "x86_64")]
@@ -457,7 +457,10 @@ mod tests {
             let fifties = (0..width).map(|x| if x % 56 < 50 { 1 } else { 3 });
             let late_match = (0..width).map(|x| if (34..40).contains(&(x % 64)) || x % 64 == 44 { 1 } else { 2 });
             let forties = (0..width).map(|x| if x % 64 < 45 { 1 } else { 3 });
-            comb.chain(fifties).chain(late_match).chain(forties).collect()
+            // Segments of exactly the window's 32 pixels, whose last pixel is a stretch of its own.
+            let ends_match = (0..width).map(|x| if x % 40 < 6 || x % 40 == 31 { 1 } else { 2 });
+            let thirty_twos = (0..width).map(|x| if x % 40 < 32 { 1 } else { 3 });
+            comb.chain(fifties).chain(late_match).chain(forties).chain(ends_match).chain(thirty_twos).collect()
         };
         let maps = [
             // Mostly one colour, some noise, some background.

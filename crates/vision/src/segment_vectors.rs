@@ -30,7 +30,6 @@ const WINDOW: usize = 32;
 pub(crate) fn vectors_available() -> bool {
     is_x86_feature_detected!("avx512f")
         && is_x86_feature_detected!("avx512bw")
-        && is_x86_feature_detected!("avx512cd")
         && is_x86_feature_detected!("avx512vpopcntdq")
         && is_x86_feature_detected!("avx512vbmi2")
         && is_x86_feature_detected!("popcnt")
@@ -119,12 +118,34 @@ fn pick(pair: (__m512i, __m512i), index: __m512i) -> __m512i {
     unsafe { _mm512_permutex2var_epi32(pair.0, index, pair.1) }
 }
 
+/// The masks of bits 0 to `b`, for `b` from 0 to 31.
+const LOW_BITS: [u32; 32] = {
+    let mut masks = [0; 32];
+    let mut bit = 0;
+    while bit < 32 {
+        masks[bit] = ((2u64 << bit) - 1) as u32;
+        bit += 1;
+    }
+    masks
+};
+
+/// In each lane, the mask of bits 0 to `b`, `b` being the lane's low five bits: from a table, by
+/// one shuffle of two registers. A variable shift would take the port that bounds the steps.
+#[inline(always)]
+fn low_bits_up_to(bits: __m512i) -> __m512i {
+    // SAFETY: AVX-512 F is present wherever the loop runs; the loads read the table's two halves.
+    unsafe {
+        let table = LOW_BITS.as_ptr();
+        _mm512_permutex2var_epi32(_mm512_loadu_si512(table.cast()), bits, _mm512_loadu_si512(table.add(16).cast()))
+    }
+}
+
 /// Encodes and joins every row of a colour map no wider than [`MAX_VECTOR_WIDTH`], given its
 /// masks, as the scalar segment loop does; returns the count of runs.
 ///
 /// # Safety
 /// The features of [`vectors_available`] must be present.
-#[target_feature(enable = "avx2,bmi1,bmi2,popcnt,avx512f,avx512bw,avx512cd,avx512vpopcntdq,avx512vbmi2")]
+#[target_feature(enable = "avx2,bmi1,bmi2,popcnt,avx512f,avx512bw,avx512vpopcntdq,avx512vbmi2")]
 pub(crate) unsafe fn encode_rows_with_vectors(
     color_map: &[u8],
     width: usize,
@@ -249,7 +270,7 @@ impl VectorRow<'_> {
     /// starts and width and be readable 17 entries from `first`, `colors` the row's colours and be
     /// readable 16 entries from `first`, `parents` have 16 entries past the row's segments, and `runs`
     /// 16 entries from `count`.
-    #[target_feature(enable = "avx2,bmi1,bmi2,popcnt,avx512f,avx512bw,avx512cd,avx512vpopcntdq,avx512vbmi2")]
+    #[target_feature(enable = "avx2,bmi1,bmi2,popcnt,avx512f,avx512bw,avx512vpopcntdq,avx512vbmi2")]
     #[inline]
     unsafe fn encode_lanes(
         &self,
@@ -354,7 +375,7 @@ impl VectorRow<'_> {
     /// (of the run above the first pixel, where nothing matches).
     #[inline(always)]
     fn match_segments(&self, starts: __m512i, widths: __m512i) -> Matches {
-        // SAFETY: AVX-512 F, CD and VPOPCNTDQ are present wherever the loop runs; no memory is touched.
+        // SAFETY: AVX-512 F and VPOPCNTDQ are present wherever the loop runs; no memory is touched.
         unsafe {
             let ones = _mm512_set1_epi32(-1);
             let half = _mm512_srli_epi32::<5>(starts);
@@ -363,23 +384,22 @@ impl VectorRow<'_> {
             // taken modulo 32).
             let window =
                 _mm512_shrdv_epi32(pick(self.same_as_above, half), pick(self.same_as_above, next_half), starts);
-            // Shifts of 32 or more give zero, so a segment of 32 pixels or more keeps all 32 bits.
-            let matching = _mm512_andnot_si512(_mm512_sllv_epi32(ones, widths), window);
+            // The low `width` bits, all 32 for a segment of 32 pixels or more.
+            let last_bit = _mm512_min_epu32(_mm512_add_epi32(widths, ones), _mm512_set1_epi32(31));
+            let within_segment = low_bits_up_to(last_bit);
+            let matching = _mm512_and_si512(within_segment, window);
             let matched = _mm512_test_epi32_mask(matching, matching);
-            let stretch_starts = _mm512_andnot_si512(_mm512_slli_epi32::<1>(matching), matching);
+            let stretch_starts = _mm512_andnot_si512(_mm512_add_epi32(matching, matching), matching);
             let later = _mm512_and_si512(stretch_starts, _mm512_add_epi32(stretch_starts, ones));
             let several = _mm512_test_epi32_mask(later, later);
-            let lowest = _mm512_and_si512(matching, _mm512_sub_epi32(_mm512_setzero_si512(), matching));
-            // An unmatched lane takes its first pixel (`lowest` is zero, 32 leading zeros).
-            let first_match = _mm512_max_epi32(
-                _mm512_add_epi32(starts, _mm512_sub_epi32(_mm512_set1_epi32(31), _mm512_lzcnt_epi32(lowest))),
-                starts,
-            );
+            // The first match's offset counts the bits below the lowest set bit; an unmatched lane
+            // takes its first pixel.
+            let below_lowest = _mm512_andnot_si512(matching, _mm512_add_epi32(matching, ones));
+            let first_match = _mm512_mask_add_epi32(starts, matched, starts, _mm512_popcnt_epi32(below_lowest));
             // The run above is the segment holding that pixel: count the starts up to it.
             let above_half = _mm512_srli_epi32::<5>(first_match);
-            let bit = _mm512_and_si512(first_match, _mm512_set1_epi32(31));
-            // Bits 0 to `bit`; `2 << 31` is zero, and zero minus one all bits.
-            let up_to = _mm512_add_epi32(_mm512_sllv_epi32(_mm512_set1_epi32(2), bit), ones);
+            // Bits 0 to the pixel's own in its half.
+            let up_to = low_bits_up_to(first_match);
             let starts_up_to = _mm512_popcnt_epi32(_mm512_and_si512(pick(self.above.words, above_half), up_to));
             let rank_above = _mm512_add_epi32(pick(self.above.ranks, above_half), _mm512_add_epi32(starts_up_to, ones));
             Matches { matched, several, later, rank_above }
@@ -391,9 +411,10 @@ impl VectorRow<'_> {
     /// again here rather than shared through a lookup closure, which the compiler then leaves out
     /// of line, about 2 us a frame slower): a segment with the runs above its later stretches (its
     /// first stretch's gave its parent, or gives it if that stretch starts past the window), all
-    /// its stretches taken from one word up to 64 pixels, stretch by stretch beyond. Returns `parent_lanes` with those lanes' parents replaced as each is joined (in a
-    /// register: a vector load of them would wait for scalar stores, and a second pass over the
-    /// lanes costs its branches again).
+    /// its stretches taken from one word up to 64 pixels, stretch by stretch beyond. Returns
+    /// `parent_lanes` with those lanes' parents replaced as each is joined (in a register: a vector
+    /// load of them would wait for scalar stores, and a second pass over the lanes costs its
+    /// branches again).
     ///
     /// # Safety
     /// POPCNT, BMI1, BMI2 and AVX-512 F must be present.
