@@ -266,8 +266,8 @@ mod tests {
 
     #[test]
     fn regions_far_right_merge_and_the_scratch_serves_a_smaller_list_next() {
-        // Two halves of a block near column 60000, a block at the left edge, and one whose search
-        // starts right of every left edge.
+        // Two halves of a block near column 60000, a block at the left edge, and one near the
+        // last column, whose reach is cut at the edges' end.
         let mut regions =
             [block(60_000, 0, 4, 4, 0), block(60_005, 0, 4, 4, 1), block(0, 50, 3, 3, 2), block(65_000, 100, 2, 2, 3)];
         let mut runs = [Run { next: NO_RUN, ..Run::default() }; 4];
@@ -276,7 +276,7 @@ mod tests {
         assert_eq!(merge_regions(&mut list, &mut regions, &mut runs, 0.75, &mut scratch), 1);
         assert_eq!(list, [0, 2, 3]);
         assert_eq!((regions[0].x1, regions[0].x2, regions[0].area), (60_000, 60_008, 32));
-        // The table is reused: a smaller frame's regions after a wide one's.
+        // The scratch is reused: a smaller frame's regions after a wide one's.
         let mut small = [block(0, 0, 4, 4, 0), block(5, 0, 4, 4, 1)];
         assert_eq!(merge_regions(&mut vec![0, 1], &mut small, &mut runs, 0.75, &mut scratch), 1);
     }
