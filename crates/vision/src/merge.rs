@@ -39,7 +39,40 @@ pub fn merge_regions(
     density: f64,
     scratch: &mut MergeScratch,
 ) -> usize {
-    let filter = CandidateFilter::fastest();
+    match CandidateFilter::fastest() {
+        // SAFETY: the build is chosen only where the features are present.
+        #[cfg(target_arch = "x86_64")]
+        CandidateFilter::Avx512 => unsafe { merge_with_avx512(list, regions, runs, density, scratch) },
+        CandidateFilter::Portable => merge_in_passes(list, regions, runs, density, scratch, CandidateFilter::Portable),
+    }
+}
+
+/// [`merge_in_passes`] compiled for AVX-512 F and BW, so that the filter's compares are inlined.
+///
+/// # Safety
+/// AVX-512 F and BW must be present.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512bw")]
+unsafe fn merge_with_avx512(
+    list: &mut Vec<RegionId>,
+    regions: &mut [Region],
+    runs: &mut [Run],
+    density: f64,
+    scratch: &mut MergeScratch,
+) -> usize {
+    merge_in_passes(list, regions, runs, density, scratch, CandidateFilter::Avx512)
+}
+
+/// The passes of [`merge_regions`], with `filter`.
+#[inline(always)]
+fn merge_in_passes(
+    list: &mut Vec<RegionId>,
+    regions: &mut [Region],
+    runs: &mut [Run],
+    density: f64,
+    scratch: &mut MergeScratch,
+    filter: CandidateFilter,
+) -> usize {
     let mut merged_total = 0;
     loop {
         scratch.index(list, regions, density);
@@ -167,6 +200,7 @@ impl CandidateFilter {
 /// AVX-512 F and BW must be present.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f,avx512bw")]
+#[inline]
 unsafe fn within_avx512(lefts: &[u16; FILTER_WIDTH], tops: &[u16; FILTER_WIDTH], reach: &Reach) -> u32 {
     use std::arch::x86_64::*;
     const { assert!(FILTER_WIDTH == 32) };
@@ -181,6 +215,7 @@ unsafe fn within_avx512(lefts: &[u16; FILTER_WIDTH], tops: &[u16; FILTER_WIDTH],
 
 /// Offers the keeper at `position` in `list` every later region of the list within its reach,
 /// in list order, until none merges. Absorbed regions get area 0.
+#[inline(always)]
 fn absorb_neighbours(
     list: &[RegionId],
     position: usize,
@@ -196,7 +231,8 @@ fn absorb_neighbours(
     let mut reach = scratch.reaches[position];
     while let Some(within_reach) = reach {
         let mut grew = false;
-        for first in (position + 1..list.len()).step_by(FILTER_WIDTH) {
+        let mut first = position + 1;
+        while first < list.len() {
             let (lefts, tops) = scratch.edges_from(first);
             let mut candidates = filter.within(lefts, tops, &within_reach);
             if list.len() - first < FILTER_WIDTH {
@@ -214,6 +250,7 @@ fn absorb_neighbours(
                     grew = true;
                 }
             }
+            first += FILTER_WIDTH;
         }
         if !grew {
             break;
@@ -333,6 +370,32 @@ mod tests {
             mixed_masks += usize::from(masks[0] != 0 && masks[0] != u32::MAX);
         }
         assert!(passing > 1000 && mixed_masks > 1000, "{passing} passing pairs, {mixed_masks} mixed masks");
+    }
+
+    #[test]
+    fn the_portable_merge_merges_as_the_fastest_does() {
+        let mut next_byte = crate::test_bytes::byte_source(0x6a09_e667_f3bc_c909);
+        let mut regions: Vec<Region> = (0..120)
+            .map(|id| {
+                let (x, y) = (next_byte() as u16 % 60, next_byte() as u16 % 60);
+                block(x, y, next_byte() as u16 % 6 + 1, next_byte() as u16 % 6 + 1, id)
+            })
+            .collect();
+        let mut list: Vec<RegionId> = (0..regions.len() as RegionId).collect();
+        sort_largest_first(&mut list, &regions, &mut Vec::new());
+        let mut runs = vec![Run { next: NO_RUN, ..Run::default() }; regions.len()];
+        let (mut portable, mut portable_list, mut portable_runs) = (regions.clone(), list.clone(), runs.clone());
+        let merged = merge_regions(&mut list, &mut regions, &mut runs, 0.6, &mut MergeScratch::default());
+        let portable_merged = merge_in_passes(
+            &mut portable_list,
+            &mut portable,
+            &mut portable_runs,
+            0.6,
+            &mut MergeScratch::default(),
+            CandidateFilter::Portable,
+        );
+        assert!(merged > 10, "{merged} merged");
+        assert_eq!((merged, &list, &regions, &runs), (portable_merged, &portable_list, &portable, &portable_runs));
     }
 
     #[test]
