@@ -38,8 +38,8 @@ fn low_level(criterion: &mut Criterion) {
         real.bench_function(*name, |bencher| bencher.iter(|| segmenter.segment(black_box(frame), &mut segmentation)));
     }
     // The four frames in turn, as a camera's stream: each frame then finds the branch predictors
-    // trained on other frames, which costs about 9 us a frame over segmenting one frame again and
-    // again as above. Throughput is per frame.
+    // trained on other frames, which costs a little more a frame than segmenting one frame again
+    // and again as above (docs/low-level-speed.md has the figures). Throughput is per frame.
     real.throughput(Throughput::Elements(frames.len() as u64));
     real.bench_function("stream_of_four", |bencher| {
         bencher.iter(|| {
