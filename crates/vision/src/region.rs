@@ -1,6 +1,6 @@
 //! Regions: the connected components of runs, with box, area, centroid and their chain of runs.
 
-use crate::Run;
+use crate::{NO_RUN, Run};
 
 /// A connected region of one colour. Boxes are inclusive pixel indices; the pixel sums give an
 /// exact centroid, also after merging. The layout is fixed (the vector extraction writes the
@@ -14,8 +14,9 @@ pub struct Region {
     pub sum_y: u64,
     /// Number of pixels.
     pub area: u32,
-    /// Last run of its chain.
-    pub last_run: u32,
+    /// First run of its chain (follow `Run::next`): the run added last, so the chain runs from
+    /// the region's bottom row up to its root.
+    pub first_run: u32,
     /// Leftmost column.
     pub x1: u16,
     /// Rightmost column.
@@ -24,8 +25,9 @@ pub struct Region {
     pub y2: u16,
     /// Top row.
     pub y1: u16,
-    /// First run of its chain (follow `Run::next`).
-    pub first_run: u32,
+    /// Last run of its chain: the root, the region's first run in row order (after merging, the
+    /// root of the last region absorbed).
+    pub last_run: u32,
     /// Colour-class index.
     pub color: u8,
 }
@@ -95,7 +97,8 @@ impl Region {
         (width as u64 + 1) * (height as u64 + 1)
     }
 
-    /// The runs of this region, following the chain from `first_run`.
+    /// The runs of this region, following the chain from `first_run`: the runs of each region it
+    /// was built from in reverse row order (right to left within a row).
     pub fn runs<'a>(&self, runs: &'a [Run]) -> impl Iterator<Item = &'a Run> + 'a {
         let mut next = self.first_run;
         std::iter::from_fn(move || {
@@ -130,7 +133,8 @@ pub struct RegionScratch {
 
 /// Builds one region per connected component of non-background runs (after
 /// [`encode_and_connect`](crate::encode_and_connect)), in order of their root runs, and chains each
-/// region's runs. The runs' parents may also be trees whose parents come before their children;
+/// region's runs (each run's `next` is the run of its region before it in row order, a root's and
+/// a background run's [`NO_RUN`]). The runs' parents may also be trees whose parents come before their children;
 /// they are pointed at their roots on the way (a parent after its run, or a background run with
 /// a parent other than itself, may be a panic). The runs must lie within a frame (no run ends past
 /// column 65535), as encoded runs do. Uses AVX-512 where the processor has it.
@@ -167,12 +171,16 @@ pub(crate) fn extract_regions_portably(runs: &mut [Run], region_of_run: &mut Vec
     }
     for index in 0..runs.len() {
         let run = runs[index];
+        let run_index = index as u32;
         if run.color == 0 {
+            // A background run is in no chain.
+            runs[index].next = NO_RUN;
             continue;
         }
-        let run_index = index as u32;
-        // Only a root is its own parent (a union gives the losing root a parent).
+        // Only a root is its own parent (a union gives the losing root a parent); it ends its
+        // region's chain.
         if run.parent == run_index {
+            runs[index].next = NO_RUN;
             region_of_run[index] = regions.len() as u32;
             regions.push(Region::from_run(&run, run_index));
         } else {
@@ -185,8 +193,8 @@ pub(crate) fn extract_regions_portably(runs: &mut [Run], region_of_run: &mut Vec
             runs[index].parent = runs[parent].parent;
             let region = &mut regions[region_index as usize];
             region.add_lower_run(&run);
-            runs[region.last_run as usize].next = run_index;
-            region.last_run = run_index;
+            runs[index].next = region.first_run;
+            region.first_run = run_index;
         }
     }
 }
@@ -194,7 +202,7 @@ pub(crate) fn extract_regions_portably(runs: &mut [Run], region_of_run: &mut Vec
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{NO_RUN, RowRunMaps, encode_and_connect};
+    use crate::{RowRunMaps, encode_and_connect};
 
     #[test]
     fn an_l_shape_has_its_box_area_centroid_and_runs() {
@@ -209,7 +217,7 @@ mod tests {
         assert_eq!((region.x1, region.y1, region.x2, region.y2, region.area), (0, 0, 2, 1, 4));
         assert_eq!(region.centroid(), (0.75 + 0.5, 0.75 + 0.5));
         let widths: Vec<u16> = region.runs(&runs).map(|run| run.width).collect();
-        assert_eq!(widths, [1, 3]);
+        assert_eq!(widths, [3, 1]);
     }
 
     #[test]

@@ -22,25 +22,25 @@ const LANES: usize = 16;
 /// [`LANES`] from the next pair's start.
 const FRESH_SLACK: usize = LANES + 1;
 
-/// The most runs the vector extraction takes: their byte offsets (sixteen bytes a run) and their
-/// regions' (32 bytes a record) must fit 32 bits.
+/// The most runs the vector extraction takes: their regions' byte offsets (32 bytes a record, a
+/// region at most per run) must fit 32 bits.
 pub(crate) const MAX_VECTOR_RUNS: usize = 1 << 26;
 
 /// A region's statistics while its runs are added (or one run's, to be added), laid out for the
 /// vector operations: the sums and the area are added (the area as the low half of a 64-bit lane
-/// whose high half, the last run, is replaced), and the box's 16-bit fields are kept by an unsigned
-/// maximum, the left column and the top row flipped so that their minimums become maximums. The
-/// bottom row is a maximum because runs arrive in row order. The last run is held as its byte
-/// offset in the runs (sixteen times its index), so that the adding loop need not scale it. A
-/// fresh record is all zero but for its last run, which is the frame's last run: a root "chains"
-/// itself after that run, whose next run is put back to none once every run is added.
+/// whose high half, the first run of the region's chain, is replaced by the run added), and the
+/// box's 16-bit fields are kept by an unsigned maximum, the left column and the top row flipped so
+/// that their minimums become maximums. The bottom row is a maximum because runs arrive in row
+/// order. A fresh record is all zero but for its first run, which is none: the root that takes it
+/// ends the chain. The chain is built backwards so that each run's link is stored in its own
+/// slot, not its predecessor's.
 #[repr(C, align(32))]
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct RegionSums {
     sum_x: u64,
     sum_y: u64,
     area: u32,
-    last_run: u32,
+    first_run: u32,
     flipped_x1: u16,
     x2: u16,
     y2: u16,
@@ -98,10 +98,9 @@ pub(crate) fn extract_with_vectors(
     }
     scratch.sums.resize((run_count + FRESH_SLACK + 1).div_ceil(2), RecordPair::default());
     let background = records(&mut scratch.sums).len() - 1;
-    // Background runs are roots too, sharing this record, whose last run stays the frame's last
-    // (their own records name that run, not themselves).
-    records(&mut scratch.sums)[background] =
-        RegionSums { last_run: 16 * (run_count as u32 - 1), ..RegionSums::default() };
+    // Background runs are roots too, sharing this record, whose first run stays none (their own
+    // records name none, not themselves), so that no background run is chained.
+    records(&mut scratch.sums)[background] = RegionSums { first_run: NO_RUN, ..RegionSums::default() };
     scratch.roots.resize(run_count + FRESH_SLACK, 0);
     scratch.colors.resize(run_count + FRESH_SLACK, 0);
     scratch.block.resize(BLOCK / 2, RecordPair::default());
@@ -132,8 +131,8 @@ unsafe fn list_regions(
     const {
         use std::mem::offset_of;
         assert!(offset_of!(Region, sum_x) == 0 && offset_of!(Region, sum_y) == 8 && offset_of!(Region, area) == 16);
-        assert!(offset_of!(Region, last_run) == 20 && offset_of!(Region, x1) == 24 && offset_of!(Region, x2) == 26);
-        assert!(offset_of!(Region, y2) == 28 && offset_of!(Region, y1) == 30 && offset_of!(Region, first_run) == 32);
+        assert!(offset_of!(Region, first_run) == 20 && offset_of!(Region, x1) == 24 && offset_of!(Region, x2) == 26);
+        assert!(offset_of!(Region, y2) == 28 && offset_of!(Region, y1) == 30 && offset_of!(Region, last_run) == 32);
         assert!(offset_of!(Region, color) == 36 && size_of::<Region>() == 40);
         assert!(offset_of!(RegionSums, area) == 16);
     }
@@ -141,7 +140,6 @@ unsafe fn list_regions(
     regions.clear();
     regions.reserve(sums.len());
     let flip = _mm256_setr_epi32(0, 0, 0, 0, 0, 0, 0xffff, 0xffff_0000u32 as i32);
-    let last_run_to_index = _mm256_setr_epi32(0, 0, 0, 0, 0, 4, 0, 0);
     // The 32-bit word of each of sixteen records' area, from the first record.
     let area_words = _mm512_setr_epi32(4, 12, 20, 28, 36, 44, 52, 60, 68, 76, 84, 92, 100, 108, 116, 124);
     // SAFETY: the table has 256 entries.
@@ -176,9 +174,8 @@ unsafe fn list_regions(
             unsafe {
                 let region = out.add(kept).cast::<u8>();
                 let record = _mm256_load_si256(sums.as_ptr().add(index).cast());
-                // The box flipped back, the last run's byte offset made its index again.
-                let fields = _mm256_srlv_epi32(_mm256_xor_si256(record, flip), last_run_to_index);
-                _mm256_storeu_si256(region.cast(), fields);
+                // The box flipped back; the root ends the chain.
+                _mm256_storeu_si256(region.cast(), _mm256_xor_si256(record, flip));
                 let root_and_color = *roots.get_unchecked(index) as u64 | (*colors.get_unchecked(index) as u64) << 32;
                 region.add(32).cast::<u64>().write_unaligned(root_and_color);
             }
@@ -189,8 +186,7 @@ unsafe fn list_regions(
     unsafe { regions.set_len(kept) };
 }
 
-/// Block by block, prepares the runs and adds them; returns the count of regions. Every root
-/// chains itself after the frame's last run, whose next run is put back to none at the end.
+/// Block by block, prepares the runs and adds them; returns the count of regions.
 ///
 /// # Safety
 /// The features of [`vectors_available`] must be present; the buffers need the sizes
@@ -198,9 +194,8 @@ unsafe fn list_regions(
 #[target_feature(enable = "avx2,popcnt,avx512f,avx512bw")]
 unsafe fn add_all_runs(runs: &mut [Run], region_of_run: &mut [u32], scratch: &mut SumsScratch) -> usize {
     let mut region_count = 0;
-    // Two fresh records: all zero but the last run (words 5 and 13), the frame's last run.
-    let frame_last_run = (16 * (runs.len() - 1)) as i32;
-    let fresh = _mm512_maskz_set1_epi32(0x2020, frame_last_run);
+    // Two fresh records: all zero but the first run (words 5 and 13), none.
+    let fresh = _mm512_maskz_set1_epi32(0x2020, NO_RUN as i32);
     for block_start in (0..runs.len()).step_by(BLOCK) {
         let block = block_start..(block_start + BLOCK).min(runs.len());
         // SAFETY: as this function's.
@@ -210,15 +205,13 @@ unsafe fn add_all_runs(runs: &mut [Run], region_of_run: &mut [u32], scratch: &mu
             add_runs(runs, block, region_of_run, scratch);
         }
     }
-    // The last run comes after every other, so no run follows it in its region.
-    runs[runs.len() - 1].next = NO_RUN;
     region_count
 }
 
 /// Points each run of `block` at its root, gives it its parent's region, adds its record
-/// (`scratch.block`, from the block's start) to the region's, and chains it after the region's
-/// last run (a root, and a background run, after the frame's last run). Regions are held per run
-/// as their records' byte offsets, last runs as theirs in the runs.
+/// (`scratch.block`, from the block's start) to the region's, and chains it before the region's
+/// first run (a root, and a background run, before none). Regions are held per run as their
+/// records' byte offsets.
 ///
 /// # Safety
 /// AVX2 must be present; `block` must be within `runs`, whose parents come at or before their runs,
@@ -231,9 +224,7 @@ unsafe fn add_runs(
     region_of_run: &mut [u32],
     scratch: &mut SumsScratch,
 ) {
-    const { assert!(std::mem::offset_of!(Run, next) == 12) };
     let sums = records(&mut scratch.sums).as_mut_ptr().cast::<u8>();
-    let run_bytes = runs.as_mut_ptr().cast::<u8>();
     let block_start = block.start;
     for index in block {
         // SAFETY: `index` is a run, and its parent has been visited (or is itself, a root whose
@@ -247,17 +238,16 @@ unsafe fn add_runs(
             *region_of_run.get_unchecked_mut(index) = record_offset;
             let record = sums.add(record_offset as usize).cast::<RegionSums>();
             let before = _mm256_load_si256(record.cast());
-            let last_run_offset = (*record).last_run as usize;
+            let run_before = (*record).first_run;
             let run_sums =
                 _mm256_load_si256(scratch.block.as_ptr().cast::<RegionSums>().add(index - block_start).cast());
             let added = _mm256_add_epi64(before, run_sums);
             let widest = _mm256_max_epu16(before, run_sums);
             let after = _mm256_blend_epi32::<0b1100_0000>(_mm256_blend_epi32::<0b0010_0000>(added, run_sums), widest);
             _mm256_store_si256(record.cast(), after);
-            // A later run is chained after its region's last; a root after the frame's last run
-            // (its fresh record's last run), as is a background run (the background record keeps
-            // that run as its last).
-            run_bytes.add(last_run_offset + 12).cast::<u32>().write(index as u32);
+            // Chained before the run before it in its region (a root before none, as is a
+            // background run, whose shared record keeps none).
+            runs.get_unchecked_mut(index).next = run_before;
         }
     }
 }
@@ -298,8 +288,6 @@ unsafe fn prepare_block(
     let zero = _mm512_setzero_si512();
     let in_run_order = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
     let run_of_lane = _mm512_setr_epi32(0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15);
-    // The fresh records' last run in every lane.
-    let frame_last_run = _mm512_permutexvar_epi32(_mm512_set1_epi32(5), fresh);
     for (group, group_runs) in runs.chunks(16).enumerate() {
         let group_start = first_index + 16 * group;
         // Four runs a load: each run's x, y, width, colour and parent (not its padding byte or its
@@ -378,23 +366,23 @@ unsafe fn prepare_block(
         // 32 bits for runs within a frame.
         let sum_x = _mm512_srli_epi32::<1>(_mm512_mullo_epi32(widths, _mm512_add_epi32(x, x2)));
         let sum_y = _mm512_mullo_epi32(widths, y);
-        // Each run is its record's last, but a background run names the frame's last run, so that
-        // the background record keeps that as its last.
-        let last = _mm512_slli_epi32::<4>(_mm512_add_epi32(run_of_lane, _mm512_set1_epi32(group_start as i32)));
+        // Each run becomes its region's first, but a background run names none, so that the
+        // background record keeps none.
+        let first = _mm512_add_epi32(run_of_lane, _mm512_set1_epi32(group_start as i32));
         let background_lanes = _mm512_testn_epi32_mask(sizes, _mm512_set1_epi32(0xff_0000));
-        let last = _mm512_mask_mov_epi32(last, background_lanes, frame_last_run);
+        let first = _mm512_mask_mov_epi32(first, background_lanes, _mm512_set1_epi32(NO_RUN as i32));
         let column_box = _mm512_or_si512(_mm512_xor_si512(x, low_halves), _mm512_slli_epi32::<16>(x2));
         let row_box = _mm512_or_si512(y, _mm512_slli_epi32::<16>(_mm512_xor_si512(y, low_halves)));
         // Words 0-1, 2-3, 4-5 and 6-7 of the records of lanes 4l, 4l + 1 (`.0`) and 4l + 2, 4l + 3 (`.1`).
         let unpack = |a: __m512i, b: __m512i| (_mm512_unpacklo_epi32(a, b), _mm512_unpackhi_epi32(a, b));
-        let (sums_x, sums_y, area_last, boxes) =
-            (unpack(sum_x, zero), unpack(sum_y, zero), unpack(widths, last), unpack(column_box, row_box));
+        let (sums_x, sums_y, area_first, boxes) =
+            (unpack(sum_x, zero), unpack(sum_y, zero), unpack(widths, first), unpack(column_box, row_box));
         // The first and second halves of the records of lanes 4l + k, k = 0..4.
         let halves = [
-            (_mm512_unpacklo_epi64(sums_x.0, sums_y.0), _mm512_unpacklo_epi64(area_last.0, boxes.0)),
-            (_mm512_unpackhi_epi64(sums_x.0, sums_y.0), _mm512_unpackhi_epi64(area_last.0, boxes.0)),
-            (_mm512_unpacklo_epi64(sums_x.1, sums_y.1), _mm512_unpacklo_epi64(area_last.1, boxes.1)),
-            (_mm512_unpackhi_epi64(sums_x.1, sums_y.1), _mm512_unpackhi_epi64(area_last.1, boxes.1)),
+            (_mm512_unpacklo_epi64(sums_x.0, sums_y.0), _mm512_unpacklo_epi64(area_first.0, boxes.0)),
+            (_mm512_unpackhi_epi64(sums_x.0, sums_y.0), _mm512_unpackhi_epi64(area_first.0, boxes.0)),
+            (_mm512_unpacklo_epi64(sums_x.1, sums_y.1), _mm512_unpacklo_epi64(area_first.1, boxes.1)),
+            (_mm512_unpackhi_epi64(sums_x.1, sums_y.1), _mm512_unpackhi_epi64(area_first.1, boxes.1)),
         ];
         let (lanes_0_1, lanes_2_3) =
             (_mm512_setr_epi64(0, 1, 8, 9, 2, 3, 10, 11), _mm512_setr_epi64(4, 5, 12, 13, 6, 7, 14, 15));
@@ -447,6 +435,23 @@ mod tests {
         sets
     }
 
+    /// Asserts that `region`'s chain goes from its last run in row order up to its root, which
+    /// ends it, and covers its area.
+    fn assert_chained_backwards(region: &Region, runs: &[Run]) {
+        let (mut index, mut area) = (region.first_run, 0);
+        loop {
+            let run = runs[index as usize];
+            assert_eq!(run.parent, region.last_run, "run {index} is not in its region");
+            area += run.width as u32;
+            if run.next == NO_RUN {
+                break;
+            }
+            assert!(run.next < index, "run {index} is chained to a later run");
+            index = run.next;
+        }
+        assert_eq!((index, area), (region.last_run, region.area));
+    }
+
     #[test]
     fn the_vector_extraction_matches_the_portable_one() {
         if !vectors_available() {
@@ -464,6 +469,9 @@ mod tests {
                 extract_with_vectors(&mut vector_runs, &mut region_of_run, &mut scratch, &[0; 256], &mut vector);
                 assert_eq!(vector, portable, "{} runs", runs.len());
                 assert_eq!(vector_runs, portable_runs, "{} runs", runs.len());
+            }
+            for region in &vector {
+                assert_chained_backwards(region, &vector_runs);
             }
             // Least areas keep the larger regions, in order.
             let mut min_areas = [3; 256];
