@@ -310,19 +310,13 @@ impl VectorRow<'_> {
         let own = _mm512_add_epi32(ranks_kept, _mm512_set1_epi32(count as i32));
         let mut parent_lanes = self.parents_above_at(rank_above, matched, own);
         if one_by_one != 0 {
-            let to_array = |lanes: __m512i| {
-                let mut array = [0u32; LANES];
-                // SAFETY: sixteen 32-bit lanes into sixteen entries.
-                unsafe { _mm512_storeu_si512(array.as_mut_ptr().cast(), lanes) };
-                array
-            };
             let segments = OneByOne {
                 lanes: one_by_one,
-                starts: to_array(starts),
-                ends: to_array(ends),
-                own: to_array(own),
-                later: to_array(later),
-                parents: to_array(parent_lanes),
+                starts: LaneArray::of(starts),
+                ends: LaneArray::of(ends),
+                own: LaneArray::of(own),
+                later: LaneArray::of(later),
+                parents: LaneArray::of(parent_lanes),
             };
             // SAFETY: the features are present (this function's contract).
             parent_lanes = unsafe { self.join_one_by_one(runs, &segments, parent_lanes) };
@@ -516,10 +510,36 @@ struct Matches {
 /// A step's segments to be joined one by one, lane by lane.
 struct OneByOne {
     lanes: __mmask16,
-    starts: [u32; LANES],
-    ends: [u32; LANES],
-    own: [u32; LANES],
-    later: [u32; LANES],
+    starts: LaneArray,
+    ends: LaneArray,
+    own: LaneArray,
+    later: LaneArray,
     /// Each lane's parent before its joins (the first stretch's run above's, or its own).
-    parents: [u32; LANES],
+    parents: LaneArray,
+}
+
+/// A vector's lanes in memory, to be read one by one. Aligned to a cache line, so that storing
+/// them never splits one: on the stack, unaligned, the stores split lines, and a page wherever the
+/// stack fell at one of a few offsets, which made encoding up to 3 us slower.
+#[repr(C, align(64))]
+struct LaneArray([u32; LANES]);
+
+impl LaneArray {
+    /// The lanes of `lanes`.
+    #[inline(always)]
+    fn of(lanes: __m512i) -> LaneArray {
+        let mut array = LaneArray([0; LANES]);
+        // SAFETY: sixteen 32-bit lanes into sixteen aligned entries; AVX-512 F is present
+        // wherever the vector loop runs.
+        unsafe { _mm512_store_si512(array.0.as_mut_ptr().cast(), lanes) };
+        array
+    }
+}
+
+impl std::ops::Index<usize> for LaneArray {
+    type Output = u32;
+
+    fn index(&self, lane: usize) -> &u32 {
+        &self.0[lane]
+    }
 }
