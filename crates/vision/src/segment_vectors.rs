@@ -310,14 +310,7 @@ impl VectorRow<'_> {
         let own = _mm512_add_epi32(ranks_kept, _mm512_set1_epi32(count as i32));
         let mut parent_lanes = self.parents_above_at(rank_above, matched, own);
         if one_by_one != 0 {
-            let segments = OneByOne {
-                lanes: one_by_one,
-                starts: LaneArray::of(starts),
-                ends: LaneArray::of(ends),
-                own: LaneArray::of(own),
-                later: LaneArray::of(later),
-                parents: LaneArray::of(parent_lanes),
-            };
+            let segments = OneByOne { lanes: one_by_one, starts, ends, own, later, parents: parent_lanes };
             // SAFETY: the features are present (this function's contract).
             parent_lanes = unsafe { self.join_one_by_one(runs, &segments, parent_lanes) };
         }
@@ -418,8 +411,12 @@ impl VectorRow<'_> {
         while remaining != 0 {
             let lane = remaining.trailing_zeros() as usize;
             remaining &= remaining - 1;
-            let (start, end, own) = (segments.starts[lane] as usize, segments.ends[lane] as usize, segments.own[lane]);
-            let mut parent = segments.parents[lane];
+            let (start, end, own) = (
+                lane_of(segments.starts, lane) as usize,
+                lane_of(segments.ends, lane) as usize,
+                lane_of(segments.own, lane),
+            );
+            let mut parent = lane_of(segments.parents, lane);
             let length = end - start;
             if length > 64 {
                 for_each_stretch_start(self.same_as_above_row, start, end, |x| {
@@ -442,7 +439,7 @@ impl VectorRow<'_> {
                     stretch_starts &= stretch_starts.wrapping_sub(1);
                     stretch_starts
                 } else {
-                    segments.later[lane] as u64
+                    lane_of(segments.later, lane) as u64
                 };
                 while later != 0 {
                     let above_parent = self.parent_above_at(start + later.trailing_zeros() as usize);
@@ -510,36 +507,22 @@ struct Matches {
 /// A step's segments to be joined one by one, lane by lane.
 struct OneByOne {
     lanes: __mmask16,
-    starts: LaneArray,
-    ends: LaneArray,
-    own: LaneArray,
-    later: LaneArray,
+    starts: __m512i,
+    ends: __m512i,
+    own: __m512i,
+    later: __m512i,
     /// Each lane's parent before its joins (the first stretch's run above's, or its own).
-    parents: LaneArray,
+    parents: __m512i,
 }
 
-/// A vector's lanes in memory, to be read one by one. Aligned to a cache line, so that storing
-/// them never splits one: on the stack, unaligned, the stores split lines, and a page wherever the
-/// stack fell at one of a few offsets, which made encoding up to 3 us slower.
-#[repr(C, align(64))]
-struct LaneArray([u32; LANES]);
-
-impl LaneArray {
-    /// The lanes of `lanes`.
-    #[inline(always)]
-    fn of(lanes: __m512i) -> LaneArray {
-        let mut array = LaneArray([0; LANES]);
-        // SAFETY: sixteen 32-bit lanes into sixteen aligned entries; AVX-512 F is present
-        // wherever the vector loop runs.
-        unsafe { _mm512_store_si512(array.0.as_mut_ptr().cast(), lanes) };
-        array
-    }
-}
-
-impl std::ops::Index<usize> for LaneArray {
-    type Output = u32;
-
-    fn index(&self, lane: usize) -> &u32 {
-        &self.0[lane]
+/// Lane `lane` of `lanes`, taken in registers: stored and loaded back, the lanes of the upper 32
+/// bytes would wait for the store to reach the cache (a 64-byte store does not forward them to
+/// a smaller load).
+#[inline(always)]
+fn lane_of(lanes: __m512i, lane: usize) -> u32 {
+    // SAFETY: AVX-512 F is present wherever the vector loop runs.
+    unsafe {
+        let picked = _mm512_permutexvar_epi32(_mm512_set1_epi32(lane as i32), lanes);
+        _mm_cvtsi128_si32(_mm512_castsi512_si128(picked)) as u32
     }
 }
