@@ -310,7 +310,7 @@ impl VectorRow<'_> {
         let own = _mm512_add_epi32(ranks_kept, _mm512_set1_epi32(count as i32));
         let mut parent_lanes = self.parents_above_at(rank_above, matched, own);
         if one_by_one != 0 {
-            let segments = OneByOne { lanes: one_by_one, starts, ends, own, later, parents: parent_lanes };
+            let segments = OneByOne { lanes: one_by_one, starts, ends, own, later };
             // SAFETY: the features are present (this function's contract).
             parent_lanes = unsafe { self.join_one_by_one(runs, &segments, parent_lanes) };
         }
@@ -398,10 +398,11 @@ impl VectorRow<'_> {
     /// again here rather than shared through a lookup closure, which the compiler then leaves out
     /// of line, about 2 us a frame slower): a segment with the runs above its later stretches (its
     /// first stretch's gave its parent, or gives it if that stretch starts past the window), all
-    /// its stretches taken from one word up to 64 pixels, stretch by stretch beyond. Returns
-    /// `parent_lanes` with those lanes' parents replaced as each is joined (in a register: a vector
-    /// load of them would wait for scalar stores, and a second pass over the lanes costs its
-    /// branches again).
+    /// its stretches taken from one word up to 64 pixels, stretch by stretch beyond. Each lane
+    /// starts from its parent in `parent_lanes` (the first stretch's run above's, or its own);
+    /// returns `parent_lanes` with those lanes' parents replaced as each is joined (in a register:
+    /// a vector load of them would wait for scalar stores, and a second pass over the lanes costs
+    /// its branches again).
     ///
     /// # Safety
     /// POPCNT, BMI1, BMI2 and AVX-512 F must be present.
@@ -416,7 +417,8 @@ impl VectorRow<'_> {
                 lane_of(segments.ends, lane) as usize,
                 lane_of(segments.own, lane),
             );
-            let mut parent = lane_of(segments.parents, lane);
+            // Not yet joined, the lane still holds its parent before its joins.
+            let mut parent = lane_of(parent_lanes, lane);
             let length = end - start;
             if length > 64 {
                 for_each_stretch_start(self.same_as_above_row, start, end, |x| {
@@ -511,8 +513,6 @@ struct OneByOne {
     ends: __m512i,
     own: __m512i,
     later: __m512i,
-    /// Each lane's parent before its joins (the first stretch's run above's, or its own).
-    parents: __m512i,
 }
 
 /// Lane `lane` of `lanes`, taken in registers: stored and loaded back, the lanes of the upper 32
