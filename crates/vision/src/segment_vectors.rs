@@ -14,7 +14,7 @@
 use std::arch::x86_64::*;
 
 use crate::connect::union;
-use crate::row_masks::{LISTING_SLACK, RowMasks, bits_from, for_each_stretch_start, list_set_bits_avx512};
+use crate::row_masks::{LISTING_SLACK, RowMasks, bits_from, for_each_stretch_start, list_set_bits_avx512, low_bits};
 use crate::{NO_RUN, Run};
 
 /// The widest row the vector loop takes: its mask words and zero word fill sixteen 64-bit lanes.
@@ -432,7 +432,7 @@ impl VectorRow<'_> {
             } else {
                 let mut later = if length > WINDOW {
                     // All the segment's stretches, in one word: the row's words end with a zero word.
-                    let matching = bits_from(self.same_as_above_row, start) & (u64::MAX >> (64 - length));
+                    let matching = low_bits(bits_from(self.same_as_above_row, start), length);
                     let mut stretch_starts = matching & !(matching << 1);
                     // Unmatched in the window, the first stretch (if any) gives the parent.
                     if parent == own && stretch_starts != 0 {
