@@ -125,7 +125,7 @@ pub fn join_run_chains(head: &mut Region, tail: &Region, runs: &mut [Run]) {
 /// Scratch space of [`extract_regions`], reused from frame to frame.
 #[derive(Debug, Clone, Default)]
 pub struct RegionScratch {
-    /// The region of each run.
+    /// The region of each run (portable extraction) or its root (vector extraction).
     region_of_run: Vec<u32>,
     #[cfg(target_arch = "x86_64")]
     vectors: crate::region_sums::SumsScratch,
@@ -148,6 +148,23 @@ pub type MinAreas = [u32; 256];
 /// As [`extract_regions`], keeping only the regions of at least `min_areas[color]` pixels, in the
 /// same order (the others' runs are still pointed at their roots and chained).
 pub fn extract_regions_of_least_area(
+    runs: &mut [Run],
+    scratch: &mut RegionScratch,
+    min_areas: &MinAreas,
+    regions: &mut Vec<Region>,
+) {
+    // Links from elsewhere (a merge joins chains at their roots) are not carried over.
+    for (index, run) in runs.iter_mut().enumerate() {
+        if run.parent as usize == index {
+            run.next = NO_RUN;
+        }
+    }
+    extract_encoded_regions(runs, scratch, min_areas, regions);
+}
+
+/// As [`extract_regions_of_least_area`], for runs whose roots' links are already [`NO_RUN`], as
+/// the encoder leaves every run's (the vector extraction leaves the roots' links as they are).
+pub(crate) fn extract_encoded_regions(
     runs: &mut [Run],
     scratch: &mut RegionScratch,
     min_areas: &MinAreas,
@@ -218,6 +235,24 @@ mod tests {
         assert_eq!(region.centroid(), (0.75 + 0.5, 0.75 + 0.5));
         let widths: Vec<u16> = region.runs(&runs).map(|run| run.width).collect();
         assert_eq!(widths, [3, 1]);
+    }
+
+    #[test]
+    fn links_left_from_elsewhere_do_not_survive_an_extraction() {
+        let mut next_byte = crate::test_bytes::byte_source(0x2545_f491_4f6c_dd1d);
+        let color_map: Vec<u8> = (0..60 * 20).map(|_| [1, 1, 2, 0][next_byte() as usize % 4]).collect();
+        let mut runs = Vec::new();
+        let count = encode_and_connect(&color_map, 60, 20, &mut runs, &mut RowRunMaps::default());
+        runs.truncate(count);
+        let (mut expected_runs, mut expected) = (runs.clone(), Vec::new());
+        extract_regions_portably(&mut expected_runs, &mut Vec::new(), &mut expected);
+        // As a merge leaves them: some roots' links name other runs.
+        for (index, run) in runs.iter_mut().enumerate() {
+            run.next = (index as u32 * 7 + 3) % count as u32;
+        }
+        let (mut scratch, mut regions) = (RegionScratch::default(), Vec::new());
+        extract_regions(&mut runs, &mut scratch, &mut regions);
+        assert_eq!((regions, runs), (expected, expected_runs));
     }
 
     #[test]

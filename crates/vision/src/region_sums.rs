@@ -1,39 +1,36 @@
 //! Region extraction with AVX-512, in two steps per block of runs. First, sixteen runs at a time,
-//! as vectors: each run's statistics laid out as a region record, and each root run given its
-//! region (numbered in the order of the roots) with a fresh record. Then, run by run, each run's
-//! region is its parent's, and its record is added to the region's with one load, four vector
-//! operations and one store: nothing in that loop depends on whether a run is a root, so nothing
-//! branches on the frame's noise. Last, sixteen records at a time, the regions of at least their
-//! colour's least area are listed.
+//! as vectors: each run is pointed at its root (its parent's root, gathered, or followed within
+//! the sixteen), each run's statistics are laid out as a region record at the run's own index, and
+//! each coloured root starts a region whose record is its own. Then, run by run, each run that is
+//! not a root adds its record to its root's with one load, four vector operations and one store,
+//! and is chained before the root's first run. Last, sixteen regions at a time, those of at least
+//! their colour's least area are listed.
 
 #![cfg(target_arch = "x86_64")]
 
 use std::arch::x86_64::*;
 
-use crate::{MinAreas, NO_RUN, Region, Run};
+use crate::{MinAreas, Region, Run};
 
-/// Runs whose records are made before they are added: small enough to stay in the first-level cache.
+/// Runs whose records are made before they are added, one bit each in a 64-bit mask of the runs
+/// to add.
 const BLOCK: usize = 64;
 
 /// Runs a vector step takes.
 const LANES: usize = 16;
 
-/// Records written past the last region when a group's fresh records are laid out: one, then
-/// [`LANES`] from the next pair's start.
-const FRESH_SLACK: usize = LANES + 1;
-
-/// The most runs the vector extraction takes: their regions' byte offsets (32 bytes a record, a
-/// region at most per run) must fit 32 bits.
-pub(crate) const MAX_VECTOR_RUNS: usize = 1 << 26;
+/// The most runs the vector extraction takes: the listing gathers each region's area by a signed
+/// 32-bit word index, eight words a record.
+pub(crate) const MAX_VECTOR_RUNS: usize = 1 << 28;
 
 /// A region's statistics while its runs are added (or one run's, to be added), laid out for the
 /// vector operations: the sums and the area are added (the area as the low half of a 64-bit lane
 /// whose high half, the first run of the region's chain, is replaced by the run added), and the
 /// box's 16-bit fields are kept by an unsigned maximum, the left column and the top row flipped so
 /// that their minimums become maximums. The bottom row is a maximum because runs arrive in row
-/// order. A fresh record is all zero but for its first run, which is none: the root that takes it
-/// ends the chain. The chain is built backwards so that each run's link is stored in its own
-/// slot, not its predecessor's.
+/// order. A root's record starts as its own run's, whose first run is the root: the root ends the
+/// chain. The chain is built backwards so that each run's link is stored in its own slot, not its
+/// predecessor's.
 #[repr(C, align(32))]
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct RegionSums {
@@ -50,15 +47,12 @@ pub(crate) struct RegionSums {
 /// Scratch space of the vector extraction, reused from frame to frame.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct SumsScratch {
-    /// In pairs: one record per region, at least [`FRESH_SLACK`] more, then the one all background
-    /// runs share (the last).
+    /// In pairs: the record of each run (a root's is its region's), then [`LANES`] more.
     sums: Vec<RecordPair>,
-    /// The root run of each region, then [`FRESH_SLACK`] more.
+    /// The root run of each region, then [`LANES`] more.
     roots: Vec<u32>,
-    /// The colour of each region, then [`FRESH_SLACK`] more.
+    /// The colour of each region, then [`LANES`] more.
     colors: Vec<u32>,
-    /// The records of one block's runs, in pairs.
-    block: Vec<RecordPair>,
 }
 
 /// Two records, aligned to a cache line, so that vector stores of two records never split one.
@@ -74,14 +68,19 @@ fn records(pairs: &mut [RecordPair]) -> &mut [RegionSums] {
 
 /// Whether this processor can run [`extract_with_vectors`].
 pub(crate) fn vectors_available() -> bool {
-    is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("avx512bw") && is_x86_feature_detected!("popcnt")
+    is_x86_feature_detected!("avx512f")
+        && is_x86_feature_detected!("avx512bw")
+        && is_x86_feature_detected!("popcnt")
+        && is_x86_feature_detected!("bmi1")
 }
 
-/// As [`crate::extract_regions_of_least_area`], on a processor with AVX-512 F and BW and POPCNT (see
-/// [`vectors_available`]).
+/// As [`crate::extract_regions_of_least_area`] for runs whose roots' links are none (as every
+/// run's is when encoded, and every root's after an extraction), on a processor with AVX-512 F and
+/// BW, POPCNT and BMI1 (see [`vectors_available`]). The roots' links are not written: each root
+/// ends its region's chain as it is. `root_of_run` is scratch space.
 pub(crate) fn extract_with_vectors(
     runs: &mut [Run],
-    region_of_run: &mut Vec<u32>,
+    root_of_run: &mut Vec<u32>,
     scratch: &mut SumsScratch,
     min_areas: &MinAreas,
     regions: &mut Vec<Region>,
@@ -93,33 +92,32 @@ pub(crate) fn extract_with_vectors(
     if run_count == 0 {
         return;
     }
-    if region_of_run.len() < run_count {
-        region_of_run.resize(run_count, 0);
+    // Each group of sixteen writes whole: its roots, its records, and its new regions' roots and
+    // colours from the count so far.
+    if root_of_run.len() < run_count + LANES {
+        root_of_run.resize(run_count + LANES, 0);
     }
-    scratch.sums.resize((run_count + FRESH_SLACK + 1).div_ceil(2), RecordPair::default());
-    let background = records(&mut scratch.sums).len() - 1;
-    // Background runs are roots too, sharing this record, whose first run stays none (their own
-    // records name none, not themselves), so that no background run is chained.
-    records(&mut scratch.sums)[background] = RegionSums { first_run: NO_RUN, ..RegionSums::default() };
-    scratch.roots.resize(run_count + FRESH_SLACK, 0);
-    scratch.colors.resize(run_count + FRESH_SLACK, 0);
-    scratch.block.resize(BLOCK / 2, RecordPair::default());
+    scratch.sums.resize((run_count + LANES).div_ceil(2), RecordPair::default());
+    scratch.roots.resize(run_count + LANES, 0);
+    scratch.colors.resize(run_count + LANES, 0);
     // SAFETY: the features are present (checked above) and the buffers have the sizes needed.
-    let region_count = unsafe { add_all_runs(runs, region_of_run, scratch) };
+    let region_count = unsafe { add_all_runs(runs, root_of_run, scratch) };
     // SAFETY: as above; the roots and colours have an entry per region.
     unsafe {
-        let records = &records(&mut scratch.sums)[..region_count];
-        list_regions(records, &scratch.roots, &scratch.colors, min_areas, regions);
+        let roots = &scratch.roots[..region_count];
+        list_regions(records(&mut scratch.sums), roots, &scratch.colors, min_areas, regions);
     }
 }
 
-/// Replaces `regions` with a region per record of at least its colour's least area, given each
-/// region's root and colour: a record is the first 32 bytes of its region with the left column and
-/// top row flipped back. Sixteen records at a time, their areas and their colours' least areas are
-/// gathered and compared, and only the kept regions are written (on a noisy frame, one in fifteen).
+/// Replaces `regions` with a region per root of `roots` whose record (at the root's index) has at
+/// least its colour's least area, given each region's colour: a record is the first 32 bytes of
+/// its region with the left column and top row flipped back. Sixteen regions at a time, their
+/// areas and their colours' least areas are gathered and compared, and only the kept regions are
+/// written (on a noisy frame, one in fifteen).
 ///
 /// # Safety
-/// AVX2 and AVX-512 F must be present; `roots` and `colors` need an entry per record.
+/// AVX2 and AVX-512 F must be present; every root must index a record of `sums`, and `colors`
+/// needs an entry per root.
 #[target_feature(enable = "avx2,avx512f")]
 unsafe fn list_regions(
     sums: &[RegionSums],
@@ -136,25 +134,25 @@ unsafe fn list_regions(
         assert!(offset_of!(Region, color) == 36 && size_of::<Region>() == 40);
         assert!(offset_of!(RegionSums, area) == 16);
     }
-    assert!(roots.len() >= sums.len() && colors.len() >= sums.len());
+    assert!(colors.len() >= roots.len());
     regions.clear();
-    regions.reserve(sums.len());
+    regions.reserve(roots.len());
     let flip = _mm256_setr_epi32(0, 0, 0, 0, 0, 0, 0xffff, 0xffff_0000u32 as i32);
-    // The 32-bit word of each of sixteen records' area, from the first record.
-    let area_words = _mm512_setr_epi32(4, 12, 20, 28, 36, 44, 52, 60, 68, 76, 84, 92, 100, 108, 116, 124);
     // SAFETY: the table has 256 entries.
     let first_least = unsafe { _mm512_loadu_si512(min_areas.as_ptr().cast()) };
     let out = regions.as_mut_ptr();
     let mut kept = 0;
-    for first in (0..sums.len()).step_by(LANES) {
-        let present = (sums.len() - first).min(LANES);
+    for first in (0..roots.len()).step_by(LANES) {
+        let present = (roots.len() - first).min(LANES);
         let valid: __mmask16 = if present == LANES { u16::MAX } else { (1 << present) - 1 };
-        // SAFETY: the valid lanes are records `first..first + present`, and their colours (checked
-        // above); colours are bytes, so their least areas are within the table.
+        // SAFETY: the valid lanes are regions `first..first + present`, with roots and colours
+        // (checked above), and each root has a record, whose area is its eight words from the
+        // root's eighth, plus four; colours are bytes, so their least areas are within the table.
         let mut keep = unsafe {
             let zero = _mm512_setzero_si512();
-            let base = sums.as_ptr().add(first).cast::<i32>();
-            let areas = _mm512_mask_i32gather_epi32::<4>(zero, valid, area_words, base);
+            let root_lanes = _mm512_maskz_loadu_epi32(valid, roots.as_ptr().add(first).cast());
+            let area_words = _mm512_add_epi32(_mm512_slli_epi32::<3>(root_lanes), _mm512_set1_epi32(4));
+            let areas = _mm512_mask_i32gather_epi32::<4>(zero, valid, area_words, sums.as_ptr().cast());
             let colors = _mm512_maskz_loadu_epi32(valid, colors.as_ptr().add(first).cast());
             // The first sixteen colours' least areas from a register; others gathered.
             let least = if _mm512_mask_cmpge_epu32_mask(valid, colors, _mm512_set1_epi32(16)) == 0 {
@@ -168,15 +166,16 @@ unsafe fn list_regions(
         while keep != 0 {
             let index = first + keep.trailing_zeros() as usize;
             keep &= keep - 1;
-            // SAFETY: the records are 32-byte aligned; `regions` has room for `sums.len()`
+            // SAFETY: the records are 32-byte aligned; `regions` has room for `roots.len()`
             // regions, and each kept region's 40 bytes are written whole (its padding as zero)
-            // before the length is set; `index` is a record, with a root and colour.
+            // before the length is set; `index` is a region, whose root has a record.
             unsafe {
                 let region = out.add(kept).cast::<u8>();
-                let record = _mm256_load_si256(sums.as_ptr().add(index).cast());
+                let root = *roots.get_unchecked(index);
+                let record = _mm256_load_si256(sums.as_ptr().add(root as usize).cast());
                 // The box flipped back; the root ends the chain.
                 _mm256_storeu_si256(region.cast(), _mm256_xor_si256(record, flip));
-                let root_and_color = *roots.get_unchecked(index) as u64 | (*colors.get_unchecked(index) as u64) << 32;
+                let root_and_color = root as u64 | (*colors.get_unchecked(index) as u64) << 32;
                 region.add(32).cast::<u64>().write_unaligned(root_and_color);
             }
             kept += 1;
@@ -186,81 +185,76 @@ unsafe fn list_regions(
     unsafe { regions.set_len(kept) };
 }
 
-/// Block by block, prepares the runs and adds them; returns the count of regions.
+/// Block by block, prepares the runs and adds those that are not roots; returns the count of
+/// regions.
 ///
 /// # Safety
 /// The features of [`vectors_available`] must be present; the buffers need the sizes
 /// [`extract_with_vectors`] gives them.
-#[target_feature(enable = "avx2,popcnt,avx512f,avx512bw")]
-unsafe fn add_all_runs(runs: &mut [Run], region_of_run: &mut [u32], scratch: &mut SumsScratch) -> usize {
+#[target_feature(enable = "avx2,bmi1,popcnt,avx512f,avx512bw")]
+unsafe fn add_all_runs(runs: &mut [Run], root_of_run: &mut [u32], scratch: &mut SumsScratch) -> usize {
     let mut region_count = 0;
-    // Two fresh records: all zero but the first run (words 5 and 13), none.
-    let fresh = _mm512_maskz_set1_epi32(0x2020, NO_RUN as i32);
     for block_start in (0..runs.len()).step_by(BLOCK) {
         let block = block_start..(block_start + BLOCK).min(runs.len());
         // SAFETY: as this function's.
-        unsafe {
-            let block_runs = &runs[block.clone()];
-            region_count = prepare_block(block_runs, block_start, fresh, region_of_run, scratch, region_count);
-            add_runs(runs, block, region_of_run, scratch);
+        let prepared = unsafe { prepare_block(&runs[block.clone()], block_start, root_of_run, scratch, region_count) };
+        region_count = prepared.region_count;
+        let mut to_add = prepared.to_add;
+        while to_add != 0 {
+            let index = block_start + to_add.trailing_zeros() as usize;
+            to_add &= to_add - 1;
+            // SAFETY: `index` is a run of the block, prepared just above.
+            unsafe { add_run(runs, index, root_of_run, scratch) };
         }
     }
     region_count
 }
 
-/// Points each run of `block` at its root, gives it its parent's region, adds its record
-/// (`scratch.block`, from the block's start) to the region's, and chains it before the region's
-/// first run (a root, and a background run, before none). Regions are held per run as their
-/// records' byte offsets.
+/// Points run `index` at its root, adds its record to the root's (its region's), and chains it
+/// before the region's first run.
 ///
 /// # Safety
-/// AVX2 must be present; `block` must be within `runs`, whose parents come at or before their runs,
-/// and [`prepare_block`] must have prepared it.
+/// AVX2 must be present; `index` must be a run that is not a root, of a block that
+/// [`prepare_block`] prepared, and the earlier runs of its region must have been added.
 #[target_feature(enable = "avx2")]
 #[inline]
-unsafe fn add_runs(
-    runs: &mut [Run],
-    block: std::ops::Range<usize>,
-    region_of_run: &mut [u32],
-    scratch: &mut SumsScratch,
-) {
-    let sums = records(&mut scratch.sums).as_mut_ptr().cast::<u8>();
-    let block_start = block.start;
-    for index in block {
-        // SAFETY: `index` is a run, and its parent has been visited (or is itself, a root whose
-        // region was set by `prepare_block`): its parent is its root and its region's record
-        // offset is known. The records are 32-byte aligned; record and run offsets are within
-        // their buffers.
-        unsafe {
-            let parent = runs.get_unchecked(index).parent as usize;
-            runs.get_unchecked_mut(index).parent = runs.get_unchecked(parent).parent;
-            let record_offset = *region_of_run.get_unchecked(parent);
-            *region_of_run.get_unchecked_mut(index) = record_offset;
-            let record = sums.add(record_offset as usize).cast::<RegionSums>();
-            let before = _mm256_load_si256(record.cast());
-            let run_before = (*record).first_run;
-            let run_sums =
-                _mm256_load_si256(scratch.block.as_ptr().cast::<RegionSums>().add(index - block_start).cast());
-            let added = _mm256_add_epi64(before, run_sums);
-            let widest = _mm256_max_epu16(before, run_sums);
-            let after = _mm256_blend_epi32::<0b1100_0000>(_mm256_blend_epi32::<0b0010_0000>(added, run_sums), widest);
-            _mm256_store_si256(record.cast(), after);
-            // Chained before the run before it in its region (a root before none, as is a
-            // background run, whose shared record keeps none).
-            runs.get_unchecked_mut(index).next = run_before;
-        }
+unsafe fn add_run(runs: &mut [Run], index: usize, root_of_run: &[u32], scratch: &mut SumsScratch) {
+    // SAFETY: the run, its root (which comes before it) and their records are within their
+    // buffers (`prepare_block` checked the parents); the records are 32-byte aligned.
+    unsafe {
+        let sums = records(&mut scratch.sums).as_mut_ptr();
+        let root = *root_of_run.get_unchecked(index);
+        let record = sums.add(root as usize);
+        let before = _mm256_load_si256(record.cast());
+        let run_before = (*record).first_run;
+        let run_sums = _mm256_load_si256(sums.add(index).cast());
+        let added = _mm256_add_epi64(before, run_sums);
+        let widest = _mm256_max_epu16(before, run_sums);
+        let after = _mm256_blend_epi32::<0b1100_0000>(_mm256_blend_epi32::<0b0010_0000>(added, run_sums), widest);
+        _mm256_store_si256(record.cast(), after);
+        let run = runs.get_unchecked_mut(index);
+        run.parent = root;
+        // Chained before the run of its region before it (the region's second run before the root).
+        run.next = run_before;
     }
 }
 
+/// What [`prepare_block`] leaves for the adding.
+struct PreparedBlock {
+    /// The count of regions after the block's.
+    region_count: usize,
+    /// Bit `i` set where the block's run `i` is to be added (is not a root).
+    to_add: u64,
+}
+
 /// Prepares the runs of `runs` (a block of at most [`BLOCK`], the first numbered `first_index`),
-/// sixteen at a time: writes each run's record to the front of `scratch.block` (the last sixteen
-/// may be partly garbage), gives each coloured root the next region (from `region_count`, which is
-/// returned advanced) with a fresh record (`fresh` holds two), its root and colour, and each
-/// background root the shared background record.
+/// sixteen at a time. Writes each run's root to `root_of_run`: a root's is itself, another run's
+/// its parent's root, gathered where the parent comes before the sixteen and followed from lane to
+/// lane where it is one of them. Writes each run's record at its index in `scratch.sums`, and
+/// gives each coloured root the next region (from `region_count`), listing its root and colour.
 ///
-/// A run's record is eight 32-bit words. The runs' fields are spread over sixteen vector lanes with
-/// lane `4l + k` holding run `4k + l`, so that after the two unpacking steps of a transposition the
-/// four runs `4k..4k + 4` fall in one vector pair.
+/// The records are made in 64-bit lanes, eight runs a vector in the order 0, 4, 1, 5, 2, 6, 3, 7,
+/// which the two steps of their transposition put back in run order.
 ///
 /// # Safety
 /// The features of [`vectors_available`] must be present; the buffers need the sizes
@@ -270,26 +264,21 @@ unsafe fn add_runs(
 unsafe fn prepare_block(
     runs: &[Run],
     first_index: usize,
-    fresh: __m512i,
-    region_of_run: &mut [u32],
+    root_of_run: &mut [u32],
     scratch: &mut SumsScratch,
     mut region_count: usize,
-) -> usize {
+) -> PreparedBlock {
     const { assert!(size_of::<Run>() == 16 && size_of::<RegionSums>() == 32) };
-    assert!(runs.len() <= BLOCK && 2 * scratch.block.len() >= BLOCK);
+    assert!(runs.len() <= BLOCK);
     // Regions number at most the coloured roots before the block.
-    assert!(first_index + runs.len() <= region_of_run.len() && region_count <= first_index);
-    assert!(
-        scratch.roots.len().min(scratch.colors.len()).min(records(&mut scratch.sums).len() - 1)
-            >= first_index + runs.len() + FRESH_SLACK
-    );
-    let background = records(&mut scratch.sums).len() - 1;
-    let low_halves = _mm512_set1_epi32(0xffff);
-    let zero = _mm512_setzero_si512();
+    assert!(region_count <= first_index);
+    let end = first_index + runs.len().next_multiple_of(LANES);
+    let buffers = root_of_run.len().min(scratch.roots.len()).min(scratch.colors.len());
+    assert!(buffers.min(records(&mut scratch.sums).len()) >= end);
     let in_run_order = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-    let run_of_lane = _mm512_setr_epi32(0, 4, 8, 12, 1, 5, 9, 13, 2, 6, 10, 14, 3, 7, 11, 15);
-    for (group, group_runs) in runs.chunks(16).enumerate() {
-        let group_start = first_index + 16 * group;
+    let mut to_add = 0;
+    for (group, group_runs) in runs.chunks(LANES).enumerate() {
+        let group_start = first_index + LANES * group;
         // Four runs a load: each run's x, y, width, colour and parent (not its padding byte or its
         // link); runs past the end read as zero.
         let loaded: [__m512i; 4] = std::array::from_fn(|quarter| {
@@ -303,7 +292,7 @@ unsafe fn prepare_block(
                 )
             }
         });
-        let present: __mmask16 = if group_runs.len() == 16 { u16::MAX } else { (1u16 << group_runs.len()) - 1 };
+        let present: __mmask16 = if group_runs.len() == LANES { u16::MAX } else { (1u16 << group_runs.len()) - 1 };
 
         // Roots, in run order: the parents (third words) and colours (in the second words).
         let thirds_and_seconds = _mm512_setr_epi32(2, 6, 10, 14, 18, 22, 26, 30, 1, 5, 9, 13, 17, 21, 25, 29);
@@ -315,87 +304,91 @@ unsafe fn prepare_block(
         );
         let parents = _mm512_permutex2var_epi32(early, low_eight, late);
         let colors = _mm512_srli_epi32::<16>(_mm512_permutex2var_epi32(early, high_eight, late));
-        let indices = _mm512_add_epi32(in_run_order, _mm512_set1_epi32(group_start as i32));
-        // The adding loop reads each run's parent unchecked: it must have been visited.
+        let group_first = _mm512_set1_epi32(group_start as i32);
+        let indices = _mm512_add_epi32(in_run_order, group_first);
+        // The roots are gathered and followed unchecked: every parent must come at or before its run.
         assert!(_mm512_mask_cmpgt_epu32_mask(present, parents, indices) == 0, "a run's parent comes after it");
         let roots = _mm512_mask_cmpeq_epi32_mask(present, parents, indices);
         let colored = _mm512_test_epi32_mask(colors, colors);
         assert!(present & !colored & !roots == 0, "a background run has a parent other than itself");
+        to_add |= ((present & !roots) as u64) << (LANES * group);
+
+        // A parent before the group has its root in `root_of_run` already. A parent within it
+        // (a run joined to one earlier in its row) takes its root from that lane, once that lane's
+        // is known: each round replaces every such lane's run by that run's lane's, until none
+        // changes (about one group in fifteen needs a round).
+        let earlier = _mm512_mask_cmplt_epu32_mask(present, parents, group_first);
+        // SAFETY: the gathered parents are runs before the group, whose roots were written.
+        let mut tops =
+            unsafe { _mm512_mask_i32gather_epi32::<4>(parents, earlier, parents, root_of_run.as_ptr().cast()) };
+        let within = present & !earlier & !roots;
+        if within != 0 {
+            loop {
+                let followed = _mm512_permutexvar_epi32(_mm512_sub_epi32(tops, group_first), tops);
+                let following = _mm512_mask_cmpge_epu32_mask(within, tops, group_first);
+                if _mm512_mask_cmpneq_epi32_mask(following, followed, tops) == 0 {
+                    break;
+                }
+                tops = _mm512_mask_mov_epi32(tops, following, followed);
+            }
+        }
+        // SAFETY: `root_of_run` has sixteen entries from the group's start (checked above).
+        unsafe { _mm512_storeu_si512(root_of_run.as_mut_ptr().add(group_start).cast(), tops) };
+
+        // The new regions' roots and colours, compressed in registers and stored whole (past the
+        // new regions, into the slack): a compressing store to memory is much slower.
         let new_regions = roots & colored;
-        let regions = _mm512_add_epi32(
-            _mm512_maskz_expand_epi32(new_regions, in_run_order),
-            _mm512_set1_epi32(region_count as i32),
-        );
-        let regions = _mm512_mask_blend_epi32(new_regions, _mm512_set1_epi32(background as i32), regions);
-        // SAFETY: the group's runs are within `region_of_run`, and the regions, roots and colours
-        // have `FRESH_SLACK` entries past the last region.
+        // SAFETY: the lists have sixteen entries from `region_count`, which is at most the
+        // group's start (checked above).
         unsafe {
-            let record_offsets = _mm512_slli_epi32::<5>(regions);
-            _mm512_mask_storeu_epi32(region_of_run.as_mut_ptr().add(group_start).cast(), roots, record_offsets);
-            // Compressed in registers and stored whole (past the new regions, into the slack):
-            // a compressing store to memory is much slower.
             let (roots_out, colors_out) =
                 (scratch.roots.as_mut_ptr().add(region_count), scratch.colors.as_mut_ptr().add(region_count));
             _mm512_storeu_si512(roots_out.cast(), _mm512_maskz_compress_epi32(new_regions, indices));
             _mm512_storeu_si512(colors_out.cast(), _mm512_maskz_compress_epi32(new_regions, colors));
-            // Fresh records: one, then two a store from the next pair's start, so that no store
-            // splits a cache line (the records' pairs are aligned to lines).
-            let records = records(&mut scratch.sums).as_mut_ptr();
-            _mm256_store_si256(records.add(region_count).cast(), _mm512_castsi512_si256(fresh));
-            let fresh_pairs = records.add(region_count.next_multiple_of(2)).cast::<__m512i>();
-            for pair in 0..LANES / 2 {
-                _mm512_store_si512(fresh_pairs.add(pair), fresh);
-            }
         }
         region_count += new_regions.count_ones() as usize;
 
-        // Records: first words (x and y) of runs 4k + l for k < 2 in lanes 2l + k, second words
-        // (width and colour) eight lanes on; then the same for k >= 2; then both into lane order.
-        let by_pairs = _mm512_setr_epi32(0, 16, 4, 20, 8, 24, 12, 28, 1, 17, 5, 21, 9, 25, 13, 29);
-        let early = _mm512_permutex2var_epi32(loaded[0], by_pairs, loaded[1]);
-        let late = _mm512_permutex2var_epi32(loaded[2], by_pairs, loaded[3]);
-        let first_words = _mm512_setr_epi32(0, 1, 16, 17, 2, 3, 18, 19, 4, 5, 20, 21, 6, 7, 22, 23);
-        let second_words = _mm512_add_epi32(first_words, _mm512_set1_epi32(8));
-        let x_and_y = _mm512_permutex2var_epi32(early, first_words, late);
-        let sizes = _mm512_permutex2var_epi32(early, second_words, late);
-        let widths = _mm512_and_si512(sizes, low_halves);
-        let x = _mm512_and_si512(x_and_y, low_halves);
-        let y = _mm512_srli_epi32::<16>(x_and_y);
-        let x2 = _mm512_sub_epi32(_mm512_add_epi32(x, widths), _mm512_set1_epi32(1));
-        // A run's column indices sum to width * (x + x2) / 2, its row indices to width * y; both fit
-        // 32 bits for runs within a frame.
-        let sum_x = _mm512_srli_epi32::<1>(_mm512_mullo_epi32(widths, _mm512_add_epi32(x, x2)));
-        let sum_y = _mm512_mullo_epi32(widths, y);
-        // Each run becomes its region's first, but a background run names none, so that the
-        // background record keeps none.
-        let first = _mm512_add_epi32(run_of_lane, _mm512_set1_epi32(group_start as i32));
-        let background_lanes = _mm512_testn_epi32_mask(sizes, _mm512_set1_epi32(0xff_0000));
-        let first = _mm512_mask_mov_epi32(first, background_lanes, _mm512_set1_epi32(NO_RUN as i32));
-        let column_box = _mm512_or_si512(_mm512_xor_si512(x, low_halves), _mm512_slli_epi32::<16>(x2));
-        let row_box = _mm512_or_si512(y, _mm512_slli_epi32::<16>(_mm512_xor_si512(y, low_halves)));
-        // Words 0-1, 2-3, 4-5 and 6-7 of the records of lanes 4l, 4l + 1 (`.0`) and 4l + 2, 4l + 3 (`.1`).
-        let unpack = |a: __m512i, b: __m512i| (_mm512_unpacklo_epi32(a, b), _mm512_unpackhi_epi32(a, b));
-        let (sums_x, sums_y, area_first, boxes) =
-            (unpack(sum_x, zero), unpack(sum_y, zero), unpack(widths, first), unpack(column_box, row_box));
-        // The first and second halves of the records of lanes 4l + k, k = 0..4.
-        let halves = [
-            (_mm512_unpacklo_epi64(sums_x.0, sums_y.0), _mm512_unpacklo_epi64(area_first.0, boxes.0)),
-            (_mm512_unpackhi_epi64(sums_x.0, sums_y.0), _mm512_unpackhi_epi64(area_first.0, boxes.0)),
-            (_mm512_unpacklo_epi64(sums_x.1, sums_y.1), _mm512_unpacklo_epi64(area_first.1, boxes.1)),
-            (_mm512_unpackhi_epi64(sums_x.1, sums_y.1), _mm512_unpackhi_epi64(area_first.1, boxes.1)),
-        ];
-        let (lanes_0_1, lanes_2_3) =
+        // Records, eight runs at a time from their first halves: x, y, width and colour.
+        let first_halves = _mm512_setr_epi64(0, 8, 2, 10, 4, 12, 6, 14);
+        let lanes_high = _mm512_setr_epi64(0, 4 << 32, 1 << 32, 5 << 32, 2 << 32, 6 << 32, 3 << 32, 7 << 32);
+        let sixteen_bits = _mm512_set1_epi64(0xffff);
+        let (runs_0_1, runs_2_3) =
             (_mm512_setr_epi64(0, 1, 8, 9, 2, 3, 10, 11), _mm512_setr_epi64(4, 5, 12, 13, 6, 7, 14, 15));
-        for (k, (first, second)) in halves.into_iter().enumerate() {
-            // SAFETY: records `16 * group + 4 * k` to `+ 4` are within the block's `BLOCK`.
+        for half in 0..2 {
+            let first_words = _mm512_permutex2var_epi64(loaded[2 * half], first_halves, loaded[2 * half + 1]);
+            let x = _mm512_and_si512(first_words, sixteen_bits);
+            let y = _mm512_and_si512(_mm512_srli_epi64::<16>(first_words), sixteen_bits);
+            let width = _mm512_and_si512(_mm512_srli_epi64::<32>(first_words), sixteen_bits);
+            let end = _mm512_add_epi64(x, width);
+            // A run's column indices sum to width * (2x + width - 1) / 2, its row indices to
+            // width * y.
+            let twice_middle = _mm512_sub_epi64(_mm512_add_epi64(end, x), _mm512_set1_epi64(1));
+            let sum_x = _mm512_srli_epi64::<1>(_mm512_mul_epu32(width, twice_middle));
+            let sum_y = _mm512_mul_epu32(width, y);
+            // The area, and the run itself as its region's first run.
+            let own_index = _mm512_add_epi64(lanes_high, _mm512_set1_epi64(((group_start + 8 * half) as i64) << 32));
+            let area_first = _mm512_or_si512(width, own_index);
+            let x2 = _mm512_sub_epi64(end, _mm512_set1_epi64(1));
+            let column_box = _mm512_or_si512(_mm512_xor_si512(x, sixteen_bits), _mm512_slli_epi64::<16>(x2));
+            let row_box =
+                _mm512_or_si512(_mm512_slli_epi64::<32>(y), _mm512_slli_epi64::<48>(_mm512_xor_si512(y, sixteen_bits)));
+            let boxes = _mm512_or_si512(column_box, row_box);
+            // Each 128-bit lane k: the sums, and the rest, of run k (`low`) and of run 4 + k (`high`).
+            let (sums_low, sums_high) = (_mm512_unpacklo_epi64(sum_x, sum_y), _mm512_unpackhi_epi64(sum_x, sum_y));
+            let (rest_low, rest_high) =
+                (_mm512_unpacklo_epi64(area_first, boxes), _mm512_unpackhi_epi64(area_first, boxes));
+            // SAFETY: the group's sixteen records are within the records (checked above); they
+            // start at a multiple of sixteen, so each pair is one aligned cache line.
             unsafe {
-                let out = scratch.block.as_mut_ptr().cast::<RegionSums>().add(16 * group + 4 * k).cast::<__m512i>();
-                _mm512_storeu_si512(out, _mm512_permutex2var_epi64(first, lanes_0_1, second));
-                _mm512_storeu_si512(out.add(1), _mm512_permutex2var_epi64(first, lanes_2_3, second));
+                let out = records(&mut scratch.sums).as_mut_ptr().add(group_start + 8 * half).cast::<__m512i>();
+                _mm512_store_si512(out, _mm512_permutex2var_epi64(sums_low, runs_0_1, rest_low));
+                _mm512_store_si512(out.add(1), _mm512_permutex2var_epi64(sums_low, runs_2_3, rest_low));
+                _mm512_store_si512(out.add(2), _mm512_permutex2var_epi64(sums_high, runs_0_1, rest_high));
+                _mm512_store_si512(out.add(3), _mm512_permutex2var_epi64(sums_high, runs_2_3, rest_high));
             }
         }
     }
-    region_count
+    PreparedBlock { region_count, to_add }
 }
 
 #[cfg(test)]
@@ -403,7 +396,7 @@ mod tests {
     use super::*;
     use crate::connect::encode_and_join;
     use crate::region::extract_regions_portably;
-    use crate::{RowRunMaps, encode_and_connect};
+    use crate::{NO_RUN, RowRunMaps, encode_and_connect};
 
     /// Runs of pseudo-random colour maps: noisy, of one to many blocks and groups, as left by the
     /// union-find (trees) and after the root pass.
@@ -459,7 +452,16 @@ mod tests {
             return;
         }
         let (mut region_of_run, mut scratch) = (Vec::new(), SumsScratch::default());
-        for runs in run_sets() {
+        let sets = run_sets();
+        // Some trees have a parent among the sixteen runs of its own group, whose root the vector
+        // step follows from lane to lane.
+        let within_group = |runs: &Vec<Run>| {
+            runs.iter()
+                .enumerate()
+                .any(|(index, run)| run.parent as usize != index && run.parent as usize >= index / 16 * 16)
+        };
+        assert!(sets.iter().any(within_group));
+        for runs in sets {
             let (mut portable_runs, mut portable) = (runs.clone(), Vec::new());
             extract_regions_portably(&mut portable_runs, &mut region_of_run, &mut portable);
             assert!(portable.len() > 1);

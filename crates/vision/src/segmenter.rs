@@ -4,9 +4,10 @@
 use crate::classify::classify_and_mark;
 use crate::color_lists::{RegionId, separate_by_color};
 use crate::connect::{MaskSource, encode_and_join_with};
+use crate::region::extract_encoded_regions;
 use crate::{
     ColorClasses, MergeScratch, MinAreas, Region, RegionScratch, RowRunMaps, Run, ThresholdTable, UvOrder, YuvImage,
-    extract_regions_of_least_area, merge_regions,
+    merge_regions,
 };
 
 /// The stages of the pipeline, in order.
@@ -130,7 +131,7 @@ impl ColorSegmenter {
         after_stage(Stage::EncodeAndConnect);
         // Regions under their colour's minimum area are dropped here, before they are listed.
         let runs = &mut out.runs[..out.run_count];
-        extract_regions_of_least_area(runs, &mut out.region_scratch, &self.min_areas, &mut out.regions);
+        extract_encoded_regions(runs, &mut out.region_scratch, &self.min_areas, &mut out.regions);
         after_stage(Stage::ExtractRegions);
         separate_by_color(&out.regions, &self.classes, &mut out.lists, &mut out.order_keys);
         after_stage(Stage::SortRegions);
