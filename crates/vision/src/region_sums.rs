@@ -219,20 +219,29 @@ unsafe fn add_all_runs(runs: &mut [Run], root_of_run: &mut [u32], scratch: &mut 
 #[target_feature(enable = "avx2")]
 #[inline]
 unsafe fn add_run(runs: &mut [Run], index: usize, root_of_run: &[u32], scratch: &mut SumsScratch) {
+    // The run's byte offset among the roots (four bytes each), from which its record (eight times
+    // further) and its run (four times) are addressed by scaled addressing. Hidden from the
+    // compiler, which would otherwise shift the index three times over: two instructions more in
+    // the loop that bounds the extraction.
+    let mut root_offset = index * 4;
+    // SAFETY: an empty instruction that only takes and returns a register.
+    unsafe { std::arch::asm!("/* {0} */", inout(reg) root_offset, options(pure, nomem, nostack, preserves_flags)) };
+    // Roots of four bytes, records of 32 and runs of 16.
+    const { assert!(size_of::<RegionSums>() == 32 && size_of::<Run>() == 16) };
     // SAFETY: the run, its root (which comes before it) and their records are within their
     // buffers (`prepare_block` checked the parents); the records are 32-byte aligned.
     unsafe {
         let sums = records(&mut scratch.sums).as_mut_ptr();
-        let root = *root_of_run.get_unchecked(index);
+        let root = *root_of_run.as_ptr().byte_add(root_offset);
         let record = sums.add(root as usize);
         let before = _mm256_load_si256(record.cast());
         let run_before = (*record).first_run;
-        let run_sums = _mm256_load_si256(sums.add(index).cast());
+        let run_sums = _mm256_load_si256(sums.byte_add(8 * root_offset).cast());
         let added = _mm256_add_epi64(before, run_sums);
         let widest = _mm256_max_epu16(before, run_sums);
         let after = _mm256_blend_epi32::<0b1100_0000>(_mm256_blend_epi32::<0b0010_0000>(added, run_sums), widest);
         _mm256_store_si256(record.cast(), after);
-        let run = runs.get_unchecked_mut(index);
+        let run = &mut *runs.as_mut_ptr().byte_add(4 * root_offset);
         run.parent = root;
         // Chained before the run of its region before it (the region's second run before the root).
         run.next = run_before;
