@@ -25,7 +25,8 @@ pub(crate) const MAX_VECTOR_RUNS: usize = 1 << 28;
 
 /// A region's statistics while its runs are added (or one run's, to be added), laid out for the
 /// vector operations: the sums and the area are added (the area as the low half of a 64-bit lane
-/// whose high half, the first run of the region's chain, is replaced by the run added), and the
+/// whose high half, the first run of the region's chain, is replaced by the run added, or kept by
+/// the maximum with it where run indices fit 16 bits), and the
 /// box's 16-bit fields are kept by an unsigned maximum, the left column and the top row flipped so
 /// that their minimums become maximums. The bottom row is a maximum because runs arrive in row
 /// order. A root's record starts as its own run's, whose first run is the root: the root ends the
@@ -186,65 +187,111 @@ unsafe fn list_regions(
 }
 
 /// Block by block, prepares the runs and adds those that are not roots; returns the count of
-/// regions.
+/// regions. Where every run index fits 16 bits, the adding takes a record's first run by the
+/// 16-bit maximum that keeps its box (a later run's index is larger), one instruction fewer.
 ///
 /// # Safety
 /// The features of [`vectors_available`] must be present; the buffers need the sizes
 /// [`extract_with_vectors`] gives them.
 #[target_feature(enable = "avx2,bmi1,popcnt,avx512f,avx512bw")]
 unsafe fn add_all_runs(runs: &mut [Run], root_of_run: &mut [u32], scratch: &mut SumsScratch) -> usize {
+    let sixteen_bit_runs = runs.len() <= 1 << 16;
     let mut region_count = 0;
     for block_start in (0..runs.len()).step_by(BLOCK) {
         let block = block_start..(block_start + BLOCK).min(runs.len());
         // SAFETY: as this function's.
         let prepared = unsafe { prepare_block(&runs[block.clone()], block_start, root_of_run, scratch, region_count) };
         region_count = prepared.region_count;
-        let mut to_add = prepared.to_add;
-        while to_add != 0 {
-            let index = block_start + to_add.trailing_zeros() as usize;
-            to_add &= to_add - 1;
-            // SAFETY: `index` is a run of the block, prepared just above.
-            unsafe { add_run(runs, index, root_of_run, scratch) };
+        let sums = records(&mut scratch.sums).as_mut_ptr();
+        // SAFETY: the block's runs, roots and records are within their buffers.
+        let adding = unsafe {
+            BlockAdding {
+                roots: root_of_run.as_ptr().add(block_start),
+                runs: runs.as_mut_ptr().add(block_start),
+                run_records: sums.add(block_start),
+                records: sums,
+            }
+        };
+        // SAFETY: the block was prepared just above, and the runs before it added.
+        unsafe {
+            if sixteen_bit_runs {
+                adding.add_runs::<true>(prepared.to_add);
+            } else {
+                adding.add_runs::<false>(prepared.to_add);
+            }
         }
     }
     region_count
 }
 
-/// Points run `index` at its root, adds its record to the root's (its region's), and chains it
-/// before the region's first run.
-///
-/// # Safety
-/// AVX2 must be present; `index` must be a run that is not a root, of a block that
-/// [`prepare_block`] prepared, and the earlier runs of its region must have been added.
-#[target_feature(enable = "avx2")]
-#[inline]
-unsafe fn add_run(runs: &mut [Run], index: usize, root_of_run: &[u32], scratch: &mut SumsScratch) {
-    // The run's byte offset among the roots (four bytes each), from which its record (eight times
-    // further) and its run (four times) are addressed by scaled addressing. Hidden from the
-    // compiler, which would otherwise shift the index three times over: two instructions more in
-    // the loop that bounds the extraction.
-    let mut root_offset = index * 4;
-    // SAFETY: an empty instruction that only takes and returns a register.
-    unsafe { std::arch::asm!("/* {0} */", inout(reg) root_offset, options(pure, nomem, nostack, preserves_flags)) };
-    // Roots of four bytes, records of 32 and runs of 16.
-    const { assert!(size_of::<RegionSums>() == 32 && size_of::<Run>() == 16) };
-    // SAFETY: the run, its root (which comes before it) and their records are within their
-    // buffers (`prepare_block` checked the parents); the records are 32-byte aligned.
-    unsafe {
-        let sums = records(&mut scratch.sums).as_mut_ptr();
-        let root = *root_of_run.as_ptr().byte_add(root_offset);
-        let record = sums.add(root as usize);
-        let before = _mm256_load_si256(record.cast());
-        let run_before = (*record).first_run;
-        let run_sums = _mm256_load_si256(sums.byte_add(8 * root_offset).cast());
-        let added = _mm256_add_epi64(before, run_sums);
-        let widest = _mm256_max_epu16(before, run_sums);
-        let after = _mm256_blend_epi32::<0b1100_0000>(_mm256_blend_epi32::<0b0010_0000>(added, run_sums), widest);
-        _mm256_store_si256(record.cast(), after);
-        let run = &mut *runs.as_mut_ptr().byte_add(4 * root_offset);
-        run.parent = root;
-        // Chained before the run of its region before it (the region's second run before the root).
-        run.next = run_before;
+/// Where the adding of one block's runs reads and writes.
+struct BlockAdding {
+    /// The root of each of the block's runs.
+    roots: *const u32,
+    /// The block's runs.
+    runs: *mut Run,
+    /// The records of the block's runs.
+    run_records: *mut RegionSums,
+    /// The records of all runs (a root's is its region's).
+    records: *mut RegionSums,
+}
+
+impl BlockAdding {
+    /// Adds the block's runs of `to_add` (bit `i` for run `i`) in order.
+    ///
+    /// # Safety
+    /// As [`BlockAdding::add_run`]'s, for each run of `to_add`.
+    #[inline(always)]
+    unsafe fn add_runs<const SIXTEEN_BIT_RUNS: bool>(&self, mut to_add: u64) {
+        while to_add != 0 {
+            let offset = to_add.trailing_zeros() as usize;
+            to_add &= to_add - 1;
+            // SAFETY: as this function's.
+            unsafe { self.add_run::<SIXTEEN_BIT_RUNS>(offset) };
+        }
+    }
+
+    /// Points the block's run `offset` at its root, adds its record to the root's (its region's),
+    /// and chains it before the region's first run.
+    ///
+    /// # Safety
+    /// AVX2 must be present; the pointers must be [`add_all_runs`]'s for a block that
+    /// [`prepare_block`] prepared, `offset` a run of it that is not a root, and the earlier runs of
+    /// its region must have been added; with `SIXTEEN_BIT_RUNS`, every run index fits 16 bits.
+    #[inline(always)]
+    unsafe fn add_run<const SIXTEEN_BIT_RUNS: bool>(&self, offset: usize) {
+        // The run's byte offset among the roots (four bytes each), from which its record (eight
+        // times further) and its run (four times) are addressed by scaled addressing. Hidden from
+        // the compiler, which would otherwise shift the offset three times over: two instructions
+        // more in the loop that bounds the extraction.
+        let mut root_offset = offset * 4;
+        // SAFETY: an empty instruction that only takes and returns a register.
+        unsafe { std::arch::asm!("/* {0} */", inout(reg) root_offset, options(pure, nomem, nostack, preserves_flags)) };
+        // Roots of four bytes, records of 32 and runs of 16.
+        const { assert!(size_of::<RegionSums>() == 32 && size_of::<Run>() == 16) };
+        // SAFETY: the run, its root (which comes before it) and their records are within their
+        // buffers (`prepare_block` checked the parents); the records are 32-byte aligned.
+        unsafe {
+            let root = *self.roots.byte_add(root_offset);
+            let record = self.records.add(root as usize);
+            let before = _mm256_load_si256(record.cast());
+            let run_before = (*record).first_run;
+            let run_sums = _mm256_load_si256(self.run_records.byte_add(8 * root_offset).cast());
+            let added = _mm256_add_epi64(before, run_sums);
+            let widest = _mm256_max_epu16(before, run_sums);
+            // Sums and area added, box widened, and the first run replaced by the run's own.
+            let after = if SIXTEEN_BIT_RUNS {
+                _mm256_blend_epi32::<0b1110_0000>(added, widest)
+            } else {
+                _mm256_blend_epi32::<0b1100_0000>(_mm256_blend_epi32::<0b0010_0000>(added, run_sums), widest)
+            };
+            _mm256_store_si256(record.cast(), after);
+            let run = &mut *self.runs.byte_add(4 * root_offset);
+            run.parent = root;
+            // Chained before the run of its region before it (the region's second run before the
+            // root).
+            run.next = run_before;
+        }
     }
 }
 
@@ -452,6 +499,28 @@ mod tests {
             index = run.next;
         }
         assert_eq!((index, area), (region.last_run, region.area));
+    }
+
+    #[test]
+    fn frames_of_more_than_65536_runs_take_the_general_adding() {
+        if !vectors_available() {
+            eprintln!("skipped: this processor has no AVX-512");
+            return;
+        }
+        let mut next_byte = crate::test_bytes::byte_source(0x6a09_e667_f3bc_c909);
+        let (width, height) = (420, 400);
+        let color_map: Vec<u8> = (0..width * height).map(|_| [1, 2, 3][next_byte() as usize % 3]).collect();
+        let mut runs = Vec::new();
+        let count = encode_and_join(&color_map, width, height, &mut runs, &mut RowRunMaps::default());
+        runs.truncate(count);
+        assert!(count > 1 << 16, "{count} runs");
+        let (mut portable_runs, mut portable) = (runs.clone(), Vec::new());
+        extract_regions_portably(&mut portable_runs, &mut Vec::new(), &mut portable);
+        let (mut vector_runs, mut vector) = (runs, Vec::new());
+        let (mut root_of_run, mut scratch) = (Vec::new(), SumsScratch::default());
+        extract_with_vectors(&mut vector_runs, &mut root_of_run, &mut scratch, &[0; 256], &mut vector);
+        assert_eq!(vector, portable);
+        assert_eq!(vector_runs, portable_runs);
     }
 
     #[test]
