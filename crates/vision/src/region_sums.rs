@@ -261,19 +261,16 @@ impl BlockAdding {
     #[inline(always)]
     unsafe fn add_run<const SIXTEEN_BIT_RUNS: bool>(&self, offset: usize) {
         // The run's byte offset among the roots (four bytes each), from which its record (eight
-        // times further) and its run (four times) are addressed by scaled addressing. Hidden from
-        // the compiler, which would otherwise shift the offset three times over: two instructions
-        // more in the loop that bounds the extraction.
-        let mut root_offset = offset * 4;
-        // SAFETY: an empty instruction that only takes and returns a register.
-        unsafe { std::arch::asm!("/* {0} */", inout(reg) root_offset, options(pure, nomem, nostack, preserves_flags)) };
+        // times further) and its run (four times) are addressed by scaled addressing.
+        let root_offset = opaque(offset * 4);
         // Roots of four bytes, records of 32 and runs of 16.
         const { assert!(size_of::<RegionSums>() == 32 && size_of::<Run>() == 16) };
         // SAFETY: the run, its root (which comes before it) and their records are within their
         // buffers (`prepare_block` checked the parents); the records are 32-byte aligned.
         unsafe {
             let root = *self.roots.byte_add(root_offset);
-            let record = self.records.add(root as usize);
+            // The root's record, four times its index times eight.
+            let record = self.records.byte_add(4 * opaque(root as usize * 8));
             let before = _mm256_load_si256(record.cast());
             let run_before = (*record).first_run;
             let run_sums = _mm256_load_si256(self.run_records.byte_add(8 * root_offset).cast());
@@ -293,6 +290,17 @@ impl BlockAdding {
             run.next = run_before;
         }
     }
+}
+
+/// `value`, hidden from the compiler's arithmetic by an empty instruction that takes and returns
+/// it in a register. The adding loop's offsets go through this so that they address by scaled
+/// addressing: seen through, each use gets its own shift, and the loop that bounds the extraction
+/// three instructions more.
+#[inline(always)]
+fn opaque(mut value: usize) -> usize {
+    // SAFETY: the instruction is empty: it reads and writes nothing but the register.
+    unsafe { std::arch::asm!("/* {0} */", inout(reg) value, options(pure, nomem, nostack, preserves_flags)) };
+    value
 }
 
 /// What [`prepare_block`] leaves for the adding.
