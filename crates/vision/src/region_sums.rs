@@ -345,16 +345,19 @@ unsafe fn prepare_block(
         let group_start = first_index + LANES * group;
         // Four runs a load: each run's x, y, width, colour and parent (not its padding byte or its
         // link); runs past the end read as zero.
+        const FIELDS: u64 = 0x0f7f_0f7f_0f7f_0f7f;
+        // Whole groups (all but a frame's last) load with one constant mask.
+        let masks: [u64; 4] = if group_runs.len() == LANES {
+            [FIELDS; 4]
+        } else {
+            std::array::from_fn(|quarter| {
+                let present = group_runs.len().saturating_sub(4 * quarter).min(4);
+                FIELDS & if present == 4 { u64::MAX } else { (1u64 << (16 * present)) - 1 }
+            })
+        };
         let loaded: [__m512i; 4] = std::array::from_fn(|quarter| {
-            let present = group_runs.len().saturating_sub(4 * quarter).min(4);
-            let bytes = if present == 4 { u64::MAX } else { (1u64 << (16 * present)) - 1 };
             // SAFETY: the mask selects bytes of the runs present only.
-            unsafe {
-                _mm512_maskz_loadu_epi8(
-                    0x0f7f_0f7f_0f7f_0f7f & bytes,
-                    group_runs.as_ptr().wrapping_add(4 * quarter).cast(),
-                )
-            }
+            unsafe { _mm512_maskz_loadu_epi8(masks[quarter], group_runs.as_ptr().wrapping_add(4 * quarter).cast()) }
         });
         let present: __mmask16 = if group_runs.len() == LANES { u16::MAX } else { (1u16 << group_runs.len()) - 1 };
 
