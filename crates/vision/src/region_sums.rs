@@ -2,8 +2,8 @@
 //! as vectors: each run is pointed at its root (its parent's root, gathered, or followed within
 //! the sixteen), each run's statistics are laid out as a region record at the run's own index, and
 //! each coloured root starts a region whose record is its own. Then, run by run, each run that is
-//! not a root adds its record to its root's with one load, four vector operations and one store,
-//! and is chained before the root's first run. Last, sixteen regions at a time, those of at least
+//! not a root adds its record to its root's with one load, three vector operations (four once run
+//! indices pass 16 bits) and one store, and is chained before the root's first run. Last, sixteen regions at a time, those of at least
 //! their colour's least area are listed.
 
 #![cfg(target_arch = "x86_64")]
@@ -26,12 +26,11 @@ pub(crate) const MAX_VECTOR_RUNS: usize = 1 << 28;
 /// A region's statistics while its runs are added (or one run's, to be added), laid out for the
 /// vector operations: the sums and the area are added (the area as the low half of a 64-bit lane
 /// whose high half, the first run of the region's chain, is replaced by the run added, or kept by
-/// the maximum with it where run indices fit 16 bits), and the
-/// box's 16-bit fields are kept by an unsigned maximum, the left column and the top row flipped so
-/// that their minimums become maximums. The bottom row is a maximum because runs arrive in row
-/// order. A root's record starts as its own run's, whose first run is the root: the root ends the
-/// chain. The chain is built backwards so that each run's link is stored in its own slot, not its
-/// predecessor's.
+/// the 16-bit maximum with it where run indices fit 16 bits), and the box's 16-bit fields are kept
+/// by an unsigned maximum, the left column and the top row flipped so that their minimums become
+/// maximums. The bottom row is a maximum because runs arrive in row order. A root's record starts
+/// as its own run's, whose first run is the root: the root ends the chain. The chain is built
+/// backwards so that each run's link is stored in its own slot, not its predecessor's.
 #[repr(C, align(32))]
 #[derive(Debug, Clone, Copy, Default)]
 pub(crate) struct RegionSums {
@@ -269,7 +268,7 @@ impl BlockAdding {
         // buffers (`prepare_block` checked the parents); the records are 32-byte aligned.
         unsafe {
             let root = *self.roots.byte_add(root_offset);
-            // The root's record, four times its index times eight.
+            // The root's record: 32 bytes an index, as eight (hidden) times four.
             let record = self.records.byte_add(4 * opaque(root as usize * 8));
             let before = _mm256_load_si256(record.cast());
             let run_before = (*record).first_run;
