@@ -136,8 +136,9 @@ pub struct RegionScratch {
 /// region's runs (each run's `next` is the run of its region before it in row order, a root's and
 /// a background run's [`NO_RUN`]). The runs' parents may also be trees whose parents come before
 /// their children; they are pointed at their roots on the way (a parent after its run, or a
-/// background run with a parent other than itself, may be a panic). The runs must lie within a frame (no run ends past
-/// column 65535), as encoded runs do. Uses AVX-512 where the processor has it.
+/// background run with a parent other than itself, may be a panic). The runs must lie within a
+/// frame (no run ends past column 65535), as encoded runs do. Uses AVX-512 where the processor has
+/// it.
 pub fn extract_regions(runs: &mut [Run], scratch: &mut RegionScratch, regions: &mut Vec<Region>) {
     extract_regions_of_least_area(runs, scratch, &[0; 256], regions);
 }

@@ -3,8 +3,8 @@
 //! the sixteen), each run's statistics are laid out as a region record at the run's own index, and
 //! each coloured root starts a region whose record is its own. Then, run by run, each run that is
 //! not a root adds its record to its root's with one load, three vector operations (four once run
-//! indices pass 16 bits) and one store, and is chained before the root's first run. Last, sixteen regions at a time, those of at least
-//! their colour's least area are listed.
+//! indices pass 16 bits) and one store, and is chained before the root's first run. Last, sixteen
+//! regions at a time, those of at least their colour's least area are listed.
 
 #![cfg(target_arch = "x86_64")]
 
@@ -146,8 +146,8 @@ unsafe fn list_regions(
         let present = (roots.len() - first).min(LANES);
         let valid: __mmask16 = if present == LANES { u16::MAX } else { (1 << present) - 1 };
         // SAFETY: the valid lanes are regions `first..first + present`, with roots and colours
-        // (checked above), and each root has a record, whose area is its eight words from the
-        // root's eighth, plus four; colours are bytes, so their least areas are within the table.
+        // (checked above); each root has a record, whose area is word `8 * root + 4` of the
+        // records; colours are bytes, so their least areas are within the table.
         let mut keep = unsafe {
             let zero = _mm512_setzero_si512();
             let root_lanes = _mm512_maskz_loadu_epi32(valid, roots.as_ptr().add(first).cast());
