@@ -148,7 +148,7 @@ fn bad_input_is_one_clear_message_exit_code_2_and_no_output() {
 }
 
 #[test]
-fn bench_vision_reports_every_stage_and_ends_with_frames_per_second() {
+fn bench_vision_reports_every_stage_each_frames_least_and_ends_with_frames_per_second() {
     let fixture = Fixture::new();
     let output = fixture.run(&[
         "bench",
@@ -167,7 +167,21 @@ fn bench_vision_reports_every_stage_and_ends_with_frames_per_second() {
     for stage in ["classify", "encode_and_connect", "extract_regions", "sort_regions", "merge_regions", "total"] {
         assert!(text.lines().any(|line| line.starts_with(stage) && line.ends_with("us/frame")), "{stage}: {text}");
     }
+    let total: f64 = stage_figure(&text, "total", "us/frame");
+    let least_lines: Vec<&str> = text.lines().filter(|line| line.starts_with("least scene.png")).collect();
+    assert_eq!(least_lines.len(), 2, "one least time per frame given: {text}");
+    for line in least_lines {
+        let least: f64 =
+            line.strip_prefix("least scene.png").unwrap().trim().strip_suffix(" us").unwrap().parse().unwrap();
+        assert!(least > 0.0 && least <= total, "a frame's least time lies under the mean: {line} vs {total}");
+    }
     let last = text.lines().last().unwrap();
     let frames_per_second: f64 = last.strip_prefix("frames_per_second: ").unwrap().parse().unwrap();
     assert!(frames_per_second > 0.0, "{last}");
+}
+
+/// The figure on the line of `bench vision`'s output that starts with `label` and ends with `unit`.
+fn stage_figure(text: &str, label: &str, unit: &str) -> f64 {
+    let line = text.lines().find(|line| line.starts_with(label)).unwrap_or_else(|| panic!("{label}: {text}"));
+    line[label.len()..].trim().strip_suffix(unit).unwrap().trim().parse().unwrap()
 }

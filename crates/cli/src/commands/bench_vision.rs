@@ -1,5 +1,6 @@
 //! `cmpack bench vision`: times the whole low-level pipeline (table lookup to merged, sorted
-//! regions) on the given frames, in process and single-threaded, and reports each stage.
+//! regions) on the given frames, in process and single-threaded, and reports each stage's mean
+//! and each frame's least time (the figure this noisy kind of machine disturbs least).
 
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
@@ -26,7 +27,8 @@ pub struct BenchVisionArgs {
 }
 
 impl BenchVisionArgs {
-    /// Runs the timing and prints microseconds per frame for each stage, then `frames_per_second`.
+    /// Runs the timing and prints microseconds per frame for each stage, then the least time of
+    /// one segmentation of each frame, then `frames_per_second`.
     pub fn run(self) -> Result<()> {
         ensure!(self.iterations > 0, "--iterations must be at least 1");
         let (table, classes) = self.table.read()?;
@@ -39,14 +41,17 @@ impl BenchVisionArgs {
         }
 
         let mut stage_totals = [Duration::ZERO; Stage::ALL.len()];
+        let mut least_of_frame = vec![Duration::MAX; frames.len()];
         for _ in 0..self.iterations {
-            for frame in &frames {
-                let mut stage_start = Instant::now();
+            for (frame, least) in frames.iter().zip(&mut least_of_frame) {
+                let frame_start = Instant::now();
+                let mut stage_start = frame_start;
                 segmenter.segment_observed(frame, &mut segmentation, |stage| {
                     let now = Instant::now();
                     stage_totals[stage as usize] += now - stage_start;
                     stage_start = now;
                 });
+                *least = (*least).min(stage_start - frame_start);
             }
         }
 
@@ -58,6 +63,11 @@ impl BenchVisionArgs {
         }
         let whole: Duration = stage_totals.iter().sum();
         println!("{:<20} {:>9.2} us/frame", "total", microseconds_per_frame(whole));
+        for (path, least) in self.images.iter().zip(least_of_frame) {
+            let name =
+                path.file_name().map_or_else(|| path.display().to_string(), |name| name.to_string_lossy().into());
+            println!("least {name:<20} {:>9.2} us", least.as_secs_f64() * 1e6);
+        }
         println!("frames_per_second: {:.0}", frame_count / whole.as_secs_f64());
         Ok(())
     }
