@@ -29,9 +29,10 @@ pub struct MergeScratch {
 
 /// Merges the regions of one colour's list (largest first) until no pair passes the density test,
 /// and returns how many regions were absorbed. Each pass offers every region, largest first, the
-/// regions after it in the list (smaller, or as large with a higher id), largest first, whose left
-/// edge and top row lie close enough to pass at all; a merged region keeps growing in the same
-/// pass. Absorbed regions leave the list, which is then sorted again.
+/// regions after it in the list (smaller, or as large with a higher id), largest first, again and
+/// again while it grows; each is tested against the region as it has grown so far, and only those
+/// whose left edge and top row lie close enough to pass at all are tested. Absorbed regions leave
+/// the list, which is then sorted again.
 pub fn merge_regions(
     list: &mut Vec<RegionId>,
     regions: &mut [Region],
@@ -213,8 +214,10 @@ unsafe fn within_avx512(lefts: &[u16; FILTER_WIDTH], tops: &[u16; FILTER_WIDTH],
     _mm512_mask_cmple_epu16_mask(left_in, top_offsets, _mm512_set1_epi16(reach.top_span as i16))
 }
 
-/// Offers the keeper at `position` in `list` every later region of the list within its reach,
-/// in list order, until none merges. Absorbed regions get area 0.
+/// Offers the keeper at `position` in `list` every later region of the list, in list order,
+/// again and again until none merges; each candidate is tested against the keeper as it has grown
+/// so far, and only those within the grown keeper's reach are tested at all. Absorbed regions get
+/// area 0.
 #[inline(always)]
 fn absorb_neighbours(
     list: &[RegionId],
@@ -228,18 +231,17 @@ fn absorb_neighbours(
     let kept = list[position] as usize;
     let pass_area = regions[kept].area;
     let mut absorbed_count = 0;
-    let mut reach = scratch.reaches[position];
-    while let Some(within_reach) = reach {
+    let Some(mut reach) = scratch.reaches[position] else { return 0 };
+    loop {
         let mut grew = false;
         let mut first = position + 1;
         while first < list.len() {
             let (lefts, tops) = scratch.edges_from(first);
-            let mut candidates = filter.within(lefts, tops, &within_reach);
-            if list.len() - first < FILTER_WIDTH {
-                candidates &= (1 << (list.len() - first)) - 1;
-            }
+            let in_list = if list.len() - first < FILTER_WIDTH { (1 << (list.len() - first)) - 1 } else { u32::MAX };
+            let mut candidates = filter.within(lefts, tops, &reach) & in_list;
             while candidates != 0 {
-                let candidate = list[first + candidates.trailing_zeros() as usize] as usize;
+                let bit = candidates.trailing_zeros();
+                let candidate = list[first + bit as usize] as usize;
                 candidates &= candidates - 1;
                 let other = regions[candidate];
                 if other.area != 0 && passes_density_test(&regions[kept], &other, density) {
@@ -248,16 +250,20 @@ fn absorb_neighbours(
                     regions[candidate].area = 0;
                     absorbed_count += 1;
                     grew = true;
+                    // Grown, the keeper may pass with regions its old reach left out: the rest of
+                    // the list is filtered again by the new reach.
+                    let Some(grown) = Reach::of(&regions[kept], pass_area, density) else { return absorbed_count };
+                    reach = grown;
+                    let later_in_list = in_list & !((2u64 << bit) - 1) as u32;
+                    candidates = filter.within(lefts, tops, &reach) & later_in_list;
                 }
             }
             first += FILTER_WIDTH;
         }
         if !grew {
-            break;
+            return absorbed_count;
         }
-        reach = Reach::of(&regions[kept], pass_area, density);
     }
-    absorbed_count
 }
 
 #[cfg(test)]
@@ -396,6 +402,41 @@ mod tests {
         );
         assert!(merged > 10, "{merged} merged");
         assert_eq!((merged, &list, &regions, &runs), (portable_merged, &portable_list, &portable, &portable_runs));
+    }
+
+    /// A region of the one-pixel runs at `pixels` (in row order), chained from run `first_run`.
+    fn of_pixels(pixels: &[(u16, u16)], first_run: u32) -> Region {
+        let run = |&(x, y): &(u16, u16)| Run { x, y, width: 1, color: 1, parent: first_run, next: NO_RUN };
+        let mut region = Region::from_run(&run(&pixels[0]), first_run);
+        for pixel in &pixels[1..] {
+            region.absorb(&Region::from_run(&run(pixel), first_run));
+        }
+        region
+    }
+
+    #[test]
+    fn a_keeper_is_offered_the_regions_its_growth_brings_within_reach_in_list_order() {
+        // ...a.b..c
+        // ..aa.b..c
+        // ..a.bb..c
+        // ...d.....
+        let a = of_pixels(&[(3, 0), (2, 1), (3, 1), (2, 2)], 0);
+        let b = of_pixels(&[(5, 0), (5, 1), (4, 2), (5, 2)], 1);
+        let c = of_pixels(&[(8, 0), (8, 1), (8, 2)], 2);
+        let d = of_pixels(&[(3, 3)], 3);
+        let mut regions = [a, b, c, d];
+        // At the pass's start `c` is out of `a`'s reach, `d` within it; once `a` has taken `b`,
+        // `c` passes with it (11 of 21 pixels), and with `c` taken `d` no longer does (12 of 28).
+        // Had `d` been offered first (9 of 16 with `a` and `b`), `c` would not pass afterwards.
+        let reach = Reach::of(&a, a.area, 0.5).unwrap();
+        assert!(c.x1.wrapping_sub(reach.lowest_left) > reach.left_span);
+        assert!(d.x1.wrapping_sub(reach.lowest_left) <= reach.left_span);
+        let mut runs = [Run { next: NO_RUN, ..Run::default() }; 4];
+        let mut list = vec![0, 1, 2, 3];
+        assert_eq!(merge_regions(&mut list, &mut regions, &mut runs, 0.5, &mut MergeScratch::default()), 2);
+        assert_eq!(list, [0, 3]);
+        assert_eq!((regions[0].area, regions[0].x1, regions[0].y1, regions[0].x2, regions[0].y2), (11, 2, 0, 8, 2));
+        assert_eq!(regions[0].runs(&runs).count(), 3, "the chains of a, b and c");
     }
 
     #[test]
