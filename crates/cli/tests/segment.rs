@@ -148,7 +148,7 @@ fn bad_input_is_one_clear_message_exit_code_2_and_no_output() {
 }
 
 #[test]
-fn bench_vision_reports_every_stage_each_frames_least_and_ends_with_frames_per_second() {
+fn bench_vision_reports_every_stage_then_each_frames_least_time_then_frames_per_second() {
     let fixture = Fixture::new();
     let output = fixture.run(&[
         "bench",
