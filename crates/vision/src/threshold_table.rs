@@ -73,14 +73,26 @@ pub(crate) const GATHER_PADDING: usize = 3;
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ThresholdTable {
     bits: TableBits,
-    /// `bits.cell_count()` cells, then [`GATHER_PADDING`] zero bytes.
-    cells: Vec<u8>,
+    /// `bits.cell_count()` cells, then at least [`GATHER_PADDING`] zero bytes, starting on a cache
+    /// line: a gather's four-byte reads then split a line only for cells within three of a line's
+    /// end, that is v cells 61 to 63 (v 244 and above). From an allocation aligned to 16 bytes,
+    /// cells 29 to 31 (v 116 to 127, close to neutral chroma) could take that place: in about
+    /// half the pixels of some real frames.
+    lines: Vec<CacheLine>,
 }
+
+/// 64 cells, aligned as a cache line.
+#[repr(C, align(64))]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct CacheLine([u8; 64]);
+
+const _: () = assert!(size_of::<CacheLine>() == 64);
 
 impl ThresholdTable {
     /// A table of background cells.
     pub fn new(bits: TableBits) -> Self {
-        Self { bits, cells: vec![0; bits.cell_count() + GATHER_PADDING] }
+        let line_count = (bits.cell_count() + GATHER_PADDING).div_ceil(64);
+        Self { bits, lines: vec![CacheLine([0; 64]); line_count] }
     }
 
     /// The bit counts.
@@ -90,18 +102,24 @@ impl ThresholdTable {
 
     /// The cells in `[y][u][v]` order, v fastest.
     pub fn cells(&self) -> &[u8] {
-        &self.cells[..self.bits.cell_count()]
+        &self.padded_cells()[..self.bits.cell_count()]
     }
 
-    /// The cells followed by [`GATHER_PADDING`] zero bytes.
+    /// The cells followed by at least [`GATHER_PADDING`] zero bytes, from the start of a cache line.
     pub(crate) fn padded_cells(&self) -> &[u8] {
-        &self.cells
+        let lines = &self.lines[..];
+        // SAFETY: a line is 64 bytes and nothing else (`repr(C)` over `[u8; 64]`, size equal to
+        // alignment), so the lines are `64 * len` initialised bytes.
+        unsafe { std::slice::from_raw_parts(lines.as_ptr().cast(), 64 * lines.len()) }
     }
 
     /// Mutable cells in `[y][u][v]` order.
     pub fn cells_mut(&mut self) -> &mut [u8] {
         let cell_count = self.bits.cell_count();
-        &mut self.cells[..cell_count]
+        let lines = &mut self.lines[..];
+        // SAFETY: as in `padded_cells`; every byte pattern is a valid line.
+        let bytes: &mut [u8] = unsafe { std::slice::from_raw_parts_mut(lines.as_mut_ptr().cast(), 64 * lines.len()) };
+        &mut bytes[..cell_count]
     }
 
     /// The cell index of a full-resolution pixel value.
@@ -298,5 +316,20 @@ mod tests {
         table.cells_mut().copy_from_slice(&[0, 1, 2, 3, 4, 5, 6, 7]);
         table.clear_classes_from(4);
         assert_eq!(table.cells(), &[0, 1, 2, 3, 0, 0, 0, 0]);
+    }
+
+    #[test]
+    fn cells_start_on_a_cache_line_with_zero_padding_after_them() {
+        for bits in [TableBits::default(), TableBits::new(1, 1, 1).unwrap(), TableBits::new(4, 5, 5).unwrap()] {
+            let mut table = ThresholdTable::new(bits);
+            table.cells_mut().fill(9);
+            for table in [&table, &table.clone()] {
+                let padded = table.padded_cells();
+                assert_eq!(padded.as_ptr() as usize % 64, 0, "{bits:?}");
+                assert!(padded.len() >= bits.cell_count() + GATHER_PADDING);
+                assert!(padded[bits.cell_count()..].iter().all(|&byte| byte == 0), "{bits:?}");
+                assert_eq!(table.cells().len(), bits.cell_count());
+            }
+        }
     }
 }
