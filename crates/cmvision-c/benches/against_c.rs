@@ -8,22 +8,15 @@ mod shared_data;
 use std::hint::black_box;
 
 use cmpack_cmvision_c::CmvisionC;
-use cmpack_vision::{
-    ColorClasses, ColorSegmenter, InputFormat, Segmentation, SegmenterOptions, ThresholdTable, YuvImage, read_yuv_image,
-};
+use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions};
 use criterion::{Criterion, criterion_group, criterion_main};
 
 fn against_c(criterion: &mut Criterion) {
     let Some(directory) = shared_data::aibo_data_dir("against_c benchmark") else { return };
-    let table = ThresholdTable::read_tm(&directory.join("7general.tm")).unwrap();
-    let classes = ColorClasses::read_col(&directory.join("default.col")).unwrap();
-    let options = SegmenterOptions::default();
-    let segmenter = ColorSegmenter::new(table, classes, options);
-    let mut baseline = CmvisionC::new(&segmenter, options).unwrap();
-    let frames: Vec<YuvImage> = shared_data::FRAMES
-        .iter()
-        .map(|name| read_yuv_image(&directory.join(name), InputFormat::YuvPng, None).unwrap())
-        .collect();
+    let (table, classes) = shared_data::general_table_and_classes(&directory);
+    let segmenter = ColorSegmenter::new(table, classes, SegmenterOptions::default());
+    let mut baseline = CmvisionC::new(&segmenter).unwrap();
+    let frames = shared_data::read_frames(&directory);
     let mut segmentation = Segmentation::new();
 
     let mut group = criterion.benchmark_group("cmvision_c/real_frame");

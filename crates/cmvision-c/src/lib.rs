@@ -79,10 +79,10 @@ pub struct CmvisionC {
 }
 
 impl CmvisionC {
-    /// The C pipeline with `segmenter`'s table (classes it lacks already background) and each
-    /// class's minimum area and merge density. `options` should be those `segmenter` was made
-    /// with (it does not tell them): they choose the chroma order and whether to merge.
-    pub fn new(segmenter: &ColorSegmenter, options: SegmenterOptions) -> Result<Self, CmvisionError> {
+    /// The C pipeline with `segmenter`'s table (classes it lacks already background), each
+    /// class's minimum area and merge density, and its options (the chroma order and whether to
+    /// merge).
+    pub fn new(segmenter: &ColorSegmenter) -> Result<Self, CmvisionError> {
         let bits = segmenter.table().bits();
         if bits != TableBits::default() {
             return Err(CmvisionError::UnsupportedTableBits(bits));
@@ -100,7 +100,7 @@ impl CmvisionC {
         let context =
             unsafe { ffi::cmv_create(cells.as_ptr(), classes.len() as i32, min_areas.as_ptr(), densities.as_ptr()) };
         let context = NonNull::new(context).ok_or(CmvisionError::OutOfMemory)?;
-        Ok(Self { context, options, pixels: 0 })
+        Ok(Self { context, options: segmenter.options(), pixels: 0 })
     }
 
     /// Segments `image`: classes, runs, regions, lists and (if the options say so) merging.
@@ -227,12 +227,12 @@ mod tests {
         let bits = TableBits::new(3, 3, 3).unwrap();
         let classes = ColorClasses::new((0..3).map(class).collect());
         let segmenter = ColorSegmenter::new(ThresholdTable::new(bits), classes.clone(), options);
-        assert_eq!(CmvisionC::new(&segmenter, options).unwrap_err(), CmvisionError::UnsupportedTableBits(bits));
+        assert_eq!(CmvisionC::new(&segmenter).unwrap_err(), CmvisionError::UnsupportedTableBits(bits));
         let table = ThresholdTable::new(TableBits::default());
         let segmenter = ColorSegmenter::new(table.clone(), ColorClasses::new(Vec::new()), options);
-        assert_eq!(CmvisionC::new(&segmenter, options).unwrap_err(), CmvisionError::ClassCount(0));
+        assert_eq!(CmvisionC::new(&segmenter).unwrap_err(), CmvisionError::ClassCount(0));
         let segmenter = ColorSegmenter::new(table, classes, options);
-        assert!(CmvisionC::new(&segmenter, options).is_ok());
+        assert!(CmvisionC::new(&segmenter).is_ok());
     }
 
     #[test]
@@ -242,7 +242,7 @@ mod tests {
         table.cells_mut()[orange] = 2;
         let options = SegmenterOptions::default();
         let segmenter = ColorSegmenter::new(table, ColorClasses::new((0..3).map(class).collect()), options);
-        let mut baseline = CmvisionC::new(&segmenter, options).unwrap();
+        let mut baseline = CmvisionC::new(&segmenter).unwrap();
         assert!(baseline.color_map().is_empty() && baseline.runs().is_empty());
         assert_eq!(baseline.regions_of(2).count(), 0);
         // A 2 x 2 orange block in the top-left corner of a 3 x 3 frame of black.

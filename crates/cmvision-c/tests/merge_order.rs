@@ -16,12 +16,12 @@ const MAP: [&str; 4] = ["...x.x..x", "..xx.x..x", "..x.xx..x", "...x....."];
 /// The pixel value that the table classes as 1 (every other value is background).
 const CLASS_ONE_PIXEL: u8 = 128;
 
-fn segmenter() -> ColorSegmenter {
+fn segmenter(options: SegmenterOptions) -> ColorSegmenter {
     let mut table = ThresholdTable::new(TableBits::default());
     let cell = table.cell_index(CLASS_ONE_PIXEL, CLASS_ONE_PIXEL, CLASS_ONE_PIXEL);
     table.cells_mut()[cell] = 1;
     let class = |merge_density| ColorClass { name: "c".into(), display_rgb: [0; 3], min_area: 1, merge_density };
-    ColorSegmenter::new(table, ColorClasses::new(vec![class(1.0), class(0.5)]), SegmenterOptions::default())
+    ColorSegmenter::new(table, ColorClasses::new(vec![class(1.0), class(0.5)]), options)
 }
 
 fn image() -> YuvImage {
@@ -44,7 +44,7 @@ fn expected_in_list_order() -> Vec<RegionStats> {
 #[test]
 fn the_regions_before_merging_are_the_four_described() {
     let options = SegmenterOptions { merge_regions: false, ..SegmenterOptions::default() };
-    let mut baseline = CmvisionC::new(&segmenter(), options).unwrap();
+    let mut baseline = CmvisionC::new(&segmenter(options)).unwrap();
     baseline.segment(&image()).unwrap();
     let regions: Vec<RegionStats> = baseline.regions_of(1).map(RegionStats::from).collect();
     let expected = [
@@ -58,7 +58,7 @@ fn the_regions_before_merging_are_the_four_described() {
 
 #[test]
 fn the_c_merges_in_list_order_with_the_keeper_as_it_has_grown() {
-    let mut baseline = CmvisionC::new(&segmenter(), SegmenterOptions::default()).unwrap();
+    let mut baseline = CmvisionC::new(&segmenter(SegmenterOptions::default())).unwrap();
     baseline.segment(&image()).unwrap();
     let regions: Vec<RegionStats> = baseline.regions_of(1).map(RegionStats::from).collect();
     assert_eq!(regions, expected_in_list_order());
@@ -73,7 +73,7 @@ fn the_c_merges_in_list_order_with_the_keeper_as_it_has_grown() {
 #[test]
 fn cmpack_merges_in_list_order_with_the_keeper_as_it_has_grown() {
     let mut segmentation = Segmentation::new();
-    segmenter().segment(&image(), &mut segmentation);
+    segmenter(SegmenterOptions::default()).segment(&image(), &mut segmentation);
     let regions: Vec<RegionStats> = segmentation.regions_of(1).map(RegionStats::from).collect();
     assert_eq!(regions, expected_in_list_order());
 }

@@ -112,7 +112,7 @@ fn agree_on_random_scenes(merge: bool, cases: u32) -> Tally {
     let result = runner.run(&scene(), |scene| {
         let segmentation = &mut segmentation.borrow_mut();
         let segmenter = scene.segmenter(options);
-        let mut baseline = CmvisionC::new(&segmenter, options).unwrap();
+        let mut baseline = CmvisionC::new(&segmenter).unwrap();
         let image = scene.image();
         let mut counts = tally.get();
         // A larger frame first, so that the C's buffers hold more than the scene's frame.

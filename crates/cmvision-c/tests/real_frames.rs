@@ -10,29 +10,25 @@ mod agreement;
 
 use agreement::{Outcome, compare};
 use cmpack_cmvision_c::CmvisionC;
-use cmpack_vision::{
-    ColorClass, ColorClasses, ColorSegmenter, InputFormat, Segmentation, SegmenterOptions, ThresholdTable,
-    read_yuv_image,
-};
+use cmpack_vision::{ColorClass, ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions};
 
 /// Each frame's outcome with the given options and, if given, every class's merge density
 /// replaced; `None` when the real files are absent.
 fn outcomes_on_real_frames(test_name: &str, merge: bool, density: Option<f64>) -> Option<Vec<Outcome>> {
     let directory = shared_data::aibo_data_dir(test_name)?;
-    let table = ThresholdTable::read_tm(&directory.join("7general.tm")).unwrap();
-    let mut classes = ColorClasses::read_col(&directory.join("default.col")).unwrap();
+    let (table, mut classes) = shared_data::general_table_and_classes(&directory);
     if let Some(merge_density) = density {
         classes =
             ColorClasses::new(classes.iter().map(|class| ColorClass { merge_density, ..class.clone() }).collect());
     }
     let options = SegmenterOptions { merge_regions: merge, ..SegmenterOptions::default() };
     let segmenter = ColorSegmenter::new(table, classes, options);
-    let mut baseline = CmvisionC::new(&segmenter, options).unwrap();
+    let mut baseline = CmvisionC::new(&segmenter).unwrap();
     let mut segmentation = Segmentation::new();
     let outcomes = shared_data::FRAMES
         .iter()
-        .map(|name| {
-            let frame = read_yuv_image(&directory.join(name), InputFormat::YuvPng, None).unwrap();
+        .zip(shared_data::read_frames(&directory))
+        .map(|(name, frame)| {
             let outcome = compare(&segmenter, &mut baseline, &frame, &mut segmentation);
             outcome.unwrap_or_else(|difference| panic!("{name}: {difference}"))
         })

@@ -7,21 +7,18 @@ mod shared_data;
 use std::hint::black_box;
 
 use cmpack_vision::{
-    ColorClasses, ColorSegmenter, DEFAULT_FALLOFF, InputFormat, Segmentation, SegmenterOptions, TableBits,
-    ThresholdLearner, ThresholdTable, UvOrder, read_yuv_image,
+    ColorSegmenter, DEFAULT_FALLOFF, Segmentation, SegmenterOptions, TableBits, ThresholdLearner, UvOrder,
 };
 use criterion::{Criterion, criterion_group, criterion_main};
 
 fn learning(criterion: &mut Criterion) {
     let Some(directory) = shared_data::aibo_data_dir("learning benchmark") else { return };
-    let table = ThresholdTable::read_tm(&directory.join("7general.tm")).unwrap();
-    let classes = ColorClasses::read_col(&directory.join("default.col")).unwrap();
+    let (table, classes) = shared_data::general_table_and_classes(&directory);
     let teacher = ColorSegmenter::new(table, classes.clone(), SegmenterOptions::default());
     let mut segmentation = Segmentation::new();
-    let labelled: Vec<_> = shared_data::FRAMES
-        .iter()
-        .map(|name| {
-            let frame = read_yuv_image(&directory.join(name), InputFormat::YuvPng, None).unwrap();
+    let labelled: Vec<_> = shared_data::read_frames(&directory)
+        .into_iter()
+        .map(|frame| {
             teacher.segment(&frame, &mut segmentation);
             (frame, segmentation.color_map().to_vec())
         })

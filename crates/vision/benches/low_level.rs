@@ -8,9 +8,7 @@ mod shared_data;
 
 use std::hint::black_box;
 
-use cmpack_vision::{
-    ColorClasses, ColorSegmenter, InputFormat, Segmentation, SegmenterOptions, ThresholdTable, YuvImage, read_yuv_image,
-};
+use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions, YuvImage};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 
 fn tiled(image: &YuvImage, width: usize, height: usize) -> YuvImage {
@@ -24,13 +22,9 @@ fn tiled(image: &YuvImage, width: usize, height: usize) -> YuvImage {
 
 fn low_level(criterion: &mut Criterion) {
     let Some(directory) = shared_data::aibo_data_dir("low_level benchmark") else { return };
-    let table = ThresholdTable::read_tm(&directory.join("7general.tm")).unwrap();
-    let classes = ColorClasses::read_col(&directory.join("default.col")).unwrap();
+    let (table, classes) = shared_data::general_table_and_classes(&directory);
     let segmenter = ColorSegmenter::new(table, classes, SegmenterOptions::default());
-    let frames: Vec<YuvImage> = shared_data::FRAMES
-        .iter()
-        .map(|name| read_yuv_image(&directory.join(name), InputFormat::YuvPng, None).unwrap())
-        .collect();
+    let frames = shared_data::read_frames(&directory);
     let mut segmentation = Segmentation::new();
 
     let mut real = criterion.benchmark_group("low_level/real_frame");

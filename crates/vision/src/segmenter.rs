@@ -87,6 +87,11 @@ impl ColorSegmenter {
         &self.classes
     }
 
+    /// The options it was made with.
+    pub fn options(&self) -> SegmenterOptions {
+        self.options
+    }
+
     /// Segments `image` into `segmentation`, reusing its buffers.
     pub fn segment(&self, image: &YuvImage, segmentation: &mut Segmentation) {
         self.segment_observed(image, segmentation, |_| {});

@@ -10,8 +10,8 @@ use std::fmt::Write;
 use std::path::Path;
 
 use cmpack_vision::{
-    ColorClasses, ColorSegmenter, DEFAULT_FALLOFF, InputFormat, Segmentation, SegmenterOptions, TableBits,
-    ThresholdLearner, ThresholdTable, UvOrder, read_yuv_image,
+    ColorClasses, ColorSegmenter, DEFAULT_FALLOFF, Segmentation, SegmenterOptions, TableBits, ThresholdLearner,
+    ThresholdTable, UvOrder,
 };
 
 #[test]
@@ -77,14 +77,12 @@ fn digest(segmenter: &ColorSegmenter, segmentation: &Segmentation) -> String {
 }
 
 fn segment_real_frames(directory: &Path, options: SegmenterOptions) -> Vec<String> {
-    let table = ThresholdTable::read_tm(&directory.join("7general.tm")).unwrap();
-    let classes = ColorClasses::read_col(&directory.join("default.col")).unwrap();
+    let (table, classes) = shared_data::general_table_and_classes(directory);
     let segmenter = ColorSegmenter::new(table, classes, options);
     let mut segmentation = Segmentation::new();
-    shared_data::FRAMES
-        .iter()
-        .map(|name| {
-            let image = read_yuv_image(&directory.join(name), InputFormat::YuvPng, None).unwrap();
+    shared_data::read_frames(directory)
+        .into_iter()
+        .map(|image| {
             assert_eq!((image.width(), image.height()), (208, 160));
             segmenter.segment(&image, &mut segmentation);
             digest(&segmenter, &segmentation)
@@ -107,14 +105,12 @@ fn real_frames_segment_to_pinned_regions() {
 #[test]
 fn real_frames_before_merging_equal_a_flood_fill() {
     let Some(directory) = shared_data::aibo_data_dir("real frames, flood fill") else { return };
-    let table = ThresholdTable::read_tm(&directory.join("7general.tm")).unwrap();
-    let mut classes = ColorClasses::read_col(&directory.join("default.col")).unwrap();
+    let (table, mut classes) = shared_data::general_table_and_classes(&directory);
     classes.set_min_area(0);
     let options = SegmenterOptions { merge_regions: false, ..SegmenterOptions::default() };
     let segmenter = ColorSegmenter::new(table, classes, options);
     let mut segmentation = Segmentation::new();
-    for name in shared_data::FRAMES {
-        let image = read_yuv_image(&directory.join(name), InputFormat::YuvPng, None).unwrap();
+    for (name, image) in shared_data::FRAMES.iter().zip(shared_data::read_frames(&directory)) {
         segmenter.segment(&image, &mut segmentation);
         let (naive, _) = flood_fill::flood_fill(segmentation.color_map(), image.width(), image.height());
         for color in 1..segmenter.classes().len() as u8 {
@@ -129,14 +125,10 @@ fn real_frames_before_merging_equal_a_flood_fill() {
 #[test]
 fn a_table_learned_from_a_real_tables_labels_agrees_with_it_on_an_unseen_frame() {
     let Some(directory) = shared_data::aibo_data_dir("threshold learning") else { return };
-    let table = ThresholdTable::read_tm(&directory.join("7general.tm")).unwrap();
-    let classes = ColorClasses::read_col(&directory.join("default.col")).unwrap();
+    let (table, classes) = shared_data::general_table_and_classes(&directory);
     let teacher = ColorSegmenter::new(table, classes.clone(), SegmenterOptions::default());
     let mut segmentation = Segmentation::new();
-    let frames: Vec<_> = shared_data::FRAMES
-        .iter()
-        .map(|name| read_yuv_image(&directory.join(name), InputFormat::YuvPng, None).unwrap())
-        .collect();
+    let frames = shared_data::read_frames(&directory);
     let mut learner = ThresholdLearner::new(TableBits::default(), classes.len(), UvOrder::Uv).unwrap();
     for frame in &frames[..3] {
         teacher.segment(frame, &mut segmentation);

@@ -2,7 +2,9 @@
 //! clone does not have: without them a test reports itself skipped, except under CI, where their
 //! absence is a failure.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+
+use cmpack_vision::{ColorClasses, InputFormat, ThresholdTable, YuvImage, read_yuv_image};
 
 /// The directory of real AIBO files, or `None` (after saying so) when it is absent outside CI.
 pub fn aibo_data_dir(test_name: &str) -> Option<PathBuf> {
@@ -20,3 +22,17 @@ pub fn aibo_data_dir(test_name: &str) -> Option<PathBuf> {
 /// The four real ERS-7 frames.
 #[allow(dead_code)]
 pub const FRAMES: [&str; 4] = ["ers7-frame1.png", "ers7-frame2.png", "ers7-frame3.png", "ers7-frame4.png"];
+
+/// The threshold table and colour classes the real frames are segmented with: `7general.tm` and
+/// `default.col` of `directory`.
+#[allow(dead_code)]
+pub fn general_table_and_classes(directory: &Path) -> (ThresholdTable, ColorClasses) {
+    let table = ThresholdTable::read_tm(&directory.join("7general.tm")).unwrap();
+    (table, ColorClasses::read_col(&directory.join("default.col")).unwrap())
+}
+
+/// The four real ERS-7 frames of `directory` (Y, U, V in PNG), in the order of [`FRAMES`].
+#[allow(dead_code)]
+pub fn read_frames(directory: &Path) -> Vec<YuvImage> {
+    FRAMES.iter().map(|name| read_yuv_image(&directory.join(name), InputFormat::YuvPng, None).unwrap()).collect()
+}
