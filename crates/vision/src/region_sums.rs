@@ -1,10 +1,11 @@
 //! Region extraction with AVX-512, in two steps per block of runs. First, sixteen runs at a time,
-//! as vectors: each run is pointed at its root (its parent's root, gathered, or followed within
-//! the sixteen), each run's statistics are laid out as a region record at the run's own index, and
-//! each coloured root starts a region whose record is its own. Then, run by run, each run that is
-//! not a root adds its record to its root's with one load, three vector operations (four once run
-//! indices pass 16 bits) and one store, and is chained before the root's first run. Last, sixteen
-//! regions at a time, those of at least their colour's least area are listed.
+//! as vectors: the runs are checked, each run's statistics are laid out as a region record at the
+//! run's own index, and each coloured root starts a region whose record is its own. Then, run by
+//! run in order, each run that is not a root takes its parent's root (known by then: the parent
+//! comes before it), adds its record to the root's with one load, three vector operations (four
+//! once run indices pass 16 bits) and one store, and is chained before the root's first run. A
+//! vector gather of the parents' roots, sixteen at once, took longer than these scalar loads.
+//! Last, sixteen regions at a time, those of at least their colour's least area are listed.
 
 #![cfg(target_arch = "x86_64")]
 
@@ -205,7 +206,8 @@ unsafe fn add_all_runs(runs: &mut [Run], root_of_run: &mut [u32], scratch: &mut 
         // SAFETY: the block's runs, roots and records are within their buffers.
         let adding = unsafe {
             BlockAdding {
-                roots: root_of_run.as_ptr().add(block_start),
+                root_of_run: root_of_run.as_mut_ptr(),
+                block_roots: root_of_run.as_mut_ptr().add(block_start),
                 runs: runs.as_mut_ptr().add(block_start),
                 run_records: sums.add(block_start),
                 records: sums,
@@ -225,8 +227,11 @@ unsafe fn add_all_runs(runs: &mut [Run], root_of_run: &mut [u32], scratch: &mut 
 
 /// Where the adding of one block's runs reads and writes.
 struct BlockAdding {
-    /// The root of each of the block's runs.
-    roots: *const u32,
+    /// The root of each run before the block's and of each of its roots; the others' roots are
+    /// written as they are added.
+    root_of_run: *mut u32,
+    /// The block's part of `root_of_run`.
+    block_roots: *mut u32,
     /// The block's runs.
     runs: *mut Run,
     /// The records of the block's runs.
@@ -250,8 +255,8 @@ impl BlockAdding {
         }
     }
 
-    /// Points the block's run `offset` at its root, adds its record to the root's (its region's),
-    /// and chains it before the region's first run.
+    /// Points the block's run `offset` at its parent's root, writes that as its own root, adds its
+    /// record to the root's (its region's), and chains it before the region's first run.
     ///
     /// # Safety
     /// AVX2 must be present; the pointers must be [`add_all_runs`]'s for a block that
@@ -267,7 +272,11 @@ impl BlockAdding {
         // SAFETY: the run, its root (which comes before it) and their records are within their
         // buffers (`prepare_block` checked the parents); the records are 32-byte aligned.
         unsafe {
-            let root = *self.roots.byte_add(root_offset);
+            let run = &mut *self.runs.byte_add(4 * root_offset);
+            // The parent comes before the run, so its root is known: it is in an earlier block,
+            // or was added before it in this one, or is a root.
+            let root = *self.root_of_run.add(run.parent as usize);
+            *self.block_roots.byte_add(root_offset) = root;
             // The root's record: 32 bytes an index, as eight (hidden) times four.
             let record = self.records.byte_add(4 * opaque(root as usize * 8));
             let before = _mm256_load_si256(record.cast());
@@ -282,7 +291,6 @@ impl BlockAdding {
                 _mm256_blend_epi32::<0b1100_0000>(_mm256_blend_epi32::<0b0010_0000>(added, run_sums), widest)
             };
             _mm256_store_si256(record.cast(), after);
-            let run = &mut *self.runs.byte_add(4 * root_offset);
             run.parent = root;
             // Chained before the run of its region before it (the region's second run before the
             // root).
@@ -311,9 +319,8 @@ struct PreparedBlock {
 }
 
 /// Prepares the runs of `runs` (a block of at most [`BLOCK`], the first numbered `first_index`),
-/// sixteen at a time. Writes each run's root to `root_of_run`: a root's is itself, another run's
-/// its parent's root, gathered where the parent comes before the sixteen and followed from lane to
-/// lane where it is one of them. Writes each run's record at its index in `scratch.sums`, and
+/// sixteen at a time. Writes each run's own index to `root_of_run` (the roots' stay; the adding
+/// writes the others'). Writes each run's record at its index in `scratch.sums`, and
 /// gives each coloured root the next region (from `region_count`), listing its root and colour.
 ///
 /// The records are made in 64-bit lanes, eight runs a vector in the order 0, 4, 1, 5, 2, 6, 3, 7,
@@ -372,34 +379,17 @@ unsafe fn prepare_block(
         let colors = _mm512_srli_epi32::<16>(_mm512_permutex2var_epi32(early, high_eight, late));
         let group_first = _mm512_set1_epi32(group_start as i32);
         let indices = _mm512_add_epi32(in_run_order, group_first);
-        // The roots are gathered and followed unchecked: every parent must come at or before its run.
+        // The roots are looked up unchecked: every parent must come at or before its run.
         assert!(_mm512_mask_cmpgt_epu32_mask(present, parents, indices) == 0, "a run's parent comes after it");
         let roots = _mm512_mask_cmpeq_epi32_mask(present, parents, indices);
         let colored = _mm512_test_epi32_mask(colors, colors);
         assert!(present & !colored & !roots == 0, "a background run has a parent other than itself");
         to_add |= ((present & !roots) as u64) << (LANES * group);
 
-        // A parent before the group has its root in `root_of_run` already. A parent within it
-        // (a run joined to one earlier in its row) takes its root from that lane, once that lane's
-        // is known: each round replaces every such lane's run by that run's lane's, until none
-        // changes (about one group in fifteen needs a round).
-        let earlier = _mm512_mask_cmplt_epu32_mask(present, parents, group_first);
-        // SAFETY: the gathered parents are runs before the group, whose roots were written.
-        let mut tops =
-            unsafe { _mm512_mask_i32gather_epi32::<4>(parents, earlier, parents, root_of_run.as_ptr().cast()) };
-        let within = present & !earlier & !roots;
-        if within != 0 {
-            loop {
-                let followed = _mm512_permutexvar_epi32(_mm512_sub_epi32(tops, group_first), tops);
-                let following = _mm512_mask_cmpge_epu32_mask(within, tops, group_first);
-                if _mm512_mask_cmpneq_epi32_mask(following, followed, tops) == 0 {
-                    break;
-                }
-                tops = _mm512_mask_mov_epi32(tops, following, followed);
-            }
-        }
+        // Each run as its own root for now: a root's stays, the others' are written as they are
+        // added, in run order.
         // SAFETY: `root_of_run` has sixteen entries from the group's start (checked above).
-        unsafe { _mm512_storeu_si512(root_of_run.as_mut_ptr().add(group_start).cast(), tops) };
+        unsafe { _mm512_storeu_si512(root_of_run.as_mut_ptr().add(group_start).cast(), indices) };
 
         // The new regions' roots and colours, compressed in registers and stored whole (past the
         // new regions, into the slack): a compressing store to memory is much slower.
