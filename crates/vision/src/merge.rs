@@ -118,6 +118,9 @@ impl MergeScratch {
     }
 }
 
+/// More pixels than a row or column of any frame has (edges are 16-bit).
+const BEYOND_ANY_FRAME: f64 = (1u32 << 17) as f64;
+
 /// Where a region's left edge and top row must lie to pass the density test with a keeper: from
 /// the lowest, within a span (differences wrap, so that each is one unsigned compare).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -136,12 +139,14 @@ impl Reach {
     /// make it wider, and likewise for rows.
     fn of(region: &Region, largest_area: u32, density: f64) -> Option<Reach> {
         let longest = |across: u32| {
-            // The quotient is positive, so truncating it is its floor.
-            if density > 0.0 {
-                ((region.area as u64 + largest_area as u64) as f64 / (density * across as f64)) as i64 + 1
+            let quotient = if density > 0.0 {
+                (region.area as u64 + largest_area as u64) as f64 / (density * across as f64)
             } else {
-                i64::MAX / 4
-            }
+                f64::INFINITY
+            };
+            // The quotient is positive, so truncating it is its floor; past the widest frame it is
+            // cut, which changes no reach and keeps the edges' sums below from overflowing.
+            quotient.min(BEYOND_ANY_FRAME) as i64 + 1
         };
         let (widest, tallest) = (longest(region.box_height()), longest(region.box_width()));
         // Edges are 16-bit: a range is cut to them, and is empty if nothing is left.
@@ -444,5 +449,19 @@ mod tests {
         let mut regions = [block(0, 0, 2, 2, 0), block(2, 0, 2, 2, 1)];
         let mut runs = [Run { next: NO_RUN, ..Run::default() }; 2];
         assert_eq!(merge_regions(&mut vec![0, 1], &mut regions, &mut runs, 1.0, &mut MergeScratch::default()), 0);
+    }
+
+    #[test]
+    fn the_smallest_positive_density_merges_every_region_of_the_list() {
+        // Far apart, at opposite corners of the widest frame: at so low a density any pair passes.
+        let mut regions = [block(0, 0, 2, 2, 0), block(65_000, 65_000, 3, 3, 1), block(30_000, 100, 1, 1, 2)];
+        let mut runs = [Run { next: NO_RUN, ..Run::default() }; 3];
+        let mut list = vec![1, 0, 2];
+        assert_eq!(merge_regions(&mut list, &mut regions, &mut runs, 1e-300, &mut MergeScratch::default()), 2);
+        assert_eq!(list, [1]);
+        assert_eq!(
+            (regions[1].area, regions[1].x1, regions[1].y1, regions[1].x2, regions[1].y2),
+            (14, 0, 0, 65_002, 65_002)
+        );
     }
 }
