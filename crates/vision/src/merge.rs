@@ -97,17 +97,18 @@ impl MergeScratch {
     /// Lays out the left edges and top rows of `list`'s regions, and their reaches as keepers at
     /// the start of a pass.
     fn index(&mut self, list: &[RegionId], regions: &[Region], density: f64) {
-        self.left_edges.clear();
-        self.top_rows.clear();
-        self.reaches.clear();
-        for &id in list {
+        let padded = list.len() + FILTER_WIDTH;
+        self.left_edges.resize(padded, 0);
+        self.top_rows.resize(padded, 0);
+        self.reaches.resize(list.len(), None);
+        let laid_out = self.left_edges.iter_mut().zip(&mut self.top_rows).zip(&mut self.reaches);
+        for (((left_edge, top_row), reach), &id) in laid_out.zip(list) {
             let region = &regions[id as usize];
-            self.left_edges.push(region.x1);
-            self.top_rows.push(region.y1);
-            self.reaches.push(Reach::of(region, region.area, density));
+            (*left_edge, *top_row) = (region.x1, region.y1);
+            *reach = Reach::of(region, region.area, density);
         }
-        self.left_edges.extend([0; FILTER_WIDTH]);
-        self.top_rows.extend([0; FILTER_WIDTH]);
+        self.left_edges[list.len()..].fill(0);
+        self.top_rows[list.len()..].fill(0);
     }
 
     /// The [`FILTER_WIDTH`] left edges and top rows from list position `first`.
