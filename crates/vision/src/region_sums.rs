@@ -20,9 +20,13 @@ const BLOCK: usize = 64;
 /// Runs a vector step takes.
 const LANES: usize = 16;
 
-/// The most runs the vector extraction takes: the listing gathers each region's area by a signed
-/// 32-bit word index, eight words a record.
-pub(crate) const MAX_VECTOR_RUNS: usize = 1 << 28;
+/// The most runs the vector extraction takes: a region's root run and its colour share 32 bits
+/// (24 and 8), and the listing gathers each region's area by a signed 32-bit word index, eight
+/// words a record. A frame of 1920x1080 has at most 2^21 runs.
+pub(crate) const MAX_VECTOR_RUNS: usize = 1 << ROOT_BITS;
+
+/// The bits of a region's root run in its root and colour.
+const ROOT_BITS: u32 = 24;
 
 /// A region's statistics while its runs are added (or one run's, to be added), laid out for the
 /// vector operations: the sums and the area are added (the area as the low half of a 64-bit lane
@@ -50,10 +54,9 @@ pub(crate) struct RegionSums {
 pub(crate) struct SumsScratch {
     /// In pairs: the record of each run (a root's is its region's), then [`LANES`] more.
     sums: Vec<RecordPair>,
-    /// The root run of each region, then [`LANES`] more.
-    roots: Vec<u32>,
-    /// The colour of each region, then [`LANES`] more.
-    colors: Vec<u32>,
+    /// The root run of each region in the low [`ROOT_BITS`] and its colour above, then [`LANES`]
+    /// more: one list, so that the new regions of a group are listed by one compress.
+    roots_and_colors: Vec<u32>,
 }
 
 /// Two records, aligned to a cache line, so that vector stores of two records never split one.
@@ -99,34 +102,26 @@ pub(crate) fn extract_with_vectors(
         root_of_run.resize(run_count + LANES, 0);
     }
     scratch.sums.resize((run_count + LANES).div_ceil(2), RecordPair::default());
-    scratch.roots.resize(run_count + LANES, 0);
-    scratch.colors.resize(run_count + LANES, 0);
+    scratch.roots_and_colors.resize(run_count + LANES, 0);
     // SAFETY: the features are present (checked above) and the buffers have the sizes needed.
     let region_count = unsafe { add_all_runs(runs, root_of_run, scratch) };
     // SAFETY: as above; the roots and colours have an entry per region.
     unsafe {
-        let roots = &scratch.roots[..region_count];
-        list_regions(records(&mut scratch.sums), roots, &scratch.colors, min_areas, regions);
+        let roots_and_colors = &scratch.roots_and_colors[..region_count];
+        list_regions(records(&mut scratch.sums), roots_and_colors, min_areas, regions);
     }
 }
 
-/// Replaces `regions` with a region per root of `roots` whose record (at the root's index) has at
-/// least its colour's least area, given each region's colour: a record is the first 32 bytes of
-/// its region with the left column and top row flipped back. Sixteen regions at a time, their
-/// areas and their colours' least areas are gathered and compared, and only the kept regions are
-/// written (on a noisy frame, one in fifteen).
+/// Replaces `regions` with a region per entry of `roots_and_colors` (a root run in the low
+/// [`ROOT_BITS`], its colour above) whose record (at the root's index) has at least its colour's
+/// least area: a record is the first 32 bytes of its region with the left column and top row
+/// flipped back. Sixteen regions at a time, their areas and their colours' least areas are gathered
+/// and compared, and only the kept regions are written (on a noisy frame, one in fifteen).
 ///
 /// # Safety
-/// AVX2 and AVX-512 F must be present; every root must index a record of `sums`, and `colors`
-/// needs an entry per root.
+/// AVX2 and AVX-512 F must be present; every root must index a record of `sums`.
 #[target_feature(enable = "avx2,avx512f")]
-unsafe fn list_regions(
-    sums: &[RegionSums],
-    roots: &[u32],
-    colors: &[u32],
-    min_areas: &MinAreas,
-    regions: &mut Vec<Region>,
-) {
+unsafe fn list_regions(sums: &[RegionSums], roots_and_colors: &[u32], min_areas: &MinAreas, regions: &mut Vec<Region>) {
     const {
         use std::mem::offset_of;
         assert!(offset_of!(Region, sum_x) == 0 && offset_of!(Region, sum_y) == 8 && offset_of!(Region, area) == 16);
@@ -135,31 +130,31 @@ unsafe fn list_regions(
         assert!(offset_of!(Region, color) == 36 && size_of::<Region>() == 40);
         assert!(offset_of!(RegionSums, area) == 16);
     }
-    assert!(colors.len() >= roots.len());
+    let region_count = roots_and_colors.len();
     regions.clear();
-    regions.reserve(roots.len());
+    regions.reserve(region_count);
     let flip = _mm256_setr_epi32(0, 0, 0, 0, 0, 0, 0xffff, 0xffff_0000u32 as i32);
     // SAFETY: the table has 256 entries.
     let first_least = unsafe { _mm512_loadu_si512(min_areas.as_ptr().cast()) };
     let out = regions.as_mut_ptr();
     let mut kept = 0;
-    for first in (0..roots.len()).step_by(LANES) {
-        let present = (roots.len() - first).min(LANES);
+    for first in (0..region_count).step_by(LANES) {
+        let present = (region_count - first).min(LANES);
         let valid: __mmask16 = if present == LANES { u16::MAX } else { (1 << present) - 1 };
-        // SAFETY: the valid lanes are regions `first..first + present`, with roots and colours
-        // (checked above); each root has a record, whose area is word `8 * root + 4` of the
-        // records; colours are bytes, so their least areas are within the table.
+        // SAFETY: the valid lanes are regions `first..first + present`; each root has a record,
+        // whose area is word `8 * root + 4` of the records; colours are bytes, so their least
+        // areas are within the table.
         let mut keep = unsafe {
             let zero = _mm512_setzero_si512();
-            let root_lanes = _mm512_maskz_loadu_epi32(valid, roots.as_ptr().add(first).cast());
+            let entries = _mm512_maskz_loadu_epi32(valid, roots_and_colors.as_ptr().add(first).cast());
+            let root_lanes = _mm512_and_si512(entries, _mm512_set1_epi32((1 << ROOT_BITS) - 1));
             let area_words = _mm512_add_epi32(_mm512_slli_epi32::<3>(root_lanes), _mm512_set1_epi32(4));
             let areas = _mm512_mask_i32gather_epi32::<4>(zero, valid, area_words, sums.as_ptr().cast());
-            let colors = _mm512_maskz_loadu_epi32(valid, colors.as_ptr().add(first).cast());
+            let colors = _mm512_srli_epi32::<ROOT_BITS>(entries);
             // The first sixteen colours' least areas from a register; others gathered.
             let least = if _mm512_mask_cmpge_epu32_mask(valid, colors, _mm512_set1_epi32(16)) == 0 {
                 _mm512_permutexvar_epi32(colors, first_least)
             } else {
-                let colors = _mm512_and_si512(colors, _mm512_set1_epi32(0xff));
                 _mm512_mask_i32gather_epi32::<4>(zero, valid, colors, min_areas.as_ptr().cast())
             };
             _mm512_mask_cmpge_epu32_mask(valid, areas, least)
@@ -167,16 +162,17 @@ unsafe fn list_regions(
         while keep != 0 {
             let index = first + keep.trailing_zeros() as usize;
             keep &= keep - 1;
-            // SAFETY: the records are 32-byte aligned; `regions` has room for `roots.len()`
-            // regions, and each kept region's 40 bytes are written whole (its padding as zero)
-            // before the length is set; `index` is a region, whose root has a record.
+            // SAFETY: the records are 32-byte aligned; `regions` has room for every region, and
+            // each kept region's 40 bytes are written whole (its padding as zero) before the
+            // length is set; `index` is a region, whose root has a record.
             unsafe {
                 let region = out.add(kept).cast::<u8>();
-                let root = *roots.get_unchecked(index);
+                let entry = *roots_and_colors.get_unchecked(index);
+                let root = entry & ((1 << ROOT_BITS) - 1);
                 let record = _mm256_load_si256(sums.as_ptr().add(root as usize).cast());
                 // The box flipped back; the root ends the chain.
                 _mm256_storeu_si256(region.cast(), _mm256_xor_si256(record, flip));
-                let root_and_color = root as u64 | (*colors.get_unchecked(index) as u64) << 32;
+                let root_and_color = root as u64 | ((entry >> ROOT_BITS) as u64) << 32;
                 region.add(32).cast::<u64>().write_unaligned(root_and_color);
             }
             kept += 1;
@@ -343,7 +339,7 @@ unsafe fn prepare_block(
     // Regions number at most the coloured roots before the block.
     assert!(region_count <= first_index);
     let end = first_index + runs.len().next_multiple_of(LANES);
-    let buffers = root_of_run.len().min(scratch.roots.len()).min(scratch.colors.len());
+    let buffers = root_of_run.len().min(scratch.roots_and_colors.len());
     assert!(buffers.min(records(&mut scratch.sums).len()) >= end);
     let in_run_order = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
     let mut to_add = 0;
@@ -392,15 +388,15 @@ unsafe fn prepare_block(
         unsafe { _mm512_storeu_si512(root_of_run.as_mut_ptr().add(group_start).cast(), indices) };
 
         // The new regions' roots and colours, compressed in registers and stored whole (past the
-        // new regions, into the slack): a compressing store to memory is much slower.
+        // new regions, into the slack): a compressing store to memory is much slower. Colours
+        // are bytes, and run indices fit below them (`MAX_VECTOR_RUNS`).
         let new_regions = roots & colored;
-        // SAFETY: the lists have sixteen entries from `region_count`, which is at most the
-        // group's start (checked above).
+        let roots_and_colors = _mm512_or_si512(indices, _mm512_slli_epi32::<ROOT_BITS>(colors));
+        // SAFETY: the list has sixteen entries from `region_count`, which is at most the group's
+        // start (checked above).
         unsafe {
-            let (roots_out, colors_out) =
-                (scratch.roots.as_mut_ptr().add(region_count), scratch.colors.as_mut_ptr().add(region_count));
-            _mm512_storeu_si512(roots_out.cast(), _mm512_maskz_compress_epi32(new_regions, indices));
-            _mm512_storeu_si512(colors_out.cast(), _mm512_maskz_compress_epi32(new_regions, colors));
+            let out = scratch.roots_and_colors.as_mut_ptr().add(region_count);
+            _mm512_storeu_si512(out.cast(), _mm512_maskz_compress_epi32(new_regions, roots_and_colors));
         }
         region_count += new_regions.count_ones() as usize;
 
