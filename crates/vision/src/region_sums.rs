@@ -265,8 +265,9 @@ impl BlockAdding {
         let root_offset = opaque(offset * 4);
         // Roots of four bytes, records of 32 and runs of 16.
         const { assert!(size_of::<RegionSums>() == 32 && size_of::<Run>() == 16) };
-        // SAFETY: the run, its root (which comes before it) and their records are within their
-        // buffers (`prepare_block` checked the parents); the records are 32-byte aligned.
+        // SAFETY: the run, its parent (which comes before it: `prepare_block` checked), the
+        // parent's root (a run, written by the preparation or an earlier add) and their records
+        // are within their buffers; the records are 32-byte aligned.
         unsafe {
             let run = &mut *self.runs.byte_add(4 * root_offset);
             // The parent comes before the run, so its root is known: it is in an earlier block,
