@@ -125,7 +125,7 @@ pub fn join_run_chains(head: &mut Region, tail: &Region, runs: &mut [Run]) {
 /// Scratch space of [`extract_regions`], reused from frame to frame.
 #[derive(Debug, Clone, Default)]
 pub struct RegionScratch {
-    /// The region of each run (portable extraction) or its root (vector extraction).
+    /// The region of each run (portable extraction).
     region_of_run: Vec<u32>,
     #[cfg(target_arch = "x86_64")]
     vectors: crate::region_sums::SumsScratch,
@@ -173,8 +173,7 @@ pub(crate) fn extract_encoded_regions(
 ) {
     #[cfg(target_arch = "x86_64")]
     if crate::region_sums::vectors_available() && runs.len() <= crate::region_sums::MAX_VECTOR_RUNS {
-        let RegionScratch { region_of_run, vectors } = scratch;
-        crate::region_sums::extract_with_vectors(runs, region_of_run, vectors, min_areas, regions);
+        crate::region_sums::extract_with_vectors(runs, &mut scratch.vectors, min_areas, regions);
         return;
     }
     extract_regions_portably(runs, &mut scratch.region_of_run, regions);

@@ -81,10 +81,9 @@ pub(crate) fn vectors_available() -> bool {
 /// As [`crate::extract_regions_of_least_area`] for runs whose roots' links are none (as every
 /// run's is when encoded, and every root's after an extraction), on a processor with AVX-512 F and
 /// BW, POPCNT and BMI1 (see [`vectors_available`]). The roots' links are not written: each root
-/// ends its region's chain as it is. `root_of_run` is scratch space.
+/// ends its region's chain as it is.
 pub(crate) fn extract_with_vectors(
     runs: &mut [Run],
-    root_of_run: &mut Vec<u32>,
     scratch: &mut SumsScratch,
     min_areas: &MinAreas,
     regions: &mut Vec<Region>,
@@ -98,13 +97,10 @@ pub(crate) fn extract_with_vectors(
     }
     // Each group of sixteen writes whole: its roots, its records, and its new regions' roots and
     // colours from the count so far.
-    if root_of_run.len() < run_count + LANES {
-        root_of_run.resize(run_count + LANES, 0);
-    }
     scratch.sums.resize((run_count + LANES).div_ceil(2), RecordPair::default());
     scratch.roots_and_colors.resize(run_count + LANES, 0);
     // SAFETY: the features are present (checked above) and the buffers have the sizes needed.
-    let region_count = unsafe { add_all_runs(runs, root_of_run, scratch) };
+    let region_count = unsafe { add_all_runs(runs, scratch) };
     // SAFETY: as above; the roots and colours have an entry per region.
     unsafe {
         let roots_and_colors = &scratch.roots_and_colors[..region_count];
@@ -190,20 +186,19 @@ unsafe fn list_regions(sums: &[RegionSums], roots_and_colors: &[u32], min_areas:
 /// The features of [`vectors_available`] must be present; the buffers need the sizes
 /// [`extract_with_vectors`] gives them.
 #[target_feature(enable = "avx2,bmi1,popcnt,avx512f,avx512bw")]
-unsafe fn add_all_runs(runs: &mut [Run], root_of_run: &mut [u32], scratch: &mut SumsScratch) -> usize {
+unsafe fn add_all_runs(runs: &mut [Run], scratch: &mut SumsScratch) -> usize {
     let sixteen_bit_runs = runs.len() <= 1 << 16;
     let mut region_count = 0;
     for block_start in (0..runs.len()).step_by(BLOCK) {
         let block = block_start..(block_start + BLOCK).min(runs.len());
         // SAFETY: as this function's.
-        let prepared = unsafe { prepare_block(&runs[block.clone()], block_start, root_of_run, scratch, region_count) };
+        let prepared = unsafe { prepare_block(&runs[block.clone()], block_start, scratch, region_count) };
         region_count = prepared.region_count;
         let sums = records(&mut scratch.sums).as_mut_ptr();
         // SAFETY: the block's runs, roots and records are within their buffers.
         let adding = unsafe {
             BlockAdding {
-                root_of_run: root_of_run.as_mut_ptr(),
-                block_roots: root_of_run.as_mut_ptr().add(block_start),
+                all_runs: runs.as_ptr(),
                 runs: runs.as_mut_ptr().add(block_start),
                 run_records: sums.add(block_start),
                 records: sums,
@@ -223,11 +218,9 @@ unsafe fn add_all_runs(runs: &mut [Run], root_of_run: &mut [u32], scratch: &mut 
 
 /// Where the adding of one block's runs reads and writes.
 struct BlockAdding {
-    /// The root of each run before the block's and of each of its roots; the others' roots are
-    /// written as they are added.
-    root_of_run: *mut u32,
-    /// The block's part of `root_of_run`.
-    block_roots: *mut u32,
+    /// All the runs: those before the block's already point at their roots, as do the block's
+    /// once added, and roots at themselves.
+    all_runs: *const Run,
     /// The block's runs.
     runs: *mut Run,
     /// The records of the block's runs.
@@ -260,25 +253,23 @@ impl BlockAdding {
     /// its region must have been added; with `SIXTEEN_BIT_RUNS`, every run index fits 16 bits.
     #[inline(always)]
     unsafe fn add_run<const SIXTEEN_BIT_RUNS: bool>(&self, offset: usize) {
-        // The run's byte offset among the roots (four bytes each), from which its record (eight
-        // times further) and its run (four times) are addressed by scaled addressing.
-        let root_offset = opaque(offset * 4);
-        // Roots of four bytes, records of 32 and runs of 16.
+        // The run's offset times four, from which its record (32 bytes: eight times that) and its
+        // run (16 bytes: four times) are addressed by scaled addressing.
+        let scaled_offset = opaque(offset * 4);
         const { assert!(size_of::<RegionSums>() == 32 && size_of::<Run>() == 16) };
         // SAFETY: the run, its parent (which comes before it: `prepare_block` checked), the
-        // parent's root (a run, written by the preparation or an earlier add) and their records
+        // parent's root (a run: the parent's own parent, set when it was added) and their records
         // are within their buffers; the records are 32-byte aligned.
         unsafe {
-            let run = &mut *self.runs.byte_add(4 * root_offset);
-            // The parent comes before the run, so its root is known: it is in an earlier block,
-            // or was added before it in this one, or is a root.
-            let root = *self.root_of_run.add(run.parent as usize);
-            *self.block_roots.byte_add(root_offset) = root;
+            let run = &mut *self.runs.byte_add(4 * scaled_offset);
+            // The parent comes before the run, so it points at its root already: it is in an
+            // earlier block, or was added before this run, or is a root.
+            let root = (*self.all_runs.add(run.parent as usize)).parent;
             // The root's record: 32 bytes an index, as eight (hidden) times four.
             let record = self.records.byte_add(4 * opaque(root as usize * 8));
             let before = _mm256_load_si256(record.cast());
             let run_before = (*record).first_run;
-            let run_sums = _mm256_load_si256(self.run_records.byte_add(8 * root_offset).cast());
+            let run_sums = _mm256_load_si256(self.run_records.byte_add(8 * scaled_offset).cast());
             let added = _mm256_add_epi64(before, run_sums);
             let widest = _mm256_max_epu16(before, run_sums);
             // Sums and area added, box widened, and the first run replaced by the run's own.
@@ -316,8 +307,7 @@ struct PreparedBlock {
 }
 
 /// Prepares the runs of `runs` (a block of at most [`BLOCK`], the first numbered `first_index`),
-/// sixteen at a time. Writes each run's own index to `root_of_run` (the roots' stay; the adding
-/// writes the others'). Writes each run's record at its index in `scratch.sums`, and
+/// sixteen at a time. Writes each run's record at its index in `scratch.sums`, and
 /// gives each coloured root the next region (from `region_count`), listing its root and colour.
 ///
 /// The records are made in 64-bit lanes, eight runs a vector in the order 0, 4, 1, 5, 2, 6, 3, 7,
@@ -331,7 +321,6 @@ struct PreparedBlock {
 unsafe fn prepare_block(
     runs: &[Run],
     first_index: usize,
-    root_of_run: &mut [u32],
     scratch: &mut SumsScratch,
     mut region_count: usize,
 ) -> PreparedBlock {
@@ -340,8 +329,7 @@ unsafe fn prepare_block(
     // Regions number at most the coloured roots before the block.
     assert!(region_count <= first_index);
     let end = first_index + runs.len().next_multiple_of(LANES);
-    let buffers = root_of_run.len().min(scratch.roots_and_colors.len());
-    assert!(buffers.min(records(&mut scratch.sums).len()) >= end);
+    assert!(scratch.roots_and_colors.len().min(records(&mut scratch.sums).len()) >= end);
     let in_run_order = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
     let mut to_add = 0;
     for (group, group_runs) in runs.chunks(LANES).enumerate() {
@@ -376,17 +364,13 @@ unsafe fn prepare_block(
         let colors = _mm512_srli_epi32::<16>(_mm512_permutex2var_epi32(early, high_eight, late));
         let group_first = _mm512_set1_epi32(group_start as i32);
         let indices = _mm512_add_epi32(in_run_order, group_first);
-        // The roots are looked up unchecked: every parent must come at or before its run.
+        // The adding loop reads each parent's parent unchecked: every parent must come at or
+        // before its run.
         assert!(_mm512_mask_cmpgt_epu32_mask(present, parents, indices) == 0, "a run's parent comes after it");
         let roots = _mm512_mask_cmpeq_epi32_mask(present, parents, indices);
         let colored = _mm512_test_epi32_mask(colors, colors);
         assert!(present & !colored & !roots == 0, "a background run has a parent other than itself");
         to_add |= ((present & !roots) as u64) << (LANES * group);
-
-        // Each run as its own root for now: a root's stays, the others' are written as they are
-        // added, in run order.
-        // SAFETY: `root_of_run` has sixteen entries from the group's start (checked above).
-        unsafe { _mm512_storeu_si512(root_of_run.as_mut_ptr().add(group_start).cast(), indices) };
 
         // The new regions' roots and colours, compressed in registers and stored whole (past the
         // new regions, into the slack): a compressing store to memory is much slower. Colours
@@ -514,8 +498,8 @@ mod tests {
         let (mut portable_runs, mut portable) = (runs.clone(), Vec::new());
         extract_regions_portably(&mut portable_runs, &mut Vec::new(), &mut portable);
         let (mut vector_runs, mut vector) = (runs, Vec::new());
-        let (mut root_of_run, mut scratch) = (Vec::new(), SumsScratch::default());
-        extract_with_vectors(&mut vector_runs, &mut root_of_run, &mut scratch, &[0; 256], &mut vector);
+        let mut scratch = SumsScratch::default();
+        extract_with_vectors(&mut vector_runs, &mut scratch, &[0; 256], &mut vector);
         assert_eq!(vector, portable);
         assert_eq!(vector_runs, portable_runs);
     }
@@ -528,8 +512,8 @@ mod tests {
         }
         let (mut region_of_run, mut scratch) = (Vec::new(), SumsScratch::default());
         let sets = run_sets();
-        // Some trees have a parent among the sixteen runs of its own group, whose root the vector
-        // step follows from lane to lane.
+        // Some trees have a parent among the sixteen runs of its own group, whose root the adding
+        // loop knows only once it has added that parent.
         let within_group = |runs: &Vec<Run>| {
             runs.iter()
                 .enumerate()
@@ -543,7 +527,7 @@ mod tests {
             let (mut vector_runs, mut vector) = (runs.clone(), Vec::new());
             // Twice over the same runs: the second pass starts from the first's roots and chains.
             for _ in 0..2 {
-                extract_with_vectors(&mut vector_runs, &mut region_of_run, &mut scratch, &[0; 256], &mut vector);
+                extract_with_vectors(&mut vector_runs, &mut scratch, &[0; 256], &mut vector);
                 assert_eq!(vector, portable, "{} runs", runs.len());
                 assert_eq!(vector_runs, portable_runs, "{} runs", runs.len());
             }
@@ -554,14 +538,14 @@ mod tests {
             let mut min_areas = [3; 256];
             (min_areas[2], min_areas[17], min_areas[200]) = (5, 2, 6);
             let (mut vector_runs, mut vector) = (runs.clone(), Vec::new());
-            extract_with_vectors(&mut vector_runs, &mut region_of_run, &mut scratch, &min_areas, &mut vector);
+            extract_with_vectors(&mut vector_runs, &mut scratch, &min_areas, &mut vector);
             portable.retain(|region| region.area >= min_areas[region.color as usize]);
             assert!(!portable.is_empty());
             assert_eq!(vector, portable, "{} runs, least areas", runs.len());
         }
         // No runs, no regions (the last frame's are cleared).
         let mut regions = vec![Region::from_run(&Run { width: 1, color: 1, ..Run::default() }, 0)];
-        extract_with_vectors(&mut [], &mut region_of_run, &mut scratch, &[0; 256], &mut regions);
+        extract_with_vectors(&mut [], &mut scratch, &[0; 256], &mut regions);
         assert!(regions.is_empty());
     }
 }
