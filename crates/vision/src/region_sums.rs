@@ -195,14 +195,11 @@ unsafe fn add_all_runs(runs: &mut [Run], scratch: &mut SumsScratch) -> usize {
         let prepared = unsafe { prepare_block(&runs[block.clone()], block_start, scratch, region_count) };
         region_count = prepared.region_count;
         let sums = records(&mut scratch.sums).as_mut_ptr();
+        // Both run pointers from one, so that neither invalidates the other.
+        let all_runs = runs.as_mut_ptr();
         // SAFETY: the block's runs, roots and records are within their buffers.
         let adding = unsafe {
-            BlockAdding {
-                all_runs: runs.as_ptr(),
-                runs: runs.as_mut_ptr().add(block_start),
-                run_records: sums.add(block_start),
-                records: sums,
-            }
+            BlockAdding { all_runs, runs: all_runs.add(block_start), run_records: sums.add(block_start), records: sums }
         };
         // SAFETY: the block was prepared just above, and the runs before it added.
         unsafe {
@@ -220,7 +217,7 @@ unsafe fn add_all_runs(runs: &mut [Run], scratch: &mut SumsScratch) -> usize {
 struct BlockAdding {
     /// All the runs: those before the block's already point at their roots, as do the block's
     /// once added, and roots at themselves.
-    all_runs: *const Run,
+    all_runs: *mut Run,
     /// The block's runs.
     runs: *mut Run,
     /// The records of the block's runs.
