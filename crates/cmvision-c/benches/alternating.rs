@@ -39,7 +39,7 @@ fn main() {
     let mut baseline = CmvisionC::new(&segmenter).unwrap();
     let frames: Vec<YuvImage> = shared_data::read_frames(&directory);
     let mut segmentation = Segmentation::new();
-    let mut least = [[f64::INFINITY; 2]; 4];
+    let mut least = [[f64::INFINITY; 2]; shared_data::FRAMES.len()];
     for round in 1..=ROUNDS {
         for (frame, least) in frames.iter().zip(&mut least) {
             for _ in 0..BATCHES {

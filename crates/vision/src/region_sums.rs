@@ -95,8 +95,8 @@ pub(crate) fn extract_with_vectors(
     if run_count == 0 {
         return;
     }
-    // Each group of sixteen writes whole: its roots, its records, and its new regions' roots and
-    // colours from the count so far.
+    // Each group of sixteen writes whole: its records, and its new regions' roots and colours from
+    // the count so far.
     scratch.sums.resize((run_count + LANES).div_ceil(2), RecordPair::default());
     scratch.roots_and_colors.resize(run_count + LANES, 0);
     // SAFETY: the features are present (checked above) and the buffers have the sizes needed.
@@ -197,7 +197,7 @@ unsafe fn add_all_runs(runs: &mut [Run], scratch: &mut SumsScratch) -> usize {
         let sums = records(&mut scratch.sums).as_mut_ptr();
         // Both run pointers from one, so that neither invalidates the other.
         let all_runs = runs.as_mut_ptr();
-        // SAFETY: the block's runs, roots and records are within their buffers.
+        // SAFETY: the block's runs and records are within their buffers.
         let adding = unsafe {
             BlockAdding { all_runs, runs: all_runs.add(block_start), run_records: sums.add(block_start), records: sums }
         };
@@ -241,8 +241,8 @@ impl BlockAdding {
         }
     }
 
-    /// Points the block's run `offset` at its parent's root, writes that as its own root, adds its
-    /// record to the root's (its region's), and chains it before the region's first run.
+    /// Points the block's run `offset` at its parent's root, adds its record to the root's (its
+    /// region's), and chains it before the region's first run.
     ///
     /// # Safety
     /// AVX2 must be present; the pointers must be [`add_all_runs`]'s for a block that
