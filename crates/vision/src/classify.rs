@@ -18,7 +18,8 @@ pub fn classify(image: &YuvImage, table: &ThresholdTable, uv_order: UvOrder, col
 }
 
 /// Classifies the leading pixels that this processor's fastest vector lookup takes (see
-/// `classify_loads` and `classify_gather`) and returns how many; none without one.
+/// `classify_loads`, `classify_gather` and `lookup_choice`) and returns how many; none without
+/// one.
 fn classify_vectors(
     planes: (&[u8], &[u8], &[u8]),
     shifts: CellShifts,
@@ -29,7 +30,8 @@ fn classify_vectors(
     {
         use crate::{classify_gather::GatherKernel, classify_loads};
         let by_loads = || classify_loads::classify(planes, shifts, table.cells(), color_map);
-        if let Some(done) = classify_loads::preferred().then(by_loads).flatten() {
+        let loads_faster = crate::lookup_choice::lookups_fastest_first()[0] == MarkingLookup::Loads;
+        if let Some(done) = loads_faster.then(by_loads).flatten() {
             return done;
         }
         if let Some(kernel) = GatherKernel::available().next() {
@@ -55,11 +57,7 @@ pub(crate) fn classify_and_mark(
     assert_eq!(color_map.len(), image.width() * image.height(), "colour map size must match the image");
     #[cfg(target_arch = "x86_64")]
     {
-        let order = if crate::classify_loads::preferred() {
-            [MarkingLookup::Loads, MarkingLookup::Gathers]
-        } else {
-            [MarkingLookup::Gathers, MarkingLookup::Loads]
-        };
+        let order = crate::lookup_choice::lookups_fastest_first();
         if order.into_iter().any(|lookup| lookup.classify_and_mark(image, table, uv_order, color_map, marks)) {
             return true;
         }
@@ -73,7 +71,7 @@ pub(crate) fn classify_and_mark(
 /// The vector lookups that can mark the map.
 #[cfg(target_arch = "x86_64")]
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum MarkingLookup {
+pub(crate) enum MarkingLookup {
     /// `classify_loads`.
     Loads,
     /// `classify_gather`.
@@ -84,7 +82,7 @@ enum MarkingLookup {
 impl MarkingLookup {
     /// As [`classify_and_mark`] by this lookup alone: returns false, with nothing done, where the
     /// lookup cannot run.
-    fn classify_and_mark(
+    pub(crate) fn classify_and_mark(
         self,
         image: &YuvImage,
         table: &ThresholdTable,

@@ -2,13 +2,12 @@
 //! vectors and stored, then each table byte fetched by a scalar load, eight packed to a word. AMD's
 //! processors run a vector gather as microcode, about a cycle a lane (a sixteen-lane gather took
 //! 17 to 27 cycles on the test machine's EPYC), where they take three loads a cycle; there this
-//! lookup takes a third less time than the gathers (`classify_gather`), which stay the choice
-//! elsewhere.
+//! lookup takes a third less time than the gathers (`classify_gather`). Which of the two runs is
+//! timed once per process (`lookup_choice`).
 
 #![cfg(target_arch = "x86_64")]
 
 use std::arch::x86_64::*;
-use std::sync::OnceLock;
 
 use crate::classify::CellShifts;
 use crate::classify_gather::shift_operands;
@@ -21,17 +20,6 @@ const MAX_CELLS: usize = 1 << 16;
 #[repr(C, align(64))]
 #[derive(Clone, Copy)]
 struct StepIndices([u16; 64]);
-
-/// Whether this lookup is the one to use here: on an AMD processor with AVX-512 F and BW.
-pub(crate) fn preferred() -> bool {
-    static AMD: OnceLock<bool> = OnceLock::new();
-    let amd = *AMD.get_or_init(|| {
-        let vendor = std::arch::x86_64::__cpuid(0);
-        [vendor.ebx, vendor.edx, vendor.ecx]
-            == [u32::from_le_bytes(*b"Auth"), u32::from_le_bytes(*b"enti"), u32::from_le_bytes(*b"cAMD")]
-    });
-    amd && is_supported()
-}
 
 /// Whether this processor can run the lookup (AVX-512 F and BW).
 fn is_supported() -> bool {

@@ -14,6 +14,7 @@ mod file_error;
 mod flat_marks;
 mod image_file;
 mod learning;
+mod lookup_choice;
 mod merge;
 pub mod objects;
 mod region;
