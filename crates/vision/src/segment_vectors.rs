@@ -2,10 +2,10 @@
 //! start bits) is a 32-bit vector lane: its colour, its width, the same-as-above bits under its
 //! first [`WINDOW`] pixels (from the row's mask words, held in registers), and from the first of
 //! those the run above it, found by counting the segment starts of the row above. The parents given
-//! to the row above's segments are kept per segment, so no per-pixel map is filled. Segments that
-//! touch more than one run above, or are longer than the window, are joined one by one, as the
-//! scalar loop does, and the kept runs are compressed, laid out as [`Run`]s and stored four to a
-//! vector.
+//! to the row above's segments are kept per segment, so no per-pixel map is filled. The kept runs
+//! are compressed, laid out as [`Run`]s and stored four to a vector. Segments that touch more than
+//! one run above, or are longer than the window, are then joined one by one, as the scalar loop
+//! does, once the row's steps are done.
 //!
 //! Rows up to [`MAX_VECTOR_WIDTH`] pixels, whose mask words fit two registers.
 
@@ -47,6 +47,8 @@ pub(crate) fn vectors_available() -> bool {
 #[derive(Debug, Clone, Default)]
 pub(crate) struct SegmentRows {
     pages: Vec<Page>,
+    /// The current row's steps with segments to join one by one.
+    pending: Vec<PendingJoins>,
 }
 
 /// A page of scratch.
@@ -68,6 +70,8 @@ struct RowBuffers<'a> {
     ranks: &'a mut [[u32; 32]],
     /// The parent given to each segment of the even rows, then of the odd rows (pages 1 and 2).
     parents: [&'a mut [u32]; 2],
+    /// The current row's steps with segments to join one by one, one entry a step.
+    pending: &'a mut [PendingJoins],
 }
 
 impl SegmentRows {
@@ -80,6 +84,7 @@ impl SegmentRows {
         if self.pages.len() < 3 {
             self.pages.resize(3, Page([0; PAGE]));
         }
+        self.pending.resize(MAX_VECTOR_WIDTH.div_ceil(LANES), PendingJoins::default());
         let [first, even, odd] = &mut self.pages[..] else { unreachable!("three pages") };
         let (starts, rest) = first.0.split_at_mut(PAGE / 2);
         let (colors, ranks) = rest.split_at_mut(PAGE / 4);
@@ -88,6 +93,7 @@ impl SegmentRows {
             colors,
             ranks: words_of::<u32>(&mut ranks[..2 * 32 * 4]).as_chunks_mut().0,
             parents: [words_of(&mut even.0), words_of(&mut odd.0)],
+            pending: &mut self.pending,
         }
     }
 }
@@ -157,7 +163,7 @@ pub(crate) unsafe fn encode_rows_with_vectors(
     rows: &mut SegmentRows,
 ) -> usize {
     assert!(width > 0 && width <= MAX_VECTOR_WIDTH && color_map.len().is_multiple_of(width));
-    let RowBuffers { segment_starts, colors, ranks, parents: [even, odd] } = rows.buffers();
+    let RowBuffers { segment_starts, colors, ranks, parents: [even, odd], pending } = rows.buffers();
     let mut count = 0;
     for (y, row) in color_map.chunks_exact(width).enumerate() {
         if runs.len() < count + width + LANES {
@@ -183,12 +189,38 @@ pub(crate) unsafe fn encode_rows_with_vectors(
             ranks_above,
             parents_above,
         };
+        let mut pending_count = 0;
         for first in (0..segment_count).step_by(LANES) {
             // SAFETY: the features are present; the buffers have the sizes checked or given above.
-            count = unsafe { row_encoder.encode_lanes(runs, segment_starts, colors, first, parents, count) };
+            let step = unsafe { row_encoder.encode_lanes(runs, segment_starts, colors, first, parents, count) };
+            pending[pending_count] = step.joins;
+            pending_count += usize::from(step.joins.lanes != 0);
+            count = step.count;
         }
+        // SAFETY: the features are present (this function's contract).
+        unsafe { row_encoder.join_pending(runs, segment_starts, parents, &pending[..pending_count]) };
     }
     count
+}
+
+/// A step's segments to be joined one by one once the row's steps are done.
+#[derive(Debug, Clone, Copy, Default)]
+struct PendingJoins {
+    /// The runs before the step's: its first kept segment's run index.
+    count: u32,
+    /// The step's first segment in the row.
+    first: u16,
+    /// The lanes to join (all kept).
+    lanes: u16,
+    /// The lanes kept as runs.
+    kept: u16,
+}
+
+/// What [`VectorRow::encode_lanes`] leaves: the new count of runs, and the segments to join one
+/// by one after the row's steps.
+struct EncodedStep {
+    count: usize,
+    joins: PendingJoins,
 }
 
 /// Loads a row's mask words (with its zero word, at most sixteen) into two registers.
@@ -296,7 +328,7 @@ impl VectorRow<'_> {
         first: usize,
         parents: &mut [u32],
         count: usize,
-    ) -> usize {
+    ) -> EncodedStep {
         let lanes = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
         let present = self.segment_count - first;
         let valid: __mmask16 = if present >= LANES { u16::MAX } else { (1u16 << present) - 1 };
@@ -314,7 +346,7 @@ impl VectorRow<'_> {
         let last_of_row: __mmask16 = if present <= LANES { 1 << (present - 1) } else { 0 };
         let kept = (_mm512_test_epi32_mask(colors, colors) | last_of_row) & valid;
 
-        let Matches { matched, several, later, rank_above } = self.match_segments(starts, widths);
+        let Matches { matched, several, rank_above } = self.match_segments(starts, widths);
         let matched = matched & valid;
         let long = _mm512_mask_cmpgt_epu32_mask(valid, widths, _mm512_set1_epi32(WINDOW as i32));
         let one_by_one = (several & matched) | long;
@@ -324,12 +356,7 @@ impl VectorRow<'_> {
         let all_kept = kept == valid;
         let ranks_kept = if all_kept { lanes } else { _mm512_maskz_expand_epi32(kept, lanes) };
         let own = _mm512_add_epi32(ranks_kept, _mm512_set1_epi32(count as i32));
-        let mut parent_lanes = self.parents_above_at(rank_above, matched, own);
-        if one_by_one != 0 {
-            let segments = OneByOne { lanes: one_by_one, starts, ends, own, later };
-            // SAFETY: the features are present (this function's contract).
-            parent_lanes = unsafe { self.join_one_by_one(runs, &segments, parent_lanes) };
-        }
+        let parent_lanes = self.parents_above_at(rank_above, matched, own);
         // SAFETY: `parents` has 16 entries from `first` (checked above).
         unsafe { _mm512_storeu_si512(parents.as_mut_ptr().add(first).cast(), parent_lanes) };
 
@@ -369,7 +396,9 @@ impl VectorRow<'_> {
             _mm512_storeu_si512(out.add(2), _mm512_permutex2var_epi64(fronts.1, first_four, backs.1));
             _mm512_storeu_si512(out.add(3), _mm512_permutex2var_epi64(fronts.1, last_four, backs.1));
         }
-        count + kept.count_ones() as usize
+        // A segment joined one by one that is not kept is background, which matches nothing.
+        let joins = PendingJoins { count: count as u32, first: first as u16, lanes: one_by_one & kept, kept };
+        EncodedStep { count: count + kept.count_ones() as usize, joins }
     }
 
     /// For the step's segments (lanes of starts and widths): which have pixels matching the pixel
@@ -405,71 +434,74 @@ impl VectorRow<'_> {
             let up_to = low_bits_up_to(first_match);
             let starts_up_to = _mm512_popcnt_epi32(_mm512_and_si512(pick(self.above.words, above_half), up_to));
             let rank_above = _mm512_add_epi32(pick(self.above.ranks, above_half), _mm512_add_epi32(starts_up_to, ones));
-            Matches { matched, several, later, rank_above }
+            Matches { matched, several, rank_above }
         }
     }
 
-    /// Joins the segments of `segments.lanes` one by one with every run above they touch, in
-    /// order, as the scalar loop's `join_stretches` and `join_later_stretches` do (written out
+    /// Joins the segments of the row's `pending` steps one by one with every run above they touch,
+    /// in order, as the scalar loop's `join_stretches` and `join_later_stretches` do (written out
     /// again here rather than shared through a lookup closure, which the compiler then leaves out
     /// of line, about 2 us a frame slower): a segment with the runs above its later stretches (its
     /// first stretch's gave its parent, or gives it if that stretch starts past the window), all
-    /// its stretches taken from one word up to 64 pixels, stretch by stretch beyond. Each lane
-    /// starts from its parent in `parent_lanes` (the first stretch's run above's, or its own);
-    /// returns `parent_lanes` with those lanes' parents replaced as each is joined (in a register:
-    /// a vector load of them would wait for scalar stores, and a second pass over the lanes costs
-    /// its branches again).
+    /// its stretches taken from one word up to 64 pixels, stretch by stretch beyond. Each segment
+    /// starts from the parent its step gave it in `parents` (the first stretch's run above's, or
+    /// its own), and its parent once joined is written back there and to its run.
+    ///
+    /// The joins wait for the row's steps: their branches, which no predictor learns, resolve
+    /// only once a step's parents are known, and inside the steps each misprediction also threw
+    /// away the next step's work (waiting, encoding is 0.1-0.3 us faster a frame). No step reads
+    /// what a join writes (the runs' parents), so the unions are the same, in the same order.
     ///
     /// # Safety
-    /// POPCNT, BMI1, BMI2 and AVX-512 F must be present.
-    #[target_feature(enable = "popcnt,bmi1,bmi2,avx512f")]
-    unsafe fn join_one_by_one(&self, runs: &mut [Run], segments: &OneByOne, mut parent_lanes: __m512i) -> __m512i {
-        let mut remaining = segments.lanes;
-        while remaining != 0 {
-            let lane = remaining.trailing_zeros() as usize;
-            remaining &= remaining - 1;
-            let (start, end, own) = (
-                lane_of(segments.starts, lane) as usize,
-                lane_of(segments.ends, lane) as usize,
-                lane_of(segments.own, lane),
-            );
-            // Not yet joined, the lane still holds its parent before its joins.
-            let mut parent = lane_of(parent_lanes, lane);
-            let length = end - start;
-            if length > 64 {
-                for_each_stretch_start(self.same_as_above_row, start, end, |x| {
-                    let above_parent = self.parent_above_at(x);
-                    if parent == own {
-                        parent = above_parent;
-                    } else if parent != above_parent {
-                        parent = union(runs, parent, above_parent);
-                    }
-                });
-            } else {
-                let mut later = if length > WINDOW {
+    /// POPCNT, BMI1 and BMI2 must be present.
+    #[target_feature(enable = "popcnt,bmi1,bmi2")]
+    unsafe fn join_pending(
+        &self,
+        runs: &mut [Run],
+        segment_starts: &[u16],
+        parents: &mut [u32],
+        pending: &[PendingJoins],
+    ) {
+        for step in pending {
+            let mut remaining = step.lanes;
+            while remaining != 0 {
+                let lane = remaining.trailing_zeros();
+                remaining &= remaining - 1;
+                let segment = step.first as usize + lane as usize;
+                let (start, end) = (segment_starts[segment] as usize, segment_starts[segment + 1] as usize);
+                let own = step.count + (step.kept & ((1 << lane) - 1)).count_ones();
+                let mut parent = parents[segment];
+                let length = end - start;
+                if length > 64 {
+                    for_each_stretch_start(self.same_as_above_row, start, end, |x| {
+                        let above_parent = self.parent_above_at(x);
+                        if parent == own {
+                            parent = above_parent;
+                        } else if parent != above_parent {
+                            parent = union(runs, parent, above_parent);
+                        }
+                    });
+                } else {
                     // All the segment's stretches, in one word: the row's words end with a zero word.
                     let matching = low_bits(bits_from(self.same_as_above_row, start), length);
-                    let mut stretch_starts = matching & !(matching << 1);
+                    let mut later = matching & !(matching << 1);
                     // Unmatched in the window, the first stretch (if any) gives the parent.
-                    if parent == own && stretch_starts != 0 {
-                        parent = self.parent_above_at(start + stretch_starts.trailing_zeros() as usize);
+                    if parent == own && later != 0 {
+                        parent = self.parent_above_at(start + later.trailing_zeros() as usize);
                     }
-                    stretch_starts &= stretch_starts.wrapping_sub(1);
-                    stretch_starts
-                } else {
-                    lane_of(segments.later, lane) as u64
-                };
-                while later != 0 {
-                    let above_parent = self.parent_above_at(start + later.trailing_zeros() as usize);
-                    later &= later - 1;
-                    if above_parent != parent {
-                        parent = union(runs, parent, above_parent);
+                    later &= later.wrapping_sub(1);
+                    while later != 0 {
+                        let above_parent = self.parent_above_at(start + later.trailing_zeros() as usize);
+                        later &= later - 1;
+                        if above_parent != parent {
+                            parent = union(runs, parent, above_parent);
+                        }
                     }
                 }
+                parents[segment] = parent;
+                runs[own as usize].parent = parent;
             }
-            parent_lanes = _mm512_mask_set1_epi32(parent_lanes, 1 << lane, parent as i32);
         }
-        parent_lanes
     }
 
     /// The parents given to the runs above of rank `ranks` in the `matched` lanes, `own` in the
@@ -517,28 +549,5 @@ impl VectorRow<'_> {
 struct Matches {
     matched: __mmask16,
     several: __mmask16,
-    /// The first pixels of the matching stretches after the first, as bits from the start.
-    later: __m512i,
     rank_above: __m512i,
-}
-
-/// A step's segments to be joined one by one, lane by lane.
-struct OneByOne {
-    lanes: __mmask16,
-    starts: __m512i,
-    ends: __m512i,
-    own: __m512i,
-    later: __m512i,
-}
-
-/// Lane `lane` of `lanes`, taken in registers: stored and loaded back, the lanes of the upper 32
-/// bytes would wait for the store to reach the cache (a 64-byte store does not forward them to
-/// a smaller load).
-#[inline(always)]
-fn lane_of(lanes: __m512i, lane: usize) -> u32 {
-    // SAFETY: AVX-512 F is present wherever the vector loop runs.
-    unsafe {
-        let picked = _mm512_permutexvar_epi32(_mm512_set1_epi32(lane as i32), lanes);
-        _mm_cvtsi128_si32(_mm512_castsi512_si128(picked)) as u32
-    }
 }
