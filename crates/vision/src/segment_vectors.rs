@@ -462,19 +462,34 @@ impl VectorRow<'_> {
         parents: &mut [u32],
         pending: &[PendingJoins],
     ) {
+        // Every joined segment is one of the row's, whose starts end with the row's width, and
+        // every joined run one of those just stored (checked once a row: the lanes' accesses
+        // below go unchecked).
+        assert!(self.segment_count < segment_starts.len() && self.segment_count + LANES <= parents.len());
+        assert!(pending.last().is_none_or(|last| last.count as usize + LANES <= runs.len()));
+        assert!(segment_starts[self.segment_count] as usize <= 64 * (self.starts_above.len() - 1), "a row's width");
+        const { assert!(MAX_VECTOR_WIDTH <= 32 * 32) };
         for step in pending {
             let mut remaining = step.lanes;
             while remaining != 0 {
                 let lane = remaining.trailing_zeros();
                 remaining &= remaining - 1;
                 let segment = step.first as usize + lane as usize;
-                let (start, end) = (segment_starts[segment] as usize, segment_starts[segment + 1] as usize);
                 let own = step.count + (step.kept & ((1 << lane) - 1)).count_ones();
-                let mut parent = parents[segment];
+                // SAFETY: the step's lanes are segments of the row (checked above).
+                let (start, end, mut parent) = unsafe {
+                    let start = *segment_starts.get_unchecked(segment);
+                    (
+                        start as usize,
+                        *segment_starts.get_unchecked(segment + 1) as usize,
+                        *parents.get_unchecked(segment),
+                    )
+                };
                 let length = end - start;
                 if length > 64 {
                     for_each_stretch_start(self.same_as_above_row, start, end, |x| {
-                        let above_parent = self.parent_above_at(x);
+                        // SAFETY: a stretch of the segment starts at a pixel of the row.
+                        let above_parent = unsafe { self.parent_above_at(x) };
                         if parent == own {
                             parent = above_parent;
                         } else if parent != above_parent {
@@ -487,19 +502,25 @@ impl VectorRow<'_> {
                     let mut later = matching & !(matching << 1);
                     // Unmatched in the window, the first stretch (if any) gives the parent.
                     if parent == own && later != 0 {
-                        parent = self.parent_above_at(start + later.trailing_zeros() as usize);
+                        // SAFETY: as below.
+                        parent = unsafe { self.parent_above_at(start + later.trailing_zeros() as usize) };
                     }
                     later &= later.wrapping_sub(1);
                     while later != 0 {
-                        let above_parent = self.parent_above_at(start + later.trailing_zeros() as usize);
+                        // SAFETY: a stretch of the segment starts at a pixel of the row.
+                        let above_parent = unsafe { self.parent_above_at(start + later.trailing_zeros() as usize) };
                         later &= later - 1;
                         if above_parent != parent {
                             parent = union(runs, parent, above_parent);
                         }
                     }
                 }
-                parents[segment] = parent;
-                runs[own as usize].parent = parent;
+                // SAFETY: the segment is one of the row's, its run one of the step's (checked
+                // above).
+                unsafe {
+                    *parents.get_unchecked_mut(segment) = parent;
+                    runs.get_unchecked_mut(own as usize).parent = parent;
+                }
             }
         }
     }
@@ -531,17 +552,25 @@ impl VectorRow<'_> {
         }
     }
 
-    /// The segment of the row above holding pixel `x`.
+    /// The parent given to the run above pixel `x`: that of the segment of the row above holding
+    /// it, the count of the row above's segment starts up to `x`, less one. Unchecked: the joins
+    /// one by one take this for each stretch, and bounds checks made a tenth of their work.
+    ///
+    /// # Safety
+    /// `x` must be a pixel of the row (below its width).
     #[inline(always)]
-    fn rank_above_at(&self, x: usize) -> usize {
-        let half = (self.starts_above[x / 64] >> (x & 32)) as u32;
-        let up_to = u32::MAX >> (31 - x % 32);
-        (self.ranks_above[x / 32] + (half & up_to).count_ones() - 1) as usize
-    }
-
-    /// The parent given to the run above pixel `x`.
-    fn parent_above_at(&self, x: usize) -> u32 {
-        self.parents_above[self.rank_above_at(x)]
+    unsafe fn parent_above_at(&self, x: usize) -> u32 {
+        debug_assert!(x < 64 * (self.starts_above.len() - 1) && x < 32 * self.ranks_above.len());
+        // SAFETY: the row above's start words cover the row, with a zero word after; its counts
+        // cover the widest row (`MAX_VECTOR_WIDTH`); its first pixel starts a segment, so at least
+        // one start is counted, and the segment found is one of the row above's, whose parents
+        // are all given.
+        unsafe {
+            let half = (*self.starts_above.get_unchecked(x / 64) >> (x & 32)) as u32;
+            let up_to = u32::MAX >> (31 - x % 32);
+            let rank = *self.ranks_above.get_unchecked(x / 32) + (half & up_to).count_ones() - 1;
+            *self.parents_above.get_unchecked(rank as usize)
+        }
     }
 }
 
