@@ -117,26 +117,37 @@ unsafe fn classify_avx512(
     if whole == 0 {
         return 0;
     }
-    let mut indices = [StepIndices([0; 64]); 2];
-    make_indices(0, &mut indices[0]);
-    for (step, start) in (0..whole).step_by(64).enumerate() {
-        let [even, odd] = &mut indices;
-        let (current, next) = if step % 2 == 0 { (even, odd) } else { (odd, even) };
-        if start + 64 < whole {
-            make_indices(start + 64, next);
-        }
+    // Each step's table bytes from its indices, eight packed to a word.
+    let look_up = |indices: &StepIndices, start: usize, color_map: &mut [u8]| {
         // The indices are read back from memory. Seeing through the stores, the compiler would
         // move each out of its vector instead, which takes two operations a pixel.
         // SAFETY: the instruction is empty.
-        unsafe { std::arch::asm!("/* {0} */", in(reg) current.0.as_ptr(), options(nostack, preserves_flags)) };
+        unsafe { std::arch::asm!("/* {0} */", in(reg) indices.0.as_ptr(), options(nostack, preserves_flags)) };
         for word in 0..8 {
-            let eight = &current.0[8 * word..8 * word + 8];
+            let eight = &indices.0[8 * word..8 * word + 8];
             // SAFETY: every index is a cell (the caller's contract).
             let class = |k: usize| u64::from(unsafe { *cells.get_unchecked(usize::from(eight[k])) });
             let classes = (1..8).fold(class(0), |classes, k| classes | class(k) << (8 * k));
             // SAFETY: `start + 64 <= len`; the store needs no alignment.
             unsafe { color_map.as_mut_ptr().add(start + 8 * word).cast::<u64>().write_unaligned(classes) };
         }
+    };
+    // Two steps a turn, so that which buffer holds the current step's indices is fixed in the
+    // code: chosen step by step, the buffers' addresses took a conditional move each.
+    let [mut even, mut odd] = [StepIndices([0; 64]); 2];
+    make_indices(0, &mut even);
+    for start in (0..whole).step_by(128) {
+        if start + 64 < whole {
+            make_indices(start + 64, &mut odd);
+        }
+        look_up(&even, start, color_map);
+        if start + 64 == whole {
+            break;
+        }
+        if start + 128 < whole {
+            make_indices(start + 128, &mut even);
+        }
+        look_up(&odd, start + 64, color_map);
     }
     whole
 }
