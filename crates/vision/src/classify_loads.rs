@@ -117,21 +117,6 @@ unsafe fn classify_avx512(
     if whole == 0 {
         return 0;
     }
-    // Each step's table bytes from its indices, eight packed to a word.
-    let look_up = |indices: &StepIndices, start: usize, color_map: &mut [u8]| {
-        // The indices are read back from memory. Seeing through the stores, the compiler would
-        // move each out of its vector instead, which takes two operations a pixel.
-        // SAFETY: the instruction is empty.
-        unsafe { std::arch::asm!("/* {0} */", in(reg) indices.0.as_ptr(), options(nostack, preserves_flags)) };
-        for word in 0..8 {
-            let eight = &indices.0[8 * word..8 * word + 8];
-            // SAFETY: every index is a cell (the caller's contract).
-            let class = |k: usize| u64::from(unsafe { *cells.get_unchecked(usize::from(eight[k])) });
-            let classes = (1..8).fold(class(0), |classes, k| classes | class(k) << (8 * k));
-            // SAFETY: `start + 64 <= len`; the store needs no alignment.
-            unsafe { color_map.as_mut_ptr().add(start + 8 * word).cast::<u64>().write_unaligned(classes) };
-        }
-    };
     // Two steps a turn, so that which buffer holds the current step's indices is fixed in the
     // code: chosen step by step, the buffers' addresses took a conditional move each.
     let [mut even, mut odd] = [StepIndices([0; 64]); 2];
@@ -140,16 +125,38 @@ unsafe fn classify_avx512(
         if start + 64 < whole {
             make_indices(start + 64, &mut odd);
         }
-        look_up(&even, start, color_map);
+        // SAFETY: as this function's contract.
+        unsafe { look_up(&even, cells, &mut color_map[start..start + 64]) };
         if start + 64 == whole {
             break;
         }
         if start + 128 < whole {
             make_indices(start + 128, &mut even);
         }
-        look_up(&odd, start + 64, color_map);
+        // SAFETY: as above.
+        unsafe { look_up(&odd, cells, &mut color_map[start + 64..start + 128]) };
     }
     whole
+}
+
+/// Writes the classes of a step's 64 `indices` to `classes`, the table bytes fetched by scalar
+/// loads, eight packed to a word.
+///
+/// # Safety
+/// Every index must be a cell of `cells`.
+#[inline(always)]
+unsafe fn look_up(indices: &StepIndices, cells: &[u8], classes: &mut [u8]) {
+    // The indices are read back from memory. Seeing through the stores, the compiler would move
+    // each out of its vector instead, which takes two operations a pixel.
+    // SAFETY: the instruction is empty.
+    unsafe { std::arch::asm!("/* {0} */", in(reg) indices.0.as_ptr(), options(nostack, preserves_flags)) };
+    let classes: &mut [u8; 64] = classes.try_into().expect("a step's classes");
+    for (word, eight) in classes.chunks_exact_mut(8).zip(indices.0.chunks_exact(8)) {
+        // SAFETY: every index is a cell (this function's contract).
+        let class = |k: usize| u64::from(unsafe { *cells.get_unchecked(usize::from(eight[k])) });
+        let packed = (1..8).fold(class(0), |packed, k| packed | class(k) << (8 * k));
+        word.copy_from_slice(&packed.to_le_bytes());
+    }
 }
 
 /// Marks the steps of `color_map` (whole steps) into `marks`, one [`StepMarker`] step at a time.
