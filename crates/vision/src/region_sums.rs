@@ -106,21 +106,31 @@ pub(crate) fn extract_with_vectors(
     let region_count = unsafe { add_all_runs(runs, scratch) };
     // SAFETY: as above; the roots and colours have an entry per region.
     unsafe {
-        let roots_and_colors = &scratch.roots_and_colors[..region_count];
-        list_regions(records(&mut scratch.sums), roots_and_colors, min_areas, regions);
+        let roots_and_colors = &mut scratch.roots_and_colors[..region_count + LANES];
+        list_regions(records(&mut scratch.sums), roots_and_colors, region_count, min_areas, regions);
     }
 }
 
-/// Replaces `regions` with a region per entry of `roots_and_colors` (a root run in the low
-/// [`ROOT_BITS`], its colour above) whose record (at the root's index) has at least its colour's
-/// least area: a record is the first 32 bytes of its region with the left column and top row
-/// flipped back. Sixteen regions at a time, their areas and their colours' least areas are gathered
-/// and compared, and only the kept regions are written (on a noisy frame, one in fifteen).
+/// Replaces `regions` with a region per entry of the first `region_count` of `roots_and_colors`
+/// (a root run in the low [`ROOT_BITS`], its colour above) whose record (at the root's index) has
+/// at least its colour's least area: a record is the first 32 bytes of its region with the left
+/// column and top row flipped back. Sixteen regions at a time, their areas and their colours'
+/// least areas are gathered and compared, and the kept entries compressed to the front of
+/// `roots_and_colors` (over entries already read); then only the kept regions are written (on a
+/// noisy frame, one in fifteen), in one loop. Written group by group instead, each group's test
+/// for a kept region and the loop over its few mispredicted.
 ///
 /// # Safety
-/// AVX2 and AVX-512 F must be present; every root must index a record of `sums`.
-#[target_feature(enable = "avx2,avx512f")]
-unsafe fn list_regions(sums: &[RegionSums], roots_and_colors: &[u32], min_areas: &MinAreas, regions: &mut Vec<Region>) {
+/// AVX2 and AVX-512 F must be present; every root must index a record of `sums`;
+/// `roots_and_colors` must have [`LANES`] entries past the regions'.
+#[target_feature(enable = "avx2,avx512f,popcnt")]
+unsafe fn list_regions(
+    sums: &[RegionSums],
+    roots_and_colors: &mut [u32],
+    region_count: usize,
+    min_areas: &MinAreas,
+    regions: &mut Vec<Region>,
+) {
     const {
         use std::mem::offset_of;
         assert!(offset_of!(Region, sum_x) == 0 && offset_of!(Region, sum_y) == 8 && offset_of!(Region, area) == 16);
@@ -129,21 +139,18 @@ unsafe fn list_regions(sums: &[RegionSums], roots_and_colors: &[u32], min_areas:
         assert!(offset_of!(Region, color) == 36 && size_of::<Region>() == 40);
         assert!(offset_of!(RegionSums, area) == 16);
     }
-    let region_count = roots_and_colors.len();
-    regions.clear();
-    regions.reserve(region_count);
-    let flip = _mm256_setr_epi32(0, 0, 0, 0, 0, 0, 0xffff, 0xffff_0000u32 as i32);
+    assert!(region_count + LANES <= roots_and_colors.len());
     // SAFETY: the table has 256 entries.
     let first_least = unsafe { _mm512_loadu_si512(min_areas.as_ptr().cast()) };
-    let out = regions.as_mut_ptr();
     let mut kept = 0;
     for first in (0..region_count).step_by(LANES) {
         let present = (region_count - first).min(LANES);
         let valid: __mmask16 = if present == LANES { u16::MAX } else { (1 << present) - 1 };
         // SAFETY: the valid lanes are regions `first..first + present`; each root has a record,
         // whose area is word `8 * root + 4` of the records; colours are bytes, so their least
-        // areas are within the table.
-        let mut keep = unsafe {
+        // areas are within the table. The kept entries are stored from `kept`, at most `first`,
+        // so over entries already loaded and the slack.
+        unsafe {
             let zero = _mm512_setzero_si512();
             let entries = _mm512_maskz_loadu_epi32(valid, roots_and_colors.as_ptr().add(first).cast());
             let root_lanes = _mm512_and_si512(entries, _mm512_set1_epi32(ROOT_MASK as i32));
@@ -156,25 +163,28 @@ unsafe fn list_regions(sums: &[RegionSums], roots_and_colors: &[u32], min_areas:
             } else {
                 _mm512_mask_i32gather_epi32::<4>(zero, valid, colors, min_areas.as_ptr().cast())
             };
-            _mm512_mask_cmpge_epu32_mask(valid, areas, least)
-        };
-        while keep != 0 {
-            let index = first + keep.trailing_zeros() as usize;
-            keep &= keep - 1;
-            // SAFETY: the records are 32-byte aligned; `regions` has room for every region, and
-            // each kept region's 40 bytes are written whole (its padding as zero) before the
-            // length is set; `index` is a region, whose root has a record.
-            unsafe {
-                let region = out.add(kept).cast::<u8>();
-                let entry = *roots_and_colors.get_unchecked(index);
-                let root = entry & ROOT_MASK;
-                let record = _mm256_load_si256(sums.as_ptr().add(root as usize).cast());
-                // The box flipped back; the root ends the chain.
-                _mm256_storeu_si256(region.cast(), _mm256_xor_si256(record, flip));
-                let root_and_color = root as u64 | ((entry >> ROOT_BITS) as u64) << 32;
-                region.add(32).cast::<u64>().write_unaligned(root_and_color);
-            }
-            kept += 1;
+            let keep = _mm512_mask_cmpge_epu32_mask(valid, areas, least);
+            let kept_entries = _mm512_maskz_compress_epi32(keep, entries);
+            _mm512_storeu_si512(roots_and_colors.as_mut_ptr().add(kept).cast(), kept_entries);
+            kept += keep.count_ones() as usize;
+        }
+    }
+    regions.clear();
+    regions.reserve(kept);
+    let flip = _mm256_setr_epi32(0, 0, 0, 0, 0, 0, 0xffff, 0xffff_0000u32 as i32);
+    let out = regions.as_mut_ptr();
+    for (index, &entry) in roots_and_colors[..kept].iter().enumerate() {
+        // SAFETY: the records are 32-byte aligned; `regions` has room for the kept regions, and
+        // each one's 40 bytes are written whole (its padding as zero) before the length is set;
+        // each entry is a region, whose root has a record.
+        unsafe {
+            let region = out.add(index).cast::<u8>();
+            let root = entry & ROOT_MASK;
+            let record = _mm256_load_si256(sums.as_ptr().add(root as usize).cast());
+            // The box flipped back; the root ends the chain.
+            _mm256_storeu_si256(region.cast(), _mm256_xor_si256(record, flip));
+            let root_and_color = root as u64 | ((entry >> ROOT_BITS) as u64) << 32;
+            region.add(32).cast::<u64>().write_unaligned(root_and_color);
         }
     }
     // SAFETY: every region up to the new length was written above.
