@@ -18,7 +18,8 @@ use crate::{TableBits, ThresholdTable, UvOrder, YuvImage};
 /// Times each lookup is timed, in turn with the other; each one's least time counts.
 const TIMING_ROUNDS: usize = 16;
 
-/// The synthetic frame's size: the AIBO camera's.
+/// The synthetic frame's size: the ERS-210 AIBO's camera image, the robot of the CMPack'02
+/// report (the real ERS-7 frames are 208x160).
 const TIMING_FRAME: (usize, usize) = (176, 144);
 
 /// The vector lookups that can mark the map, the faster on this processor first (timed on the
