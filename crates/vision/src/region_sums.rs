@@ -395,31 +395,33 @@ unsafe fn prepare_block(
         }
         region_count += new_regions.count_ones() as usize;
 
-        // Records, eight runs at a time from their first halves: x, y, width and colour.
-        let first_halves = _mm512_setr_epi64(0, 8, 2, 10, 4, 12, 6, 14);
+        // Records, eight runs at a time.
         let lanes_high = _mm512_setr_epi64(0, 4 << 32, 1 << 32, 5 << 32, 2 << 32, 6 << 32, 3 << 32, 7 << 32);
-        let sixteen_bits = _mm512_set1_epi64(0xffff);
         let (runs_0_1, runs_2_3) =
             (_mm512_setr_epi64(0, 1, 8, 9, 2, 3, 10, 11), _mm512_setr_epi64(4, 5, 12, 13, 6, 7, 14, 15));
         for half in 0..2 {
-            let first_words = _mm512_permutex2var_epi64(loaded[2 * half], first_halves, loaded[2 * half + 1]);
-            let x = _mm512_and_si512(first_words, sixteen_bits);
-            let y = _mm512_and_si512(_mm512_srli_epi64::<16>(first_words), sixteen_bits);
-            let width = _mm512_and_si512(_mm512_srli_epi64::<32>(first_words), sixteen_bits);
-            let end = _mm512_add_epi64(x, width);
-            // A run's column indices sum to width * (2x + width - 1) / 2, its row indices to
-            // width * y.
-            let twice_middle = _mm512_sub_epi64(_mm512_add_epi64(end, x), _mm512_set1_epi64(1));
-            let sum_x = _mm512_srli_epi64::<1>(_mm512_mul_epu32(width, twice_middle));
+            // Each run's fields by a byte shuffle within its 128-bit lane, two fields a shuffle,
+            // and the runs of two loads interleaved by an unpack: x and the width, then y and the
+            // box's fields laid out as [x, 0, y, y] in 16-bit slots. Taken apart by masks and
+            // shifts of whole 64-bit halves, the fields took nine more operations.
+            let (first_four, last_four) = (loaded[2 * half], loaded[2 * half + 1]);
+            let x_and_width =
+                _mm512_broadcast_i32x4(_mm_setr_epi8(0, 1, -1, -1, -1, -1, -1, -1, 4, 5, -1, -1, -1, -1, -1, -1));
+            let y_and_box =
+                _mm512_broadcast_i32x4(_mm_setr_epi8(2, 3, -1, -1, -1, -1, -1, -1, 0, 1, -1, -1, 2, 3, 2, 3));
+            let (early, late) =
+                (_mm512_shuffle_epi8(first_four, x_and_width), _mm512_shuffle_epi8(last_four, x_and_width));
+            let (x, width) = (_mm512_unpacklo_epi64(early, late), _mm512_unpackhi_epi64(early, late));
+            let (early, late) = (_mm512_shuffle_epi8(first_four, y_and_box), _mm512_shuffle_epi8(last_four, y_and_box));
+            let (y, box_layout) = (_mm512_unpacklo_epi64(early, late), _mm512_unpackhi_epi64(early, late));
+            let x2 = _mm512_sub_epi64(_mm512_add_epi64(x, width), _mm512_set1_epi64(1));
+            let sum_x = _mm512_srli_epi64::<1>(_mm512_mul_epu32(width, _mm512_add_epi64(x2, x)));
             let sum_y = _mm512_mul_epu32(width, y);
-            // The area, and the run itself as its region's first run.
             let own_index = _mm512_add_epi64(lanes_high, _mm512_set1_epi64(((group_start + 8 * half) as i64) << 32));
             let area_first = _mm512_or_si512(width, own_index);
-            let x2 = _mm512_sub_epi64(end, _mm512_set1_epi64(1));
-            let column_box = _mm512_or_si512(_mm512_xor_si512(x, sixteen_bits), _mm512_slli_epi64::<16>(x2));
-            let row_box =
-                _mm512_or_si512(_mm512_slli_epi64::<32>(y), _mm512_slli_epi64::<48>(_mm512_xor_si512(y, sixteen_bits)));
-            let boxes = _mm512_or_si512(column_box, row_box);
+            // The left column and top row flipped, the right column put in: (layout ^ flip) | x2 << 16.
+            let flip = _mm512_set1_epi64(0xffff_0000_0000_ffffu64 as i64);
+            let boxes = _mm512_ternarylogic_epi64::<0xbe>(box_layout, flip, _mm512_slli_epi64::<16>(x2));
             // Each 128-bit lane k: the sums, and the rest, of run k (`low`) and of run 4 + k (`high`).
             let (sums_low, sums_high) = (_mm512_unpacklo_epi64(sum_x, sum_y), _mm512_unpackhi_epi64(sum_x, sum_y));
             let (rest_low, rest_high) =
