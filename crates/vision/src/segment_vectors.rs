@@ -197,7 +197,8 @@ pub(crate) unsafe fn encode_rows_with_vectors(
             pending_count += usize::from(step.joins.lanes != 0);
             count = step.count;
         }
-        // SAFETY: the features are present (this function's contract).
+        // SAFETY: the features are present (this function's contract); the entries are the row's
+        // steps', whose joined lanes `encode_lanes` takes from the valid, kept lanes.
         unsafe { row_encoder.join_pending(runs, segment_starts, parents, &pending[..pending_count]) };
     }
     count
@@ -453,7 +454,8 @@ impl VectorRow<'_> {
     /// what a join writes (the runs' parents), so the unions are the same, in the same order.
     ///
     /// # Safety
-    /// POPCNT, BMI1 and BMI2 must be present.
+    /// POPCNT, BMI1 and BMI2 must be present; `pending` must be what this row's steps left, whose
+    /// lanes are segments of the row and kept runs.
     #[target_feature(enable = "popcnt,bmi1,bmi2")]
     unsafe fn join_pending(
         &self,
@@ -476,7 +478,8 @@ impl VectorRow<'_> {
                 remaining &= remaining - 1;
                 let segment = step.first as usize + lane as usize;
                 let own = step.count + (step.kept & ((1 << lane) - 1)).count_ones();
-                // SAFETY: the step's lanes are segments of the row (checked above).
+                // SAFETY: the step's lanes are segments of the row (this function's contract),
+                // and the row's starts hold one more entry than its segments (checked above).
                 let (start, end, mut parent) = unsafe {
                     let start = *segment_starts.get_unchecked(segment);
                     (
