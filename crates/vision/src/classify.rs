@@ -13,8 +13,32 @@ pub fn classify(image: &YuvImage, table: &ThresholdTable, uv_order: UvOrder, col
     let planes = image.planes_for(uv_order);
     let shifts = CellShifts::new(table.bits());
     let done = classify_vectors(planes, shifts, table, color_map);
-    let (y, u, v) = planes;
+    classify_rest(planes, shifts, table, color_map, done);
+}
+
+/// The portable lookup of the pixels from `done`, which a vector lookup left.
+fn classify_rest(
+    (y, u, v): (&[u8], &[u8], &[u8]),
+    shifts: CellShifts,
+    table: &ThresholdTable,
+    color_map: &mut [u8],
+    done: usize,
+) {
     classify_scalar((&y[done..], &u[done..], &v[done..]), shifts, table, &mut color_map[done..]);
+}
+
+/// Checks what the vector lookups rely on: planes as long as the colour map, and at least
+/// `cells_needed` bytes of cells.
+#[cfg(target_arch = "x86_64")]
+pub(crate) fn check_lookup_arguments(
+    (y_plane, u_plane, v_plane): (&[u8], &[u8], &[u8]),
+    cells: &[u8],
+    cells_needed: usize,
+    color_map: &[u8],
+) {
+    let pixel_count = color_map.len();
+    assert!(y_plane.len() == pixel_count && u_plane.len() == pixel_count && v_plane.len() == pixel_count);
+    assert!(cells.len() >= cells_needed);
 }
 
 /// Classifies the leading pixels that this processor's fastest vector lookup takes (see
@@ -102,8 +126,7 @@ impl MarkingLookup {
             }
         };
         let Some(done) = marked else { return false };
-        let (y, u, v) = planes;
-        classify_scalar((&y[done..], &u[done..], &v[done..]), shifts, table, &mut color_map[done..]);
+        classify_rest(planes, shifts, table, color_map, done);
         marks.mark_rest(color_map, width, done);
         true
     }
@@ -218,10 +241,8 @@ mod tests {
     fn every_table_size_and_image_length_agrees_with_the_cell_lookup() {
         let mut next_byte = crate::test_bytes::byte_source(0x2545_f491_4f6c_dd1d);
         for (y_bits, u_bits, v_bits) in [(4, 6, 6), (5, 6, 7), (2, 3, 1), (8, 8, 8)] {
-            let mut table = ThresholdTable::new(TableBits::new(y_bits, u_bits, v_bits).unwrap());
-            for cell in table.cells_mut() {
-                *cell = next_byte() % 7;
-            }
+            let table =
+                crate::test_bytes::random_table(TableBits::new(y_bits, u_bits, v_bits).unwrap(), 7, &mut next_byte);
             for pixel_count in [1, 7, 8, 9, 63, 64, 65, 333] {
                 let mut plane = || (0..pixel_count).map(|_| next_byte()).collect::<Vec<u8>>();
                 let image = YuvImage::from_planes(pixel_count, 1, plane(), plane(), plane()).unwrap();
@@ -243,10 +264,7 @@ mod tests {
     #[test]
     fn marking_while_classifying_marks_what_the_map_holds() {
         let mut next_byte = crate::test_bytes::byte_source(0xbb67_ae85_84ca_a73b);
-        let mut table = ThresholdTable::new(TableBits::default());
-        for cell in table.cells_mut() {
-            *cell = next_byte() % 3;
-        }
+        let table = crate::test_bytes::random_table(TableBits::default(), 3, &mut next_byte);
         let mut marks = FlatMarks::default();
         // Rows of one step and more, maps of whole steps and with a tail, steps across the first
         // row's end; the marks reused from map to map, wide to narrow.

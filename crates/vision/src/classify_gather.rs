@@ -6,7 +6,7 @@
 
 use std::arch::x86_64::*;
 
-use crate::classify::CellShifts;
+use crate::classify::{CellShifts, check_lookup_arguments};
 use crate::flat_marks::{FlatMarks, StepMarker};
 use crate::threshold_table::GATHER_PADDING;
 
@@ -82,15 +82,8 @@ pub(crate) fn classify_and_mark(
 
 /// Checks what every kernel relies on: planes as long as the colour map, and the table's cells
 /// padded for the gathers' four-byte reads at every index the shifts can make.
-fn check_arguments(
-    (y_plane, u_plane, v_plane): (&[u8], &[u8], &[u8]),
-    shifts: CellShifts,
-    padded_cells: &[u8],
-    color_map: &[u8],
-) {
-    let pixel_count = color_map.len();
-    assert!(y_plane.len() == pixel_count && u_plane.len() == pixel_count && v_plane.len() == pixel_count);
-    assert!(padded_cells.len() >= shifts.cell_count() + GATHER_PADDING);
+fn check_arguments(planes: (&[u8], &[u8], &[u8]), shifts: CellShifts, padded_cells: &[u8], color_map: &[u8]) {
+    check_lookup_arguments(planes, padded_cells, shifts.cell_count() + GATHER_PADDING, color_map);
 }
 
 /// The shift counts of `shifts` as vector shift operands: the Y, U and V drops, then the Y and U shifts.
@@ -265,15 +258,12 @@ unsafe fn classify_avx2(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{TableBits, ThresholdTable};
+    use crate::TableBits;
 
     #[test]
     fn every_kernel_agrees_with_the_cell_lookup() {
         let mut next_byte = crate::test_bytes::byte_source(0x9e37_79b9_7f4a_7c15);
-        let mut table = ThresholdTable::new(TableBits::new(4, 6, 6).unwrap());
-        for cell in table.cells_mut() {
-            *cell = next_byte() % 9;
-        }
+        let table = crate::test_bytes::random_table(TableBits::new(4, 6, 6).unwrap(), 9, &mut next_byte);
         let shifts = CellShifts::new(table.bits());
         let mut plane = || (0..1000).map(|_| next_byte()).collect::<Vec<u8>>();
         let (y, u, v) = (plane(), plane(), plane());

@@ -9,7 +9,7 @@
 
 use std::arch::x86_64::*;
 
-use crate::classify::CellShifts;
+use crate::classify::{CellShifts, check_lookup_arguments};
 use crate::classify_gather::shift_operands;
 use crate::flat_marks::{FlatMarks, StepMarker};
 
@@ -36,7 +36,8 @@ pub(crate) fn classify(
     cells: &[u8],
     color_map: &mut [u8],
 ) -> Option<usize> {
-    check_arguments(planes, shifts, cells, color_map);
+    // A cell at every index the shifts can make.
+    check_lookup_arguments(planes, cells, shifts.cell_count(), color_map);
     if !is_supported() || shifts.cell_count() > MAX_CELLS {
         return None;
     }
@@ -64,19 +65,6 @@ pub(crate) fn classify_and_mark(
     // sized for the map, and the rows wide enough.
     unsafe { mark_avx512(&color_map[..done], width, marks) };
     Some(done)
-}
-
-/// Checks what the lookup relies on: planes as long as the colour map, and a cell at every index
-/// the shifts can make.
-fn check_arguments(
-    (y_plane, u_plane, v_plane): (&[u8], &[u8], &[u8]),
-    shifts: CellShifts,
-    cells: &[u8],
-    color_map: &[u8],
-) {
-    let pixel_count = color_map.len();
-    assert!(y_plane.len() == pixel_count && u_plane.len() == pixel_count && v_plane.len() == pixel_count);
-    assert!(cells.len() >= shifts.cell_count());
 }
 
 /// The lookup over the whole steps of the map; returns how many pixels it did. Each step's
@@ -181,16 +169,14 @@ unsafe fn mark_avx512(color_map: &[u8], width: usize, marks: &mut FlatMarks) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{TableBits, ThresholdTable};
+    use crate::TableBits;
 
     #[test]
     fn the_loads_agree_with_the_cell_lookup_for_tables_of_up_to_sixteen_bits() {
         let mut next_byte = crate::test_bytes::byte_source(0x3c6e_f372_fe94_f82b);
         for (y_bits, u_bits, v_bits) in [(4, 6, 6), (5, 5, 6), (2, 3, 1), (8, 8, 8)] {
-            let mut table = ThresholdTable::new(TableBits::new(y_bits, u_bits, v_bits).unwrap());
-            for cell in table.cells_mut() {
-                *cell = next_byte() % 9;
-            }
+            let table =
+                crate::test_bytes::random_table(TableBits::new(y_bits, u_bits, v_bits).unwrap(), 9, &mut next_byte);
             let shifts = CellShifts::new(table.bits());
             for pixel_count in [0, 63, 64, 65, 1000] {
                 let mut plane = || (0..pixel_count).map(|_| next_byte()).collect::<Vec<u8>>();

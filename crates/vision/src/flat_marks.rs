@@ -153,14 +153,8 @@ impl StepMarker {
     #[target_feature(enable = "avx512f,avx512bw")]
     pub(crate) fn new() -> Self {
         use std::arch::x86_64::*;
-        let one_back = _mm512_add_epi8(
-            _mm512_set1_epi8(63),
-            _mm512_set_epi8(
-                63, 62, 61, 60, 59, 58, 57, 56, 55, 54, 53, 52, 51, 50, 49, 48, 47, 46, 45, 44, 43, 42, 41, 40, 39, 38,
-                37, 36, 35, 34, 33, 32, 31, 30, 29, 28, 27, 26, 25, 24, 23, 22, 21, 20, 19, 18, 17, 16, 15, 14, 13, 12,
-                11, 10, 9, 8, 7, 6, 5, 4, 3, 2, 1, 0,
-            ),
-        );
+        // Byte i of the two-register permute: 63 + i (the step before's last byte, then this one's).
+        let one_back = _mm512_add_epi8(_mm512_set1_epi8(63), crate::row_masks::bit_places());
         Self { one_back, before: _mm512_setzero_si512() }
     }
 

@@ -62,6 +62,10 @@ pub(crate) struct SumsScratch {
     roots_and_colors: Vec<u32>,
 }
 
+/// The box's 64 bits of a record (left column, right column, bottom row, top row, 16 bits each)
+/// with the fields stored flipped set: the left column and the top row.
+const FLIPPED_BOX_FIELDS: u64 = 0xffff_0000_0000_ffff;
+
 /// Two records, aligned to a cache line, so that vector stores of two records never split one.
 #[repr(C, align(64))]
 #[derive(Debug, Clone, Copy, Default)]
@@ -171,7 +175,7 @@ unsafe fn list_regions(
     }
     regions.clear();
     regions.reserve(kept);
-    let flip = _mm256_setr_epi32(0, 0, 0, 0, 0, 0, 0xffff, 0xffff_0000u32 as i32);
+    let flip = _mm256_setr_epi64x(0, 0, 0, FLIPPED_BOX_FIELDS as i64);
     let out = regions.as_mut_ptr();
     for (index, &entry) in roots_and_colors[..kept].iter().enumerate() {
         // SAFETY: the records are 32-byte aligned; `regions` has room for the kept regions, and
@@ -420,7 +424,7 @@ unsafe fn prepare_block(
             let own_index = _mm512_add_epi64(lanes_high, _mm512_set1_epi64(((group_start + 8 * half) as i64) << 32));
             let area_first = _mm512_or_si512(width, own_index);
             // The left column and top row flipped, the right column put in: (layout ^ flip) | x2 << 16.
-            let flip = _mm512_set1_epi64(0xffff_0000_0000_ffffu64 as i64);
+            let flip = _mm512_set1_epi64(FLIPPED_BOX_FIELDS as i64);
             let boxes = _mm512_ternarylogic_epi64::<0xbe>(box_layout, flip, _mm512_slli_epi64::<16>(x2));
             // Each 128-bit lane k: the sums, and the rest, of run k (`low`) and of run 4 + k (`high`).
             let (sums_low, sums_high) = (_mm512_unpacklo_epi64(sum_x, sum_y), _mm512_unpackhi_epi64(sum_x, sum_y));
