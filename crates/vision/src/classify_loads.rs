@@ -128,7 +128,9 @@ unsafe fn classify_avx512(
 }
 
 /// Writes the classes of a step's 64 `indices` to `classes`, the table bytes fetched by scalar
-/// loads, eight packed to a word.
+/// loads, eight packed to a word: in pairs, then pairs of pairs. Packed one byte after another (a
+/// chain of seven `or`s, which the compiler put after all eight loads), the lookup took about a
+/// tenth longer on the test machine.
 ///
 /// # Safety
 /// Every index must be a cell of `cells`.
@@ -142,7 +144,8 @@ unsafe fn look_up(indices: &StepIndices, cells: &[u8], classes: &mut [u8]) {
     for (word, eight) in classes.chunks_exact_mut(8).zip(indices.0.chunks_exact(8)) {
         // SAFETY: every index is a cell (this function's contract).
         let class = |k: usize| u64::from(unsafe { *cells.get_unchecked(usize::from(eight[k])) });
-        let packed = (1..8).fold(class(0), |packed, k| packed | class(k) << (8 * k));
+        let pair = |k: usize| class(k) << (8 * k) | class(k + 1) << (8 * k + 8);
+        let packed = (pair(0) | pair(2)) | (pair(4) | pair(6));
         word.copy_from_slice(&packed.to_le_bytes());
     }
 }
