@@ -16,6 +16,7 @@ mod image_file;
 mod learning;
 mod lookup_choice;
 mod merge;
+mod merge_reach;
 pub mod objects;
 mod region;
 mod region_sums;

@@ -1,6 +1,7 @@
 //! Region merging: same-colour regions whose union fills enough of its bounding box become one.
 
 use crate::color_lists::{RegionId, sort_largest_first};
+use crate::merge_reach::{KeeperReaches, Reach, lay_out_portably};
 use crate::region::join_run_chains;
 use crate::{Region, Run};
 
@@ -20,9 +21,10 @@ pub struct MergeScratch {
     left_edges: Vec<u16>,
     /// The top row of each region of the list, likewise.
     top_rows: Vec<u16>,
-    /// The reach of each region of the list as a keeper at the start of a pass (none when nothing
-    /// can pass with it).
-    reaches: Vec<Option<Reach>>,
+    /// The reach of each region of the list as a keeper at the start of a pass.
+    reaches: Vec<Reach>,
+    /// One bit per region of the list, in words of 64: whether its reach holds anything.
+    reachable: Vec<u64>,
     /// Sort keys for the list, sorted again after a pass that merged.
     keys: Vec<u64>,
 }
@@ -76,7 +78,7 @@ fn merge_in_passes(
 ) -> usize {
     let mut merged_total = 0;
     loop {
-        scratch.index(list, regions, density);
+        scratch.index(list, regions, density, filter);
         let mut merged = 0;
         for position in 0..list.len() {
             if regions[list[position] as usize].area == 0 {
@@ -95,20 +97,33 @@ fn merge_in_passes(
 
 impl MergeScratch {
     /// Lays out the left edges and top rows of `list`'s regions, and their reaches as keepers at
-    /// the start of a pass.
-    fn index(&mut self, list: &[RegionId], regions: &[Region], density: f64) {
+    /// the start of a pass, eight at a time with the AVX-512 build.
+    fn index(&mut self, list: &[RegionId], regions: &[Region], density: f64, filter: CandidateFilter) {
         let padded = list.len() + FILTER_WIDTH;
         self.left_edges.resize(padded, 0);
         self.top_rows.resize(padded, 0);
-        self.reaches.resize(list.len(), None);
-        let laid_out = self.left_edges.iter_mut().zip(&mut self.top_rows).zip(&mut self.reaches);
-        for (((left_edge, top_row), reach), &id) in laid_out.zip(list) {
-            let region = &regions[id as usize];
-            (*left_edge, *top_row) = (region.x1, region.y1);
-            *reach = Reach::of(region, region.area, density);
+        self.reaches.resize(list.len(), Reach::default());
+        self.reachable.resize(list.len().div_ceil(64), 0);
+        let out = KeeperReaches {
+            left_edges: &mut self.left_edges[..list.len()],
+            top_rows: &mut self.top_rows[..list.len()],
+            reaches: &mut self.reaches,
+            reachable: &mut self.reachable,
+        };
+        match filter {
+            // SAFETY: the build is chosen only where the features are present.
+            #[cfg(target_arch = "x86_64")]
+            CandidateFilter::Avx512 => unsafe { crate::merge_reach::lay_out_with_avx512(list, regions, density, out) },
+            CandidateFilter::Portable => lay_out_portably(list, regions, density, out),
         }
         self.left_edges[list.len()..].fill(0);
         self.top_rows[list.len()..].fill(0);
+    }
+
+    /// The reach of the region at list position `position` as a keeper at the start of the pass,
+    /// or none when nothing can pass with it.
+    fn reach_at(&self, position: usize) -> Option<Reach> {
+        (self.reachable[position / 64] >> (position % 64) & 1 != 0).then(|| self.reaches[position])
     }
 
     /// The [`FILTER_WIDTH`] left edges and top rows from list position `first`.
@@ -118,54 +133,6 @@ impl MergeScratch {
         (lefts, tops)
     }
 }
-
-/// More pixels than a row or column of any frame has (edges are 16-bit).
-const BEYOND_ANY_FRAME: f64 = (1u32 << 17) as f64;
-
-/// Where a region's left edge and top row must lie to pass the density test with a keeper: from
-/// the lowest, within a span (differences wrap, so that each is one unsigned compare).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-struct Reach {
-    lowest_left: u16,
-    left_span: u16,
-    lowest_top: u16,
-    top_span: u16,
-}
-
-impl Reach {
-    /// The reach of `region` for regions of at most `largest_area` pixels, or none when no such
-    /// region can pass with it. Passing needs (A + a) > density * W * H with a <= largest_area,
-    /// W >= the region's width w and H >= its height h, so the union is less than
-    /// (A + a) / (density * h) = q * w pixels wide and q * h high, with q = (A + a) / (density * w * h)
-    /// (one division for both); a region left of `x2 + 1 - widest` or right of `x1 + widest - 1`
-    /// would make it wider, and likewise for rows.
-    fn of(region: &Region, largest_area: u32, density: f64) -> Option<Reach> {
-        let (width, height) = (region.box_width() as f64, region.box_height() as f64);
-        let most_area = (region.area as u64 + largest_area as u64) as f64;
-        let per_pixel = if density > 0.0 { most_area / (density * width * height) } else { f64::INFINITY };
-        let longest = |across: f64| {
-            // Raised past its rounding, so that no region that passes is left out.
-            let bound = per_pixel * across * (1.0 + ROUNDING_MARGIN);
-            // The bound is positive, so truncating it is its floor; past the widest frame it is
-            // cut, which changes no reach and keeps the edges' sums below from overflowing.
-            bound.min(BEYOND_ANY_FRAME) as i64 + 1
-        };
-        let (widest, tallest) = (longest(width), longest(height));
-        // Edges are 16-bit: a range is cut to them, and is empty if nothing is left.
-        let range = |low: i64, high: i64| {
-            let (low, high) = (low.max(0), high.min(u16::MAX.into()));
-            (low <= high).then(|| (low as u16, (high - low) as u16))
-        };
-        let (lowest_left, left_span) = range(region.x2 as i64 + 1 - widest, region.x1 as i64 + widest - 1)?;
-        let (lowest_top, top_span) = range(region.y2 as i64 + 1 - tallest, region.y1 as i64 + tallest - 1)?;
-        Some(Reach { lowest_left, left_span, lowest_top, top_span })
-    }
-}
-
-/// The relative margin a reach's bound is raised by: the quotient, its density product and its
-/// product with a side are rounded by at most 2^-51 together, and the density test's own product
-/// by 2^-53. A bound raised past an integer lets one more candidate through to the exact test.
-const ROUNDING_MARGIN: f64 = 1.0 / (1u64 << 48) as f64;
 
 /// The builds of the candidate filter.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -243,7 +210,7 @@ fn absorb_neighbours(
     let kept = list[position] as usize;
     let pass_area = regions[kept].area;
     let mut absorbed_count = 0;
-    let Some(mut reach) = scratch.reaches[position] else { return 0 };
+    let Some(mut reach) = scratch.reach_at(position) else { return 0 };
     loop {
         let mut grew = false;
         let mut first = position + 1;
