@@ -31,11 +31,18 @@ pub fn separate_by_color(
 
 /// Sorts region ids by decreasing area, ties by increasing id. `keys` is scratch space: each id is
 /// sorted as one integer that holds its area's complement above the id, which is much quicker than
-/// comparing through the regions.
+/// comparing through the regions. Lists of up to 128 are sorted by a sorting network where the
+/// processor has AVX-512.
 pub fn sort_largest_first(list: &mut [RegionId], regions: &[Region], keys: &mut Vec<u64>) {
     keys.clear();
     keys.extend(list.iter().map(|&id| (u64::from(!regions[id as usize].area) << 32) | u64::from(id)));
-    keys.sort_unstable();
+    #[cfg(target_arch = "x86_64")]
+    let sorted = crate::sort_network::sort_with_network(keys);
+    #[cfg(not(target_arch = "x86_64"))]
+    let sorted = false;
+    if !sorted {
+        keys.sort_unstable();
+    }
     for (id, &key) in list.iter_mut().zip(keys.iter()) {
         *id = key as u32;
     }

@@ -25,6 +25,7 @@ mod runs;
 mod segment_vectors;
 mod segmenter;
 pub mod sonar;
+mod sort_network;
 #[cfg(test)]
 mod test_bytes;
 mod threshold_table;
