@@ -109,7 +109,8 @@ pub(crate) unsafe fn lay_out_with_avx512(
         assert!(offset_of!(Reach, left_span) == 2 && offset_of!(Reach, lowest_top) == 4 && size_of::<Reach>() == 8);
     }
     out.prepare(list.len());
-    let region_count = regions.len().min(u32::MAX as usize) as i32;
+    // Every 32-bit id is a region of a list of more than 2^32 regions.
+    let region_count = u32::try_from(regions.len()).ok();
     let base = regions.as_ptr().cast::<u8>();
     let sixteen_bits = _mm256_set1_epi32(u16::MAX.into());
     let one = _mm256_set1_epi32(1);
@@ -118,10 +119,10 @@ pub(crate) unsafe fn lay_out_with_avx512(
         let valid = ((1u32 << present) - 1) as __mmask8;
         // SAFETY: the mask selects entries of the list only.
         let ids = unsafe { _mm512_maskz_loadu_epi32(valid.into(), list.as_ptr().add(first).cast()) };
-        assert!(
-            _mm512_mask_cmpge_epu32_mask(valid.into(), ids, _mm512_set1_epi32(region_count)) == 0,
-            "a list entry is not a region"
-        );
+        if let Some(count) = region_count {
+            let beyond = _mm512_mask_cmpge_epu32_mask(valid.into(), ids, _mm512_set1_epi32(count as i32));
+            assert!(beyond == 0, "a list entry is not a region");
+        }
         let ids = _mm512_cvtepu32_epi64(_mm512_castsi512_si256(ids));
         // Each region's byte offset, 40 bytes a region.
         let offsets = _mm512_add_epi64(_mm512_slli_epi64::<5>(ids), _mm512_slli_epi64::<3>(ids));
@@ -182,7 +183,7 @@ pub(crate) unsafe fn lay_out_with_avx512(
     }
 }
 
-#[cfg(test)]
+#[cfg(all(test, target_arch = "x86_64"))]
 mod tests {
     use super::*;
     use crate::{NO_RUN, Run};
@@ -201,11 +202,8 @@ mod tests {
             reachable: &mut reachable,
         };
         if vectors {
-            #[cfg(target_arch = "x86_64")]
             // SAFETY: the features were checked by the caller.
-            unsafe {
-                lay_out_with_avx512(list, regions, density, out)
-            };
+            unsafe { lay_out_with_avx512(list, regions, density, out) };
         } else {
             lay_out_portably(list, regions, density, out);
         }
@@ -216,14 +214,8 @@ mod tests {
 
     #[test]
     fn the_vector_reaches_are_the_portable_ones() {
-        #[cfg(target_arch = "x86_64")]
         if !(is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("avx2")) {
             eprintln!("skipped: this processor has no AVX-512");
-            return;
-        }
-        #[cfg(not(target_arch = "x86_64"))]
-        {
-            eprintln!("skipped: not an x86-64 processor");
             return;
         }
         let mut next_byte = crate::test_bytes::byte_source(0x1f83_d9ab_fb41_bd6b);
