@@ -31,8 +31,8 @@ pub fn separate_by_color(
 
 /// Sorts region ids by decreasing area, ties by increasing id. `keys` is scratch space: each id is
 /// sorted as one integer that holds its area's complement above the id, which is much quicker than
-/// comparing through the regions. Lists of 8 to 64 regions are sorted by a sorting network where
-/// the processor has AVX-512.
+/// comparing through the regions. Lists of 8 to 68 regions are sorted by a sorting network (of up
+/// to 64, the rest inserted) where the processor has AVX-512.
 pub fn sort_largest_first(list: &mut [RegionId], regions: &[Region], keys: &mut Vec<u64>) {
     keys.clear();
     keys.extend(list.iter().map(|&id| (u64::from(!regions[id as usize].area) << 32) | u64::from(id)));

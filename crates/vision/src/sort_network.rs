@@ -1,6 +1,6 @@
 //! Short lists of 64-bit keys sorted by an AVX-512 bitonic network: eight keys a register, up to
-//! [`MAX_NETWORK_KEYS`], padded with the largest key. A real frame's per-colour lists hold 1 to 65
-//! regions. On the test machine the network sorts 15 keys in 24 ns, 40 in 123 and 64 in 125, where
+//! [`MAX_NETWORK_KEYS`], padded with the largest key; a few keys more are inserted one by one. A
+//! real frame's per-colour lists hold 1 to 65 regions. On the test machine the network sorts 15 keys in 24 ns, 40 in 123 and 64 in 125, where
 //! the standard sort, whose branches on comparisons no predictor learns, took 42, 155 and 327 ns.
 
 #![cfg(target_arch = "x86_64")]
@@ -15,21 +15,39 @@ pub(crate) const MIN_NETWORK_KEYS: usize = 8;
 /// two halves and merged, took twice as long as the standard sort on 65 keys.
 pub(crate) const MAX_NETWORK_KEYS: usize = 64;
 
-/// Sorts `keys` in increasing order with the network and returns true, or returns false and leaves
-/// them as they are on a processor without AVX-512 F or for fewer than [`MIN_NETWORK_KEYS`] or more
-/// than [`MAX_NETWORK_KEYS`] keys.
+/// The most keys past the network's that are inserted one by one into its sorted keys: on the
+/// test machine 65 keys so took 131 ns and 68 took 190, against 245 and 254 by the standard sort,
+/// but 72 took 283 against 269.
+const MAX_INSERTED_KEYS: usize = 4;
+
+/// Sorts `keys` in increasing order with the network (and at most [`MAX_INSERTED_KEYS`] more
+/// inserted) and returns true, or returns false and leaves them as they are on a processor without
+/// AVX-512 F or for fewer than [`MIN_NETWORK_KEYS`] or more than `MAX_NETWORK_KEYS +
+/// MAX_INSERTED_KEYS` keys.
 pub(crate) fn sort_with_network(keys: &mut [u64]) -> bool {
-    if !(MIN_NETWORK_KEYS..=MAX_NETWORK_KEYS).contains(&keys.len()) || !is_x86_feature_detected!("avx512f") {
+    let sorted_keys = MIN_NETWORK_KEYS..=MAX_NETWORK_KEYS + MAX_INSERTED_KEYS;
+    if !sorted_keys.contains(&keys.len()) || !is_x86_feature_detected!("avx512f") {
         return false;
     }
-    // SAFETY: AVX-512 F is present (checked above), and each network has room for the keys.
+    let network_keys = keys.len().min(MAX_NETWORK_KEYS);
+    let (by_network, inserted) = keys.split_at_mut(network_keys);
+    // SAFETY: AVX-512 F is present (checked above), and each network has room for its keys.
     unsafe {
-        match keys.len() {
-            ..=8 => sort_registers::<1>(keys),
-            9..=16 => sort_registers::<2>(keys),
-            17..=32 => sort_registers::<4>(keys),
-            _ => sort_registers::<8>(keys),
+        match network_keys {
+            ..=8 => sort_registers::<1>(by_network),
+            9..=16 => sort_registers::<2>(by_network),
+            17..=32 => sort_registers::<4>(by_network),
+            _ => sort_registers::<8>(by_network),
         }
+    }
+    for next in network_keys..network_keys + inserted.len() {
+        let key = keys[next];
+        let mut place = next;
+        while place > 0 && keys[place - 1] > key {
+            keys[place] = keys[place - 1];
+            place -= 1;
+        }
+        keys[place] = key;
     }
     true
 }
@@ -138,7 +156,7 @@ mod tests {
             // Few distinct keys too, so that ties and the padding's value occur.
             if spread == 0 { u64::MAX - key % 5 } else { key >> spread }
         };
-        for length in MIN_NETWORK_KEYS..=MAX_NETWORK_KEYS {
+        for length in MIN_NETWORK_KEYS..=MAX_NETWORK_KEYS + MAX_INSERTED_KEYS {
             for spread in [0, 1, 40, 60] {
                 let keys: Vec<u64> = (0..length).map(|_| next_key(spread)).collect();
                 let (mut sorted, mut network) = (keys.clone(), keys);
@@ -147,7 +165,7 @@ mod tests {
                 assert_eq!(network, sorted, "{length} keys");
             }
         }
-        assert!(!sort_with_network(&mut vec![1; MAX_NETWORK_KEYS + 1]));
+        assert!(!sort_with_network(&mut vec![1; MAX_NETWORK_KEYS + MAX_INSERTED_KEYS + 1]));
         assert!(!sort_with_network(&mut [1; MIN_NETWORK_KEYS - 1]));
     }
 }
