@@ -123,7 +123,7 @@ impl MergeScratch {
     /// The reach of the region at list position `position` as a keeper at the start of the pass,
     /// or none when nothing can pass with it.
     fn reach_at(&self, position: usize) -> Option<Reach> {
-        (self.reachable[position / 64] >> (position % 64) & 1 != 0).then(|| self.reaches[position])
+        crate::merge_reach::reach_at(&self.reaches, &self.reachable, position)
     }
 
     /// The [`FILTER_WIDTH`] left edges and top rows from list position `first`.

@@ -66,6 +66,12 @@ pub(crate) struct KeeperReaches<'a> {
     pub(crate) reachable: &'a mut [u64],
 }
 
+/// The reach at list position `position` of laid-out `reaches` and their `reachable` bits, or none
+/// where it holds nothing.
+pub(crate) fn reach_at(reaches: &[Reach], reachable: &[u64], position: usize) -> Option<Reach> {
+    (reachable[position / 64] >> (position % 64) & 1 != 0).then(|| reaches[position])
+}
+
 impl KeeperReaches<'_> {
     /// Checks that every part has room for `list_len` regions, and clears the bits.
     fn prepare(&mut self, list_len: usize) {
@@ -207,8 +213,7 @@ mod tests {
         } else {
             lay_out_portably(list, regions, density, out);
         }
-        let reaches = (0..list.len())
-            .map(|position| (reachable[position / 64] >> (position % 64) & 1 != 0).then(|| reaches[position]));
+        let reaches = (0..list.len()).map(|position| reach_at(&reaches, &reachable, position));
         (left_edges, top_rows, reaches.collect())
     }
 

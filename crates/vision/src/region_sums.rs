@@ -418,6 +418,7 @@ unsafe fn prepare_block(
             let (x, width) = (_mm512_unpacklo_epi64(early, late), _mm512_unpackhi_epi64(early, late));
             let (early, late) = (_mm512_shuffle_epi8(first_four, y_and_box), _mm512_shuffle_epi8(last_four, y_and_box));
             let (y, box_layout) = (_mm512_unpacklo_epi64(early, late), _mm512_unpackhi_epi64(early, late));
+            // A run's column indices sum to width * (x + x2) / 2, its row indices to width * y.
             let x2 = _mm512_sub_epi64(_mm512_add_epi64(x, width), _mm512_set1_epi64(1));
             let sum_x = _mm512_srli_epi64::<1>(_mm512_mul_epu32(width, _mm512_add_epi64(x2, x)));
             let sum_y = _mm512_mul_epu32(width, y);

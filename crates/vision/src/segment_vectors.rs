@@ -502,13 +502,13 @@ impl VectorRow<'_> {
                 } else {
                     // All the segment's stretches, in one word: the row's words end with a zero word.
                     let matching = low_bits(bits_from(self.same_as_above_row, start), length);
-                    let mut later = matching & !(matching << 1);
+                    let stretch_starts = matching & !(matching << 1);
                     // Unmatched in the window, the first stretch (if any) gives the parent.
-                    if parent == own && later != 0 {
+                    if parent == own && stretch_starts != 0 {
                         // SAFETY: as below.
-                        parent = unsafe { self.parent_above_at(start + later.trailing_zeros() as usize) };
+                        parent = unsafe { self.parent_above_at(start + stretch_starts.trailing_zeros() as usize) };
                     }
-                    later &= later.wrapping_sub(1);
+                    let mut later = stretch_starts & stretch_starts.wrapping_sub(1);
                     while later != 0 {
                         // SAFETY: a stretch of the segment starts at a pixel of the row.
                         let above_parent = unsafe { self.parent_above_at(start + later.trailing_zeros() as usize) };

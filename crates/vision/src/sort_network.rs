@@ -30,7 +30,7 @@ pub(crate) fn sort_with_network(keys: &mut [u64]) -> bool {
         return false;
     }
     let network_keys = keys.len().min(MAX_NETWORK_KEYS);
-    let (by_network, inserted) = keys.split_at_mut(network_keys);
+    let by_network = &mut keys[..network_keys];
     // SAFETY: AVX-512 F is present (checked above), and each network has room for its keys.
     unsafe {
         match network_keys {
@@ -40,7 +40,7 @@ pub(crate) fn sort_with_network(keys: &mut [u64]) -> bool {
             _ => sort_registers::<8>(by_network),
         }
     }
-    for next in network_keys..network_keys + inserted.len() {
+    for next in network_keys..keys.len() {
         let key = keys[next];
         let mut place = next;
         while place > 0 && keys[place - 1] > key {
