@@ -357,6 +357,68 @@ mod tests {
         assert!(passing > 1000 && mixed_masks > 1000, "{passing} passing pairs, {mixed_masks} mixed masks");
     }
 
+    /// Merges as [`merge_regions`] describes, plainly: every later region of the list offered to
+    /// each keeper, again and again while it grows, pass after pass.
+    fn merge_plainly(list: &mut Vec<RegionId>, regions: &mut [Region], runs: &mut [Run], density: f64) -> usize {
+        let mut merged_total = 0;
+        loop {
+            let mut merged = 0;
+            for position in 0..list.len() {
+                let kept = list[position] as usize;
+                let mut grew = regions[kept].area != 0;
+                while grew {
+                    grew = false;
+                    for &candidate in &list[position + 1..] {
+                        let other = regions[candidate as usize];
+                        if other.area != 0 && passes_density_test(&regions[kept], &other, density) {
+                            regions[kept].absorb(&other);
+                            join_run_chains(&mut regions[kept], &other, runs);
+                            regions[candidate as usize].area = 0;
+                            (merged, grew) = (merged + 1, true);
+                        }
+                    }
+                }
+            }
+            if merged == 0 {
+                return merged_total;
+            }
+            merged_total += merged;
+            list.retain(|&id| regions[id as usize].area != 0);
+            sort_largest_first(list, regions, &mut Vec::new());
+        }
+    }
+
+    #[test]
+    fn merging_merges_as_a_plain_merge_of_every_pair_does() {
+        let mut next_byte = crate::test_bytes::byte_source(0x3c6e_f372_fe94_f82b);
+        let (mut merging_lists, mut unmerged_lists) = (0, 0);
+        for round in 0..600 {
+            let count = 1 + next_byte() as usize % 90;
+            let spread = [20, 60, 200][round % 3];
+            let regions: Vec<Region> = (0..count as u32)
+                .map(|id| {
+                    let (x, y) = (next_byte() as u16 % spread, next_byte() as u16 % spread);
+                    let mut region = block(x, y, next_byte() as u16 % 8 + 1, next_byte() as u16 % 8 + 1, id);
+                    region.area = 1 + next_byte() as u32 % region.area;
+                    region
+                })
+                .collect();
+            let density = [0.2, 0.5, 0.75, 0.9][round / 3 % 4];
+            let mut list: Vec<RegionId> = (0..count as RegionId).collect();
+            sort_largest_first(&mut list, &regions, &mut Vec::new());
+            let (mut expected, mut expected_list) = (regions.clone(), list.clone());
+            let mut expected_runs = vec![Run { next: NO_RUN, ..Run::default() }; count];
+            let mut runs = expected_runs.clone();
+            let mut merged = regions.clone();
+            let absorbed = merge_regions(&mut list, &mut merged, &mut runs, density, &mut MergeScratch::default());
+            assert_eq!(absorbed, merge_plainly(&mut expected_list, &mut expected, &mut expected_runs, density));
+            assert_eq!((list, merged, runs), (expected_list, expected, expected_runs), "round {round}");
+            merging_lists += usize::from(absorbed > 0);
+            unmerged_lists += usize::from(absorbed == 0 && count > 1);
+        }
+        assert!(merging_lists > 200 && unmerged_lists > 50, "{merging_lists} merging, {unmerged_lists} unmerged");
+    }
+
     #[test]
     fn the_portable_merge_merges_as_the_fastest_does() {
         let mut next_byte = crate::test_bytes::byte_source(0x6a09_e667_f3bc_c909);
