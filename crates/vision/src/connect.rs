@@ -473,6 +473,10 @@ mod tests {
             (1000, noise(&[1, 1, 2, 0], 1000 * 3)),
             (200, noise(&[1, 2, 3], 200 * 4)),
             (5, noise(&[1, 2], 5 * 7)),
+            // The widest rows whose segment starts the vector loop lists as bytes (a segment per
+            // pixel, and the width after the last start), and the narrowest that take 16 bits.
+            (255, [comb_rows(255), window_rows(255), noise(&[1, 2, 0], 255 * 4)].concat()),
+            (256, [comb_rows(256), window_rows(256), noise(&[1, 2, 0], 256 * 4)].concat()),
         ];
         // Each build reuses its buffers from map to map, as from frame to frame, wide to narrow.
         let builds: Vec<SegmentLoop> = SegmentLoop::ALL.iter().copied().filter(|build| build.is_supported()).collect();

@@ -22,6 +22,7 @@ mod region;
 mod region_sums;
 mod row_masks;
 mod runs;
+mod segment_start;
 mod segment_vectors;
 mod segmenter;
 pub mod sonar;

@@ -14,9 +14,8 @@
 use std::arch::x86_64::*;
 
 use crate::connect::union;
-use crate::row_masks::{
-    LISTING_SLACK, RowMasks, bit_places, bits_from, for_each_stretch_start, low_bits, store_listed_places,
-};
+use crate::row_masks::{LISTING_SLACK, RowMasks, bit_places, bits_from, for_each_stretch_start, low_bits};
+use crate::segment_start::SegmentStart;
 use crate::{NO_RUN, Run};
 
 /// The widest row the vector loop takes: its mask words and zero word fill sixteen 64-bit lanes.
@@ -61,8 +60,9 @@ const PAGE: usize = 4096;
 
 /// The vector loop's buffers for one frame, laid out in the pages of [`SegmentRows`].
 struct RowBuffers<'a> {
-    /// The current row's segment starts, then its width (page 0, first half).
-    segment_starts: &'a mut [u16],
+    /// The current row's segment starts, then its width, a byte or 16 bits each (page 0, first
+    /// half).
+    segment_starts: &'a mut [u8],
     /// The colour of each segment of the current row (page 0, third quarter).
     colors: &'a mut [u8],
     /// The segments before each 32-bit half of a mask word, of the even rows, then of the odd rows
@@ -79,7 +79,7 @@ impl SegmentRows {
     /// the row's and [`LISTING_SLACK`] more, colours for 64 more (whole-word stores), parents for
     /// 32 more (the register window read from any segment's).
     fn buffers(&mut self) -> RowBuffers<'_> {
-        const { assert!(2 * (MAX_VECTOR_WIDTH + 1 + LISTING_SLACK) <= PAGE / 2) };
+        const { assert!(2 * (MAX_VECTOR_WIDTH + 1 + LISTING_SLACK) <= PAGE / 2 && u8::WIDEST_ROW + 1 + 64 <= PAGE / 2) };
         const { assert!(MAX_VECTOR_WIDTH + 64 <= PAGE / 4 && 4 * (MAX_VECTOR_WIDTH + 32) <= PAGE) };
         if self.pages.len() < 3 {
             self.pages.resize(3, Page([0; PAGE]));
@@ -89,7 +89,7 @@ impl SegmentRows {
         let (starts, rest) = first.0.split_at_mut(PAGE / 2);
         let (colors, ranks) = rest.split_at_mut(PAGE / 4);
         RowBuffers {
-            segment_starts: words_of(starts),
+            segment_starts: starts,
             colors,
             ranks: words_of::<u32>(&mut ranks[..2 * 32 * 4]).as_chunks_mut().0,
             parents: [words_of(&mut even.0), words_of(&mut odd.0)],
@@ -100,6 +100,7 @@ impl SegmentRows {
 
 /// Plain integers: every bit pattern is one.
 trait Word: Copy {}
+impl Word for u8 {}
 impl Word for u16 {}
 impl Word for u32 {}
 
@@ -150,11 +151,12 @@ fn low_bits_up_to(bits: __m512i) -> __m512i {
 }
 
 /// Encodes and joins every row of a colour map no wider than [`MAX_VECTOR_WIDTH`], given its
-/// masks, as the scalar segment loop does; returns the count of runs.
+/// masks, as the scalar segment loop does; returns the count of runs. Rows of at most 255 pixels
+/// list their segment starts as bytes: encoding a real frame took 0.3-0.5 us less than with 16-bit
+/// starts.
 ///
 /// # Safety
 /// The features of [`vectors_available`] must be present.
-#[target_feature(enable = "avx2,bmi1,bmi2,popcnt,avx512f,avx512bw,avx512vpopcntdq,avx512vbmi,avx512vbmi2")]
 pub(crate) unsafe fn encode_rows_with_vectors(
     color_map: &[u8],
     width: usize,
@@ -162,8 +164,31 @@ pub(crate) unsafe fn encode_rows_with_vectors(
     masks: &RowMasks,
     rows: &mut SegmentRows,
 ) -> usize {
-    assert!(width > 0 && width <= MAX_VECTOR_WIDTH && color_map.len().is_multiple_of(width));
+    // SAFETY: the features are present (this function's contract).
+    unsafe {
+        if width <= u8::WIDEST_ROW {
+            encode_rows::<u8>(color_map, width, runs, masks, rows)
+        } else {
+            encode_rows::<u16>(color_map, width, runs, masks, rows)
+        }
+    }
+}
+
+/// [`encode_rows_with_vectors`] with segment starts listed as `S`, which holds the rows' pixels.
+///
+/// # Safety
+/// The features of [`vectors_available`] must be present.
+#[target_feature(enable = "avx2,bmi1,bmi2,popcnt,avx512f,avx512bw,avx512vpopcntdq,avx512vbmi,avx512vbmi2")]
+unsafe fn encode_rows<S: SegmentStart + Word>(
+    color_map: &[u8],
+    width: usize,
+    runs: &mut Vec<Run>,
+    masks: &RowMasks,
+    rows: &mut SegmentRows,
+) -> usize {
+    assert!(width > 0 && width <= MAX_VECTOR_WIDTH.min(S::WIDEST_ROW) && color_map.len().is_multiple_of(width));
     let RowBuffers { segment_starts, colors, ranks, parents: [even, odd], pending } = rows.buffers();
+    let segment_starts = words_of::<S>(segment_starts);
     let mut count = 0;
     for (y, row) in color_map.chunks_exact(width).enumerate() {
         if runs.len() < count + width + LANES {
@@ -172,7 +197,7 @@ pub(crate) unsafe fn encode_rows_with_vectors(
         let starts = masks.starts(y);
         // SAFETY: the features are present (this function's contract).
         let segment_count = unsafe { list_row(starts, row, segment_starts, &mut ranks[y % 2], colors) };
-        segment_starts[segment_count] = width as u16;
+        segment_starts[segment_count] = S::of_width(width);
         // The first row has nothing above: no segment matches, and the row itself stands for the
         // row above where counts are taken but not used.
         let (starts_above, ranks_above) =
@@ -249,10 +274,10 @@ fn load_words(words: &[u64]) -> (__m512i, __m512i) {
 /// AVX-512 F, BW, VBMI and VBMI2 must be present.
 #[target_feature(enable = "avx2,popcnt,avx512f,avx512bw,avx512vbmi,avx512vbmi2")]
 #[inline]
-unsafe fn list_row(
+unsafe fn list_row<S: SegmentStart>(
     starts: &[u64],
     row: &[u8],
-    segment_starts: &mut [u16],
+    segment_starts: &mut [S],
     ranks: &mut [u32; 32],
     colors: &mut [u8],
 ) -> usize {
@@ -269,7 +294,7 @@ unsafe fn list_row(
             // pixels of the row only, and `colors` has 64 entries from `before` (checked above).
             unsafe {
                 let listed = _mm512_maskz_compress_epi8(word, places);
-                store_listed_places(listed, word, 64 * word_index, segment_starts, before as usize);
+                S::store_places(listed, word, 64 * word_index, segment_starts, before as usize);
                 let bytes = _mm512_maskz_loadu_epi8(in_row, row.as_ptr().add(word_index * 64).cast());
                 let firsts = _mm512_permutexvar_epi8(listed, bytes);
                 _mm512_storeu_si512(colors.as_mut_ptr().add(before as usize).cast(), firsts);
@@ -321,10 +346,10 @@ impl VectorRow<'_> {
     /// 16 entries from `count`.
     #[target_feature(enable = "avx2,bmi1,bmi2,popcnt,avx512f,avx512bw,avx512vpopcntdq,avx512vbmi2")]
     #[inline]
-    unsafe fn encode_lanes(
+    unsafe fn encode_lanes<S: SegmentStart>(
         &self,
         runs: &mut [Run],
-        segment_starts: &[u16],
+        segment_starts: &[S],
         colors: &[u8],
         first: usize,
         parents: &mut [u32],
@@ -338,8 +363,8 @@ impl VectorRow<'_> {
         // SAFETY: checked just above; lanes past the row's segments are not valid.
         let (starts, ends, colors) = unsafe {
             (
-                _mm512_cvtepu16_epi32(_mm256_loadu_si256(segment_starts.as_ptr().add(first).cast())),
-                _mm512_cvtepu16_epi32(_mm256_loadu_si256(segment_starts.as_ptr().add(first + 1).cast())),
+                S::sixteen_from(segment_starts, first),
+                S::sixteen_from(segment_starts, first + 1),
                 _mm512_cvtepu8_epi32(_mm_loadu_si128(colors.as_ptr().add(first).cast())),
             )
         };
@@ -457,10 +482,10 @@ impl VectorRow<'_> {
     /// POPCNT, BMI1 and BMI2 must be present; `pending` must be what this row's steps left, whose
     /// lanes are segments of the row and kept runs.
     #[target_feature(enable = "popcnt,bmi1,bmi2")]
-    unsafe fn join_pending(
+    unsafe fn join_pending<S: SegmentStart>(
         &self,
         runs: &mut [Run],
-        segment_starts: &[u16],
+        segment_starts: &[S],
         parents: &mut [u32],
         pending: &[PendingJoins],
     ) {
@@ -469,7 +494,7 @@ impl VectorRow<'_> {
         // below go unchecked).
         assert!(self.segment_count < segment_starts.len() && self.segment_count + LANES <= parents.len());
         assert!(pending.last().is_none_or(|last| last.count as usize + LANES <= runs.len()));
-        assert!(segment_starts[self.segment_count] as usize <= 64 * (self.starts_above.len() - 1), "a row's width");
+        assert!(segment_starts[self.segment_count].into() <= 64 * (self.starts_above.len() - 1), "a row's width");
         const { assert!(MAX_VECTOR_WIDTH <= 32 * 32) };
         for step in pending {
             let mut remaining = step.lanes;
@@ -481,10 +506,9 @@ impl VectorRow<'_> {
                 // SAFETY: the step's lanes are segments of the row (this function's contract),
                 // and the row's starts hold one more entry than its segments (checked above).
                 let (start, end, mut parent) = unsafe {
-                    let start = *segment_starts.get_unchecked(segment);
                     (
-                        start as usize,
-                        *segment_starts.get_unchecked(segment + 1) as usize,
+                        (*segment_starts.get_unchecked(segment)).into(),
+                        (*segment_starts.get_unchecked(segment + 1)).into(),
                         *parents.get_unchecked(segment),
                     )
                 };
