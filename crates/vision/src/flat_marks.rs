@@ -26,7 +26,8 @@ impl FlatMarks {
         let words = pixels.div_ceil(64);
         for mask in [&mut self.starts, &mut self.same_as_above] {
             mask.resize(words + FLAT_SLACK, 0);
-            mask[words..].fill(0);
+            // As a fixed-size array: a fill of a slice calls `memset`.
+            *<&mut [u64; FLAT_SLACK]>::try_from(&mut mask[words..]).expect("the slack words") = [0; FLAT_SLACK];
         }
     }
 

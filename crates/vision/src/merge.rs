@@ -16,8 +16,9 @@ const FILTER_WIDTH: usize = 32;
 /// Scratch space of [`merge_regions`], reused from call to call.
 #[derive(Debug, Clone, Default)]
 pub struct MergeScratch {
-    /// The left edge of each region of the list, in list order, then [`FILTER_WIDTH`] more, so
-    /// that candidates are filtered many at a time without reading the regions.
+    /// The left edge of each region of the list, in list order, then [`FILTER_WIDTH`] zeros, so
+    /// that candidates are filtered many at a time without reading the regions (entries past
+    /// those are left from longer lists).
     left_edges: Vec<u16>,
     /// The top row of each region of the list, likewise.
     top_rows: Vec<u16>,
@@ -99,16 +100,25 @@ impl MergeScratch {
     /// Lays out the left edges and top rows of `list`'s regions, and their reaches as keepers at
     /// the start of a pass, eight at a time with the AVX-512 build.
     fn index(&mut self, list: &[RegionId], regions: &[Region], density: f64, filter: CandidateFilter) {
+        // The parts only grow: each colour's list has its own length, and a part grown again
+        // after shrinking is filled again (a call to `memset`).
         let padded = list.len() + FILTER_WIDTH;
-        self.left_edges.resize(padded, 0);
-        self.top_rows.resize(padded, 0);
-        self.reaches.resize(list.len(), Reach::default());
-        self.reachable.resize(list.len().div_ceil(64), 0);
+        if self.left_edges.len() < padded {
+            self.left_edges.resize(padded, 0);
+            self.top_rows.resize(padded, 0);
+        }
+        if self.reaches.len() < list.len() {
+            self.reaches.resize(list.len(), Reach::default());
+        }
+        let words = list.len().div_ceil(64);
+        if self.reachable.len() < words {
+            self.reachable.resize(words, 0);
+        }
         let out = KeeperReaches {
             left_edges: &mut self.left_edges[..list.len()],
             top_rows: &mut self.top_rows[..list.len()],
-            reaches: &mut self.reaches,
-            reachable: &mut self.reachable,
+            reaches: &mut self.reaches[..list.len()],
+            reachable: &mut self.reachable[..words],
         };
         match filter {
             // SAFETY: the build is chosen only where the features are present.
@@ -116,8 +126,10 @@ impl MergeScratch {
             CandidateFilter::Avx512 => unsafe { crate::merge_reach::lay_out_with_avx512(list, regions, density, out) },
             CandidateFilter::Portable => lay_out_portably(list, regions, density, out),
         }
-        self.left_edges[list.len()..].fill(0);
-        self.top_rows[list.len()..].fill(0);
+        // The filter's padding, as fixed-size arrays: a fill of a slice calls `memset`.
+        for padding in [&mut self.left_edges[list.len()..padded], &mut self.top_rows[list.len()..padded]] {
+            *<&mut [u16; FILTER_WIDTH]>::try_from(padding).expect("padded by the filter's width") = [0; FILTER_WIDTH];
+        }
     }
 
     /// The reach of the region at list position `position` as a keeper at the start of the pass,

@@ -73,11 +73,19 @@ pub(crate) fn reach_at(reaches: &[Reach], reachable: &[u64], position: usize) ->
 }
 
 impl KeeperReaches<'_> {
-    /// Checks that every part has room for `list_len` regions, and clears the bits.
-    fn prepare(&mut self, list_len: usize) {
+    /// Checks that every part has room for `list_len` regions.
+    fn prepare(&self, list_len: usize) {
         assert!(self.left_edges.len() >= list_len && self.top_rows.len() >= list_len);
         assert!(self.reaches.len() >= list_len && self.reachable.len() >= list_len.div_ceil(64));
-        self.reachable.fill(0);
+    }
+
+    /// Sets the bits of `reachable` (those of regions `first..first + 64` that are set) from
+    /// region `first`, clearing the word's earlier bits where `first` starts it: the words past
+    /// the list's are never read, so none is cleared beforehand (a call to `memset` each).
+    fn set_reachable(&mut self, first: usize, reachable: u64) {
+        let word = &mut self.reachable[first / 64];
+        let earlier = if first.is_multiple_of(64) { 0 } else { *word };
+        *word = earlier | reachable << (first % 64);
     }
 }
 
@@ -87,9 +95,10 @@ pub(crate) fn lay_out_portably(list: &[RegionId], regions: &[Region], density: f
     for (position, &id) in list.iter().enumerate() {
         let region = &regions[id as usize];
         (out.left_edges[position], out.top_rows[position]) = (region.x1, region.y1);
-        if let Some(reach) = Reach::of(region, region.area, density) {
+        let reach = Reach::of(region, region.area, density);
+        out.set_reachable(position, u64::from(reach.is_some()));
+        if let Some(reach) = reach {
             out.reaches[position] = reach;
-            out.reachable[position / 64] |= 1 << (position % 64);
         }
     }
 }
@@ -185,7 +194,7 @@ pub(crate) unsafe fn lay_out_with_avx512(
             _mm512_mask_cvtepi64_storeu_epi16(out.top_rows.as_mut_ptr().add(first).cast(), valid, tops);
             _mm512_mask_storeu_epi64(out.reaches.as_mut_ptr().add(first).cast(), valid, reaches);
         }
-        out.reachable[first / 64] |= (u64::from(valid) & !empty) << (first % 64);
+        out.set_reachable(first, u64::from(valid) & !empty);
     }
 }
 
