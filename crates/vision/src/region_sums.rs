@@ -103,9 +103,15 @@ pub(crate) fn extract_with_vectors(
         return;
     }
     // Each group of sixteen writes whole: its records, and its new regions' roots and colours from
-    // the count so far.
-    scratch.sums.resize((run_count + LANES).div_ceil(2), RecordPair::default());
-    scratch.roots_and_colors.resize(run_count + LANES, 0);
+    // the count so far. The buffers only grow: in a stream of frames, each grown again after a
+    // frame of fewer runs was filled again (up to 64 KiB between the real frames).
+    let (pairs, entries) = ((run_count + LANES).div_ceil(2), run_count + LANES);
+    if scratch.sums.len() < pairs {
+        scratch.sums.resize(pairs, RecordPair::default());
+    }
+    if scratch.roots_and_colors.len() < entries {
+        scratch.roots_and_colors.resize(entries, 0);
+    }
     // SAFETY: the features are present (checked above) and the buffers have the sizes needed.
     let region_count = unsafe { add_all_runs(runs, scratch) };
     // SAFETY: as above; the roots and colours have an entry per region.
