@@ -43,6 +43,10 @@ pub fn merge_regions(
     density: f64,
     scratch: &mut MergeScratch,
 ) -> usize {
+    // No pair to merge: nothing to lay out (on a real frame, two or three colours' lists).
+    if list.len() < 2 {
+        return 0;
+    }
     match CandidateFilter::fastest() {
         // SAFETY: the build is chosen only where the features are present.
         #[cfg(target_arch = "x86_64")]
@@ -490,6 +494,21 @@ mod tests {
         assert_eq!(list, [0, 3]);
         assert_eq!((regions[0].area, regions[0].x1, regions[0].y1, regions[0].x2, regions[0].y2), (11, 2, 0, 8, 2));
         assert_eq!(regions[0].runs(&runs).count(), 3, "the chains of a, b and c");
+    }
+
+    #[test]
+    fn lists_of_fewer_than_two_regions_merge_nothing() {
+        let mut regions = [block(0, 0, 4, 4, 0), block(5, 0, 4, 4, 1)];
+        let mut runs = [Run { next: NO_RUN, ..Run::default() }; 2];
+        let mut scratch = MergeScratch::default();
+        for mut list in [vec![], vec![1]] {
+            let before = list.clone();
+            assert_eq!(merge_regions(&mut list, &mut regions, &mut runs, 0.0, &mut scratch), 0);
+            assert_eq!(list, before);
+        }
+        assert_eq!(regions[1].area, 16);
+        // The same two as one list merge.
+        assert_eq!(merge_regions(&mut vec![0, 1], &mut regions, &mut runs, 0.0, &mut scratch), 1);
     }
 
     #[test]
