@@ -14,7 +14,7 @@
 use std::arch::x86_64::*;
 
 use crate::connect::union;
-use crate::row_masks::{LISTING_SLACK, RowMasks, bit_places, bits_from, for_each_stretch_start, low_bits};
+use crate::row_masks::{LISTING_SLACK, RowMasks, bit_places, bits_from, for_each_stretch_start};
 use crate::segment_start::SegmentStart;
 use crate::{NO_RUN, Run};
 
@@ -515,7 +515,8 @@ impl VectorRow<'_> {
                 let length = end - start;
                 if length > 64 {
                     for_each_stretch_start(self.same_as_above_row, start, end, |x| {
-                        // SAFETY: a stretch of the segment starts at a pixel of the row.
+                        // SAFETY: BMI2 is present (this function's contract); a stretch of the
+                        // segment starts at a pixel of the row.
                         let above_parent = unsafe { self.parent_above_at(x) };
                         if parent == own {
                             parent = above_parent;
@@ -525,7 +526,8 @@ impl VectorRow<'_> {
                     });
                 } else {
                     // All the segment's stretches, in one word: the row's words end with a zero word.
-                    let matching = low_bits(bits_from(self.same_as_above_row, start), length);
+                    // (`bzhi` keeps all 64 bits for a length of 64.)
+                    let matching = _bzhi_u64(bits_from(self.same_as_above_row, start), length as u32);
                     let stretch_starts = matching & !(matching << 1);
                     // Unmatched in the window, the first stretch (if any) gives the parent.
                     if parent == own && stretch_starts != 0 {
@@ -534,7 +536,8 @@ impl VectorRow<'_> {
                     }
                     let mut later = stretch_starts & stretch_starts.wrapping_sub(1);
                     while later != 0 {
-                        // SAFETY: a stretch of the segment starts at a pixel of the row.
+                        // SAFETY: BMI2 is present (this function's contract); a stretch of the
+                        // segment starts at a pixel of the row.
                         let above_parent = unsafe { self.parent_above_at(start + later.trailing_zeros() as usize) };
                         later &= later - 1;
                         if above_parent != parent {
@@ -581,10 +584,13 @@ impl VectorRow<'_> {
 
     /// The parent given to the run above pixel `x`: that of the segment of the row above holding
     /// it, the count of the row above's segment starts up to `x`, less one. Unchecked: the joins
-    /// one by one take this for each stretch, and bounds checks made a tenth of their work.
+    /// one by one take this for each stretch, and bounds checks made a tenth of their work. The
+    /// starts are read as the 32-bit half holding `x` and cut above it by one BMI2 `bzhi`: taken
+    /// from their 64-bit word by a shift and a mask made from `x`, the lookup was nine
+    /// instructions longer, and the joins 0.7-0.9 us slower on every real frame.
     ///
     /// # Safety
-    /// `x` must be a pixel of the row (below its width).
+    /// BMI2 must be present, and `x` be a pixel of the row (below its width).
     #[inline(always)]
     unsafe fn parent_above_at(&self, x: usize) -> u32 {
         debug_assert!(x < 64 * (self.starts_above.len() - 1) && x < 32 * self.ranks_above.len());
@@ -593,9 +599,10 @@ impl VectorRow<'_> {
         // one start is counted, and the segment found is one of the row above's, whose parents
         // are all given.
         unsafe {
-            let half = (*self.starts_above.get_unchecked(x / 64) >> (x & 32)) as u32;
-            let up_to = u32::MAX >> (31 - x % 32);
-            let rank = *self.ranks_above.get_unchecked(x / 32) + (half & up_to).count_ones() - 1;
+            // The words' 32-bit halves in order (x86-64 is little-endian).
+            let half = *self.starts_above.as_ptr().cast::<u32>().add(x / 32);
+            let up_to_x = _bzhi_u32(half, (x % 32) as u32 + 1);
+            let rank = *self.ranks_above.get_unchecked(x / 32) + up_to_x.count_ones() - 1;
             *self.parents_above.get_unchecked(rank as usize)
         }
     }
