@@ -76,8 +76,9 @@ struct RowBuffers<'a> {
 
 impl SegmentRows {
     /// The buffers, each with room for rows of up to [`MAX_VECTOR_WIDTH`] pixels: segment starts for
-    /// the row's and [`LISTING_SLACK`] more, colours for 64 more (whole-word stores), parents for
-    /// 32 more (the register window read from any segment's).
+    /// the row's and [`LISTING_SLACK`] more as 16-bit entries (as bytes, for rows of at most 255
+    /// pixels and 64 more), colours for 64 more (whole-word stores), parents for 32 more (the
+    /// register window read from any segment's).
     fn buffers(&mut self) -> RowBuffers<'_> {
         const { assert!(2 * (MAX_VECTOR_WIDTH + 1 + LISTING_SLACK) <= PAGE / 2 && u8::WIDEST_ROW + 1 + 64 <= PAGE / 2) };
         const { assert!(MAX_VECTOR_WIDTH + 64 <= PAGE / 4 && 4 * (MAX_VECTOR_WIDTH + 32) <= PAGE) };
