@@ -449,7 +449,10 @@ impl VectorRow<'_> {
             let matching = _mm512_and_si512(within_segment, window);
             let matched = _mm512_test_epi32_mask(matching, matching);
             let stretch_starts = _mm512_andnot_si512(_mm512_add_epi32(matching, matching), matching);
-            let later = _mm512_and_si512(stretch_starts, _mm512_add_epi32(stretch_starts, ones));
+            // Hidden, the lowest stretch start is cleared by an add and an `and`: seen through, the
+            // compiler tests for more than one by a popcount, which takes the port the steps wait
+            // on (encode 0.05-0.2 us slower).
+            let later = _mm512_and_si512(stretch_starts, opaque_lanes(_mm512_add_epi32(stretch_starts, ones)));
             let several = _mm512_test_epi32_mask(later, later);
             // The first match's offset counts the bits below the lowest set bit; an unmatched lane
             // takes its first pixel.
@@ -607,6 +610,16 @@ impl VectorRow<'_> {
             *self.parents_above.get_unchecked(rank as usize)
         }
     }
+}
+
+/// `lanes`, hidden from the compiler by an empty instruction that takes and returns them in a
+/// register.
+#[target_feature(enable = "avx512f")]
+#[inline]
+fn opaque_lanes(mut lanes: __m512i) -> __m512i {
+    // SAFETY: the instruction is empty: it reads and writes nothing but the register.
+    unsafe { std::arch::asm!("/* {0} */", inout(zmm_reg) lanes, options(pure, nomem, nostack, preserves_flags)) };
+    lanes
 }
 
 /// What [`VectorRow::match_segments`] finds.
