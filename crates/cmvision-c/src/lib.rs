@@ -247,7 +247,7 @@ mod tests {
         assert_eq!(baseline.regions_of(2).count(), 0);
         // A 2 x 2 orange block in the top-left corner of a 3 x 3 frame of black.
         let plane = |value: u8| (0..9).map(|i| if i % 3 < 2 && i < 6 { value } else { 0 }).collect::<Vec<u8>>();
-        let image = YuvImage::from_planes(3, 3, plane(200), plane(100), plane(220)).unwrap();
+        let image = YuvImage::from_planes(3, 3, &plane(200), &plane(100), &plane(220)).unwrap();
         baseline.segment(&image).unwrap();
         assert_eq!(baseline.color_map(), [2, 2, 0, 2, 2, 0, 0, 0, 0]);
         // Two orange runs, each followed by its row's background, and the last row's background.

@@ -27,7 +27,7 @@ fn segmenter(options: SegmenterOptions) -> ColorSegmenter {
 fn image() -> YuvImage {
     let plane: Vec<u8> =
         MAP.iter().flat_map(|row| row.bytes()).map(|cell| if cell == b'x' { CLASS_ONE_PIXEL } else { 0 }).collect();
-    YuvImage::from_planes(MAP[0].len(), MAP.len(), plane.clone(), plane.clone(), plane).unwrap()
+    YuvImage::from_planes(MAP[0].len(), MAP.len(), &plane, &plane, &plane).unwrap()
 }
 
 fn stats(area: u32, (x1, y1): (u16, u16), (x2, y2): (u16, u16), (sum_x, sum_y): (u64, u64)) -> RegionStats {

@@ -77,7 +77,7 @@ impl Scene {
             self.palette.get(pick).map_or((pick * 37 + channel * 91) as u8, |value| value[channel])
         };
         let plane = |channel| self.picks.iter().map(|&pick| pixel(pick, channel)).collect::<Vec<u8>>();
-        YuvImage::from_planes(self.width, self.height, plane(0), plane(1), plane(2)).unwrap()
+        YuvImage::from_planes(self.width, self.height, &plane(0), &plane(1), &plane(2)).unwrap()
     }
 }
 
@@ -89,7 +89,8 @@ fn tiled_twice(image: &YuvImage) -> YuvImage {
             .map(|i| plane[(i / width % image.height()) * image.width() + (i % width + 1) % image.width()])
             .collect()
     };
-    YuvImage::from_planes(width, height, tile(image.y_plane()), tile(image.u_plane()), tile(image.v_plane())).unwrap()
+    YuvImage::from_planes(width, height, &tile(image.y_plane()), &tile(image.u_plane()), &tile(image.v_plane()))
+        .unwrap()
 }
 
 /// How a run of scenes went.

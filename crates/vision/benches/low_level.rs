@@ -17,7 +17,8 @@ fn tiled(image: &YuvImage, width: usize, height: usize) -> YuvImage {
             .map(|i| plane[(i / width % image.height()) * image.width() + i % width % image.width()])
             .collect()
     };
-    YuvImage::from_planes(width, height, tile(image.y_plane()), tile(image.u_plane()), tile(image.v_plane())).unwrap()
+    YuvImage::from_planes(width, height, &tile(image.y_plane()), &tile(image.u_plane()), &tile(image.v_plane()))
+        .unwrap()
 }
 
 fn low_level(criterion: &mut Criterion) {

@@ -229,7 +229,7 @@ mod tests {
         let mut table = ThresholdTable::new(TableBits::default());
         let orange = table.cell_index(200, 100, 220);
         table.cells_mut()[orange] = 4;
-        let image = YuvImage::from_planes(2, 1, vec![200, 200], vec![100, 220], vec![220, 100]).unwrap();
+        let image = YuvImage::from_planes(2, 1, &[200, 200], &[100, 220], &[220, 100]).unwrap();
         let mut color_map = vec![9; 2];
         classify(&image, &table, UvOrder::Uv, &mut color_map);
         assert_eq!(color_map, [4, 0]);
@@ -245,7 +245,7 @@ mod tests {
                 crate::test_bytes::random_table(TableBits::new(y_bits, u_bits, v_bits).unwrap(), 7, &mut next_byte);
             for pixel_count in [1, 7, 8, 9, 63, 64, 65, 333] {
                 let mut plane = || (0..pixel_count).map(|_| next_byte()).collect::<Vec<u8>>();
-                let image = YuvImage::from_planes(pixel_count, 1, plane(), plane(), plane()).unwrap();
+                let image = YuvImage::from_planes(pixel_count, 1, &plane(), &plane(), &plane()).unwrap();
                 let mut color_map = vec![0; pixel_count];
                 classify(&image, &table, UvOrder::Uv, &mut color_map);
                 // The portable lookup too, which the vector kernels leave only the tails to here.
@@ -277,7 +277,7 @@ mod tests {
             }
             pixels.truncate(width * height);
             let plane = |k: usize| pixels.iter().map(|pixel| pixel[k]).collect::<Vec<u8>>();
-            let image = YuvImage::from_planes(width, height, plane(0), plane(1), plane(2)).unwrap();
+            let image = YuvImage::from_planes(width, height, &plane(0), &plane(1), &plane(2)).unwrap();
             let mut expected_map = vec![0; width * height];
             classify_scalar(image.planes_for(UvOrder::Uv), CellShifts::new(table.bits()), &table, &mut expected_map);
             let expected_marks = crate::flat_marks::tests::marked_portably(&expected_map, width);
@@ -299,7 +299,7 @@ mod tests {
             }
         }
         // Rows narrower than a step are classified but not marked.
-        let image = YuvImage::from_planes(63, 2, vec![1; 126], vec![2; 126], vec![3; 126]).unwrap();
+        let image = YuvImage::from_planes(63, 2, &[1; 126], &[2; 126], &[3; 126]).unwrap();
         let mut color_map = vec![9; 126];
         assert!(!classify_and_mark(&image, &table, UvOrder::Uv, &mut color_map, &mut marks));
         assert!(color_map.iter().all(|&class| class == table.class_of(1, 2, 3)));

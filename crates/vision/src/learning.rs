@@ -212,7 +212,7 @@ mod tests {
 
     fn image_of(values: &[[u8; 3]]) -> YuvImage {
         let plane = |c: usize| values.iter().map(|value| value[c]).collect::<Vec<u8>>();
-        YuvImage::from_planes(values.len(), 1, plane(0), plane(1), plane(2)).unwrap()
+        YuvImage::from_planes(values.len(), 1, &plane(0), &plane(1), &plane(2)).unwrap()
     }
 
     #[test]

@@ -18,6 +18,7 @@ mod lookup_choice;
 mod merge;
 mod merge_reach;
 pub mod objects;
+mod plane;
 mod region;
 mod region_sums;
 mod row_masks;

@@ -86,7 +86,7 @@ fn synthetic_frame() -> (ThresholdTable, YuvImage) {
         }
     }
     let [y, u, v] = planes;
-    let image = YuvImage::from_planes(width, height, y, u, v).expect("planes of the frame's size");
+    let image = YuvImage::from_planes(width, height, &y, &u, &v).expect("planes of the frame's size");
     (table, image)
 }
 

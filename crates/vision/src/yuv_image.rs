@@ -2,31 +2,52 @@
 //! and the BT.601 conversions to and from RGB.
 
 use crate::UvOrder;
+use crate::plane::Plane;
 
-/// A planar YUV 4:4:4 image, rows top to bottom, `width * height` bytes per plane.
+/// A planar YUV 4:4:4 image, rows top to bottom, `width * height` bytes per plane, each plane
+/// starting on a 64-byte cache line.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct YuvImage {
     width: usize,
     height: usize,
-    y: Vec<u8>,
-    u: Vec<u8>,
-    v: Vec<u8>,
+    y: Plane,
+    u: Plane,
+    v: Plane,
 }
 
 /// The largest width or height the run encoding can hold.
 pub const MAX_IMAGE_SIDE: usize = u16::MAX as usize;
 
 impl YuvImage {
-    /// An image from three planes, or a message when the sizes disagree or exceed [`MAX_IMAGE_SIDE`].
-    pub fn from_planes(width: usize, height: usize, y: Vec<u8>, u: Vec<u8>, v: Vec<u8>) -> Result<Self, String> {
-        if width == 0 || height == 0 || width > MAX_IMAGE_SIDE || height > MAX_IMAGE_SIDE {
-            return Err(format!("image size {width}x{height} is outside 1x1..{MAX_IMAGE_SIDE}x{MAX_IMAGE_SIDE}"));
-        }
-        let pixels = width * height;
-        for (name, plane) in [("Y", &y), ("U", &u), ("V", &v)] {
+    /// An image from copies of three planes, or a message when the sizes disagree or exceed
+    /// [`MAX_IMAGE_SIDE`].
+    pub fn from_planes(width: usize, height: usize, y: &[u8], u: &[u8], v: &[u8]) -> Result<Self, String> {
+        let pixels = Self::pixels_of(width, height)?;
+        for (name, plane) in [("Y", y), ("U", u), ("V", v)] {
             if plane.len() != pixels {
                 return Err(format!("{name} plane has {} bytes, a {width}x{height} image needs {pixels}", plane.len()));
             }
+        }
+        Ok(Self { width, height, y: Plane::from_bytes(y), u: Plane::from_bytes(u), v: Plane::from_bytes(v) })
+    }
+
+    /// The pixels of an image of `width` by `height`, or a message when either side is outside
+    /// 1..=[`MAX_IMAGE_SIDE`].
+    fn pixels_of(width: usize, height: usize) -> Result<usize, String> {
+        if width == 0 || height == 0 || width > MAX_IMAGE_SIDE || height > MAX_IMAGE_SIDE {
+            return Err(format!("image size {width}x{height} is outside 1x1..{MAX_IMAGE_SIDE}x{MAX_IMAGE_SIDE}"));
+        }
+        Ok(width * height)
+    }
+
+    /// An image of `width` by `height` whose planes' pixels `fill` sets, given the pixel's index
+    /// and the three planes' bytes there.
+    fn filled(width: usize, height: usize, mut fill: impl FnMut(usize, [&mut u8; 3])) -> Result<Self, String> {
+        let pixels = Self::pixels_of(width, height)?;
+        let [mut y, mut u, mut v] = [(); 3].map(|()| Plane::zeroed(pixels));
+        let planes = y.bytes_mut().iter_mut().zip(u.bytes_mut().iter_mut()).zip(v.bytes_mut().iter_mut());
+        for (index, ((y, u), v)) in planes.enumerate() {
+            fill(index, [y, u, v]);
         }
         Ok(Self { width, height, y, u, v })
     }
@@ -39,7 +60,7 @@ impl YuvImage {
         }
         let (y, chroma) = bytes.split_at(pixels);
         let (u, v) = chroma.split_at(pixels);
-        Self::from_planes(width, height, y.to_vec(), u.to_vec(), v.to_vec())
+        Self::from_planes(width, height, y, u, v)
     }
 
     /// Packed YUYV 4:2:2 bytes (`Y0 U Y1 V` per pixel pair); each chroma sample serves both pixels.
@@ -50,15 +71,10 @@ impl YuvImage {
         if bytes.len() != 2 * width * height {
             return Err(format!("{} bytes, YUYV {width}x{height} needs {}", bytes.len(), 2 * width * height));
         }
-        let pixels = width * height;
-        let (mut y, mut u, mut v) =
-            (Vec::with_capacity(pixels), Vec::with_capacity(pixels), Vec::with_capacity(pixels));
-        for pair in bytes.chunks_exact(4) {
-            y.extend_from_slice(&[pair[0], pair[2]]);
-            u.extend_from_slice(&[pair[1], pair[1]]);
-            v.extend_from_slice(&[pair[3], pair[3]]);
-        }
-        Self::from_planes(width, height, y, u, v)
+        Self::filled(width, height, |index, [y, u, v]| {
+            let pair = &bytes[4 * (index / 2)..][..4];
+            (*y, *u, *v) = (pair[2 * (index % 2)], pair[1], pair[3]);
+        })
     }
 
     /// Interleaved `Y U V` triples per pixel (a PNG whose R, G, B hold Y, U, V).
@@ -84,16 +100,10 @@ impl YuvImage {
                 3 * width * height
             ));
         }
-        let pixels = width * height;
-        let (mut y, mut u, mut v) =
-            (Vec::with_capacity(pixels), Vec::with_capacity(pixels), Vec::with_capacity(pixels));
-        for pixel in bytes.chunks_exact(3) {
-            let [py, pu, pv] = to_yuv([pixel[0], pixel[1], pixel[2]]);
-            y.push(py);
-            u.push(pu);
-            v.push(pv);
-        }
-        Self::from_planes(width, height, y, u, v)
+        Self::filled(width, height, |index, [y, u, v]| {
+            let pixel = &bytes[3 * index..][..3];
+            [*y, *u, *v] = to_yuv([pixel[0], pixel[1], pixel[2]]);
+        })
     }
 
     /// Width in pixels.
@@ -108,25 +118,25 @@ impl YuvImage {
 
     /// The Y plane.
     pub fn y_plane(&self) -> &[u8] {
-        &self.y
+        self.y.bytes()
     }
 
     /// The U plane.
     pub fn u_plane(&self) -> &[u8] {
-        &self.u
+        self.u.bytes()
     }
 
     /// The V plane.
     pub fn v_plane(&self) -> &[u8] {
-        &self.v
+        self.v.bytes()
     }
 
     /// The Y plane and the two chroma planes in the order a threshold table indexes them: the
     /// planes the table calls U and V.
     pub fn planes_for(&self, uv_order: UvOrder) -> (&[u8], &[u8], &[u8]) {
         match uv_order {
-            UvOrder::Uv => (&self.y, &self.u, &self.v),
-            UvOrder::Vu => (&self.y, &self.v, &self.u),
+            UvOrder::Uv => (self.y.bytes(), self.u.bytes(), self.v.bytes()),
+            UvOrder::Vu => (self.y.bytes(), self.v.bytes(), self.u.bytes()),
         }
     }
 
@@ -138,13 +148,13 @@ impl YuvImage {
     /// The `(y, u, v)` value at a pixel.
     pub fn pixel(&self, x: usize, y: usize) -> [u8; 3] {
         let index = y * self.width + x;
-        [self.y[index], self.u[index], self.v[index]]
+        [self.y.bytes()[index], self.u.bytes()[index], self.v.bytes()[index]]
     }
 
     /// The image as interleaved RGB (BT.601, full range), for showing to people.
     pub fn to_rgb(&self) -> Vec<u8> {
-        let mut rgb = Vec::with_capacity(3 * self.y.len());
-        for ((&y, &u), &v) in self.y.iter().zip(&self.u).zip(&self.v) {
+        let mut rgb = Vec::with_capacity(3 * self.y.bytes().len());
+        for ((&y, &u), &v) in self.y.bytes().iter().zip(self.u.bytes()).zip(self.v.bytes()) {
             rgb.extend_from_slice(&yuv_to_rgb([y, u, v]));
         }
         rgb
@@ -181,6 +191,27 @@ mod tests {
         assert_eq!(image.pixel(0, 0), [10, 20, 40]);
         assert_eq!(image.pixel(1, 0), [30, 20, 40]);
         assert!(YuvImage::from_yuyv(3, 1, &[0; 6]).unwrap_err().contains("even width"));
+    }
+
+    #[test]
+    fn every_constructor_starts_its_planes_on_a_cache_line() {
+        let (width, height) = (6, 3);
+        let bytes: Vec<u8> = (0..3 * width * height).map(|index| index as u8).collect();
+        let plane = &bytes[..width * height];
+        let images = [
+            YuvImage::from_planes(width, height, plane, plane, plane).unwrap(),
+            YuvImage::from_planar_bytes(width, height, &bytes).unwrap(),
+            YuvImage::from_yuyv(width, height, &bytes[..2 * width * height]).unwrap(),
+            YuvImage::from_interleaved_yuv(width, height, &bytes).unwrap(),
+            YuvImage::from_rgb(width, height, &bytes).unwrap().with_chroma_swapped(),
+        ];
+        for image in &images {
+            for plane in [image.y_plane(), image.u_plane(), image.v_plane()] {
+                assert_eq!((plane.len(), plane.as_ptr() as usize % 64), (width * height, 0));
+            }
+        }
+        assert_eq!(images[3].pixel(1, 2), [39, 40, 41]);
+        assert_eq!(images[0].pixel(5, 2), [17, 17, 17]);
     }
 
     #[test]

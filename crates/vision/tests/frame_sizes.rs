@@ -33,7 +33,7 @@ fn frame(width: usize, height: usize, boxes: &[PixelBox]) -> YuvImage {
             y_plane[row * width + x1..=row * width + x2].fill(200);
         }
     }
-    YuvImage::from_planes(width, height, y_plane, vec![128; width * height], vec![128; width * height]).unwrap()
+    YuvImage::from_planes(width, height, &y_plane, &vec![128; width * height], &vec![128; width * height]).unwrap()
 }
 
 #[test]

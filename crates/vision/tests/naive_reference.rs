@@ -52,7 +52,7 @@ fn scene_of(
                 palette.get(pick).map_or((pick * 37 + channel * 91) as u8, |value| value[channel])
             };
             let plane = |channel| picks.iter().map(|&pick| pixel(pick, channel)).collect::<Vec<u8>>();
-            let image = YuvImage::from_planes(width, height, plane(0), plane(1), plane(2)).unwrap();
+            let image = YuvImage::from_planes(width, height, &plane(0), &plane(1), &plane(2)).unwrap();
             (table, image, class_count)
         })
     })

@@ -40,7 +40,7 @@ impl YuvFrame {
     /// The frame as vision's image type, or vision's message when the planes do not match the size.
     pub fn to_yuv_image(&self) -> Result<YuvImage, String> {
         let (width, height) = (self.width as usize, self.height as usize);
-        YuvImage::from_planes(width, height, self.y.clone(), self.u.clone(), self.v.clone())
+        YuvImage::from_planes(width, height, &self.y, &self.u, &self.v)
     }
 
     /// The frame as packed RGB bytes (BT.601), row by row.
