@@ -40,15 +40,11 @@ impl YuvImage {
         Ok(width * height)
     }
 
-    /// An image of `width` by `height` whose planes' pixels `fill` sets, given the pixel's index
-    /// and the three planes' bytes there.
-    fn filled(width: usize, height: usize, mut fill: impl FnMut(usize, [&mut u8; 3])) -> Result<Self, String> {
+    /// An image of `width` by `height` whose three planes `fill` writes.
+    fn filled(width: usize, height: usize, fill: impl FnOnce([&mut [u8]; 3])) -> Result<Self, String> {
         let pixels = Self::pixels_of(width, height)?;
         let [mut y, mut u, mut v] = [(); 3].map(|()| Plane::zeroed(pixels));
-        let planes = y.bytes_mut().iter_mut().zip(u.bytes_mut().iter_mut()).zip(v.bytes_mut().iter_mut());
-        for (index, ((y, u), v)) in planes.enumerate() {
-            fill(index, [y, u, v]);
-        }
+        fill([y.bytes_mut(), u.bytes_mut(), v.bytes_mut()]);
         Ok(Self { width, height, y, u, v })
     }
 
@@ -71,9 +67,13 @@ impl YuvImage {
         if bytes.len() != 2 * width * height {
             return Err(format!("{} bytes, YUYV {width}x{height} needs {}", bytes.len(), 2 * width * height));
         }
-        Self::filled(width, height, |index, [y, u, v]| {
-            let pair = &bytes[4 * (index / 2)..][..4];
-            (*y, *u, *v) = (pair[2 * (index % 2)], pair[1], pair[3]);
+        Self::filled(width, height, |[y, u, v]| {
+            let planes = y.chunks_exact_mut(2).zip(u.chunks_exact_mut(2)).zip(v.chunks_exact_mut(2));
+            for (pair, ((y, u), v)) in bytes.chunks_exact(4).zip(planes) {
+                y.copy_from_slice(&[pair[0], pair[2]]);
+                u.fill(pair[1]);
+                v.fill(pair[3]);
+            }
         })
     }
 
@@ -100,9 +100,10 @@ impl YuvImage {
                 3 * width * height
             ));
         }
-        Self::filled(width, height, |index, [y, u, v]| {
-            let pixel = &bytes[3 * index..][..3];
-            [*y, *u, *v] = to_yuv([pixel[0], pixel[1], pixel[2]]);
+        Self::filled(width, height, |[y, u, v]| {
+            for (pixel, ((y, u), v)) in bytes.chunks_exact(3).zip(y.iter_mut().zip(u.iter_mut()).zip(v.iter_mut())) {
+                [*y, *u, *v] = to_yuv([pixel[0], pixel[1], pixel[2]]);
+            }
         })
     }
 
