@@ -74,7 +74,7 @@ pub(crate) fn reach_at(reaches: &[Reach], reachable: &[u64], position: usize) ->
 
 impl KeeperReaches<'_> {
     /// Checks that every part has room for `list_len` regions.
-    fn prepare(&self, list_len: usize) {
+    fn assert_room(&self, list_len: usize) {
         assert!(self.left_edges.len() >= list_len && self.top_rows.len() >= list_len);
         assert!(self.reaches.len() >= list_len && self.reachable.len() >= list_len.div_ceil(64));
     }
@@ -91,7 +91,7 @@ impl KeeperReaches<'_> {
 
 /// Fills `out` for `list` one region at a time.
 pub(crate) fn lay_out_portably(list: &[RegionId], regions: &[Region], density: f64, mut out: KeeperReaches<'_>) {
-    out.prepare(list.len());
+    out.assert_room(list.len());
     for (position, &id) in list.iter().enumerate() {
         let region = &regions[id as usize];
         (out.left_edges[position], out.top_rows[position]) = (region.x1, region.y1);
@@ -123,7 +123,7 @@ pub(crate) unsafe fn lay_out_with_avx512(
         assert!(offset_of!(Region, y2) == 28 && offset_of!(Region, y1) == 30 && size_of::<Region>() == 40);
         assert!(offset_of!(Reach, left_span) == 2 && offset_of!(Reach, lowest_top) == 4 && size_of::<Reach>() == 8);
     }
-    out.prepare(list.len());
+    out.assert_room(list.len());
     // Every 32-bit id is a region of a list of more than 2^32 regions.
     let region_count = u32::try_from(regions.len()).ok();
     let base = regions.as_ptr().cast::<u8>();
@@ -186,7 +186,7 @@ pub(crate) unsafe fn lay_out_with_avx512(
         let (top, no_top) = range_of(y1, y2, longest(height));
         let reaches = _mm512_or_si512(_mm512_cvtepu32_epi64(left), _mm512_slli_epi64::<32>(_mm512_cvtepu32_epi64(top)));
         let empty = _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_or_si256(no_left, no_top))) as u64;
-        // SAFETY: the parts have room for the list (checked by `prepare`); the masks select
+        // SAFETY: the parts have room for the list (checked by `assert_room`); the masks select
         // entries of it only; a reach is four 16-bit fields in that order (asserted above).
         unsafe {
             _mm512_mask_cvtepi64_storeu_epi16(out.left_edges.as_mut_ptr().add(first).cast(), valid, boxes);
