@@ -3,6 +3,8 @@
 //! name the file, and the parser's message names the line, column and key. A type may also check
 //! its values, and a complaint is reported at the line where the field is written.
 
+pub mod checks;
+
 use std::path::{Path, PathBuf};
 
 use serde::de::DeserializeOwned;

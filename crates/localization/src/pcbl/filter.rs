@@ -1,0 +1,325 @@
+//! PCBL (the CMPack'02 report, section 2): a Gaussian over position and another over heading,
+//! moved by odometry and updated landmark by landmark from the range, bearing and implied-heading
+//! constraints, with a check that takes the robot as moved when the landmarks keep disagreeing.
+
+use cmpack_field::Field;
+use cmpack_geometry::frames::Field as FieldFrame;
+use cmpack_geometry::{AngleGaussian, Gaussian2, Point2, Vector2, angle_difference};
+use nalgebra::{Matrix2, Rotation2};
+
+use crate::pcbl::constraints::{
+    bearing_constraint, implied_heading, nearest_on_sight_line, predicted_bearing, range_constraint,
+};
+use crate::{
+    LandmarkMap, LandmarkObservation, Localizer, MotionModel, ObservationModel, Odometry, PcblParameters, PoseEstimate,
+    Start,
+};
+
+/// The PCBL filter.
+#[derive(Debug, Clone)]
+pub struct Pcbl {
+    map: LandmarkMap,
+    observation_model: ObservationModel,
+    motion_model: MotionModel,
+    parameters: PcblParameters,
+    position: Gaussian2<FieldFrame>,
+    heading: AngleGaussian,
+    disagreeing_frames: u32,
+    moves_detected: u32,
+}
+
+/// One observation, looked up: where its landmark is and how noisy it is at this distance.
+struct Sighting {
+    landmark: Point2<FieldFrame>,
+    range: Option<f64>,
+    bearing: f64,
+    range_deviation: f64,
+    bearing_deviation: f64,
+}
+
+impl Pcbl {
+    /// A filter over the landmarks of `field`, starting from `start`.
+    pub fn new(
+        field: &Field,
+        observation_model: ObservationModel,
+        motion_model: MotionModel,
+        parameters: PcblParameters,
+        start: Start,
+    ) -> Self {
+        let belief = start.gaussian(field);
+        Self {
+            map: LandmarkMap::from_field(field),
+            observation_model,
+            motion_model,
+            parameters,
+            position: belief.position,
+            heading: AngleGaussian::new(belief.heading, belief.heading_variance),
+            disagreeing_frames: 0,
+            moves_detected: 0,
+        }
+    }
+
+    /// How many times the filter took the robot to have been picked up and moved.
+    pub fn moves_detected(&self) -> u32 {
+        self.moves_detected
+    }
+
+    fn sighting(&self, observation: &LandmarkObservation) -> Option<Sighting> {
+        let landmark = self.map.get(observation.landmark)?;
+        let range = observation.range.filter(|range| range.is_finite() && *range >= 0.0);
+        if !observation.bearing.is_finite() {
+            return None;
+        }
+        let distance = range.unwrap_or_else(|| landmark.position.distance(&self.position.mean));
+        let noise = self.observation_model.noise(landmark.kind);
+        Some(Sighting {
+            landmark: landmark.position,
+            range,
+            bearing: observation.bearing,
+            range_deviation: noise.range.at(distance),
+            bearing_deviation: noise.bearing.at(distance),
+        })
+    }
+
+    /// The larger of the range's and the bearing's squared distance from what the prior predicts,
+    /// in variances of prediction and measurement together.
+    fn disagreement(&self, sighting: &Sighting) -> f64 {
+        let offset = sighting.landmark - self.position.mean;
+        let distance = offset.norm().max(self.parameters.min_bearing_distance);
+        let towards = offset / distance;
+        let range_disagreement = sighting.range.map_or(0.0, |range| {
+            let variance = sighting.range_deviation.powi(2) + self.position.variance_along(&towards);
+            (range - offset.norm()).powi(2) / variance
+        });
+        let across = Vector2::new(-towards.y, towards.x);
+        let bearing_variance = sighting.bearing_deviation.powi(2)
+            + self.heading.variance()
+            + self.position.variance_along(&across) / distance.powi(2);
+        let predicted = predicted_bearing(sighting.landmark, self.position.mean, self.heading.mean());
+        range_disagreement.max(angle_difference(sighting.bearing, predicted).powi(2) / bearing_variance)
+    }
+
+    /// The three updates of one landmark: range, bearing, then the heading the bearing implies.
+    fn update_with(&mut self, sighting: &Sighting) {
+        let sight_angle = self.heading.mean() + sighting.bearing;
+        if let Some(range) = sighting.range {
+            let away_if_at_landmark = Vector2::new(-sight_angle.cos(), -sight_angle.sin());
+            let along = self.parameters.range_along_per_metre * range.max(self.parameters.min_bearing_distance);
+            let circle = range_constraint(
+                sighting.landmark,
+                range,
+                self.position.mean,
+                away_if_at_landmark,
+                sighting.range_deviation,
+                along,
+            );
+            self.fuse_position(&circle);
+        }
+        let (nearest, distance) = nearest_on_sight_line(sighting.landmark, sight_angle, self.position.mean);
+        let distance = distance.max(self.parameters.min_bearing_distance);
+        let angle_deviation = (sighting.bearing_deviation.powi(2) + self.heading.variance()).sqrt();
+        let line = bearing_constraint(
+            nearest,
+            sight_angle,
+            distance * angle_deviation,
+            self.parameters.bearing_along_per_metre * distance,
+        );
+        self.fuse_position(&line);
+        let offset = sighting.landmark - self.position.mean;
+        let distance = offset.norm().max(self.parameters.min_bearing_distance);
+        let across = Vector2::new(-offset.y, offset.x) / distance;
+        let heading_variance =
+            sighting.bearing_deviation.powi(2) + self.position.variance_along(&across) / distance.powi(2);
+        let heading = implied_heading(sighting.landmark, self.position.mean, sighting.bearing);
+        self.heading = self.heading.fuse(heading, heading_variance);
+    }
+
+    fn fuse_position(&mut self, constraint: &Gaussian2<FieldFrame>) {
+        if let Some(posterior) = self.position.fuse(constraint).filter(Gaussian2::is_finite) {
+            self.position = posterior;
+        }
+    }
+
+    /// Raises the deviations to the teleport floor, so that the landmarks of the next frames decide the pose.
+    fn inflate(&mut self) {
+        let floor = self.parameters.teleport_position_deviation.powi(2);
+        let axes = self.position.ellipse_axes();
+        if axes.minor_deviation.powi(2) < floor {
+            self.position.covariance += Matrix2::identity() * floor;
+        }
+        let heading_floor = self.parameters.teleport_heading_deviation.powi(2);
+        if self.heading.variance() < heading_floor {
+            self.heading = AngleGaussian::new(self.heading.mean(), heading_floor);
+        }
+    }
+}
+
+impl Localizer for Pcbl {
+    fn motion_update(&mut self, odometry: &Odometry) {
+        if !odometry.is_finite() {
+            return;
+        }
+        let heading = self.heading.mean();
+        let rotation = Rotation2::new(heading);
+        let step = rotation * nalgebra::Vector2::new(odometry.x(), odometry.y());
+        let noise = self.motion_model.noise(odometry);
+        let rotation = rotation.into_inner();
+        // The heading's uncertainty swings the step sideways: the step's derivative by the heading.
+        let swing = nalgebra::Vector2::new(-step.y, step.x);
+        self.position = Gaussian2::new(
+            self.position.mean + Vector2::wrap(step),
+            self.position.covariance
+                + rotation * noise.position_covariance_in_robot * rotation.transpose()
+                + swing * swing.transpose() * self.heading.variance(),
+        );
+        self.heading = self.heading.turned(odometry.theta(), noise.heading_variance);
+    }
+
+    fn sensor_update(&mut self, observations: &[LandmarkObservation]) {
+        let sightings: Vec<Sighting> = observations.iter().filter_map(|o| self.sighting(o)).collect();
+        if sightings.is_empty() {
+            return;
+        }
+        let gate = self.parameters.teleport_gate.powi(2);
+        let disagrees = sightings.iter().any(|sighting| self.disagreement(sighting) > gate);
+        self.disagreeing_frames = if disagrees { self.disagreeing_frames + 1 } else { 0 };
+        for sighting in &sightings {
+            self.update_with(sighting);
+        }
+        if self.disagreeing_frames >= self.parameters.teleport_frames {
+            self.inflate();
+            self.disagreeing_frames = 0;
+            self.moves_detected += 1;
+        }
+    }
+
+    fn estimate(&self) -> PoseEstimate {
+        PoseEstimate {
+            position: self.position,
+            heading: self.heading.mean(),
+            heading_variance: self.heading.variance(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use cmpack_geometry::Isometry2;
+    use proptest::prelude::*;
+
+    fn filter_at(x: f64, y: f64, heading: f64, position_deviation: f64, heading_deviation: f64) -> Pcbl {
+        let start =
+            Start::Known { robot_to_field: Isometry2::new(x, y, heading), position_deviation, heading_deviation };
+        Pcbl::new(
+            &Field::default(),
+            ObservationModel::default(),
+            MotionModel::default(),
+            PcblParameters::default(),
+            start,
+        )
+    }
+
+    fn landmark(name: &str) -> (usize, Point2<FieldFrame>) {
+        let map = LandmarkMap::from_field(&Field::default());
+        let id = map.find(name).unwrap();
+        (id, map.get(id).unwrap().position)
+    }
+
+    #[test]
+    fn a_range_to_a_landmark_straight_ahead_moves_the_mean_towards_the_truth_across_the_circle_only() {
+        // With the heading unknown, the bearing says nothing about the position: only the circle does.
+        let (id, goal_post) = landmark("attacked-goal-left-edge");
+        let truth = Point2::new(goal_post.x - 2.0, goal_post.y);
+        let mut filter = filter_at(truth.x - 0.3, truth.y, 0.0, 0.3, std::f64::consts::PI);
+        let before = filter.estimate().position;
+        filter.sensor_update(&[LandmarkObservation { landmark: id, range: Some(2.0), bearing: 0.0 }]);
+        let after = filter.estimate().position;
+        assert!(after.mean.distance(&truth) < 0.1 * before.mean.distance(&truth), "{:?}", after.mean);
+        let (along_x, along_y) = (Vector2::new(1.0, 0.0), Vector2::new(0.0, 1.0));
+        assert!(after.variance_along(&along_x) < 0.1 * before.variance_along(&along_x), "{after:?}");
+        assert!(after.variance_along(&along_y) > 0.9 * before.variance_along(&along_y));
+    }
+
+    #[test]
+    fn a_bearing_alone_narrows_the_position_across_the_sight_line_and_fixes_the_heading() {
+        let (id, marker) = landmark("halfway-left");
+        let truth = Point2::<FieldFrame>::new(marker.x, marker.y - 1.5);
+        let mut filter = filter_at(truth.x + 0.2, truth.y, std::f64::consts::FRAC_PI_2 + 0.1, 0.3, 0.3);
+        let before = filter.estimate();
+        filter.sensor_update(&[LandmarkObservation { landmark: id, range: None, bearing: 0.0 }]);
+        let after = filter.estimate();
+        let (across, along) = (Vector2::new(1.0, 0.0), Vector2::new(0.0, 1.0));
+        assert!(after.position.variance_along(&across) < 0.8 * before.position.variance_along(&across));
+        assert!(after.position.variance_along(&along) > 0.9 * before.position.variance_along(&along));
+        assert!(after.heading_variance < before.heading_variance);
+        let implied = implied_heading(marker, after.position.mean, 0.0);
+        assert!(angle_difference(after.heading, implied).abs() < 0.05, "{} vs {implied}", after.heading);
+    }
+
+    #[test]
+    fn odometry_moves_the_mean_in_the_robot_frame_and_grows_the_uncertainty() {
+        let mut filter = filter_at(1.0, 0.0, std::f64::consts::FRAC_PI_2, 0.05, 0.05);
+        let before = filter.estimate();
+        for _ in 0..10 {
+            filter.motion_update(&Odometry::new(0.01, 0.0, 0.01));
+        }
+        let after = filter.estimate();
+        assert!(after.position.mean.distance(&Point2::new(1.0, 0.1)) < 0.01, "{:?}", after.position.mean);
+        assert!((after.heading - before.heading - 0.1).abs() < 1e-12);
+        assert!(after.position.covariance.trace() > before.position.covariance.trace());
+        assert!(after.heading_variance > before.heading_variance);
+    }
+
+    #[test]
+    fn landmarks_that_keep_disagreeing_take_the_robot_as_moved() {
+        let (id, marker) = landmark("attacked-left");
+        let mut filter = filter_at(-1.0, 0.0, 0.0, 0.02, 0.02);
+        let moved_to = Point2::new(marker.x - 0.5, marker.y - 1.0);
+        let seen = |position: Point2<FieldFrame>| LandmarkObservation {
+            landmark: id,
+            range: Some(marker.distance(&position)),
+            bearing: predicted_bearing(marker, position, 0.0),
+        };
+        filter.sensor_update(&[seen(Point2::new(-1.0, 0.0))]);
+        assert_eq!(filter.moves_detected(), 0);
+        for _ in 0..PcblParameters::default().teleport_frames {
+            filter.sensor_update(&[seen(moved_to)]);
+        }
+        assert_eq!(filter.moves_detected(), 1);
+        assert!(filter.estimate().position.ellipse_axes().minor_deviation >= 1.0);
+    }
+
+    fn observation() -> impl Strategy<Value = LandmarkObservation> {
+        (0usize..12, proptest::option::of(-1.0f64..20.0), -10.0f64..10.0)
+            .prop_map(|(landmark, range, bearing)| LandmarkObservation { landmark, range, bearing })
+    }
+
+    fn step() -> impl Strategy<Value = (f64, f64, f64, Vec<LandmarkObservation>)> {
+        (-1.0f64..1.0, -1.0f64..1.0, -7.0f64..7.0, proptest::collection::vec(observation(), 0..4))
+    }
+
+    proptest! {
+        #[test]
+        fn no_finite_input_makes_a_nan_or_a_heading_out_of_range(
+            known in proptest::bool::ANY, steps in proptest::collection::vec(step(), 1..40),
+        ) {
+            let start = if known {
+                Start::Known { robot_to_field: Isometry2::new(0.5, -0.2, 3.0), position_deviation: 1e-6, heading_deviation: 1e-6 }
+            } else {
+                Start::Unknown
+            };
+            let mut filter = Pcbl::new(
+                &Field::default(), ObservationModel::default(), MotionModel::default(), PcblParameters::default(), start,
+            );
+            for (dx, dy, dtheta, observations) in steps {
+                filter.motion_update(&Odometry::new(dx, dy, dtheta));
+                filter.sensor_update(&observations);
+                let estimate = filter.estimate();
+                prop_assert!(estimate.position.is_finite(), "{:?}", estimate);
+                prop_assert!(estimate.heading_variance.is_finite() && estimate.heading_variance > 0.0);
+                prop_assert!(estimate.heading > -std::f64::consts::PI && estimate.heading <= std::f64::consts::PI);
+            }
+        }
+    }
+}
