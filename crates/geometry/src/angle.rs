@@ -2,8 +2,11 @@
 
 use std::f64::consts::{PI, TAU};
 
-/// Wraps an angle in radians into (-pi, pi].
+/// Wraps an angle in radians into (-pi, pi]; an angle already there comes back unchanged.
 pub fn normalize_angle(angle: f64) -> f64 {
+    if angle > -PI && angle <= PI {
+        return angle;
+    }
     let wrapped = angle.rem_euclid(TAU);
     if wrapped > PI { wrapped - TAU } else { wrapped }
 }
@@ -29,6 +32,7 @@ mod tests {
         assert_relative_eq!(normalize_angle(PI), PI);
         assert_relative_eq!(normalize_angle(-PI), PI);
         assert_relative_eq!(normalize_angle(3.0 * PI / 2.0), -PI / 2.0, epsilon = 1e-12);
+        assert_eq!(normalize_angle(-0.3), -0.3);
     }
 
     #[test]

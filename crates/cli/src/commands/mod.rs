@@ -13,7 +13,10 @@ mod fk;
 mod ik;
 mod learn;
 mod leg_arguments;
+mod localization_setup;
+mod localize;
 mod motion;
+mod observation_log;
 mod percepts_document;
 mod plot;
 mod plot_gait;
@@ -58,6 +61,8 @@ pub enum Command {
     Sonar(sonar::SonarArgs),
     /// Finds the ball, markers, goals and robots in one frame, located in the robot frame.
     See(see::SeeArgs),
+    /// Localizes from a log of odometry and landmark observations (PCBL or the particle filter).
+    Localize(localize::LocalizeArgs),
     /// Measures parts of the system against the simulator's truth.
     #[command(subcommand)]
     Eval(eval::EvalTarget),
@@ -78,6 +83,7 @@ impl Command {
             Command::Bench(target) => target.run(),
             Command::Sonar(arguments) => arguments.run(),
             Command::See(arguments) => arguments.run(),
+            Command::Localize(arguments) => arguments.run(),
             Command::Eval(target) => target.run(),
         }
     }
