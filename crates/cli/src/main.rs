@@ -3,6 +3,8 @@
 
 mod commands;
 mod corridor_walk;
+mod field_chart;
+mod figure;
 mod output;
 mod picture;
 mod radial_picture;

@@ -20,6 +20,7 @@ mod observation_log;
 mod percepts_document;
 mod plot;
 mod plot_gait;
+mod plot_localization;
 mod plot_radial;
 mod render;
 mod see;

@@ -6,6 +6,7 @@ use anyhow::Result;
 use clap::Subcommand;
 
 use super::plot_gait;
+use super::plot_localization::LocalizationPlotArgs;
 use super::plot_radial::RadialPlotArgs;
 use super::walk_setup::WalkSetupArgs;
 
@@ -29,6 +30,9 @@ pub enum PlotKind {
     /// The radial model a robot builds walking between two white walls with its head scanning (the
     /// report's Figure 7): robot box, walls seen, 0.5 m and 1 m circles, the field the last frame saw.
     Radial(RadialPlotArgs),
+    /// The CMPack'02 report's Figure 8 from the live PCBL code: a range and a bearing to two
+    /// landmarks, their circle and line constraints, the Gaussians fitted to them and the estimate.
+    Localization(LocalizationPlotArgs),
 }
 
 impl PlotKind {
@@ -37,6 +41,7 @@ impl PlotKind {
         match self {
             PlotKind::Gait { output, velocity, setup } => plot_gait::run(&output, velocity, &setup),
             PlotKind::Radial(arguments) => arguments.run(),
+            PlotKind::Localization(arguments) => arguments.run(),
         }
     }
 }

@@ -101,29 +101,10 @@ impl Pcbl {
 
     /// The three updates of one landmark: range, bearing, then the heading the bearing implies.
     fn update_with(&mut self, sighting: &Sighting) {
-        let sight_angle = self.heading.mean() + sighting.bearing;
-        if let Some(range) = sighting.range {
-            let away_if_at_landmark = Vector2::new(-sight_angle.cos(), -sight_angle.sin());
-            let along = self.parameters.range_along_per_metre * range.max(self.parameters.min_bearing_distance);
-            let circle = range_constraint(
-                sighting.landmark,
-                range,
-                self.position.mean,
-                away_if_at_landmark,
-                sighting.range_deviation,
-                along,
-            );
+        if let Some(circle) = self.range_constraint_of(sighting) {
             self.fuse_position(&circle);
         }
-        let (nearest, distance) = nearest_on_sight_line(sighting.landmark, sight_angle, self.position.mean);
-        let distance = distance.max(self.parameters.min_bearing_distance);
-        let angle_deviation = (sighting.bearing_deviation.powi(2) + self.heading.variance()).sqrt();
-        let line = bearing_constraint(
-            nearest,
-            sight_angle,
-            distance * angle_deviation,
-            self.parameters.bearing_along_per_metre * distance,
-        );
+        let line = self.bearing_constraint_of(sighting);
         self.fuse_position(&line);
         let offset = sighting.landmark - self.position.mean;
         let distance = offset.norm().max(self.parameters.min_bearing_distance);
@@ -132,6 +113,47 @@ impl Pcbl {
             sighting.bearing_deviation.powi(2) + self.position.variance_along(&across) / distance.powi(2);
         let heading = implied_heading(sighting.landmark, self.position.mean, sighting.bearing);
         self.heading = self.heading.fuse(heading, heading_variance);
+    }
+
+    /// The Gaussian of the range's circle, touching it nearest the current mean.
+    fn range_constraint_of(&self, sighting: &Sighting) -> Option<Gaussian2<FieldFrame>> {
+        let range = sighting.range?;
+        let sight_angle = self.heading.mean() + sighting.bearing;
+        let away_if_at_landmark = Vector2::new(-sight_angle.cos(), -sight_angle.sin());
+        let along = self.parameters.range_along_per_metre * range.max(self.parameters.min_bearing_distance);
+        Some(range_constraint(
+            sighting.landmark,
+            range,
+            self.position.mean,
+            away_if_at_landmark,
+            sighting.range_deviation,
+            along,
+        ))
+    }
+
+    /// The Gaussian of the bearing's sight line, through its point nearest the current mean; its
+    /// thickness takes the heading's uncertainty as well as the bearing's.
+    fn bearing_constraint_of(&self, sighting: &Sighting) -> Gaussian2<FieldFrame> {
+        let sight_angle = self.heading.mean() + sighting.bearing;
+        let (nearest, distance) = nearest_on_sight_line(sighting.landmark, sight_angle, self.position.mean);
+        let distance = distance.max(self.parameters.min_bearing_distance);
+        let angle_deviation = (sighting.bearing_deviation.powi(2) + self.heading.variance()).sqrt();
+        bearing_constraint(
+            nearest,
+            sight_angle,
+            distance * angle_deviation,
+            self.parameters.bearing_along_per_metre * distance,
+        )
+    }
+
+    /// The range and bearing constraints one observation would put on the current belief (the
+    /// range's only when it has one), as the update would fuse them: for figures and tests.
+    pub fn constraints_of(
+        &self,
+        observation: &LandmarkObservation,
+    ) -> Option<(Option<Gaussian2<FieldFrame>>, Gaussian2<FieldFrame>)> {
+        let sighting = self.sighting(observation)?;
+        Some((self.range_constraint_of(&sighting), self.bearing_constraint_of(&sighting)))
     }
 
     fn fuse_position(&mut self, constraint: &Gaussian2<FieldFrame>) {

@@ -1,0 +1,62 @@
+//! Figures for people, with text: PNGs drawn by plotters into a buffer with DejaVu Sans (shipped in
+//! `crates/cli/fonts/` under its licence) registered as the sans-serif font, then encoded.
+
+use std::sync::Once;
+
+use anyhow::{Result, anyhow};
+use plotters::prelude::{BitMapBackend, DrawingArea, IntoDrawingArea};
+use plotters::style::FontStyle;
+
+use crate::picture::png_from_rgb;
+
+/// DejaVu Sans, Bitstream Vera licence (`crates/cli/fonts/DejaVuSans-LICENSE.txt`).
+const SANS_SERIF: &[u8] = include_bytes!("../fonts/DejaVuSans.ttf");
+
+/// The drawing area a figure is drawn on.
+pub type FigureArea<'a> = DrawingArea<BitMapBackend<'a>, plotters::coord::Shift>;
+
+fn register_fonts() {
+    static REGISTER: Once = Once::new();
+    REGISTER.call_once(|| {
+        for style in [FontStyle::Normal, FontStyle::Bold] {
+            // The bytes are a valid font (a test draws with them); a failure would only lose text.
+            let _ = plotters::style::register_font("sans-serif", style, SANS_SERIF);
+        }
+    });
+}
+
+/// Draws a `width` x `height` figure on a white background with `draw`, and returns it as PNG bytes.
+pub fn png_figure(width: u32, height: u32, draw: impl FnOnce(&FigureArea) -> Result<()>) -> Result<Vec<u8>> {
+    register_fonts();
+    let mut rgb = vec![255u8; width as usize * height as usize * 3];
+    {
+        let area = BitMapBackend::with_buffer(&mut rgb, (width, height)).into_drawing_area();
+        draw(&area)?;
+        area.present().map_err(|error| anyhow!("drawing the figure: {error}"))?;
+    }
+    png_from_rgb(width as usize, height as usize, &rgb)
+}
+
+/// Turns a plotters drawing error into an error that says what was being drawn.
+pub fn drawing<T, E: std::fmt::Display>(result: Result<T, E>, what: &str) -> Result<T> {
+    result.map_err(|error| anyhow!("drawing {what}: {error}"))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use plotters::prelude::*;
+
+    #[test]
+    fn text_is_drawn_in_the_shipped_font() {
+        let blank = png_figure(120, 40, |_| Ok(())).unwrap();
+        let with_text = png_figure(120, 40, |area| {
+            drawing(area.draw(&Text::new("cmpack", (5, 5), ("sans-serif", 20).into_font())), "text")
+        })
+        .unwrap();
+        let decode = |png: &[u8]| image::load_from_memory(png).unwrap().to_rgb8();
+        let dark = decode(&with_text).pixels().filter(|pixel| pixel.0[0] < 128).count();
+        assert!(dark > 50, "{dark} dark pixels: no text was drawn");
+        assert_eq!(decode(&blank).pixels().filter(|pixel| pixel.0[0] < 128).count(), 0);
+    }
+}
