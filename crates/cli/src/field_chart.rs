@@ -42,7 +42,9 @@ impl FieldView {
         let mut pieces: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
         for &(x, y) in points {
             if self.x.contains(&x) && self.y.contains(&y) {
-                pieces.last_mut().map(|piece| piece.push((x, y)));
+                if let Some(piece) = pieces.last_mut() {
+                    piece.push((x, y));
+                }
             } else if pieces.last().is_some_and(|piece| !piece.is_empty()) {
                 pieces.push(Vec::new());
             }
