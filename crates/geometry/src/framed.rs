@@ -117,6 +117,11 @@ impl<F> Vector2<F> {
         self.inner.y.atan2(self.inner.x)
     }
 
+    /// The unsigned angle between this vector and another of the same frame, radians in [0, pi].
+    pub fn angle_between(&self, other: &Self) -> f64 {
+        self.inner.angle(&other.inner)
+    }
+
     /// The vector with this one's z = 0 plane components and the given z.
     pub fn with_z(&self, z: f64) -> Vector3<F> {
         Vector3::new(self.inner.x, self.inner.y, z)
@@ -139,6 +144,11 @@ impl<F> Vector3<F> {
         Self::new(1.0, 0.0, 0.0)
     }
 
+    /// The frame's +y unit vector (left, in every frame of the design but the image).
+    pub fn y_axis() -> Self {
+        Self::new(0.0, 1.0, 0.0)
+    }
+
     /// The frame's +z unit vector (up, in every frame of the design but the image).
     pub fn z_axis() -> Self {
         Self::new(0.0, 0.0, 1.0)
@@ -152,6 +162,11 @@ impl<F> Vector3<F> {
     /// The vector product with another vector of the same frame.
     pub fn cross(&self, other: &Self) -> Self {
         Self::wrap(self.inner.cross(&other.inner))
+    }
+
+    /// The unsigned angle between this vector and another of the same frame, radians in [0, pi].
+    pub fn angle_between(&self, other: &Self) -> f64 {
+        self.inner.angle(&other.inner)
     }
 
     /// This vector scaled to unit length (NaN for the zero vector).
@@ -281,5 +296,15 @@ mod tests {
         assert_eq!(up.cross(&Vector3::x_axis()), Vector3::new(0.0, 1.0, 0.0));
         assert_eq!(Point3::<Robot>::new(1.0, 2.0, 3.0).xy(), Point2::new(1.0, 2.0));
         assert_eq!(std::mem::size_of::<Point3<Robot>>(), std::mem::size_of::<nalgebra::Point3<f64>>());
+    }
+
+    #[test]
+    fn angles_between_vectors_are_unsigned_and_the_y_axis_is_left() {
+        let ahead = Vector3::<Robot>::x_axis();
+        assert_eq!(ahead.cross(&Vector3::y_axis()), Vector3::z_axis());
+        assert!((ahead.angle_between(&Vector3::new(0.0, -2.0, 0.0)) - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+        let right = Vector2::<Field>::new(1.0, -1.0);
+        assert!((right.angle_between(&Vector2::new(1.0, 1.0)) - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
+        assert!((Vector2::<Field>::new(0.0, 1.0).angle_between(&right) - 0.75 * std::f64::consts::PI).abs() < 1e-12);
     }
 }
