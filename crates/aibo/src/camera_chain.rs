@@ -1,8 +1,8 @@
 //! The kinematic model of the head (the design's section 3): where the camera is in the robot frame
 //! for a body posture and head angles, and the geometry that follows from it.
 
-use cmpack_geometry::{rotation_x, rotation_y, rotation_z};
-use nalgebra::{IsometryMatrix3, Point2, Point3, Translation3, Vector2, Vector3};
+use cmpack_geometry::frames::{Camera, Image, Robot};
+use cmpack_geometry::{Isometry3, Point2, Point3, Vector2, Vector3, rotation_x, rotation_y, rotation_z};
 
 use crate::{BodyPosture, CameraIntrinsics, HeadAngles, HeadGeometry, HorizonLine, Ray};
 
@@ -11,7 +11,7 @@ use crate::{BodyPosture, CameraIntrinsics, HeadAngles, HeadGeometry, HorizonLine
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CameraModel {
     /// Maps camera-frame points to robot-frame points; its rotation's columns are the camera axes.
-    pub camera_to_robot: IsometryMatrix3<f64>,
+    pub camera_to_robot: Isometry3<Camera, Robot>,
     /// The pinhole intrinsics.
     pub intrinsics: CameraIntrinsics,
 }
@@ -19,14 +19,14 @@ pub struct CameraModel {
 /// The camera pose in the robot frame: the neck at `(0, 0, n.z)` with
 /// `n = (0, 0, h) + R_y(p) * body_centre_to_neck`, head orientation `R_y(p) R_y(-t) R_z(q) R_x(r)`,
 /// lens at `neck + R_head * neck_to_camera`.
-pub fn camera_to_robot(head: &HeadGeometry, posture: &BodyPosture, angles: &HeadAngles) -> IsometryMatrix3<f64> {
+pub fn camera_to_robot(head: &HeadGeometry, posture: &BodyPosture, angles: &HeadAngles) -> Isometry3<Camera, Robot> {
     let body_pitch = rotation_y(posture.angle());
-    let neck_under_body_centre =
-        Vector3::new(0.0, 0.0, posture.height()) + body_pitch * Vector3::from(head.body_centre_to_neck);
-    let neck_in_robot = Vector3::new(0.0, 0.0, neck_under_body_centre.z);
+    let neck_under_body_centre = nalgebra::Vector3::new(0.0, 0.0, posture.height())
+        + body_pitch * nalgebra::Vector3::from(head.body_centre_to_neck);
+    let neck_in_robot = Point3::new(0.0, 0.0, neck_under_body_centre.z);
     let head_to_robot = body_pitch * rotation_y(-angles.tilt()) * rotation_z(angles.pan()) * rotation_x(angles.roll());
-    let camera_in_robot = neck_in_robot + head_to_robot * Vector3::from(head.neck_to_camera);
-    IsometryMatrix3::from_parts(Translation3::from(camera_in_robot), head_to_robot)
+    let neck_to_camera_in_robot = Vector3::wrap(head_to_robot * nalgebra::Vector3::from(head.neck_to_camera));
+    Isometry3::from_parts(neck_in_robot + neck_to_camera_in_robot, head_to_robot)
 }
 
 impl CameraModel {
@@ -36,37 +36,37 @@ impl CameraModel {
     }
 
     /// The lens position in the robot frame, metres.
-    pub fn position_in_robot(&self) -> Point3<f64> {
-        Point3::from(self.camera_to_robot.translation.vector)
+    pub fn position_in_robot(&self) -> Point3<Robot> {
+        self.camera_to_robot.origin()
     }
 
     /// Continuous image coordinates of a robot-frame point, or `None` when it is behind the lens.
     /// Pixel `(x, y)` covers `[x, x+1) x [y, y+1)`.
-    pub fn project(&self, point_in_robot: &Point3<f64>) -> Option<Point2<f64>> {
-        self.intrinsics.project(&self.camera_to_robot.inverse_transform_point(point_in_robot))
+    pub fn project(&self, point_in_robot: &Point3<Robot>) -> Option<Point2<Image>> {
+        self.intrinsics.project(&self.camera_to_robot.inverse_transform(*point_in_robot))
     }
 
     /// The ray from the lens through continuous image point `(u, v)`, in the robot frame.
-    pub fn ray_through(&self, image_point: &Point2<f64>) -> Ray {
-        let direction_in_robot = self.camera_to_robot.rotation * self.intrinsics.direction_in_camera(image_point);
+    pub fn ray_through(&self, image_point: &Point2<Image>) -> Ray<Robot> {
+        let direction_in_robot = self.camera_to_robot.rotate(self.intrinsics.direction_in_camera(image_point));
         Ray { origin: self.position_in_robot(), direction: direction_in_robot.normalize() }
     }
 
     /// Where the ray through `image_point` meets the ground plane raised to `height`, if it does in front of the lens.
-    pub fn point_on_plane(&self, image_point: &Point2<f64>, height: f64) -> Option<Point3<f64>> {
+    pub fn point_on_plane(&self, image_point: &Point2<Image>, height: f64) -> Option<Point3<Robot>> {
         self.ray_through(image_point).intersect_horizontal_plane(height)
     }
 
     /// The horizon: the image line of the rays parallel to the ground.
     pub fn horizon(&self) -> HorizonLine {
-        HorizonLine::new(&self.intrinsics, &self.camera_to_robot.rotation)
+        HorizonLine::new(&self.intrinsics, self.camera_to_robot.rotation())
     }
 
     /// The unit image-space direction in which a point seen at `image_point` moves when it moves along
     /// the robot's -z axis (straight down), whatever its distance; `None` at the vanishing point of
     /// vertical lines, where there is no direction.
-    pub fn image_down_direction(&self, image_point: &Point2<f64>) -> Option<Vector2<f64>> {
-        let down_in_camera = self.camera_to_robot.rotation.inverse() * -Vector3::z();
+    pub fn image_down_direction(&self, image_point: &Point2<Image>) -> Option<Vector2<Image>> {
+        let down_in_camera = self.camera_to_robot.inverse_rotate(-Vector3::z_axis());
         let intrinsics = &self.intrinsics;
         // d/ds of the projection of P + s * down, times xc (> 0): the same for every P on the ray.
         let direction = Vector2::new(
@@ -95,16 +95,20 @@ mod tests {
         let head = HeadGeometry::default();
         let posture = BodyPosture::new(0.1, 0.0).unwrap();
         let model = CameraModel::new(&head, &posture, &HeadAngles::new(0.0, 0.0, 0.0, &head).unwrap());
-        assert_relative_eq!(model.position_in_robot(), Point3::new(0.0666, 0.0, 0.1 + 0.050 + 0.048), epsilon = 1e-12);
+        assert_relative_eq!(
+            model.position_in_robot().inner,
+            nalgebra::Point3::new(0.0666, 0.0, 0.1 + 0.050 + 0.048),
+            epsilon = 1e-12
+        );
         let centre = model.project(&Point3::new(2.0, 0.0, model.position_in_robot().z)).unwrap();
-        assert_relative_eq!(centre, Point2::new(88.0, 72.0), epsilon = 1e-9);
+        assert_relative_eq!(centre.inner, nalgebra::Point2::new(88.0, 72.0), epsilon = 1e-9);
     }
 
     #[test]
     fn a_nose_down_body_with_equal_tilt_looks_level_and_panning_left_moves_points_right() {
         let model = camera(BodyPosture::default().angle(), 0.0, 0.0);
-        let forward = model.camera_to_robot.rotation * Vector3::x();
-        assert_relative_eq!(forward, Vector3::x(), epsilon = 1e-12);
+        let forward = model.camera_to_robot.rotate(Vector3::x_axis());
+        assert_relative_eq!(forward.inner, nalgebra::Vector3::x(), epsilon = 1e-12);
         let panned = camera(BodyPosture::default().angle(), 0.5, 0.0);
         let ahead = Point3::new(3.0, 0.0, 0.1);
         assert!(panned.project(&ahead).unwrap().x > model.project(&ahead).unwrap().x);
@@ -122,17 +126,17 @@ mod tests {
     fn the_down_direction_points_down_the_image_for_a_level_camera_and_matches_a_finite_difference() {
         let level = camera(BodyPosture::default().angle(), 0.0, 0.0);
         assert_relative_eq!(
-            level.image_down_direction(&Point2::new(30.0, 40.0)).unwrap(),
-            Vector2::new(0.0, 1.0),
+            level.image_down_direction(&Point2::new(30.0, 40.0)).unwrap().inner,
+            nalgebra::Vector2::new(0.0, 1.0),
             epsilon = 1e-9
         );
         let model = camera(-0.3, 0.7, 0.4);
         let pixel = Point2::new(20.5, 100.5);
         for distance in [0.3, 2.0] {
             let point = model.ray_through(&pixel).at(distance);
-            let lowered = model.project(&(point - Vector3::z() * 1e-6)).unwrap();
+            let lowered = model.project(&(point - Vector3::z_axis() * 1e-6)).unwrap();
             let expected = (lowered - model.project(&point).unwrap()).normalize();
-            assert_relative_eq!(model.image_down_direction(&pixel).unwrap(), expected, epsilon = 1e-5);
+            assert_relative_eq!(model.image_down_direction(&pixel).unwrap().inner, expected.inner, epsilon = 1e-5);
         }
     }
 

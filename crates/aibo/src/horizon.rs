@@ -1,6 +1,8 @@
 //! The horizon line in the image: where rays parallel to the ground plane come through.
 
-use nalgebra::{Point2, Rotation3};
+use cmpack_geometry::Point2;
+use cmpack_geometry::frames::Image;
+use nalgebra::Rotation3;
 
 use crate::CameraIntrinsics;
 
@@ -29,12 +31,12 @@ impl HorizonLine {
     }
 
     /// Positive above the horizon, negative below, zero on it.
-    pub fn elevation(&self, image_point: &Point2<f64>) -> f64 {
+    pub fn elevation(&self, image_point: &Point2<Image>) -> f64 {
         self.a * image_point.x + self.b * image_point.y + self.c
     }
 
     /// True when the ray through `image_point` rises above the ground plane's direction.
-    pub fn is_above(&self, image_point: &Point2<f64>) -> bool {
+    pub fn is_above(&self, image_point: &Point2<Image>) -> bool {
         self.elevation(image_point) > 0.0
     }
 

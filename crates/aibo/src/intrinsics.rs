@@ -1,6 +1,7 @@
 //! The pinhole intrinsics of the design's section 3, from the image size and field of view.
 
-use nalgebra::{Point2, Point3, Vector3};
+use cmpack_geometry::frames::{Camera, Image};
+use cmpack_geometry::{Point2, Point3, Vector3};
 use serde::{Deserialize, Serialize};
 
 use crate::HeadGeometry;
@@ -42,13 +43,13 @@ impl CameraIntrinsics {
 
     /// Continuous image coordinates `(u, v)` of a camera-frame point, or `None` when it is not in
     /// front of the lens (`xc <= 0`).
-    pub fn project(&self, point_in_camera: &Point3<f64>) -> Option<Point2<f64>> {
+    pub fn project(&self, point_in_camera: &Point3<Camera>) -> Option<Point2<Image>> {
         let (xc, yc, zc) = (point_in_camera.x, point_in_camera.y, point_in_camera.z);
         (xc > 0.0).then(|| Point2::new(self.centre_u() - self.fx * yc / xc, self.centre_v() - self.fy * zc / xc))
     }
 
     /// The camera-frame direction (with unit x component) of the ray through image point `(u, v)`.
-    pub fn direction_in_camera(&self, image_point: &Point2<f64>) -> Vector3<f64> {
+    pub fn direction_in_camera(&self, image_point: &Point2<Image>) -> Vector3<Camera> {
         Vector3::new(1.0, -(image_point.x - self.centre_u()) / self.fx, -(image_point.y - self.centre_v()) / self.fy)
     }
 }

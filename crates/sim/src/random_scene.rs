@@ -48,7 +48,7 @@ fn ball_in_view<R: Rng + ?Sized>(
 ) -> Option<Point2<f64>> {
     let camera = cmpack_aibo::CameraModel::new(geometry, &viewer.posture, &viewer.head);
     let (width, height) = (f64::from(camera.intrinsics.width), f64::from(camera.intrinsics.height));
-    let pixel = Point2::new(rng.random_range(-4.0..width + 4.0), rng.random_range(-4.0..height + 4.0));
+    let pixel = cmpack_geometry::Point2::new(rng.random_range(-4.0..width + 4.0), rng.random_range(-4.0..height + 4.0));
     let in_robot = camera.point_on_plane(&pixel, field.ball.radius())?;
     if in_robot.x.hypot(in_robot.y) > FARTHEST_BALL_IN_VIEW {
         return None;

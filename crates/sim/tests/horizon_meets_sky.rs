@@ -4,9 +4,9 @@
 mod common;
 
 use cmpack_field::Field;
+use cmpack_geometry::Point2;
 use cmpack_geometry::Pose2;
 use cmpack_sim::render::{CameraEffects, Palette, Surface, fixed_ids};
-use nalgebra::Point2;
 
 #[test]
 fn every_pixel_above_the_horizon_is_sky_and_every_pixel_below_is_not() {

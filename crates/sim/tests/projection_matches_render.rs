@@ -7,14 +7,16 @@ use cmpack_geometry::Pose2;
 use cmpack_sim::render::{CameraEffects, ObjectKind, shapes::Ground};
 use nalgebra::{Point2, Point3};
 
+type ImagePoint = cmpack_geometry::Point2<cmpack_geometry::frames::Image>;
+
 #[test]
 fn the_ball_centre_projects_onto_a_ball_pixel_from_many_viewpoints() {
     let radius = Field::default().ball.radius();
     for (pose, head, aim) in [
-        (Pose2::new(0.0, 0.0, 0.0), [0.0, 0.0, 0.0], Point2::new(88.3, 110.6)),
-        (Pose2::new(-1.0, 0.5, -0.4), [-0.5, 0.3, 0.2], Point2::new(30.2, 70.9)),
-        (Pose2::new(1.5, -0.8, 2.0), [-1.2, -0.2, -0.4], Point2::new(150.6, 20.1)),
-        (Pose2::new(0.3, 1.2, -1.0), [-0.3, -0.6, 0.0], Point2::new(5.5, 130.4)),
+        (Pose2::new(0.0, 0.0, 0.0), [0.0, 0.0, 0.0], ImagePoint::new(88.3, 110.6)),
+        (Pose2::new(-1.0, 0.5, -0.4), [-0.5, 0.3, 0.2], ImagePoint::new(30.2, 70.9)),
+        (Pose2::new(1.5, -0.8, 2.0), [-1.2, -0.2, -0.4], ImagePoint::new(150.6, 20.1)),
+        (Pose2::new(0.3, 1.2, -1.0), [-0.3, -0.6, 0.0], ImagePoint::new(5.5, 130.4)),
     ] {
         // Put the ball where the ray through `aim` meets the plane of ball centres.
         let camera = common::scene(Field::default(), pose, head, None, vec![]).camera();
@@ -38,7 +40,7 @@ fn ground_points_seen_through_the_camera_model_carry_the_surface_the_renderer_dr
     let mut ground_pixels = 0;
     for y in (0..144).step_by(3) {
         for x in (0..176).step_by(3) {
-            let centre = Point2::new(f64::from(x) + 0.5, f64::from(y) + 0.5);
+            let centre = ImagePoint::new(f64::from(x) + 0.5, f64::from(y) + 0.5);
             let Some(point_in_robot) = view.camera.point_on_plane(&centre, 0.0) else { continue };
             let point_in_field =
                 scene.viewer().robot_to_field.transform_point(Point2::new(point_in_robot.x, point_in_robot.y));

@@ -11,11 +11,12 @@ use std::path::PathBuf;
 
 use cmpack_aibo::{BodyPosture, CameraModel, HeadAngles, HeadGeometry};
 use cmpack_field::Field;
+use cmpack_geometry::Point3;
 use cmpack_geometry::Pose2;
 use cmpack_sim::render::{CameraEffects, ObjectKind, RenderedView, RobotPlacement, Scene, Team};
 use cmpack_vision::sonar::{LineRun, SonarLine, SonarObjectKind, SonarParameters, VisualSonar, trace_line};
 use cmpack_vision::{ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions, ThresholdTable};
-use nalgebra::{Point2, Point3};
+use nalgebra::Point2;
 
 /// Largest relative error of a sonar distance the issue allows.
 const RELATIVE_TOLERANCE: f64 = 0.10;

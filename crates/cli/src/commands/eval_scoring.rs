@@ -2,9 +2,10 @@
 //! for what counts as eligible and what as false).
 
 use cmpack_field::{Field, GoalEnd};
+use cmpack_geometry::frames::{Image, Robot};
+use cmpack_geometry::{Point2, Point3, Vector3};
 use cmpack_sim::render::{ObjectKind, ObjectTruth, RenderedView, Scene, Team, ViewTruth};
 use cmpack_vision::objects::{Percepts, VisualObject};
-use nalgebra::{Point2, Point3};
 
 use super::eval_tally::Tally;
 
@@ -38,7 +39,7 @@ pub struct VisionScores {
     pub robots: Tally,
 }
 
-fn ground_distance_and_bearing(point: &Point3<f64>) -> (f64, f64) {
+fn ground_distance_and_bearing(point: &Point3<Robot>) -> (f64, f64) {
     (point.x.hypot(point.y), point.y.atan2(point.x))
 }
 
@@ -46,8 +47,8 @@ fn found(object: &VisualObject) -> (f64, f64) {
     (object.distance, object.bearing)
 }
 
-fn truth_point(object: &ObjectTruth) -> Option<Point3<f64>> {
-    object.position_in_robot.map(Point3::from)
+fn truth_point(object: &ObjectTruth) -> Option<Point3<Robot>> {
+    object.position_in_robot.map(|[x, y, z]| Point3::new(x, y, z))
 }
 
 fn off_border(object: &ObjectTruth, width: u32, height: u32) -> bool {
@@ -256,12 +257,12 @@ fn bearing_span(view: &RenderedView, object: &ObjectTruth) -> (f64, f64) {
 }
 
 /// The bottoms of a goal's two posts in the robot frame: the one seen on the left first.
-fn goal_posts_in_robot(field: &Field, end: GoalEnd, robot_to_field: &cmpack_geometry::Pose2) -> [Point3<f64>; 2] {
+fn goal_posts_in_robot(field: &Field, end: GoalEnd, robot_to_field: &cmpack_geometry::Pose2) -> [Point3<Robot>; 2] {
     let field_to_robot = robot_to_field.inverse();
     let x = end.x_sign() * field.half_length();
     let half_width = field.goals.width / 2.0;
     let [a, b] = [half_width, -half_width].map(|y| {
-        let point = field_to_robot.transform_point(Point2::new(x, y));
+        let point = field_to_robot.transform_point(nalgebra::Point2::new(x, y));
         Point3::new(point.x, point.y, 0.0)
     });
     if a.y.atan2(a.x) >= b.y.atan2(b.x) { [a, b] } else { [b, a] }
@@ -269,20 +270,26 @@ fn goal_posts_in_robot(field: &Field, end: GoalEnd, robot_to_field: &cmpack_geom
 
 /// Whether both corners of the post at `post` are in the image and not hidden: the labels just inside
 /// each (towards the `other` post, and inwards vertically) belong to the goal.
-fn corners_visible(view: &RenderedView, post: &Point3<f64>, other: &Point3<f64>, height: f64, goal_id: u16) -> bool {
+fn corners_visible(
+    view: &RenderedView,
+    post: &Point3<Robot>,
+    other: &Point3<Robot>,
+    height: f64,
+    goal_id: u16,
+) -> bool {
     let camera = &view.camera;
-    let lift = nalgebra::Vector3::new(0.0, 0.0, height);
-    let projections = [post, &(post + lift), other, &(other + lift)].map(|point| camera.project(point));
+    let lift = Vector3::new(0.0, 0.0, height);
+    let projections = [post, &(*post + lift), other, &(*other + lift)].map(|point| camera.project(point));
     let [Some(bottom), Some(top), Some(other_bottom), _] = projections else { return false };
     let towards_other = (other_bottom - bottom).try_normalize(1e-9).unwrap_or_default();
     let down = (bottom - top).try_normalize(1e-9).unwrap_or_default();
     let (width, height_px) = (f64::from(view.labels.width), f64::from(view.labels.height));
-    let labelled_goal = |point: Point2<f64>| {
+    let labelled_goal = |point: Point2<Image>| {
         let inside = point.x >= 0.0 && point.y >= 0.0 && point.x < width && point.y < height_px;
         inside && view.labels.object_at(point.x as u32, point.y as u32) == goal_id
     };
     let in_image =
-        |point: &Point2<f64>| point.x >= 1.0 && point.y >= 1.0 && point.x < width - 1.0 && point.y < height_px - 1.0;
+        |point: &Point2<Image>| point.x >= 1.0 && point.y >= 1.0 && point.x < width - 1.0 && point.y < height_px - 1.0;
     let inset = CORNER_INSET;
     in_image(&top)
         && in_image(&bottom)

@@ -2,9 +2,10 @@
 //! the ball's circle box, each marker's bands, each goal's four corners with its edges, and each
 //! robot's patches, in the colour of what they are.
 
+use cmpack_geometry::Point2;
+use cmpack_geometry::frames::Image;
 use cmpack_vision::objects::Percepts;
 use cmpack_vision::{Region, Segmentation};
-use nalgebra::Point2;
 
 /// How many picture pixels a frame pixel becomes on a side.
 pub const DRAWING_SCALE: usize = 3;
@@ -42,9 +43,10 @@ impl Drawing {
     }
 
     /// A line between two frame points (image coordinates).
-    pub fn line(&mut self, from: Point2<f64>, to: Point2<f64>, colour: [u8; 3]) {
+    pub fn line(&mut self, from: Point2<Image>, to: Point2<Image>, colour: [u8; 3]) {
         let scale = DRAWING_SCALE as f64;
-        let (from, to) = (from * scale, to * scale);
+        // The drawing's pixels are the image's enlarged: a space of their own.
+        let (from, to) = (from.inner * scale, to.inner * scale);
         let steps = (to - from).norm().ceil().max(1.0) as u32;
         for step in 0..=steps {
             let point = from + (to - from) * (f64::from(step) / f64::from(steps));
@@ -64,7 +66,7 @@ impl Drawing {
     }
 
     /// A small cross at a frame point.
-    pub fn cross(&mut self, at: Point2<f64>, colour: [u8; 3]) {
+    pub fn cross(&mut self, at: Point2<Image>, colour: [u8; 3]) {
         let arm = 1.5;
         self.line(Point2::new(at.x - arm, at.y), Point2::new(at.x + arm, at.y), colour);
         self.line(Point2::new(at.x, at.y - arm), Point2::new(at.x, at.y + arm), colour);

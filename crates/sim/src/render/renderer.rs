@@ -151,8 +151,8 @@ mod tests {
             let every_shape: Vec<u32> = (0..built.shapes.len() as u32).collect();
             for y in 0..intrinsics.height {
                 for x in 0..intrinsics.width {
-                    let centre = Point2::new(f64::from(x) + 0.5, f64::from(y) + 0.5);
-                    let direction = camera_to_field.rotation * intrinsics.direction_in_camera(&centre);
+                    let centre = cmpack_geometry::Point2::new(f64::from(x) + 0.5, f64::from(y) + 0.5);
+                    let direction = camera_to_field.rotation * intrinsics.direction_in_camera(&centre).inner;
                     let ray = PixelRay { origin: camera_to_field.translation.vector.into(), direction };
                     let culled = nearest_hit(&built, tiles.at_pixel(x, y), &ray);
                     let brute_force = nearest_hit(&built, &every_shape, &ray);

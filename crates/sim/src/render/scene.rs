@@ -118,7 +118,7 @@ impl Scene {
 
     /// The viewer's camera frame in the field frame.
     pub fn camera_to_field(&self) -> IsometryMatrix3<f64> {
-        robot_to_field_3d(&self.viewer.robot_to_field) * self.camera().camera_to_robot
+        robot_to_field_3d(&self.viewer.robot_to_field) * self.camera().camera_to_robot.inner()
     }
 }
 

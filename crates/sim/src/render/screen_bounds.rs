@@ -2,9 +2,10 @@
 //! (clipped at the lens plane) and the shape is listed in the image tiles its projection covers, so a
 //! pixel's ray is only tested against the shapes of its tile.
 
-use nalgebra::{IsometryMatrix3, Point3};
-
 use cmpack_aibo::CameraIntrinsics;
+use cmpack_geometry::Point3;
+use cmpack_geometry::frames::Camera;
+use nalgebra::IsometryMatrix3;
 
 use crate::render::shapes::{Bounds, Shape};
 
@@ -59,9 +60,9 @@ fn pixel_rectangle(
     camera_to_field: &IsometryMatrix3<f64>,
     intrinsics: &CameraIntrinsics,
 ) -> Option<[u32; 4]> {
-    let corners = bounds.corners().map(|corner| camera_to_field.inverse_transform_point(&corner));
+    let corners = bounds.corners().map(|corner| Point3::wrap(camera_to_field.inverse_transform_point(&corner)));
     let mut extent = [f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY];
-    let mut include = |point: &Point3<f64>| {
+    let mut include = |point: &Point3<Camera>| {
         if let Some(image) = intrinsics.project(point) {
             extent = [extent[0].min(image.x), extent[1].min(image.y), extent[2].max(image.x), extent[3].max(image.y)];
         }
@@ -99,12 +100,13 @@ mod tests {
     fn a_box_ahead_covers_the_centre_a_box_behind_nothing_and_a_box_around_the_lens_everything() {
         let intrinsics = CameraIntrinsics::from_head(&HeadGeometry::default());
         let camera = IsometryMatrix3::identity();
-        let ahead = Bounds { min: Point3::new(1.0, -0.1, -0.1), max: Point3::new(1.2, 0.1, 0.1) };
+        let ahead = Bounds { min: nalgebra::Point3::new(1.0, -0.1, -0.1), max: nalgebra::Point3::new(1.2, 0.1, 0.1) };
         let [x0, y0, x1, y1] = pixel_rectangle(&ahead, &camera, &intrinsics).unwrap();
         assert!(x0 < 88 && x1 > 88 && y0 < 72 && y1 > 72 && x0 > 50 && x1 < 126);
-        let behind = Bounds { min: Point3::new(-1.2, -0.1, -0.1), max: Point3::new(-1.0, 0.1, 0.1) };
+        let behind =
+            Bounds { min: nalgebra::Point3::new(-1.2, -0.1, -0.1), max: nalgebra::Point3::new(-1.0, 0.1, 0.1) };
         assert!(pixel_rectangle(&behind, &camera, &intrinsics).is_none());
-        let around = Bounds { min: Point3::new(-1.0, -1.0, -1.0), max: Point3::new(1.0, 1.0, 1.0) };
+        let around = Bounds { min: nalgebra::Point3::new(-1.0, -1.0, -1.0), max: nalgebra::Point3::new(1.0, 1.0, 1.0) };
         assert_eq!(pixel_rectangle(&around, &camera, &intrinsics), Some([0, 0, 175, 143]));
     }
 }

@@ -91,7 +91,7 @@ impl ViewTruth {
             head_tilt: viewer.head.tilt(),
             head_pan: viewer.head.pan(),
             head_roll: viewer.head.roll(),
-            camera_in_robot: pose_truth(&view.camera.camera_to_robot),
+            camera_in_robot: pose_truth(view.camera.camera_to_robot.inner()),
             camera_in_field: pose_truth(&view.camera_to_field),
             intrinsics: view.camera.intrinsics,
         };

@@ -33,10 +33,14 @@ pub fn render(scene: &Scene, effects: CameraEffects, seed: u64) -> RenderedView 
 }
 
 /// Where the viewer's camera model (robot frame) projects a field-frame point, in image coordinates.
-pub fn image_of(scene: &Scene, view: &RenderedView, point_in_field: Point3<f64>) -> Option<Point2<f64>> {
+pub fn image_of(
+    scene: &Scene,
+    view: &RenderedView,
+    point_in_field: Point3<f64>,
+) -> Option<cmpack_geometry::Point2<cmpack_geometry::frames::Image>> {
     let field_to_robot = scene.viewer().robot_to_field.inverse();
     let ground = field_to_robot.transform_point(Point2::new(point_in_field.x, point_in_field.y));
-    view.camera.project(&Point3::new(ground.x, ground.y, point_in_field.z))
+    view.camera.project(&cmpack_geometry::Point3::new(ground.x, ground.y, point_in_field.z))
 }
 
 /// The pixel whose area holds the projection of `point_in_field`, if it is in the image.

@@ -4,7 +4,8 @@
 
 use cmpack_aibo::CameraModel;
 use cmpack_field::ColourClass;
-use nalgebra::{Point2, Point3};
+use cmpack_geometry::frames::{Image, Robot};
+use cmpack_geometry::{Point2, Point3};
 
 use crate::objects::ball_filters::{
     circle_fill_confidence, divergence_confidence, fringe_confidence, passes_size_filter, squareness_confidence,
@@ -20,7 +21,7 @@ use crate::{Region, RegionId, Segmentation};
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BallCircle {
     /// Centre, image coordinates.
-    pub centre: Point2<f64>,
+    pub centre: Point2<Image>,
     /// Diameter, pixels.
     pub diameter: f64,
 }
@@ -51,11 +52,11 @@ pub fn touches_image_edge(region: &Region, width: usize, height: usize) -> bool 
 
 /// The ball centre from its apparent size: along the ray through the circle's centre, at the distance where
 /// a sphere of `radius` subtends the circle's diameter.
-pub fn ball_by_size(camera: &CameraModel, circle: &BallCircle, radius: f64) -> Option<Point3<f64>> {
+pub fn ball_by_size(camera: &CameraModel, circle: &BallCircle, radius: f64) -> Option<Point3<Robot>> {
     let half = circle.diameter / 2.0;
     let left = camera.ray_through(&Point2::new(circle.centre.x - half, circle.centre.y)).direction;
     let right = camera.ray_through(&Point2::new(circle.centre.x + half, circle.centre.y)).direction;
-    let half_angle = left.angle(&right) / 2.0;
+    let half_angle = left.angle_between(&right) / 2.0;
     if half_angle <= 1e-9 {
         return None;
     }
@@ -63,7 +64,7 @@ pub fn ball_by_size(camera: &CameraModel, circle: &BallCircle, radius: f64) -> O
 }
 
 /// The ball centre where the ray through the circle's centre meets the plane at ball-centre height.
-pub fn ball_on_plane(camera: &CameraModel, circle: &BallCircle, radius: f64) -> Option<Point3<f64>> {
+pub fn ball_on_plane(camera: &CameraModel, circle: &BallCircle, radius: f64) -> Option<Point3<Robot>> {
     camera.point_on_plane(&circle.centre, radius)
 }
 
@@ -135,9 +136,9 @@ mod tests {
     }
 
     /// The camera looking down at a ball at `ball`, drawn as its projected disc on green.
-    fn scene(camera: &CameraModel, ball: Point3<f64>) -> Segmentation {
+    fn scene(camera: &CameraModel, ball: Point3<Robot>) -> Segmentation {
         let centre = camera.project(&ball).unwrap();
-        let edge = camera.project(&(ball + nalgebra::Vector3::new(0.0, RADIUS, 0.0))).unwrap();
+        let edge = camera.project(&(ball + cmpack_geometry::Vector3::new(0.0, RADIUS, 0.0))).unwrap();
         let pixel_radius = (edge - centre).norm();
         let inside =
             move |x: usize, y: usize| (Point2::new(x as f64 + 0.5, y as f64 + 0.5) - centre).norm() <= pixel_radius;

@@ -76,8 +76,8 @@ mod tests {
         let carpet = segmentation_drawn(176, 144, ColourClass::Green, &[]);
         assert_eq!(detector.detect(&carpet, &camera), Percepts::default());
         let radius = Field::default().ball.radius();
-        let centre = camera.project(&nalgebra::Point3::new(0.5, 0.0, radius)).unwrap();
-        let side = camera.project(&nalgebra::Point3::new(0.5, radius, radius)).unwrap();
+        let centre = camera.project(&cmpack_geometry::Point3::new(0.5, 0.0, radius)).unwrap();
+        let side = camera.project(&cmpack_geometry::Point3::new(0.5, radius, radius)).unwrap();
         let ball =
             |x: usize, y: usize| (x as f64 + 0.5 - centre.x).hypot(y as f64 + 0.5 - centre.y) < centre.x - side.x;
         let with_ball = segmentation_drawn(176, 144, ColourClass::Green, &[(ColourClass::Orange, &ball)]);

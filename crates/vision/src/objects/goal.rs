@@ -3,7 +3,8 @@
 
 use cmpack_aibo::CameraModel;
 use cmpack_field::ColourClass;
-use nalgebra::{Point2, Point3, Vector2};
+use cmpack_geometry::frames::Image;
+use cmpack_geometry::{Point2, Point3, Vector2};
 
 use crate::objects::confidence::agreement_confidence;
 use crate::objects::goal_corners::{
@@ -97,8 +98,8 @@ impl GoalDetector {
         segmentation: &Segmentation,
         camera: &CameraModel,
         corners: &GoalCorners,
-        centroid: &Point2<f64>,
-        down: &Vector2<f64>,
+        centroid: &Point2<Image>,
+        down: &Vector2<Image>,
         id: RegionId,
     ) -> Option<VisualObject> {
         let parameters = &self.parameters;
@@ -108,9 +109,9 @@ impl GoalDetector {
         let height = (corners.b - corners.a).dot(down) + 1.0;
         let green = green_below_confidence(segmentation, bottom_left, bottom_right, down, parameters).unwrap_or(1.0);
         let confidence = ratio_confidence(width, height, parameters) * green;
-        let (top, bottom) = (corners.a - down * 0.5, corners.b + down * 0.5);
+        let (top, bottom) = (corners.a - *down * 0.5, corners.b + *down * 0.5);
         let (width_px, height_px) = (segmentation.width(), segmentation.height());
-        let cut = |point: &Point2<f64>| near_border(point, width_px, height_px, parameters.border_margin);
+        let cut = |point: &Point2<Image>| near_border(point, width_px, height_px, parameters.border_margin);
         let bottom_point = match (cut(&corners.a), cut(&corners.b)) {
             (false, false) => locate_vertical_segment(camera, &top, &bottom, self.goal_height)?,
             (true, false) => camera.point_on_plane(&bottom, 0.0)?,
@@ -134,7 +135,7 @@ impl GoalDetector {
         segmentation: &Segmentation,
         camera: &CameraModel,
         corners: &GoalCorners,
-        down: &Vector2<f64>,
+        down: &Vector2<Image>,
         side: Side,
         id: RegionId,
     ) -> Option<VisualObject> {
@@ -144,9 +145,9 @@ impl GoalDetector {
             Side::Left => (-right, TOP_LEFT, BOTTOM_LEFT),
             Side::Right => (right, TOP_RIGHT, BOTTOM_RIGHT),
         };
-        let half_pixel = (outward - down) * 0.5;
+        let half_pixel = (outward - *down) * 0.5;
         let top = corners.corners[top_index] + half_pixel;
-        let bottom = corners.corners[bottom_index] + outward * 0.5 + down * 0.5;
+        let bottom = corners.corners[bottom_index] + outward * 0.5 + *down * 0.5;
         let (width, height) = (segmentation.width(), segmentation.height());
         if !clear_of_border(&top, &bottom, width, height, parameters.border_margin) {
             return None;
@@ -178,7 +179,8 @@ impl GoalDetector {
 mod tests {
     use super::*;
     use crate::objects::test_maps::{full_frame_camera, segmentation_drawn};
-    use nalgebra::Vector3;
+    use cmpack_geometry::Vector3;
+    use cmpack_geometry::frames::Robot;
 
     const HEIGHT: f64 = 0.3;
 
@@ -187,9 +189,9 @@ mod tests {
     }
 
     /// A goal mouth 0.6 m wide facing the robot, as an upright yellow quadrilateral on green with white beside it.
-    fn goal_scene(camera: &CameraModel, left_post: Point3<f64>, right_post: Point3<f64>) -> Segmentation {
+    fn goal_scene(camera: &CameraModel, left_post: Point3<Robot>, right_post: Point3<Robot>) -> Segmentation {
         let up = Vector3::new(0.0, 0.0, HEIGHT);
-        let project = |point: Point3<f64>| camera.project(&point).unwrap();
+        let project = |point: Point3<Robot>| camera.project(&point).unwrap();
         let (top_left, bottom_left) = (project(left_post + up), project(left_post));
         let (top_right, bottom_right) = (project(right_post + up), project(right_post));
         let horizon_y = camera.project(&Point3::new(10.0, 0.0, camera.position_in_robot().z)).unwrap().y;

@@ -6,7 +6,8 @@
 //! and a one-pixel gradient ascent on the dot product with the outward 45-degree vector, trying the
 //! neighbours in order of increasing angle to it and staying on the goal colour, finds the corner.
 
-use nalgebra::{Point2, Vector2};
+use cmpack_geometry::frames::Image;
+use cmpack_geometry::{Point2, Vector2};
 
 use crate::objects::view_geometry::color_at;
 use crate::{Region, Segmentation};
@@ -15,15 +16,15 @@ use crate::{Region, Segmentation};
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GoalCorners {
     /// The top end of the line along -z through the centroid.
-    pub a: Point2<f64>,
+    pub a: Point2<Image>,
     /// Its bottom end.
-    pub b: Point2<f64>,
+    pub b: Point2<Image>,
     /// The left end of the line along y through the point midway between the centroid and a.
-    pub c: Point2<f64>,
+    pub c: Point2<Image>,
     /// Its right end.
-    pub d: Point2<f64>,
+    pub d: Point2<Image>,
     /// Corners, in the order top left, top right, bottom left, bottom right.
-    pub corners: [Point2<f64>; 4],
+    pub corners: [Point2<Image>; 4],
 }
 
 /// Index of the top-left corner in [`GoalCorners::corners`].
@@ -45,16 +46,16 @@ pub struct CornerSearchLimits {
 }
 
 /// The unit image direction of robot-frame -y (rightwards in the image) for `down`, the image direction of -z.
-pub fn image_right_of(down: &Vector2<f64>) -> Vector2<f64> {
+pub fn image_right_of(down: &Vector2<Image>) -> Vector2<Image> {
     Vector2::new(down.y, -down.x)
 }
 
 /// The pixel under continuous image point `point`.
-fn pixel_of(point: &Point2<f64>) -> (i64, i64) {
+fn pixel_of(point: &Point2<Image>) -> (i64, i64) {
     (point.x.floor() as i64, point.y.floor() as i64)
 }
 
-fn pixel_centre(x: i64, y: i64) -> Point2<f64> {
+fn pixel_centre(x: i64, y: i64) -> Point2<Image> {
     Point2::new(x as f64 + 0.5, y as f64 + 0.5)
 }
 
@@ -67,16 +68,16 @@ fn is_color(segmentation: &Segmentation, color: u8, x: i64, y: i64) -> bool {
 pub fn scan_to_end(
     segmentation: &Segmentation,
     color: u8,
-    start: &Point2<f64>,
-    direction: &Vector2<f64>,
+    start: &Point2<Image>,
+    direction: &Vector2<Image>,
     gap: u32,
-) -> Point2<f64> {
+) -> Point2<Image> {
     let (start_x, start_y) = pixel_of(start);
     let mut last = pixel_centre(start_x, start_y);
     let mut misses = 0;
     let longest = (segmentation.width() + segmentation.height()) as u32;
     for step in 1..=longest {
-        let point = start + direction * f64::from(step);
+        let point = *start + *direction * f64::from(step);
         let (x, y) = pixel_of(&point);
         match color_at(segmentation, x, y) {
             None => break,
@@ -101,11 +102,11 @@ pub fn ascend_to_corner(
     segmentation: &Segmentation,
     color: u8,
     (mut x, mut y): (i64, i64),
-    outward: &Vector2<f64>,
+    outward: &Vector2<Image>,
 ) -> (i64, i64) {
     let mut neighbours = [(-1, -1), (0, -1), (1, -1), (-1, 0), (1, 0), (-1, 1), (0, 1), (1, 1)].map(|(dx, dy)| {
         let offset = Vector2::new(dx as f64, dy as f64);
-        (dx, dy, offset.angle(outward), offset.dot(outward) > 1e-9)
+        (dx, dy, offset.angle_between(outward), offset.dot(outward) > 1e-9)
     });
     neighbours.sort_by(|a, b| a.2.total_cmp(&b.2));
     let most_steps = segmentation.width() * segmentation.height();
@@ -126,10 +127,10 @@ pub fn ascend_to_corner(
 pub fn search_corner(
     segmentation: &Segmentation,
     color: u8,
-    approximate: &Point2<f64>,
-    outward: &Vector2<f64>,
+    approximate: &Point2<Image>,
+    outward: &Vector2<Image>,
     limits: &CornerSearchLimits,
-) -> Option<Point2<f64>> {
+) -> Option<Point2<Image>> {
     let (mut x, mut y) = pixel_of(approximate);
     let (step_x, step_y) = (outward.x.signum() as i64, outward.y.signum() as i64);
     if is_color(segmentation, color, x, y) {
@@ -159,23 +160,23 @@ pub fn search_corner(
 pub fn find_goal_corners(
     segmentation: &Segmentation,
     region: &Region,
-    down: &Vector2<f64>,
+    down: &Vector2<Image>,
     limits: &CornerSearchLimits,
 ) -> Option<GoalCorners> {
     let color = region.color;
     let (cx, cy) = region.centroid();
     let centroid = Point2::new(cx, cy);
     let right = image_right_of(down);
-    let a = scan_to_end(segmentation, color, &centroid, &-down, limits.scan_gap);
+    let a = scan_to_end(segmentation, color, &centroid, &-*down, limits.scan_gap);
     let b = scan_to_end(segmentation, color, &centroid, down, limits.scan_gap);
-    let midway = Point2::from((centroid.coords + a.coords) / 2.0);
+    let midway = Point2::new((centroid.x + a.x) / 2.0, (centroid.y + a.y) / 2.0);
     let c = scan_to_end(segmentation, color, &midway, &-right, limits.scan_gap);
     let d = scan_to_end(segmentation, color, &midway, &right, limits.scan_gap);
-    let along = |point: &Point2<f64>, axis: &Vector2<f64>| (point - centroid).dot(axis);
+    let along = |point: &Point2<Image>, axis: &Vector2<Image>| (*point - centroid).dot(axis);
     let (top, bottom) = (along(&a, down), along(&b, down));
     let (left, right_end) = (along(&c, &right), along(&d, &right));
-    let corner_at = |side: f64, height: f64| centroid + right * side + down * height;
-    let diagonal = |side: f64, height: f64| (right * side + down * height) / std::f64::consts::SQRT_2;
+    let corner_at = |side: f64, height: f64| centroid + right * side + *down * height;
+    let diagonal = |side: f64, height: f64| (right * side + *down * height) / std::f64::consts::SQRT_2;
     let approximations = [
         (corner_at(left, top), diagonal(-1.0, -1.0)),
         (corner_at(right_end, top), diagonal(1.0, -1.0)),

@@ -3,7 +3,8 @@
 //! below its bottom corner, and the two distance estimates agreeing).
 
 use cmpack_field::ColourClass;
-use nalgebra::{Point2, Vector2};
+use cmpack_geometry::frames::Image;
+use cmpack_geometry::{Point2, Vector2};
 
 use crate::Segmentation;
 use crate::objects::GoalParameters;
@@ -13,7 +14,7 @@ use crate::objects::view_geometry::color_at;
 /// The fraction of the in-image probe points that satisfy `accept`, `None` if no probe is in the image.
 pub fn probe_fraction(
     segmentation: &Segmentation,
-    probes: impl Iterator<Item = Point2<f64>>,
+    probes: impl Iterator<Item = Point2<Image>>,
     accept: impl Fn(u8) -> bool,
 ) -> Option<f64> {
     let (mut inside, mut accepted) = (0u32, 0u32);
@@ -27,7 +28,11 @@ pub fn probe_fraction(
 }
 
 /// Points every pixel along the segment from `start` to `end`, moved by `offset`.
-pub fn probes_along(start: Point2<f64>, end: Point2<f64>, offset: Vector2<f64>) -> impl Iterator<Item = Point2<f64>> {
+pub fn probes_along(
+    start: Point2<Image>,
+    end: Point2<Image>,
+    offset: Vector2<Image>,
+) -> impl Iterator<Item = Point2<Image>> {
     let count = (end - start).norm().ceil().max(1.0) as u32;
     (0..=count).map(move |step| start + (end - start) * (f64::from(step) / f64::from(count)) + offset)
 }
@@ -53,56 +58,56 @@ pub fn ratio_confidence(width: f64, height: f64, parameters: &GoalParameters) ->
 /// trusted; `None` if every probe is off the image.
 pub fn green_below_confidence(
     segmentation: &Segmentation,
-    start: Point2<f64>,
-    end: Point2<f64>,
-    down: &Vector2<f64>,
+    start: Point2<Image>,
+    end: Point2<Image>,
+    down: &Vector2<Image>,
     parameters: &GoalParameters,
 ) -> Option<f64> {
-    let probes = probes_along(start, end, down * parameters.probe_offset);
+    let probes = probes_along(start, end, *down * parameters.probe_offset);
     let green = probe_fraction(segmentation, probes, |color| color == ColourClass::Green.index())?;
     Some((green / parameters.green_full_fraction).min(1.0))
 }
 
 /// Edge filter 1: neither corner on the image's left or right border, the bottom one off its bottom border.
-pub fn clear_of_border(top: &Point2<f64>, bottom: &Point2<f64>, width: usize, height: usize, margin: f64) -> bool {
+pub fn clear_of_border(top: &Point2<Image>, bottom: &Point2<Image>, width: usize, height: usize, margin: f64) -> bool {
     let (width, height) = (width as f64, height as f64);
-    let clear_sideways = |point: &Point2<f64>| point.x > margin && point.x < width - margin;
+    let clear_sideways = |point: &Point2<Image>| point.x > margin && point.x < width - margin;
     clear_sideways(top) && clear_sideways(bottom) && bottom.y < height - margin
 }
 
 /// Whether `point` lies within `margin` (plus the half pixel to its centre) of any image border: what
 /// is seen there may go on beyond the image.
-pub fn near_border(point: &Point2<f64>, width: usize, height: usize, margin: f64) -> bool {
+pub fn near_border(point: &Point2<Image>, width: usize, height: usize, margin: f64) -> bool {
     let reach = margin + 1.0;
     point.x <= reach || point.y <= reach || point.x >= width as f64 - reach || point.y >= height as f64 - reach
 }
 
 /// Edge filter 2: the edge runs along the image's robot-frame vertical.
 pub fn verticality_confidence(
-    top: &Point2<f64>,
-    bottom: &Point2<f64>,
-    down: &Vector2<f64>,
+    top: &Point2<Image>,
+    bottom: &Point2<Image>,
+    down: &Vector2<Image>,
     parameters: &GoalParameters,
 ) -> f64 {
-    let along = bottom - top;
+    let along = *bottom - *top;
     if along.norm() < 1e-9 {
         return 0.0;
     }
-    gaussian_falloff(along.angle(down), parameters.verticality_sigma)
+    gaussian_falloff(along.angle_between(down), parameters.verticality_sigma)
 }
 
 /// Edge filter 3: just outside the edge (along `outward`) there is neither goal colour nor a uniform,
 /// so the goal ends there rather than behind something in front of it.
 pub fn outside_confidence(
     segmentation: &Segmentation,
-    top: Point2<f64>,
-    bottom: Point2<f64>,
-    outward: &Vector2<f64>,
+    top: Point2<Image>,
+    bottom: Point2<Image>,
+    outward: &Vector2<Image>,
     goal_color: u8,
     parameters: &GoalParameters,
 ) -> f64 {
     let uniforms = [ColourClass::Red.index(), ColourClass::Blue.index()];
-    let clear = probe_fraction(segmentation, probes_along(top, bottom, outward * parameters.probe_offset), |color| {
+    let clear = probe_fraction(segmentation, probes_along(top, bottom, *outward * parameters.probe_offset), |color| {
         color != goal_color && !uniforms.contains(&color)
     });
     clear.map_or(0.0, |fraction| (fraction / parameters.outside_full_fraction).min(1.0))
@@ -117,7 +122,7 @@ mod tests {
         GoalParameters { probe_offset: 1.0, ..GoalParameters::default() }
     }
 
-    const DOWN: Vector2<f64> = Vector2::new(0.0, 1.0);
+    const DOWN: Vector2<Image> = Vector2::new(0.0, 1.0);
 
     #[test]
     fn a_wide_low_rectangle_is_a_goal_and_a_tall_sliver_is_not() {

@@ -4,7 +4,7 @@
 
 use cmpack_aibo::CameraModel;
 use cmpack_field::{ColourClass, MarkerPlacement};
-use nalgebra::{Point2, Vector3};
+use cmpack_geometry::{Point2, Vector3};
 
 use crate::objects::marker_filters::{ray_spread_confidence, separation_confidence, similar_size_confidence};
 use crate::objects::view_geometry::{bearing_of_pixel, elevation_of_pixel, locate_vertical_segment};
@@ -125,7 +125,8 @@ mod tests {
     use super::*;
     use crate::objects::test_maps::{full_frame_camera, segmentation_drawn};
     use cmpack_field::default_markers;
-    use nalgebra::Point3;
+    use cmpack_geometry::Point3;
+    use cmpack_geometry::frames::Robot;
 
     fn detector() -> MarkerDetector {
         MarkerDetector {
@@ -138,7 +139,7 @@ mod tests {
 
     /// The pixels of a marker at `axis` with its bands between heights 0.2 and 0.4, as its projected
     /// silhouette: upright rectangles 0.1 m wide, as seen by a level camera.
-    fn marker_scene(camera: &CameraModel, axis: Point3<f64>, top: ColourClass, bottom: ColourClass) -> Segmentation {
+    fn marker_scene(camera: &CameraModel, axis: Point3<Robot>, top: ColourClass, bottom: ColourClass) -> Segmentation {
         let band = |low: f64, high: f64| {
             let side = Vector3::new(-axis.y, axis.x, 0.0).normalize() * 0.05;
             let corner_a = camera.project(&(Point3::new(axis.x, axis.y, high) + side)).unwrap();

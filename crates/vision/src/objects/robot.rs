@@ -3,7 +3,7 @@
 
 use cmpack_aibo::CameraModel;
 use cmpack_field::ColourClass;
-use nalgebra::{Point2, Point3};
+use cmpack_geometry::{Point2, Point3};
 
 use crate::objects::robot_merge::group_patches;
 use crate::objects::view_geometry::bearing_of_pixel;

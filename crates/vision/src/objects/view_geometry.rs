@@ -2,18 +2,19 @@
 //! pixel, and locating a vertical segment of known length from the rays through its two ends.
 
 use cmpack_aibo::CameraModel;
-use nalgebra::{Point2, Point3, Vector2};
+use cmpack_geometry::frames::{Image, Robot};
+use cmpack_geometry::{Point2, Point3};
 
 use crate::Segmentation;
 
 /// Bearing of the ray through `pixel`, seen from the camera, radians counter-clockwise from robot +x.
-pub fn bearing_of_pixel(camera: &CameraModel, pixel: &Point2<f64>) -> f64 {
+pub fn bearing_of_pixel(camera: &CameraModel, pixel: &Point2<Image>) -> f64 {
     let direction = camera.ray_through(pixel).direction;
     direction.y.atan2(direction.x)
 }
 
 /// Elevation of the ray through `pixel` above the camera's horizontal plane, radians.
-pub fn elevation_of_pixel(camera: &CameraModel, pixel: &Point2<f64>) -> f64 {
+pub fn elevation_of_pixel(camera: &CameraModel, pixel: &Point2<Image>) -> f64 {
     let direction = camera.ray_through(pixel).direction;
     direction.z.atan2(direction.x.hypot(direction.y))
 }
@@ -33,14 +34,13 @@ pub fn color_at(segmentation: &Segmentation, x: i64, y: i64) -> Option<u8> {
 /// open upwards (the upper pixel is not above the lower one in the world).
 pub fn locate_vertical_segment(
     camera: &CameraModel,
-    top_pixel: &Point2<f64>,
-    bottom_pixel: &Point2<f64>,
+    top_pixel: &Point2<Image>,
+    bottom_pixel: &Point2<Image>,
     length: f64,
-) -> Option<Point3<f64>> {
+) -> Option<Point3<Robot>> {
     let top = camera.ray_through(top_pixel).direction;
     let bottom = camera.ray_through(bottom_pixel).direction;
-    let top_horizontal = Vector2::new(top.x, top.y);
-    let bottom_horizontal = Vector2::new(bottom.x, bottom.y);
+    let (top_horizontal, bottom_horizontal) = (top.xy(), bottom.xy());
     let average = top_horizontal.try_normalize(1e-12)? + bottom_horizontal.try_normalize(1e-12)?;
     let along = average.try_normalize(1e-12)?;
     let (top_run, bottom_run) = (top_horizontal.dot(&along), bottom_horizontal.dot(&along));
@@ -69,7 +69,7 @@ mod tests {
     fn a_vertical_segment_is_found_where_it_stands() {
         let camera = full_frame_camera(-0.2, 0.4, 0.1);
         let bottom = Point3::new(1.2, 0.5, 0.2);
-        let top = bottom + nalgebra::Vector3::new(0.0, 0.0, 0.1);
+        let top = bottom + cmpack_geometry::Vector3::new(0.0, 0.0, 0.1);
         let (top_pixel, bottom_pixel) = (camera.project(&top).unwrap(), camera.project(&bottom).unwrap());
         let found = locate_vertical_segment(&camera, &top_pixel, &bottom_pixel, 0.1).unwrap();
         assert!((found - bottom).norm() < 1e-9, "{found}");
@@ -85,7 +85,7 @@ mod tests {
             let camera = full_frame_camera(tilt, pan, roll);
             let lens = camera.position_in_robot();
             let bottom = Point3::new(lens.x + distance * direction.cos(), lens.y + distance * direction.sin(), height);
-            let top = bottom + nalgebra::Vector3::new(0.0, 0.0, 0.1);
+            let top = bottom + cmpack_geometry::Vector3::new(0.0, 0.0, 0.1);
             if let (Some(top_pixel), Some(bottom_pixel)) = (camera.project(&top), camera.project(&bottom)) {
                 let found = locate_vertical_segment(&camera, &top_pixel, &bottom_pixel, 0.1).unwrap();
                 proptest::prop_assert!((found - bottom).norm() < 1e-6 * (1.0 + distance), "{} vs {}", found, bottom);

@@ -1,7 +1,8 @@
 //! What every high-level detector reports about one object: where it is in the robot frame, the
 //! angles it subtends, how sure the detector is, and which regions it was made from.
 
-use nalgebra::Point3;
+use cmpack_geometry::Point3;
+use cmpack_geometry::frames::Robot;
 
 use crate::RegionId;
 
@@ -9,7 +10,7 @@ use crate::RegionId;
 #[derive(Debug, Clone, PartialEq)]
 pub struct VisualObject {
     /// The object's reference point in the robot frame, metres.
-    pub position_in_robot: Point3<f64>,
+    pub position_in_robot: Point3<Robot>,
     /// Distance from the robot-frame origin to the point, on the ground plane, metres.
     pub distance: f64,
     /// Bearing of the point from the robot-frame origin, radians, counter-clockwise from +x.
@@ -27,7 +28,7 @@ pub struct VisualObject {
 impl VisualObject {
     /// An object at `position_in_robot`, spanning `left_angle` to `right_angle`; the confidence is clamped to [0, 1].
     pub fn new(
-        position_in_robot: Point3<f64>,
+        position_in_robot: Point3<Robot>,
         left_angle: f64,
         right_angle: f64,
         confidence: f64,

@@ -2,7 +2,8 @@
 //! stretch of clear field, and the nearest wall, field line (stripe), robot, red robot, blue robot,
 //! ball and goals along it, each at the ground distance where it meets the floor.
 
-use nalgebra::Point2;
+use cmpack_geometry::Point2;
+use cmpack_geometry::frames::Image;
 use serde::Serialize;
 
 use crate::sonar::{LineRun, SonarColors, SonarParameters};
@@ -114,7 +115,7 @@ impl LineObjects {
 #[derive(Debug, Clone, Copy)]
 struct Stretch {
     class: u8,
-    start: Point2<f64>,
+    start: Point2<Image>,
     near_range: f64,
     far_range: f64,
 }
@@ -124,7 +125,7 @@ struct Stretch {
 /// green ones (more than noise behind it) is kept: a field line far away is only a pixel or two wide.
 fn stretches(runs: &[LineRun], colors: &SonarColors, min_run_samples: u32, out: &mut Vec<Stretch>) {
     out.clear();
-    let mut leading_noise: Option<(Point2<f64>, f64)> = None;
+    let mut leading_noise: Option<(Point2<Image>, f64)> = None;
     for (index, run) in runs.iter().enumerate() {
         let is_green = |neighbour: Option<&LineRun>| neighbour.is_some_and(|neighbour| neighbour.class == colors.green);
         // The carpet behind must be more than noise itself (else a speckle at a wall's foot would move it).

@@ -4,8 +4,9 @@
 //! visible part is one interval of `r` and every image point of the segment has one ground distance.
 
 use cmpack_aibo::CameraModel;
-use cmpack_geometry::normalize_angle;
-use nalgebra::{Point2, Vector3};
+use cmpack_geometry::frames::{Image, Robot};
+use cmpack_geometry::{Point2, Point3, normalize_angle};
+use nalgebra::Vector3;
 
 use crate::sonar::SonarParameters;
 
@@ -24,9 +25,9 @@ pub struct ScanLine {
     /// Ground distance of the farthest visible point, metres.
     pub far_range: f64,
     /// Image point (continuous coordinates) of the nearest visible point.
-    pub image_start: Point2<f64>,
+    pub image_start: Point2<Image>,
     /// Image point of the farthest visible point.
-    pub image_end: Point2<f64>,
+    pub image_end: Point2<Image>,
     /// Homogeneous image point of the ray's origin: the image of range `r` is `origin + r * direction`.
     origin_homogeneous: Vector3<f64>,
     /// Homogeneous image direction of the ray.
@@ -38,9 +39,10 @@ impl ScanLine {
     /// parameters' ranges and inside the image; `None` when none of it is seen.
     pub fn new(camera: &CameraModel, index: usize, angle_in_robot: f64, parameters: &SonarParameters) -> Option<Self> {
         let camera_to_robot = &camera.camera_to_robot;
-        let direction_in_robot = Vector3::new(angle_in_robot.cos(), angle_in_robot.sin(), 0.0);
-        let origin_in_camera = camera_to_robot.inverse_transform_point(&nalgebra::Point3::origin());
-        let direction_in_camera = camera_to_robot.rotation.inverse_transform_vector(&direction_in_robot);
+        let direction_in_robot =
+            cmpack_geometry::Vector3::<Robot>::new(angle_in_robot.cos(), angle_in_robot.sin(), 0.0);
+        let origin_in_camera = camera_to_robot.inverse_transform(Point3::origin());
+        let direction_in_camera = camera_to_robot.inverse_rotate(direction_in_robot);
         let intrinsics = &camera.intrinsics;
         let homogeneous = |q: Vector3<f64>| {
             Vector3::new(
@@ -49,8 +51,8 @@ impl ScanLine {
                 q.x,
             )
         };
-        let origin = homogeneous(origin_in_camera.coords);
-        let direction = homogeneous(direction_in_camera);
+        let origin = homogeneous(origin_in_camera.inner.coords);
+        let direction = homogeneous(direction_in_camera.inner);
         let (width, height) = (f64::from(intrinsics.width), f64::from(intrinsics.height));
         // Each condition is `alpha + beta * r >= 0`: in front of the lens, inside the four image borders, in range.
         let conditions = [
@@ -98,14 +100,14 @@ impl ScanLine {
     }
 
     /// The image point of the ground point at `range` along the line.
-    pub fn image_at(&self, range: f64) -> Point2<f64> {
+    pub fn image_at(&self, range: f64) -> Point2<Image> {
         let point = self.origin_homogeneous + self.direction_homogeneous * range;
         Point2::new(point.x / point.z, point.y / point.z)
     }
 
     /// The ground range of an image point on the line (solving `image_at(r) = point` along whichever
     /// image axis the line changes most along), clamped to the visible part.
-    pub fn range_at(&self, image_point: &Point2<f64>) -> f64 {
+    pub fn range_at(&self, image_point: &Point2<Image>) -> f64 {
         let (origin, direction) = (&self.origin_homogeneous, &self.direction_homogeneous);
         // u * (o.z + r d.z) = o.x + r d.x, and likewise for v.
         let by_u = (image_point.x * direction.z - direction.x, origin.x - image_point.x * origin.z);
@@ -132,7 +134,6 @@ pub fn visible_scan_lines(camera: &CameraModel, parameters: &SonarParameters, li
 mod tests {
     use super::*;
     use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
-    use nalgebra::Point3;
     use proptest::prelude::*;
 
     fn camera(tilt: f64, pan: f64, roll: f64) -> CameraModel {

@@ -2,7 +2,8 @@
 //! image axis, run-length encoded into stretches of one colour class, each with its start and end
 //! in the image, its length in samples and the ground ranges where it begins and ends.
 
-use nalgebra::Point2;
+use cmpack_geometry::Point2;
+use cmpack_geometry::frames::Image;
 
 use crate::sonar::ScanLine;
 
@@ -13,9 +14,9 @@ pub struct LineRun {
     pub class: u8,
     /// Image point where the run begins: the line's start, or halfway between the last sample of the
     /// run before and this run's first sample.
-    pub start: Point2<f64>,
+    pub start: Point2<Image>,
     /// Image point where the run ends, likewise.
-    pub end: Point2<f64>,
+    pub end: Point2<Image>,
     /// Number of samples (pixel steps along the line) in the run.
     pub samples: u32,
     /// Ground distance from the base of the neck where the run begins, metres.
@@ -35,7 +36,7 @@ pub fn trace_line(line: &ScanLine, color_map: &[u8], width: usize, height: usize
     let steps = delta.x.abs().max(delta.y.abs()).ceil().max(1.0) as u32;
     let step = delta / f64::from(steps);
     let (last_x, last_y) = (width - 1, height - 1);
-    let class_at = |point: Point2<f64>| {
+    let class_at = |point: Point2<Image>| {
         // `as usize` saturates at 0 for negative values; the border points of the line clamp in.
         let x = (point.x.floor().max(0.0) as usize).min(last_x);
         let y = (point.y.floor().max(0.0) as usize).min(last_y);
