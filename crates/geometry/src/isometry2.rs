@@ -77,10 +77,11 @@ impl<From, To> Isometry2<From, To> {
 
     /// The reverse transform: the pose of `To` in `From`.
     pub fn inverse(&self) -> Isometry2<To, From> {
-        let (sin, cos) = self.theta.sin_cos();
-        let back_x = -(cos * self.x + sin * self.y);
-        let back_y = sin * self.x - cos * self.y;
-        Isometry2::new(back_x, back_y, -self.theta)
+        // The origin is turned back by the heading the inverse keeps (-theta normalised), so that
+        // the two agree to the last bit, as they did in the untyped poses this replaces.
+        let (sin, cos) = normalize_angle(-self.theta).sin_cos();
+        let (back_x, back_y) = (-self.x, -self.y);
+        Isometry2::new(cos * back_x - sin * back_y, sin * back_x + cos * back_y, -self.theta)
     }
 
     /// Maps a point of `To` back into `From`.
@@ -158,6 +159,13 @@ mod tests {
         assert!(ahead_in_field.distance(&Point2::new(1.0, 0.5)) < 1e-12);
         assert!(robot_to_field.inverse_transform(ahead_in_field).distance(&Point2::new(0.5, 0.0)) < 1e-12);
         assert_eq!(format!("{robot_to_field:?}"), format!("robot_to_field(1, 0, {FRAC_PI_2})"));
+    }
+
+    #[test]
+    fn the_inverse_turns_the_origin_back_by_the_heading_it_keeps() {
+        let robot_to_field = Isometry2::<Robot, Field>::new(1.5, -0.7, 0.0024);
+        let field_to_robot = robot_to_field.inverse();
+        assert_eq!(field_to_robot.rotate(-robot_to_field.origin().coords()), field_to_robot.origin().coords());
     }
 
     proptest! {
