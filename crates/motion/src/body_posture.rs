@@ -5,8 +5,9 @@
 //! heading and z up; the body frame is the level frame raised by the height and pitched by
 //! `R_y(pitch)`, so `point_in_level = (0, 0, height) + R_y(pitch) * point_in_body`.
 
-use cmpack_geometry::Pose2;
-use nalgebra::{Point2, Vector3};
+use cmpack_geometry::frames::{Body, Ground};
+use cmpack_geometry::{Isometry2, Point2, Point3};
+use nalgebra::Vector3;
 
 use crate::leg_angles::BodyLegAngles;
 use crate::leg_kinematics::LegKinematics;
@@ -64,13 +65,12 @@ impl BodyPosture {
 pub fn paws_in_ground(
     kinematics: &[LegKinematics; 4],
     angles: &BodyLegAngles,
-    body_to_ground: Pose2,
+    body_to_ground: Isometry2<Body, Ground>,
     posture: BodyPosture,
-) -> [Vector3<f64>; 4] {
+) -> [Point3<Ground>; 4] {
     std::array::from_fn(|index| {
         let in_level = posture.body_to_level(kinematics[index].paw_in_body(angles[index]));
-        let planar = body_to_ground.transform_point(Point2::new(in_level.x, in_level.y));
-        Vector3::new(planar.x, planar.y, in_level.z)
+        body_to_ground.transform(Point2::new(in_level.x, in_level.y)).with_z(in_level.z)
     })
 }
 

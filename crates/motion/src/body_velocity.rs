@@ -1,7 +1,8 @@
 //! The body's planar velocity in its own frame, its limits and acceleration bound, and the
 //! motion it produces over time.
 
-use cmpack_geometry::Pose2;
+use cmpack_geometry::Isometry2;
+use cmpack_geometry::frames::Body;
 use serde::{Deserialize, Serialize};
 
 use crate::walk_settings::WalkSettings;
@@ -61,27 +62,37 @@ impl BodyVelocity {
         )
     }
 
-    /// Where the body ends up after moving at this constant velocity for `duration` seconds,
-    /// as a pose in its starting frame.
-    pub fn displacement(self, duration: f64) -> Pose2 {
+    /// Where the body ends up after moving at this constant velocity for `duration` seconds:
+    /// its (level) frame at the end as a pose in its frame at the start.
+    pub fn displacement(self, duration: f64) -> Isometry2<Body, Body> {
         let angle = self.turn * duration;
         let (along, across) = if angle.abs() < SMALL_TURN {
             (duration * (1.0 - angle * angle / 6.0), duration * angle / 2.0)
         } else {
             (angle.sin() / self.turn, (1.0 - angle.cos()) / self.turn)
         };
-        Pose2::new(self.forward * along - self.sideways * across, self.forward * across + self.sideways * along, angle)
+        Isometry2::new(
+            self.forward * along - self.sideways * across,
+            self.forward * across + self.sideways * along,
+            angle,
+        )
     }
 
     /// The body's expected motion from `start` to `end` seconds ahead of now, as the pose of its
     /// frame at `end` in its frame at `start`, when it now moves at `self` and accelerates
     /// towards `target` within the bounds.
-    pub fn predicted_displacement(self, target: BodyVelocity, settings: &WalkSettings, start: f64, end: f64) -> Pose2 {
+    pub fn predicted_displacement(
+        self,
+        target: BodyVelocity,
+        settings: &WalkSettings,
+        start: f64,
+        end: f64,
+    ) -> Isometry2<Body, Body> {
         let steps = settings.prediction_steps.max(1);
         let step = (end - start) / f64::from(steps);
-        (0..steps).fold(Pose2::default(), |pose, index| {
+        (0..steps).fold(Isometry2::identity(), |end_so_far_to_start, index| {
             let middle = start + (f64::from(index) + 0.5) * step;
-            pose.compose(&self.approach(target, settings, middle).displacement(step))
+            end_so_far_to_start * self.approach(target, settings, middle).displacement(step)
         })
     }
 
@@ -101,9 +112,12 @@ mod tests {
     fn half_a_turn_at_constant_speed_ends_on_a_semicircle() {
         let velocity = BodyVelocity::new(0.1, 0.0, PI);
         let end = velocity.displacement(1.0);
-        assert!(end.x.abs() < 1e-12 && (end.y - 0.2 / PI).abs() < 1e-12 && (end.theta - PI).abs() < 1e-12, "{end:?}");
+        assert!(
+            end.x().abs() < 1e-12 && (end.y() - 0.2 / PI).abs() < 1e-12 && (end.theta() - PI).abs() < 1e-12,
+            "{end:?}"
+        );
         let straight = BodyVelocity::new(0.1, 0.05, 0.0).displacement(2.0);
-        assert!((straight.x - 0.2).abs() < 1e-12 && (straight.y - 0.1).abs() < 1e-12);
+        assert!((straight.x() - 0.2).abs() < 1e-12 && (straight.y() - 0.1).abs() < 1e-12);
     }
 
     #[test]
@@ -121,7 +135,7 @@ mod tests {
         let velocity = BodyVelocity::new(0.15, -0.05, 1.0);
         let predicted = velocity.predicted_displacement(velocity, &settings, 0.2, 0.5);
         let exact = velocity.displacement(0.3);
-        assert!((predicted.x - exact.x).abs() < 1e-12 && (predicted.y - exact.y).abs() < 1e-12);
+        assert!((predicted.x() - exact.x()).abs() < 1e-12 && (predicted.y() - exact.y()).abs() < 1e-12);
     }
 
     #[test]

@@ -1,7 +1,8 @@
 //! Where a paw in the air should set down: at the point from which, staying fixed on the ground
 //! while the body moves on as expected, it passes its neutral point at the set phase of its stance.
 
-use nalgebra::{Point2, Vector3};
+use cmpack_geometry::Point2;
+use nalgebra::Vector3;
 
 use crate::body_velocity::BodyVelocity;
 use crate::walk_parameters::LegWalkParameters;
@@ -40,7 +41,7 @@ pub fn set_down_target(
     let set_down_to_neutral =
         inputs.velocity.predicted_displacement(inputs.target_velocity, inputs.settings, set_down, at_neutral);
     let [neutral_x, neutral_y, neutral_z] = leg.neutral;
-    let planar = set_down_to_neutral.transform_point(Point2::new(neutral_x, neutral_y));
+    let planar = set_down_to_neutral.transform(Point2::new(neutral_x, neutral_y));
     let velocity_at_set_down = inputs.velocity.approach(inputs.target_velocity, inputs.settings, set_down);
     let [ground_x, ground_y] = velocity_at_set_down.ground_point_velocity([planar.x, planar.y]);
     SetDownTarget {

@@ -2,8 +2,9 @@
 //! it) or in the air (the paw follows its air path to a set-down target refined every frame).
 
 use cmpack_aibo::Leg;
-use cmpack_geometry::Pose2;
-use nalgebra::{Point2, Vector3};
+use cmpack_geometry::frames::Body;
+use cmpack_geometry::{Isometry2, Point2};
+use nalgebra::Vector3;
 
 use crate::air_path::AirPath;
 use crate::foot_placement::{PlacementInputs, set_down_target};
@@ -19,7 +20,7 @@ pub struct LegStepInputs<'a> {
     /// Walk phase at the end of the frame, in [0, 1).
     pub phase: f64,
     /// The walk frame at the end of the frame, as a pose in the walk frame at its start.
-    pub frame_motion: Pose2,
+    pub frame_motion: Isometry2<Body, Body>,
     /// The gait in force.
     pub parameters: &'a WalkParameters,
     /// The body's motion, for foot placement.
@@ -57,7 +58,7 @@ impl LegCycle {
         match self.air_path {
             None => {
                 let ground_fixed =
-                    inputs.frame_motion.inverse().transform_point(Point2::new(self.paw_in_walk.x, self.paw_in_walk.y));
+                    inputs.frame_motion.inverse().transform(Point2::new(self.paw_in_walk.x, self.paw_in_walk.y));
                 self.paw_in_walk = Vector3::new(ground_fixed.x, ground_fixed.y, self.paw_in_walk.z);
                 if phase_crossed(inputs.previous_phase, inputs.phase, leg_parameters.lift_time) {
                     let [ground_x, ground_y] =

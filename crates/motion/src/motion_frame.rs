@@ -1,6 +1,7 @@
 //! What motion puts out every 8 ms.
 
-use cmpack_geometry::Pose2;
+use cmpack_geometry::Isometry2;
+use cmpack_geometry::frames::Body;
 use serde::{Deserialize, Serialize};
 
 use crate::body_posture::BodyPosture;
@@ -37,7 +38,7 @@ pub struct MotionFrame {
     pub head: Option<HeadAngles>,
     /// The body's motion during the frame: its level frame (ground under the body centre) at the
     /// end of the frame, as a pose in that frame at the start.
-    pub odometry: Pose2,
+    pub odometry: Isometry2<Body, Body>,
     /// Body height and pitch at the end of the frame, for the camera chain.
     pub posture: BodyPosture,
     /// Which legs are in the air, ordered like `Leg::ALL`.

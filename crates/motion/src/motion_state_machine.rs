@@ -4,7 +4,7 @@
 
 use std::sync::Arc;
 
-use cmpack_geometry::Pose2;
+use cmpack_geometry::Isometry2;
 
 use crate::body_posture::BodyPosture;
 use crate::body_velocity::BodyVelocity;
@@ -215,7 +215,7 @@ impl MotionStateMachine {
             time: self.time,
             leg_angles: self.leg_angles,
             head: self.head,
-            odometry: Pose2::default(),
+            odometry: Isometry2::identity(),
             posture,
             legs_in_air: paws_in_body.map(|paw| posture.body_to_level(paw).z > self.settings.contact_height),
             unreachable: [None; 4],

@@ -5,8 +5,8 @@
 use std::fmt::Write;
 
 use cmpack_aibo::{Leg, LegJoint};
-use cmpack_geometry::Pose2;
-use nalgebra::Vector3;
+use cmpack_geometry::frames::{Body, Ground};
+use cmpack_geometry::{Isometry2, Point3};
 
 use crate::body_posture::paws_in_ground;
 use crate::leg_angles::BodyLegAngles;
@@ -21,30 +21,30 @@ pub struct TraceRow {
     /// The 12 joint angles, radians.
     pub leg_angles: BodyLegAngles,
     /// Each paw in the ground frame, metres.
-    pub paws_in_ground: [Vector3<f64>; 4],
+    pub paws_in_ground: [Point3<Ground>; 4],
     /// Which legs are in the air.
     pub legs_in_air: [bool; 4],
     /// The body's level frame (ground under the body centre) in the ground frame.
-    pub body_to_ground: Pose2,
+    pub body_to_ground: Isometry2<Body, Ground>,
 }
 
 /// Builds a trace frame by frame, integrating odometry into the body's pose.
 #[derive(Debug, Clone)]
 pub struct TraceRecorder {
     kinematics: [LegKinematics; 4],
-    body_to_ground: Pose2,
+    body_to_ground: Isometry2<Body, Ground>,
     rows: Vec<TraceRow>,
 }
 
 impl TraceRecorder {
     /// An empty trace with the body at the ground frame's origin.
     pub fn new(kinematics: [LegKinematics; 4]) -> Self {
-        Self { kinematics, body_to_ground: Pose2::default(), rows: Vec::new() }
+        Self { kinematics, body_to_ground: Isometry2::identity(), rows: Vec::new() }
     }
 
     /// Adds a frame.
     pub fn record(&mut self, frame: &MotionFrame) {
-        self.body_to_ground = self.body_to_ground.compose(&frame.odometry);
+        self.body_to_ground = self.body_to_ground * frame.odometry;
         self.rows.push(TraceRow {
             time: frame.time,
             leg_angles: frame.leg_angles,
@@ -76,7 +76,7 @@ impl TraceRecorder {
                 write!(csv, ",{}", u8::from(in_air)).ok();
             }
             let pose = row.body_to_ground;
-            writeln!(csv, ",{:.6},{:.6},{:.6}", pose.x, pose.y, pose.theta).ok();
+            writeln!(csv, ",{:.6},{:.6},{:.6}", pose.x(), pose.y(), pose.theta()).ok();
         }
         csv
     }

@@ -63,10 +63,10 @@ fn time_to_velocity(rows: &[TraceRow], requested: BodyVelocity, window: usize, t
     for index in window..rows.len() {
         let (start, end) = (rows[index - window].body_to_ground, rows[index].body_to_ground);
         let duration = rows[index].time - rows[index - window].time;
-        let moved = start.inverse().compose(&end);
-        let matches = (moved.x / duration - requested.forward).abs() <= tolerance
-            && (moved.y / duration - requested.sideways).abs() <= tolerance
-            && (moved.theta / duration - requested.turn).abs() <= tolerance;
+        let moved = start.inverse() * end;
+        let matches = (moved.x() / duration - requested.forward).abs() <= tolerance
+            && (moved.y() / duration - requested.sideways).abs() <= tolerance
+            && (moved.theta() / duration - requested.turn).abs() <= tolerance;
         match (matches, reached) {
             (true, None) => reached = Some(rows[index].time),
             (false, _) => reached = None,
@@ -79,8 +79,7 @@ fn time_to_velocity(rows: &[TraceRow], requested: BodyVelocity, window: usize, t
 #[cfg(test)]
 mod tests {
     use super::*;
-    use cmpack_geometry::Pose2;
-    use nalgebra::Vector3;
+    use cmpack_geometry::{Isometry2, Point3};
 
     use crate::leg_angles::LegAngles;
 
@@ -91,9 +90,9 @@ mod tests {
             .map(|frame| {
                 let time = 0.008 * f64::from(frame);
                 let moving = (time - 0.1).max(0.0);
-                let mut paws = [Vector3::new(0.1, 0.07, 0.0); 4];
-                paws[0].x += 0.003 * f64::from(frame.min(10)) / 10.0;
-                paws[1].z = if frame == 20 { -0.001 } else { 0.0 };
+                let mut paws = [Point3::new(0.1, 0.07, 0.0); 4];
+                paws[0].inner.x += 0.003 * f64::from(frame.min(10)) / 10.0;
+                paws[1].inner.z = if frame == 20 { -0.001 } else { 0.0 };
                 let mut angles = [LegAngles::default(); 4];
                 angles[2].knee = if frame >= 30 { 0.05 } else { 0.0 };
                 TraceRow {
@@ -101,7 +100,7 @@ mod tests {
                     leg_angles: angles,
                     paws_in_ground: paws,
                     legs_in_air: [false; 4],
-                    body_to_ground: Pose2::new(0.1 * moving, 0.0, 0.0),
+                    body_to_ground: Isometry2::new(0.1 * moving, 0.0, 0.0),
                 }
             })
             .collect()

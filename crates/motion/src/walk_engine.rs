@@ -5,7 +5,7 @@
 use std::f64::consts::TAU;
 
 use cmpack_aibo::{Leg, LegGeometry};
-use cmpack_geometry::Pose2;
+use cmpack_geometry::Isometry2;
 use nalgebra::Vector3;
 
 use crate::body_posture::BodyPosture;
@@ -179,10 +179,9 @@ impl WalkEngine {
             time: self.time,
             leg_angles: self.leg_angles,
             head: None,
-            odometry: Pose2::new(0.0, previous_sway, 0.0)
-                .inverse()
-                .compose(&frame_motion)
-                .compose(&Pose2::new(0.0, self.sway, 0.0)),
+            odometry: Isometry2::new(0.0, previous_sway, 0.0).inverse()
+                * frame_motion
+                * Isometry2::new(0.0, self.sway, 0.0),
             posture,
             legs_in_air: std::array::from_fn(|index| self.legs[index].in_air()),
             unreachable,

@@ -33,7 +33,7 @@ pub fn report(recorder: &TraceRecorder, kind: RunKind, trace: Option<&Path>) -> 
     println!("frames: {}", rows.len());
     if let Some(last) = rows.last() {
         let pose = last.body_to_ground;
-        println!("final_body_pose: {:.4},{:.4},{:.4}", pose.x, pose.y, pose.theta);
+        println!("final_body_pose: {:.4},{:.4},{:.4}", pose.x(), pose.y(), pose.theta());
     }
     if let RunKind::Walk { .. } = kind {
         println!("max_stance_slip_m: {:.6}", summary.max_stance_slip);
