@@ -8,7 +8,8 @@ use std::path::Path;
 use anyhow::{Context, Result};
 use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
 use cmpack_field::Field;
-use cmpack_geometry::Pose2;
+use cmpack_geometry::frames::Robot;
+use cmpack_geometry::{Isometry2, Pose2};
 use cmpack_sim::render::{RenderParameters, Renderer, Scene, Viewer};
 use cmpack_vision::sonar::{SonarLine, SonarParameters, VisualSonar};
 use cmpack_vision::{Segmentation, SegmenterOptions};
@@ -92,14 +93,16 @@ impl CorridorWalk {
         let geometry = HeadGeometry::default();
         let posture = BodyPosture::default();
         let frame_time = 1.0 / self.frame_rate;
-        let motion_per_frame = Pose2::new(self.forward_speed * frame_time, 0.0, self.turn_rate * frame_time);
+        let motion_per_frame =
+            Isometry2::<Robot, Robot>::new(self.forward_speed * frame_time, 0.0, self.turn_rate * frame_time);
         let frames = (seconds * self.frame_rate).floor() as usize + 1;
         let mut robot_to_field = self.start_in_field;
         let mut last_lines = Vec::new();
         for frame in 0..frames {
             let now = frame as f64 * frame_time;
             if frame > 0 {
-                robot_to_field = robot_to_field.compose(&motion_per_frame);
+                let step = Pose2::new(motion_per_frame.x(), motion_per_frame.y(), motion_per_frame.theta());
+                robot_to_field = robot_to_field.compose(&step);
                 model.motion_update(&motion_per_frame)?;
             }
             let pan = self.pan_amplitude * (std::f64::consts::TAU * now / self.pan_period).sin();

@@ -3,10 +3,11 @@
 //! light green, and every entry as a dot of its kind's colour, walls joined from bin to bin.
 
 use anyhow::{Result, anyhow};
+use cmpack_geometry::Point2;
+use cmpack_geometry::frames::Robot;
 use cmpack_sim::render::RobotAppearance;
 use cmpack_vision::sonar::{SonarLine, SonarObjectKind};
 use cmpack_world::RadialModel;
-use nalgebra::Point2;
 use plotters::prelude::*;
 
 use crate::picture::png_from_rgb;
@@ -45,7 +46,7 @@ struct TopView {
 
 impl TopView {
     /// The pixel of a robot-frame point: forward is up, left is left.
-    fn pixel(&self, point_in_robot: Point2<f64>) -> (i32, i32) {
+    fn pixel(&self, point_in_robot: Point2<Robot>) -> (i32, i32) {
         let x = self.centre - point_in_robot.y * self.pixels_per_metre;
         let y = self.centre - point_in_robot.x * self.pixels_per_metre;
         (x.round() as i32, y.round() as i32)
@@ -104,7 +105,7 @@ pub fn draw_radial_model(
 
 /// The points of each two entries of `kind` in neighbouring bins that are close enough to be one thing
 /// (no farther apart than the model's gap-filling distance).
-pub fn adjacent_pairs(model: &RadialModel, kind: SonarObjectKind) -> Vec<(Point2<f64>, Point2<f64>)> {
+pub fn adjacent_pairs(model: &RadialModel, kind: SonarObjectKind) -> Vec<(Point2<Robot>, Point2<Robot>)> {
     let bins = model.bin_count();
     (0..bins)
         .filter_map(|bin| {

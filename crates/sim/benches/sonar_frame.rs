@@ -8,7 +8,7 @@ use std::path::PathBuf;
 
 use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
 use cmpack_field::Field;
-use cmpack_geometry::Pose2;
+use cmpack_geometry::{Isometry2, Pose2};
 use cmpack_sim::render::{RenderParameters, Renderer, RobotPlacement, Scene, Team, Viewer};
 use cmpack_vision::sonar::{SonarParameters, VisualSonar};
 use cmpack_vision::{ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions, ThresholdTable};
@@ -44,7 +44,7 @@ fn sonar_and_radial_model(criterion: &mut Criterion) {
     });
     let lines = sonar.observe(&view.camera, &segmentation).to_vec();
     let mut model = RadialModel::new(RadialParameters::default()).unwrap();
-    let step = Pose2::new(0.006, 0.0, 0.004);
+    let step = Isometry2::new(0.006, 0.0, 0.004);
     let mut now = 0.0;
     criterion.bench_function("radial model motion and vision update", |bencher| {
         bencher.iter(|| {

@@ -126,8 +126,8 @@ fn bin_runs(model: &RadialModel, kind: SonarObjectKind) -> Vec<(usize, usize)> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use cmpack_geometry::Point2;
     use cmpack_world::RadialEntry;
-    use nalgebra::Point2;
 
     #[test]
     fn runs_of_bins_wrap_round_the_circle() {

@@ -1,9 +1,9 @@
 //! The map itself: per object kind and angle bin around the robot, the distance, the time last seen
 //! and the point in the robot frame (origin on the ground under the neck, +x forward, +y left).
 
-use cmpack_geometry::normalize_angle;
+use cmpack_geometry::frames::Robot;
+use cmpack_geometry::{Point2, normalize_angle};
 use cmpack_vision::sonar::SonarObjectKind;
-use nalgebra::Point2;
 
 use crate::{RadialParameterError, RadialParameters};
 
@@ -15,12 +15,12 @@ pub struct RadialEntry {
     /// Simulation time when it was last seen, seconds.
     pub seen_at: f64,
     /// The point in the robot frame, metres.
-    pub point_in_robot: Point2<f64>,
+    pub point_in_robot: Point2<Robot>,
 }
 
 impl RadialEntry {
     /// An entry at `point_in_robot`, seen at `seen_at`.
-    pub fn at(point_in_robot: Point2<f64>, seen_at: f64) -> Self {
+    pub fn at(point_in_robot: Point2<Robot>, seen_at: f64) -> Self {
         Self { distance: point_in_robot.coords.norm(), seen_at, point_in_robot }
     }
 }

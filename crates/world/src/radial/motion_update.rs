@@ -3,24 +3,24 @@
 //! were in adjacent bins are no longer adjacent, the bins between are filled from the straight line
 //! between them, so that walls stay continuous.
 
-use cmpack_geometry::Pose2;
+use cmpack_geometry::frames::Robot;
+use cmpack_geometry::{Isometry2, Point2, Vector2};
 use cmpack_vision::sonar::SonarObjectKind;
-use nalgebra::{Matrix2, Point2, Vector2};
+use nalgebra::Matrix2;
 
 use crate::{RadialEntry, RadialModel};
 
 /// A motion with a coordinate that is not a finite number.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
 #[error("the motion {0:?} is not finite")]
-pub struct NonFiniteMotion(pub Pose2);
+pub struct NonFiniteMotion(pub Isometry2<Robot, Robot>);
 
 impl RadialModel {
     /// Moves the model by the robot's motion: `new_robot_in_old` is the robot frame after the motion,
     /// as a pose in the robot frame before it (odometry). A motion that is not finite is refused and
     /// leaves the model as it was.
-    pub fn motion_update(&mut self, new_robot_in_old: &Pose2) -> Result<(), NonFiniteMotion> {
-        let Pose2 { x, y, theta } = *new_robot_in_old;
-        if !(x.is_finite() && y.is_finite() && theta.is_finite()) {
+    pub fn motion_update(&mut self, new_robot_in_old: &Isometry2<Robot, Robot>) -> Result<(), NonFiniteMotion> {
+        if !new_robot_in_old.is_finite() {
             return Err(NonFiniteMotion(*new_robot_in_old));
         }
         let old_to_new = new_robot_in_old.inverse();
@@ -32,7 +32,7 @@ impl RadialModel {
                 .iter()
                 .map(|slot| {
                     slot.map(|entry| {
-                        let moved = RadialEntry::at(old_to_new.transform_point(entry.point_in_robot), entry.seen_at);
+                        let moved = RadialEntry::at(old_to_new * entry.point_in_robot, entry.seen_at);
                         (self.bin_of(moved.point_in_robot.y.atan2(moved.point_in_robot.x)), moved)
                     })
                 })
@@ -85,13 +85,14 @@ impl RadialModel {
 }
 
 /// Where the ray from the origin at `angle` crosses the segment from `start` to `end`, if it does.
-fn ray_meets_segment(angle: f64, start: Point2<f64>, end: Point2<f64>) -> Option<Point2<f64>> {
-    let direction = Vector2::new(angle.cos(), angle.sin());
+fn ray_meets_segment(angle: f64, start: Point2<Robot>, end: Point2<Robot>) -> Option<Point2<Robot>> {
+    let direction = Vector2::<Robot>::new(angle.cos(), angle.sin());
     let along = end - start;
     // s * direction = start + t * along, for s > 0 and t in [0, 1].
-    let solved = Matrix2::from_columns(&[direction, -along]).try_inverse()? * start.coords;
+    let solved = Matrix2::from_columns(&[direction.inner, -along.inner]).try_inverse()? * start.inner.coords;
     let (distance, fraction) = (solved.x, solved.y);
-    (distance > 0.0 && (-1e-9..=1.0 + 1e-9).contains(&fraction)).then(|| Point2::from(direction * distance))
+    (distance > 0.0 && (-1e-9..=1.0 + 1e-9).contains(&fraction))
+        .then(|| Point2::new(direction.x * distance, direction.y * distance))
 }
 
 fn keep_nearer(slot: &mut Option<RadialEntry>, candidate: RadialEntry) {
@@ -111,7 +112,12 @@ mod tests {
         RadialModel::new(RadialParameters::default()).unwrap()
     }
 
-    fn put(model: &mut RadialModel, kind: SonarObjectKind, point: Point2<f64>, seen_at: f64) {
+    fn put(
+        model: &mut RadialModel,
+        kind: SonarObjectKind,
+        point: Point2<cmpack_geometry::frames::Robot>,
+        seen_at: f64,
+    ) {
         let bin = model.bin_of(point.y.atan2(point.x));
         model.set(kind, bin, Some(RadialEntry::at(point, seen_at)));
     }
@@ -120,15 +126,15 @@ mod tests {
     fn turning_left_moves_readings_right_and_walking_forward_brings_them_nearer() {
         let mut turned = model();
         put(&mut turned, Robot, Point2::new(1.0, 0.0), 0.0);
-        turned.motion_update(&Pose2::new(0.0, 0.0, 10f64.to_radians())).unwrap();
+        turned.motion_update(&Isometry2::new(0.0, 0.0, 10f64.to_radians())).unwrap();
         let bin = turned.bin_of(-10f64.to_radians());
         assert_eq!(turned.entries_of(Robot).map(|(bin, _)| bin).collect::<Vec<_>>(), [bin]);
         assert!((turned.entry(Robot, bin).unwrap().distance - 1.0).abs() < 1e-12);
 
         let mut walked = model();
         put(&mut walked, Robot, Point2::new(1.0, 0.0), 0.0);
-        walked.motion_update(&Pose2::new(0.4, 0.0, 0.0)).unwrap();
-        assert!(walked.motion_update(&Pose2 { x: f64::NAN, y: 0.0, theta: 0.0 }).is_err());
+        walked.motion_update(&Isometry2::new(0.4, 0.0, 0.0)).unwrap();
+        assert!(walked.motion_update(&Isometry2::new(f64::NAN, 0.0, 0.0)).is_err());
         assert!((walked.entry(Robot, 0).unwrap().distance - 0.6).abs() < 1e-12);
         let entry = walked.entry(Robot, 0).unwrap();
         assert!((entry.distance - 0.6).abs() < 1e-12 && (entry.point_in_robot.x - 0.6).abs() < 1e-12);
@@ -142,7 +148,7 @@ mod tests {
             let angle = f64::from(step) * model.parameters().bin_spacing;
             put(&mut model, Wall, Point2::new(1.0, angle.tan()), 2.0 + f64::from(step.abs()));
         }
-        model.motion_update(&Pose2::new(0.6, 0.0, 0.0)).unwrap();
+        model.motion_update(&Isometry2::new(0.6, 0.0, 0.0)).unwrap();
         let bins: Vec<usize> = model.entries_of(Wall).map(|(bin, _)| bin).collect();
         // From 0.4 m the wall's ends at y = +-0.577 m are 55 deg away: 11 bins each side, none missing.
         let expected: Vec<usize> = (0..=11).chain(61..72).collect();
@@ -166,7 +172,7 @@ mod tests {
             put(&mut model, Wall, Point2::new(-0.6 / angle.tan(), -0.6), 0.0);
         }
         for frame in 0..100 {
-            model.motion_update(&Pose2::new(0.006, 0.0, 0.0)).unwrap();
+            model.motion_update(&Isometry2::new(0.006, 0.0, 0.0)).unwrap();
             let mut bins: Vec<usize> = model.entries_of(Wall).map(|(bin, _)| bin).collect();
             bins.sort_unstable();
             assert!(bins.windows(2).all(|pair| pair[1] == pair[0] + 1), "frame {frame}: {bins:?}");
@@ -182,7 +188,7 @@ mod tests {
             put(&mut model, Wall, Point2::new(0.6, 0.0), 0.0);
             put(&mut model, Wall, Point2::new(2.0 * spacing.cos(), 2.0 * spacing.sin()), 0.0);
             // A step of 0.5 m to the left puts them at -40 and -9 deg.
-            model.motion_update(&Pose2::new(0.0, 0.5, 0.0)).unwrap();
+            model.motion_update(&Isometry2::new(0.0, 0.5, 0.0)).unwrap();
             model.entries_of(Wall).map(|(bin, _)| bin).collect::<Vec<_>>()
         };
         assert_eq!(sidestep(0.5), [64, 70]);
@@ -199,7 +205,7 @@ mod tests {
             for (px, py) in points {
                 put(&mut model, Wall, Point2::new(px, py), 1.0);
             }
-            model.motion_update(&Pose2::new(x, y, theta)).unwrap();
+            model.motion_update(&Isometry2::new(x, y, theta)).unwrap();
             for (bin, entry) in model.entries_of(Wall) {
                 let point = entry.point_in_robot;
                 prop_assert_eq!(model.bin_of(point.y.atan2(point.x)), bin);

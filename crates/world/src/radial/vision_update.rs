@@ -1,8 +1,8 @@
 //! The vision update: along every scan line, erase whatever the line should have seen (between its
 //! visible start and where it was blocked), then write what it did see.
 
+use cmpack_geometry::Point2;
 use cmpack_vision::sonar::{LineObjects, SonarLine, SonarObjectKind};
-use nalgebra::Point2;
 
 use crate::{RadialEntry, RadialModel};
 
