@@ -7,23 +7,29 @@ use std::hint::black_box;
 
 use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
 use cmpack_field::Field;
-use cmpack_geometry::Pose2;
+use cmpack_geometry::frames::{self, Robot};
+use cmpack_geometry::{Isometry2, Point2};
 use cmpack_sim::render::{RenderParameters, Renderer, RobotPlacement, Scene, Team, Viewer};
 use cmpack_vision::objects::{ObjectDetector, ObjectParameters};
 use cmpack_vision::{ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions, ThresholdTable, YuvImage};
 use criterion::{Criterion, criterion_group, criterion_main};
-use nalgebra::Point2;
 use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 
 /// A scene seen from `pose` with head `tilt`, `pan`, the ball at `ball` and robots `(team, x, y, theta)`.
-fn scene(pose: Pose2, tilt: f64, pan: f64, ball: Option<Point2<f64>>, robots: &[(Team, f64, f64, f64)]) -> Scene {
+fn scene(
+    pose: Isometry2<Robot, frames::Field>,
+    tilt: f64,
+    pan: f64,
+    ball: Option<Point2<frames::Field>>,
+    robots: &[(Team, f64, f64, f64)],
+) -> Scene {
     let geometry = HeadGeometry::default();
     let head = HeadAngles::new(tilt, pan, 0.0, &geometry).unwrap();
     let viewer = Viewer { robot_to_field: pose, posture: BodyPosture::default(), head };
     let robots = robots
         .iter()
-        .map(|&(team, x, y, theta)| RobotPlacement { team, robot_to_field: Pose2::new(x, y, theta) })
+        .map(|&(team, x, y, theta)| RobotPlacement { team, robot_to_field: Isometry2::new(x, y, theta) })
         .collect();
     Scene::new(Field::default(), geometry, viewer, ball, robots).unwrap()
 }
@@ -36,9 +42,9 @@ fn frames() -> Vec<(&'static str, YuvImage, cmpack_aibo::CameraModel)> {
         (Team::Blue, 1.9, 0.1, 3.1),
     ];
     let scenes = [
-        ("busy", scene(Pose2::new(-0.5, 0.2, 0.0), -0.1, 0.1, Some(Point2::new(0.3, 0.1)), &busy)),
-        ("corner", scene(Pose2::new(0.3, 0.2, 0.5), 0.08, 0.3, None, &[(Team::Blue, 1.5, 0.9, 1.0)])),
-        ("ball_at_edge", scene(Pose2::new(0.0, 0.0, 0.0), -0.6, 0.0, Some(Point2::new(0.25, 0.1)), &[])),
+        ("busy", scene(Isometry2::new(-0.5, 0.2, 0.0), -0.1, 0.1, Some(Point2::new(0.3, 0.1)), &busy)),
+        ("corner", scene(Isometry2::new(0.3, 0.2, 0.5), 0.08, 0.3, None, &[(Team::Blue, 1.5, 0.9, 1.0)])),
+        ("ball_at_edge", scene(Isometry2::new(0.0, 0.0, 0.0), -0.6, 0.0, Some(Point2::new(0.25, 0.1)), &[])),
     ];
     let mut renderer = Renderer::new(RenderParameters::default());
     let mut rng = Pcg64Mcg::seed_from_u64(1);

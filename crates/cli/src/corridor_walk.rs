@@ -8,8 +8,8 @@ use std::path::Path;
 use anyhow::{Context, Result};
 use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
 use cmpack_field::Field;
-use cmpack_geometry::frames::Robot;
-use cmpack_geometry::{Isometry2, Pose2};
+use cmpack_geometry::Isometry2;
+use cmpack_geometry::frames::{self, Robot};
 use cmpack_sim::render::{RenderParameters, Renderer, Scene, Viewer};
 use cmpack_vision::sonar::{SonarLine, SonarParameters, VisualSonar};
 use cmpack_vision::{Segmentation, SegmenterOptions};
@@ -27,7 +27,7 @@ pub struct CorridorWalk {
     /// Leg of the triangles cutting the corridor's corners, metres.
     pub corner_cut: f64,
     /// Where the walk starts: the robot's pose in the field frame.
-    pub start_in_field: Pose2,
+    pub robot_to_field_at_start: Isometry2<Robot, frames::Field>,
     /// Commanded forward speed, metres per second.
     pub forward_speed: f64,
     /// Commanded turn rate, radians per second.
@@ -49,7 +49,7 @@ impl Default for CorridorWalk {
         Self {
             corridor_width: 1.2,
             corner_cut: 0.2,
-            start_in_field: Pose2::new(-1.6, 0.0, 0.0),
+            robot_to_field_at_start: Isometry2::new(-1.6, 0.0, 0.0),
             forward_speed: 0.15,
             turn_rate: 0.0,
             frame_rate: 25.0,
@@ -71,7 +71,7 @@ pub struct WalkResult {
     /// Frames processed.
     pub frames: usize,
     /// The robot's true pose at the end, in the field frame.
-    pub robot_to_field: Pose2,
+    pub robot_to_field: Isometry2<Robot, frames::Field>,
 }
 
 impl CorridorWalk {
@@ -96,13 +96,12 @@ impl CorridorWalk {
         let motion_per_frame =
             Isometry2::<Robot, Robot>::new(self.forward_speed * frame_time, 0.0, self.turn_rate * frame_time);
         let frames = (seconds * self.frame_rate).floor() as usize + 1;
-        let mut robot_to_field = self.start_in_field;
+        let mut robot_to_field = self.robot_to_field_at_start;
         let mut last_lines = Vec::new();
         for frame in 0..frames {
             let now = frame as f64 * frame_time;
             if frame > 0 {
-                let step = Pose2::new(motion_per_frame.x(), motion_per_frame.y(), motion_per_frame.theta());
-                robot_to_field = robot_to_field.compose(&step);
+                robot_to_field = robot_to_field * motion_per_frame;
                 model.motion_update(&motion_per_frame)?;
             }
             let pan = self.pan_amplitude * (std::f64::consts::TAU * now / self.pan_period).sin();
@@ -134,7 +133,7 @@ mod tests {
         let result = walk.run(4.0, SonarParameters::default(), RadialParameters::default()).unwrap();
         let model = &result.model;
         let half_width = walk.corridor_width / 2.0;
-        let robot_y = result.robot_to_field.y;
+        let robot_y = result.robot_to_field.y();
         for (side, wall_y) in [("left", half_width - robot_y), ("right", -half_width - robot_y)] {
             let bins: Vec<usize> = model
                 .entries_of(SonarObjectKind::Wall)

@@ -8,13 +8,12 @@ use std::path::PathBuf;
 
 use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
 use cmpack_field::Field;
-use cmpack_geometry::{Isometry2, Pose2};
+use cmpack_geometry::{Isometry2, Point2};
 use cmpack_sim::render::{RenderParameters, Renderer, RobotPlacement, Scene, Team, Viewer};
 use cmpack_vision::sonar::{SonarParameters, VisualSonar};
 use cmpack_vision::{ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions, ThresholdTable};
 use cmpack_world::{RadialModel, RadialParameters};
 use criterion::{Criterion, criterion_group, criterion_main};
-use nalgebra::Point2;
 use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 
@@ -22,9 +21,9 @@ fn busy_scene() -> Scene {
     let geometry = HeadGeometry::default();
     let posture = BodyPosture::default();
     let head = HeadAngles::new(-0.3, 0.1, 0.0, &geometry).unwrap();
-    let viewer = Viewer { robot_to_field: Pose2::new(-0.5, 0.2, 0.0), posture, head };
+    let viewer = Viewer { robot_to_field: Isometry2::new(-0.5, 0.2, 0.0), posture, head };
     let robots = [(Team::Red, 0.6, 0.3, 2.8), (Team::Red, 1.4, -0.5, 2.0), (Team::Blue, 1.0, 0.0, 0.3)]
-        .map(|(team, x, y, theta)| RobotPlacement { team, robot_to_field: Pose2::new(x, y, theta) })
+        .map(|(team, x, y, theta)| RobotPlacement { team, robot_to_field: Isometry2::new(x, y, theta) })
         .to_vec();
     Scene::new(Field::default(), geometry, viewer, Some(Point2::new(0.3, 0.1)), robots).unwrap()
 }

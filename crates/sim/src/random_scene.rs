@@ -6,8 +6,7 @@
 use crate::render::{RobotPlacement, Scene, Team, Viewer};
 use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
 use cmpack_field::Field;
-use cmpack_geometry::Pose2;
-use nalgebra::Point2;
+use cmpack_geometry::{Isometry2, Point2, frames};
 use rand::{Rng, RngExt};
 
 /// Keeps every placed thing this far inside the field's outline, metres.
@@ -17,7 +16,7 @@ const ROBOT_SPACING: f64 = 0.3;
 /// Balls placed in view lie at most this far away, metres.
 const FARTHEST_BALL_IN_VIEW: f64 = 3.0;
 
-fn point_on_field<R: Rng + ?Sized>(field: &Field, rng: &mut R) -> Point2<f64> {
+fn point_on_field<R: Rng + ?Sized>(field: &Field, rng: &mut R) -> Point2<frames::Field> {
     loop {
         let x = rng.random_range(-field.half_length()..field.half_length());
         let y = rng.random_range(-field.half_width()..field.half_width());
@@ -45,15 +44,15 @@ fn ball_in_view<R: Rng + ?Sized>(
     geometry: &HeadGeometry,
     viewer: &Viewer,
     rng: &mut R,
-) -> Option<Point2<f64>> {
+) -> Option<Point2<frames::Field>> {
     let camera = cmpack_aibo::CameraModel::new(geometry, &viewer.posture, &viewer.head);
     let (width, height) = (f64::from(camera.intrinsics.width), f64::from(camera.intrinsics.height));
-    let pixel = cmpack_geometry::Point2::new(rng.random_range(-4.0..width + 4.0), rng.random_range(-4.0..height + 4.0));
+    let pixel = Point2::new(rng.random_range(-4.0..width + 4.0), rng.random_range(-4.0..height + 4.0));
     let in_robot = camera.point_on_plane(&pixel, field.ball.radius())?;
     if in_robot.x.hypot(in_robot.y) > FARTHEST_BALL_IN_VIEW {
         return None;
     }
-    let in_field = viewer.robot_to_field.transform_point(Point2::new(in_robot.x, in_robot.y));
+    let in_field = viewer.robot_to_field.transform(in_robot.xy());
     field.contains(in_field.x, in_field.y).then_some(in_field)
 }
 
@@ -64,7 +63,7 @@ pub fn random_scene<R: Rng + ?Sized>(field: &Field, rng: &mut R) -> Scene {
         let at = point_on_field(field, rng);
         let heading = rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
         let viewer = Viewer {
-            robot_to_field: Pose2::new(at.x, at.y, heading),
+            robot_to_field: Isometry2::from_origin_and_heading(at, heading),
             posture: BodyPosture::default(),
             head: head_angles(&geometry, rng),
         };
@@ -78,11 +77,11 @@ pub fn random_scene<R: Rng + ?Sized>(field: &Field, rng: &mut R) -> Scene {
             let spot = point_on_field(field, rng);
             let crowded = (spot - at).norm() < ROBOT_SPACING
                 || ball.is_some_and(|ball| (spot - ball).norm() < ROBOT_SPACING / 2.0)
-                || robots.iter().any(|robot| (spot - robot.robot_to_field.translation()).norm() < ROBOT_SPACING);
+                || robots.iter().any(|robot| (spot - robot.robot_to_field.origin()).norm() < ROBOT_SPACING);
             if !crowded {
                 let team = if rng.random_bool(0.5) { Team::Red } else { Team::Blue };
                 let theta = rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
-                robots.push(RobotPlacement { team, robot_to_field: Pose2::new(spot.x, spot.y, theta) });
+                robots.push(RobotPlacement { team, robot_to_field: Isometry2::from_origin_and_heading(spot, theta) });
             }
         }
         if let Ok(scene) = Scene::new(field.clone(), geometry.clone(), viewer, ball, robots) {

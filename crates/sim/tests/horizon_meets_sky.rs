@@ -4,8 +4,7 @@
 mod common;
 
 use cmpack_field::Field;
-use cmpack_geometry::Point2;
-use cmpack_geometry::Pose2;
+use cmpack_geometry::{Isometry2, Point2};
 use cmpack_sim::render::{CameraEffects, Palette, Surface, fixed_ids};
 
 #[test]
@@ -16,9 +15,9 @@ fn every_pixel_above_the_horizon_is_sky_and_every_pixel_below_is_not() {
     let sky = Palette::default().yuv(Surface::Sky).map(|channel| channel.round() as u8);
     let mut columns_crossed = 0;
     for (pose, head) in [
-        (Pose2::new(0.0, 0.0, std::f64::consts::FRAC_PI_2), [0.3, 0.0, 0.0]),
-        (Pose2::new(0.5, -0.5, -1.2), [0.2, 0.4, 0.45]),
-        (Pose2::new(-1.0, 1.0, 2.5), [0.6, -0.3, -0.5]),
+        (Isometry2::new(0.0, 0.0, std::f64::consts::FRAC_PI_2), [0.3, 0.0, 0.0]),
+        (Isometry2::new(0.5, -0.5, -1.2), [0.2, 0.4, 0.45]),
+        (Isometry2::new(-1.0, 1.0, 2.5), [0.6, -0.3, -0.5]),
     ] {
         let scene = common::scene(field.clone(), pose, head, None, vec![]);
         let view = common::render(&scene, CameraEffects::clean(), 0);

@@ -5,16 +5,21 @@
 mod common;
 
 use cmpack_field::{ColourClass, Field};
-use cmpack_geometry::Pose2;
+use cmpack_geometry::{Isometry2, Point2};
 use cmpack_sim::render::{CameraEffects, Palette, RobotPlacement, Scene, Surface, Team, ViewTruth};
-use nalgebra::Point2;
 
 fn busy_scene() -> Scene {
     let robots = vec![
-        RobotPlacement { team: Team::Red, robot_to_field: Pose2::new(1.2, 0.4, 2.5) },
-        RobotPlacement { team: Team::Blue, robot_to_field: Pose2::new(1.6, -0.3, 1.0) },
+        RobotPlacement { team: Team::Red, robot_to_field: Isometry2::new(1.2, 0.4, 2.5) },
+        RobotPlacement { team: Team::Blue, robot_to_field: Isometry2::new(1.6, -0.3, 1.0) },
     ];
-    common::scene(Field::default(), Pose2::new(0.2, 0.1, 0.05), [-0.15, 0.0, 0.0], Some(Point2::new(0.7, 0.05)), robots)
+    common::scene(
+        Field::default(),
+        Isometry2::new(0.2, 0.1, 0.05),
+        [-0.15, 0.0, 0.0],
+        Some(Point2::new(0.7, 0.05)),
+        robots,
+    )
 }
 
 #[test]
@@ -76,11 +81,12 @@ fn the_truth_boxes_and_counts_are_those_of_the_labels_and_positions_are_true() {
     assert_eq!(total, 176 * 144);
     let ball = truth.object("ball").unwrap();
     let [x, y, z] = ball.position_in_robot.unwrap();
-    let expected = scene.viewer().robot_to_field.inverse().transform_point(Point2::new(0.7, 0.05));
+    let expected = scene.viewer().robot_to_field.inverse().transform(Point2::new(0.7, 0.05));
     assert!((x - expected.x).abs() < 1e-12 && (y - expected.y).abs() < 1e-12 && (z - 0.0425).abs() < 1e-12);
     assert_eq!(ball.class, ColourClass::Orange);
     let camera = &truth.camera;
-    assert_eq!(camera.camera_in_field.position, <[f64; 3]>::from(view.camera_to_field.translation.vector));
+    let lens = view.camera_to_field.origin();
+    assert_eq!(camera.camera_in_field.position, [lens.x, lens.y, lens.z]);
     assert_eq!(camera.intrinsics, view.camera.intrinsics);
 }
 
@@ -102,7 +108,7 @@ fn vignetting_darkens_the_corners_of_a_uniform_view() {
     // Looking straight down at the carpet from the centre of a half: carpet in every pixel.
     let mut effects = CameraEffects::clean();
     effects.vignetting = CameraEffects::default().vignetting;
-    let scene = common::scene(Field::default(), Pose2::new(-1.0, 0.6, 0.0), [-1.4, 0.0, 0.0], None, vec![]);
+    let scene = common::scene(Field::default(), Isometry2::new(-1.0, 0.6, 0.0), [-1.4, 0.0, 0.0], None, vec![]);
     let view = common::render(&scene, effects, 0);
     let (centre, corner) = (view.frame.pixel(88, 72)[0], view.frame.pixel(0, 0)[0]);
     assert_eq!(view.labels.class_at(0, 0), ColourClass::Green.index());

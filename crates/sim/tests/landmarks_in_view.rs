@@ -4,13 +4,13 @@
 mod common;
 
 use cmpack_field::{Field, LandmarkKind};
-use cmpack_geometry::Pose2;
+use cmpack_geometry::frames::{self, Robot};
+use cmpack_geometry::{Isometry2, Point2, Point3};
 use cmpack_sim::render::{CameraEffects, ObjectKind};
-use nalgebra::{Point2, Point3};
 
-fn facing(from: Point2<f64>, target: Point2<f64>) -> Pose2 {
+fn facing(from: Point2<frames::Field>, target: Point2<frames::Field>) -> Isometry2<Robot, frames::Field> {
     let towards = target - from;
-    Pose2::new(from.x, from.y, towards.y.atan2(towards.x))
+    Isometry2::new(from.x, from.y, towards.y.atan2(towards.x))
 }
 
 #[test]

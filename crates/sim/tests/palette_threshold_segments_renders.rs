@@ -4,28 +4,27 @@
 mod common;
 
 use cmpack_field::Field;
-use cmpack_geometry::Pose2;
+use cmpack_geometry::{Isometry2, Point2};
 use cmpack_sim::render::{CameraEffects, Palette, RobotPlacement, Team, rendered_threshold_table};
-use nalgebra::Point2;
 
 fn scenes() -> Vec<cmpack_sim::render::Scene> {
     let robots = vec![
-        RobotPlacement { team: Team::Red, robot_to_field: Pose2::new(0.9, 0.5, 2.5) },
-        RobotPlacement { team: Team::Blue, robot_to_field: Pose2::new(1.3, -0.3, 1.0) },
+        RobotPlacement { team: Team::Red, robot_to_field: Isometry2::new(0.9, 0.5, 2.5) },
+        RobotPlacement { team: Team::Blue, robot_to_field: Isometry2::new(1.3, -0.3, 1.0) },
     ];
     vec![
         common::scene(
             Field::default(),
-            Pose2::new(-0.5, 0.0, 0.0),
+            Isometry2::new(-0.5, 0.0, 0.0),
             [0.0, 0.0, 0.0],
             Some(Point2::new(0.4, 0.1)),
             robots,
         ),
-        common::scene(Field::default(), Pose2::new(0.1, -0.3, 1.45), [0.1, 0.0, 0.0], None, vec![]),
-        common::scene(Field::default(), Pose2::new(-1.2, 0.4, 2.9), [0.05, 0.3, 0.0], None, vec![]),
+        common::scene(Field::default(), Isometry2::new(0.1, -0.3, 1.45), [0.1, 0.0, 0.0], None, vec![]),
+        common::scene(Field::default(), Isometry2::new(-1.2, 0.4, 2.9), [0.05, 0.3, 0.0], None, vec![]),
         common::scene(
             Field::default(),
-            Pose2::new(1.0, -0.15, 0.17),
+            Isometry2::new(1.0, -0.15, 0.17),
             [-0.3, 0.0, 0.0],
             Some(Point2::new(1.35, -0.1)),
             vec![],

@@ -7,10 +7,9 @@ mod common;
 use std::path::PathBuf;
 
 use cmpack_field::Field;
-use cmpack_geometry::Pose2;
+use cmpack_geometry::{Isometry2, Point2};
 use cmpack_sim::render::{CameraEffects, ObjectKind, Scene, ViewTruth};
 use cmpack_vision::{ColorClasses, ColorSegmenter, Region, Segmentation, SegmenterOptions, ThresholdTable};
-use nalgebra::Point2;
 
 /// Objects smaller than this in the truth are not asked for (the segmenter drops tiny regions).
 const SMALLEST_CHECKED_OBJECT: u32 = 12;
@@ -29,7 +28,7 @@ fn views() -> Vec<(&'static str, Scene)> {
             "near the ball",
             common::scene(
                 field(),
-                Pose2::new(1.0, -0.15, 0.17),
+                Isometry2::new(1.0, -0.15, 0.17),
                 [-0.26, 0.0, 0.0],
                 Some(Point2::new(1.4, -0.08)),
                 vec![],
@@ -37,21 +36,33 @@ fn views() -> Vec<(&'static str, Scene)> {
         ),
         (
             "facing a halfway marker",
-            common::scene(field(), Pose2::new(0.1, -0.2, 1.48), [0.09, 0.0, 0.0], None, vec![]),
+            common::scene(field(), Isometry2::new(0.1, -0.2, 1.48), [0.09, 0.0, 0.0], None, vec![]),
         ),
         (
             "towards the yellow goal",
-            common::scene(field(), Pose2::new(0.6, 0.3, -0.1), [0.0, 0.0, 0.0], Some(Point2::new(0.9, -0.5)), vec![]),
+            common::scene(
+                field(),
+                Isometry2::new(0.6, 0.3, -0.1),
+                [0.0, 0.0, 0.0],
+                Some(Point2::new(0.9, -0.5)),
+                vec![],
+            ),
         ),
         (
             "from the goal",
-            common::scene(field(), Pose2::new(-1.95, 0.1, 0.0), [0.0, 0.0, 0.0], Some(Point2::new(-1.2, -0.2)), vec![]),
+            common::scene(
+                field(),
+                Isometry2::new(-1.95, 0.1, 0.0),
+                [0.0, 0.0, 0.0],
+                Some(Point2::new(-1.2, -0.2)),
+                vec![],
+            ),
         ),
         (
             "towards the sky-blue goal",
-            common::scene(field(), Pose2::new(-0.9, -0.3, 3.05), [0.05, -0.2, 0.0], None, vec![]),
+            common::scene(field(), Isometry2::new(-0.9, -0.3, 3.05), [0.05, -0.2, 0.0], None, vec![]),
         ),
-        ("into a corner", common::scene(field(), Pose2::new(-0.6, -0.7, -2.4), [0.1, 0.0, 0.0], None, vec![])),
+        ("into a corner", common::scene(field(), Isometry2::new(-0.6, -0.7, -2.4), [0.1, 0.0, 0.0], None, vec![])),
     ]
 }
 

@@ -11,12 +11,10 @@ use std::path::PathBuf;
 
 use cmpack_aibo::{BodyPosture, CameraModel, HeadAngles, HeadGeometry};
 use cmpack_field::Field;
-use cmpack_geometry::Point3;
-use cmpack_geometry::Pose2;
+use cmpack_geometry::{Isometry2, Point2, Point3};
 use cmpack_sim::render::{CameraEffects, ObjectKind, RenderedView, RobotPlacement, Scene, Team};
 use cmpack_vision::sonar::{LineRun, SonarLine, SonarObjectKind, SonarParameters, VisualSonar, trace_line};
 use cmpack_vision::{ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions, ThresholdTable};
-use nalgebra::Point2;
 
 /// Largest relative error of a sonar distance the issue allows.
 const RELATIVE_TOLERANCE: f64 = 0.10;
@@ -56,7 +54,7 @@ fn facing_a_wall_every_line_that_meets_it_finds_it_within_ten_percent() {
     let field = Field::default();
     let wall_y = field.carpet.width / 2.0;
     for (seed, distance) in [0.2, 0.3, 0.5, 0.75, 1.0, 1.25, 1.5].into_iter().enumerate() {
-        let pose = Pose2::new(0.67, wall_y - distance, std::f64::consts::FRAC_PI_2);
+        let pose = Isometry2::new(0.67, wall_y - distance, std::f64::consts::FRAC_PI_2);
         let scene = common::scene(field.clone(), pose, [tilt_seeing_ground_at(distance), 0.0, 0.0], None, vec![]);
         let (_, lines) = sonar_lines(&scene, seed as u64);
         let mut errors = Vec::new();
@@ -85,7 +83,7 @@ fn facing_a_wall_every_line_that_meets_it_finds_it_within_ten_percent() {
 #[test]
 fn the_halfway_line_is_a_stripe_and_not_a_wall() {
     for (seed, distance) in [0.3, 0.6, 0.9].into_iter().enumerate() {
-        let pose = Pose2::new(-distance, 0.6, 0.0);
+        let pose = Isometry2::new(-distance, 0.6, 0.0);
         let scene = common::scene(Field::default(), pose, [tilt_seeing_ground_at(distance), 0.0, 0.0], None, vec![]);
         let (_, lines) = sonar_lines(&scene, 20 + seed as u64);
         let mut checked = 0;
@@ -186,12 +184,12 @@ fn check_found(line: &SonarLine, kind: SonarObjectKind, truth: Option<f64>, what
 #[test]
 fn the_ball_robots_and_goals_are_found_on_the_lines_that_cross_them() {
     let robots = vec![
-        RobotPlacement { team: Team::Red, robot_to_field: Pose2::new(0.95, -0.3, std::f64::consts::FRAC_PI_2) },
-        RobotPlacement { team: Team::Blue, robot_to_field: Pose2::new(1.4, 0.45, 3.0) },
+        RobotPlacement { team: Team::Red, robot_to_field: Isometry2::new(0.95, -0.3, std::f64::consts::FRAC_PI_2) },
+        RobotPlacement { team: Team::Blue, robot_to_field: Isometry2::new(1.4, 0.45, 3.0) },
     ];
     let views = [
-        ("ball, robots, yellow goal", Pose2::new(0.0, 0.0, 0.0), [-0.3, 0.0, 0.0], Some(Point2::new(0.5, 0.12))),
-        ("cyan goal", Pose2::new(-1.2, 0.2, 3.0), [-0.1, 0.0, 0.0], Some(Point2::new(-1.6, 0.3))),
+        ("ball, robots, yellow goal", Isometry2::new(0.0, 0.0, 0.0), [-0.3, 0.0, 0.0], Some(Point2::new(0.5, 0.12))),
+        ("cyan goal", Isometry2::new(-1.2, 0.2, 3.0), [-0.1, 0.0, 0.0], Some(Point2::new(-1.6, 0.3))),
     ];
     let mut crossings = [0usize; 4];
     for (seed, (what, pose, head, ball)) in views.into_iter().enumerate() {
@@ -207,7 +205,7 @@ fn the_ball_robots_and_goals_are_found_on_the_lines_that_cross_them() {
                 (follows_floor && pair[1].class == Truth::Goal as u8 && pair[1].samples >= CROSSING_SAMPLES)
                     .then_some(pair[1].near_range)
             });
-            let goal_kind = if pose.x > 0.0 || pose.theta.abs() < 1.0 {
+            let goal_kind = if pose.x() > 0.0 || pose.theta().abs() < 1.0 {
                 SonarObjectKind::YellowGoal
             } else {
                 SonarObjectKind::CyanGoal

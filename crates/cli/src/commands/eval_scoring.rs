@@ -2,8 +2,8 @@
 //! for what counts as eligible and what as false).
 
 use cmpack_field::{Field, GoalEnd};
-use cmpack_geometry::frames::{Image, Robot};
-use cmpack_geometry::{Point2, Point3, Vector3};
+use cmpack_geometry::frames::{self, Image, Robot};
+use cmpack_geometry::{Isometry2, Point2, Point3, Vector3};
 use cmpack_sim::render::{ObjectKind, ObjectTruth, RenderedView, Scene, Team, ViewTruth};
 use cmpack_vision::objects::{Percepts, VisualObject};
 
@@ -257,14 +257,15 @@ fn bearing_span(view: &RenderedView, object: &ObjectTruth) -> (f64, f64) {
 }
 
 /// The bottoms of a goal's two posts in the robot frame: the one seen on the left first.
-fn goal_posts_in_robot(field: &Field, end: GoalEnd, robot_to_field: &cmpack_geometry::Pose2) -> [Point3<Robot>; 2] {
+fn goal_posts_in_robot(
+    field: &Field,
+    end: GoalEnd,
+    robot_to_field: &Isometry2<Robot, frames::Field>,
+) -> [Point3<Robot>; 2] {
     let field_to_robot = robot_to_field.inverse();
     let x = end.x_sign() * field.half_length();
     let half_width = field.goals.width / 2.0;
-    let [a, b] = [half_width, -half_width].map(|y| {
-        let point = field_to_robot.transform_point(nalgebra::Point2::new(x, y));
-        Point3::new(point.x, point.y, 0.0)
-    });
+    let [a, b] = [half_width, -half_width].map(|y| (field_to_robot * Point2::new(x, y)).with_z(0.0));
     if a.y.atan2(a.x) >= b.y.atan2(b.x) { [a, b] } else { [b, a] }
 }
 

@@ -68,13 +68,13 @@ impl RadialPlotArgs {
         let picture =
             draw_radial_model(&result.model, &result.last_lines, &RobotAppearance::default(), self.size, self.extent)?;
         write_atomically(&self.output, &picture)?;
-        let pose = result.robot_to_field;
+        let robot_to_field = result.robot_to_field;
         println!(
             "{} frames; robot at ({:.2}, {:.2}) m, heading {:.1} deg",
             result.frames,
-            pose.x,
-            pose.y,
-            pose.theta.to_degrees()
+            robot_to_field.x(),
+            robot_to_field.y(),
+            robot_to_field.theta().to_degrees()
         );
         print_model(&result.model);
         Ok(())

@@ -6,12 +6,12 @@ use anyhow::{Context, Result};
 use clap::Args;
 use cmpack_aibo::{BodyPosture, DEFAULT_STANCE_BODY_ANGLE, DEFAULT_STANCE_BODY_HEIGHT, HeadAngles, HeadGeometry};
 use cmpack_field::Field;
-use cmpack_geometry::Pose2;
+use cmpack_geometry::frames::{self, Robot};
+use cmpack_geometry::{Isometry2, Point2};
 use cmpack_sim::render::{
     CameraEffects, RenderParameters, RenderedView, Renderer, RobotPlacement, Scene, Team, ViewTruth, Viewer,
 };
 use image::{ExtendedColorType, ImageEncoder, codecs::png::PngEncoder};
-use nalgebra::Point2;
 use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 
@@ -23,8 +23,8 @@ use crate::values::{parse_angle, parse_metres, parse_tuple};
 #[derive(Debug, Args)]
 pub struct RenderArgs {
     /// The viewing robot's pose X,Y,THETA.
-    #[arg(long, value_name = "X,Y,THETA", allow_hyphen_values = true, value_parser = parse_pose)]
-    pose: Pose2,
+    #[arg(long = "pose", value_name = "X,Y,THETA", allow_hyphen_values = true, value_parser = parse_pose)]
+    robot_to_field: Isometry2<Robot, frames::Field>,
     /// Head angles TILT,PAN,ROLL (default: level, tilt equal to the body angle so the camera looks horizontally).
     #[arg(long, value_name = "TILT,PAN,ROLL", allow_hyphen_values = true, value_parser = parse_head)]
     head: Option<[f64; 3]>,
@@ -35,8 +35,8 @@ pub struct RenderArgs {
     #[arg(long, value_name = "P", allow_hyphen_values = true, value_parser = parse_angle, default_value_t = DEFAULT_STANCE_BODY_ANGLE)]
     body_angle: f64,
     /// The ball's position X,Y (default: no ball).
-    #[arg(long, value_name = "X,Y", allow_hyphen_values = true, value_parser = parse_point)]
-    ball: Option<Point2<f64>>,
+    #[arg(long = "ball", value_name = "X,Y", allow_hyphen_values = true, value_parser = parse_point)]
+    ball_in_field: Option<Point2<frames::Field>>,
     /// Another robot, TEAM:X,Y,THETA with TEAM red or blue; repeat for more.
     #[arg(long = "robot", value_name = "red|blue:X,Y,THETA", allow_hyphen_values = true, value_parser = parse_robot)]
     robots: Vec<RobotPlacement>,
@@ -66,9 +66,9 @@ pub struct RenderArgs {
     truth: Option<PathBuf>,
 }
 
-fn parse_pose(text: &str) -> Result<Pose2, String> {
+fn parse_pose(text: &str) -> Result<Isometry2<Robot, frames::Field>, String> {
     let [x, y, theta] = parse_tuple(text, "X,Y,THETA", [parse_metres, parse_metres, parse_angle])?;
-    Ok(Pose2::new(x, y, theta))
+    Ok(Isometry2::new(x, y, theta))
 }
 
 /// Parses head angles `TILT,PAN,ROLL` (radians, or degrees with a `deg` suffix).
@@ -76,7 +76,7 @@ pub fn parse_head(text: &str) -> Result<[f64; 3], String> {
     parse_tuple(text, "TILT,PAN,ROLL", [parse_angle, parse_angle, parse_angle])
 }
 
-fn parse_point(text: &str) -> Result<Point2<f64>, String> {
+fn parse_point(text: &str) -> Result<Point2<frames::Field>, String> {
     let [x, y] = parse_tuple(text, "X,Y", [parse_metres, parse_metres])?;
     Ok(Point2::new(x, y))
 }
@@ -105,8 +105,8 @@ impl RenderArgs {
             None => HeadAngles::level(&posture, &head_geometry),
         }
         .context("--head")?;
-        let viewer = Viewer { robot_to_field: self.pose, posture, head };
-        let scene = Scene::new(field, head_geometry, viewer, self.ball, self.robots.clone())?;
+        let viewer = Viewer { robot_to_field: self.robot_to_field, posture, head };
+        let scene = Scene::new(field, head_geometry, viewer, self.ball_in_field, self.robots.clone())?;
         let mut parameters = match &self.render_parameters {
             Some(path) => RenderParameters::from_toml_file(path)?,
             None => RenderParameters::default(),

@@ -2,7 +2,8 @@
 //! brighter on top, the ERS-210's strong vignetting and per-pixel sensor noise. Each is a parameter;
 //! all of them off gives the palette's colours exactly.
 
-use nalgebra::Vector3;
+use cmpack_geometry::Vector3;
+use cmpack_geometry::frames::Field;
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 
@@ -54,9 +55,10 @@ impl CameraEffects {
         }
     }
 
-    /// The unit vector towards the light.
-    pub fn unit_light_direction(&self) -> Vector3<f64> {
-        Vector3::from(self.light_direction).normalize()
+    /// The unit vector towards the light, field frame.
+    pub fn unit_light_direction(&self) -> Vector3<Field> {
+        let [x, y, z] = self.light_direction;
+        Vector3::new(x, y, z).normalize()
     }
 
     /// A surface colour shaded for a face whose unit normal has `lighting = max(0, n . light)`.

@@ -28,6 +28,6 @@ pub use palette_threshold::{
 pub use parameters::RenderParameters;
 pub use renderer::{RenderedView, Renderer};
 pub use robot_model::RobotAppearance;
-pub use scene::{RobotPlacement, Scene, SceneError, Team, Viewer, robot_to_field_3d};
+pub use scene::{RobotPlacement, Scene, SceneError, Team, Viewer};
 pub use scene_shapes::SceneShapes;
 pub use truth::{CameraPoseTruth, CameraTruth, ObjectTruth, ViewTruth};

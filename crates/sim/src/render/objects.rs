@@ -1,7 +1,8 @@
 //! The things in a scene that the truth speaks of, each with an id that the object map stores per pixel.
 
 use cmpack_field::{ColourClass, GoalEnd};
-use nalgebra::Point3;
+use cmpack_geometry::Point3;
+use cmpack_geometry::frames::Field;
 use serde::Serialize;
 
 /// Index of an object in [`SceneObjects`]; the object map holds one per pixel.
@@ -68,7 +69,7 @@ pub struct SceneObject {
     /// mid-height, a goal's mouth centre at mid-height, a robot's pose point on the ground. `None`
     /// for extended things (carpet, walls, lines, sky).
     #[serde(skip)]
-    pub point_in_field: Option<Point3<f64>>,
+    pub point_in_field: Option<Point3<Field>>,
 }
 
 /// The objects of one scene, indexed by [`ObjectId`].
@@ -110,7 +111,7 @@ impl SceneObjects {
         name: &str,
         kind: ObjectKind,
         class: ColourClass,
-        point_in_field: Option<Point3<f64>>,
+        point_in_field: Option<Point3<Field>>,
     ) -> ObjectId {
         let id = ObjectId::try_from(self.objects.len()).unwrap_or(ObjectId::MAX);
         self.objects.push(SceneObject { id, name: name.to_owned(), kind, class, point_in_field });

@@ -2,7 +2,8 @@
 //! the nearest hit's palette colour through the camera effects, and its class and object in the labels.
 
 use cmpack_aibo::CameraModel;
-use nalgebra::{IsometryMatrix3, Vector3};
+use cmpack_geometry::frames::{Camera, Field};
+use cmpack_geometry::{Isometry3, Vector3};
 use rand::Rng;
 
 use crate::render::screen_bounds::TileLists;
@@ -24,7 +25,7 @@ pub struct RenderedView {
     /// The viewer's camera in its robot frame.
     pub camera: CameraModel,
     /// The viewer's camera in the field frame.
-    pub camera_to_field: IsometryMatrix3<f64>,
+    pub camera_to_field: Isometry3<Camera, Field>,
 }
 
 /// Renders scenes; keeps its per-frame working memory between frames.
@@ -60,12 +61,11 @@ impl Renderer {
         let (width, height) = (intrinsics.width, intrinsics.height);
         let mut frame = YuvFrame::new(width, height);
         let mut labels = LabelImage::new(width, height);
-        let rotation = camera_to_field.rotation;
-        let origin = camera_to_field.translation.vector.into();
+        let origin = camera_to_field.origin();
         // The ray through (u, v) is R * (1, -(u - cu)/fx, -(v - cv)/fy).
-        let per_u = rotation * Vector3::new(0.0, -1.0 / intrinsics.fx, 0.0);
-        let per_v = rotation * Vector3::new(0.0, 0.0, -1.0 / intrinsics.fy);
-        let through_centre = rotation * Vector3::x();
+        let per_u = camera_to_field.rotate(Vector3::new(0.0, -1.0 / intrinsics.fx, 0.0));
+        let per_v = camera_to_field.rotate(Vector3::new(0.0, 0.0, -1.0 / intrinsics.fy));
+        let through_centre = camera_to_field.rotate(Vector3::x_axis());
         let (centre_u, centre_v) = (intrinsics.centre_u(), intrinsics.centre_v());
         for y in 0..height {
             let row_direction = through_centre + per_v * (f64::from(y) + 0.5 - centre_v);
@@ -105,9 +105,9 @@ fn nearest_hit(built: &SceneShapes, candidates: &[u32], ray: &PixelRay) -> Hit {
         let distance = -ray.origin.z / ray.direction.z;
         let point = ray.at(distance);
         let (surface, object) = built.ground.surface_at(point.x, point.y);
-        Hit { distance, normal: Vector3::z(), surface, object }
+        Hit { distance, normal: Vector3::z_axis(), surface, object }
     } else {
-        Hit { distance: f64::INFINITY, normal: Vector3::z(), surface: Surface::Sky, object: fixed_ids::SKY }
+        Hit { distance: f64::INFINITY, normal: Vector3::z_axis(), surface: Surface::Sky, object: fixed_ids::SKY }
     };
     for &index in candidates {
         let shape: &Shape = &built.shapes[index as usize];
@@ -123,26 +123,25 @@ mod tests {
     use super::*;
     use crate::render::{RobotPlacement, Team, Viewer};
     use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
-    use cmpack_field::Field;
-    use cmpack_geometry::Pose2;
-    use nalgebra::Point2;
+    use cmpack_geometry::{Isometry2, Point2};
 
     #[test]
     fn tile_culling_hides_no_shape_from_any_pixel() {
         let geometry = HeadGeometry::default();
         let posture = BodyPosture::default();
         let robots = [(Team::Red, 0.5, 0.1, 2.0), (Team::Blue, 0.25, -0.15, 0.7), (Team::Red, 1.9, 0.0, 3.0)]
-            .map(|(team, x, y, theta)| RobotPlacement { team, robot_to_field: Pose2::new(x, y, theta) })
+            .map(|(team, x, y, theta)| RobotPlacement { team, robot_to_field: Isometry2::new(x, y, theta) })
             .to_vec();
         for (pose, [tilt, pan, roll]) in [
-            (Pose2::new(0.0, 0.0, 0.0), [0.0, 0.0, 0.0]),
-            (Pose2::new(1.2, 1.2, 0.8), [-0.4, 0.5, 0.3]),
-            (Pose2::new(-2.0, -0.5, 0.3), [0.2, -1.2, -0.4]),
+            (Isometry2::new(0.0, 0.0, 0.0), [0.0, 0.0, 0.0]),
+            (Isometry2::new(1.2, 1.2, 0.8), [-0.4, 0.5, 0.3]),
+            (Isometry2::new(-2.0, -0.5, 0.3), [0.2, -1.2, -0.4]),
         ] {
             let head = HeadAngles::new(tilt, pan, roll, &geometry).unwrap();
             let viewer = Viewer { robot_to_field: pose, posture, head };
             let ball = Some(Point2::new(0.3, 0.05));
-            let scene = Scene::new(Field::default(), geometry.clone(), viewer, ball, robots.clone()).unwrap();
+            let scene =
+                Scene::new(cmpack_field::Field::default(), geometry.clone(), viewer, ball, robots.clone()).unwrap();
             let built = SceneShapes::new(&scene, &RobotAppearance::default());
             let camera_to_field = scene.camera_to_field();
             let intrinsics = scene.camera().intrinsics;
@@ -151,9 +150,9 @@ mod tests {
             let every_shape: Vec<u32> = (0..built.shapes.len() as u32).collect();
             for y in 0..intrinsics.height {
                 for x in 0..intrinsics.width {
-                    let centre = cmpack_geometry::Point2::new(f64::from(x) + 0.5, f64::from(y) + 0.5);
-                    let direction = camera_to_field.rotation * intrinsics.direction_in_camera(&centre).inner;
-                    let ray = PixelRay { origin: camera_to_field.translation.vector.into(), direction };
+                    let centre = Point2::new(f64::from(x) + 0.5, f64::from(y) + 0.5);
+                    let direction = camera_to_field.rotate(intrinsics.direction_in_camera(&centre));
+                    let ray = PixelRay { origin: camera_to_field.origin(), direction };
                     let culled = nearest_hit(&built, tiles.at_pixel(x, y), &ray);
                     let brute_force = nearest_hit(&built, &every_shape, &ray);
                     assert_eq!(culled.object, brute_force.object, "pose {pose:?}, pixel ({x}, {y})");

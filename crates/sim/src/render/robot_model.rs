@@ -1,8 +1,9 @@
 //! The boxy robot the renderer draws for the other players: a body with a uniform band, a head and
 //! four legs with uniform-coloured upper parts, sized like an ERS-210.
 
-use cmpack_geometry::Pose2;
-use nalgebra::{Point2, Point3, Vector3};
+use cmpack_geometry::frames::{Field, Robot};
+use cmpack_geometry::{Isometry2, Point2};
+use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
 use crate::render::shapes::OrientedBox;
@@ -59,7 +60,7 @@ impl RobotAppearance {
     /// with `uniform_object`.
     pub fn boxes(
         &self,
-        robot_to_field: &Pose2,
+        robot_to_field: &Isometry2<Robot, Field>,
         uniform: Surface,
         body_object: ObjectId,
         uniform_object: ObjectId,
@@ -89,9 +90,9 @@ impl RobotAppearance {
         parts
             .into_iter()
             .map(|((x, y, z), size, (surface, object))| {
-                let centre = robot_to_field.transform_point(Point2::new(x, y));
+                let centre = robot_to_field.transform(Point2::new(x, y));
                 let half_size = Vector3::from(size) / 2.0;
-                OrientedBox::new(Point3::new(centre.x, centre.y, z), robot_to_field.theta, half_size, surface, object)
+                OrientedBox::new(centre.with_z(z), robot_to_field.theta(), half_size, surface, object)
             })
             .collect()
     }
@@ -101,10 +102,11 @@ impl RobotAppearance {
 mod tests {
     use super::*;
     use crate::render::shapes::PixelRay;
+    use cmpack_geometry::Point3;
 
     #[test]
     fn the_robot_stands_on_the_ground_with_its_uniform_band_in_the_middle() {
-        let boxes = RobotAppearance::default().boxes(&Pose2::new(1.0, 0.0, 0.0), Surface::Red, 10, 11);
+        let boxes = RobotAppearance::default().boxes(&Isometry2::new(1.0, 0.0, 0.0), Surface::Red, 10, 11);
         assert_eq!(boxes.len(), 12);
         let lowest = boxes.iter().map(|part| part.bounds().min.z).fold(f64::INFINITY, f64::min);
         assert!(lowest.abs() < 1e-12);
@@ -114,10 +116,12 @@ mod tests {
                 .filter_map(|part| part.intersect(ray, f64::INFINITY))
                 .min_by(|a, b| a.distance.total_cmp(&b.distance))
         };
-        let side_ray = PixelRay { origin: Point3::new(0.925, 1.0, 0.105), direction: -Vector3::y() };
+        let side_ray =
+            PixelRay { origin: Point3::new(0.925, 1.0, 0.105), direction: -cmpack_geometry::Vector3::y_axis() };
         let hit = nearest(&side_ray).unwrap();
         assert_eq!((hit.surface, hit.object), (Surface::Red, 11));
-        let over_ray = PixelRay { origin: Point3::new(0.925, 1.0, 0.30), direction: -Vector3::y() };
+        let over_ray =
+            PixelRay { origin: Point3::new(0.925, 1.0, 0.30), direction: -cmpack_geometry::Vector3::y_axis() };
         assert!(nearest(&over_ray).is_none());
     }
 }

@@ -2,8 +2,8 @@
 
 use cmpack_aibo::{BodyPosture, CameraModel, HeadAngles, HeadGeometry};
 use cmpack_field::Field;
-use cmpack_geometry::Pose2;
-use nalgebra::{IsometryMatrix3, Point2, Rotation3, Translation3, Vector3};
+use cmpack_geometry::frames::{self, Camera, Robot};
+use cmpack_geometry::{Isometry2, Isometry3, Point2};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -23,14 +23,14 @@ pub struct RobotPlacement {
     /// Its team.
     pub team: Team,
     /// Its robot frame in the field frame.
-    pub robot_to_field: Pose2,
+    pub robot_to_field: Isometry2<Robot, frames::Field>,
 }
 
 /// The robot whose camera renders the view.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Viewer {
     /// Its robot frame in the field frame.
-    pub robot_to_field: Pose2,
+    pub robot_to_field: Isometry2<Robot, frames::Field>,
     /// How its body stands.
     pub posture: BodyPosture,
     /// Its head angles (already within the joint limits).
@@ -58,7 +58,7 @@ pub struct Scene {
     field: Field,
     head_geometry: HeadGeometry,
     viewer: Viewer,
-    ball_in_field: Option<Point2<f64>>,
+    ball_in_field: Option<Point2<frames::Field>>,
     robots: Vec<RobotPlacement>,
 }
 
@@ -68,20 +68,20 @@ impl Scene {
         field: Field,
         head_geometry: HeadGeometry,
         viewer: Viewer,
-        ball_in_field: Option<Point2<f64>>,
+        ball_in_field: Option<Point2<frames::Field>>,
         robots: Vec<RobotPlacement>,
     ) -> Result<Scene, SceneError> {
         let check = |what: String, x: f64, y: f64| {
             if field.contains(x, y) { Ok(()) } else { Err(SceneError::OffField { what, x, y }) }
         };
-        check("viewer pose".to_owned(), viewer.robot_to_field.x, viewer.robot_to_field.y)?;
+        check("viewer pose".to_owned(), viewer.robot_to_field.x(), viewer.robot_to_field.y())?;
         if let Some(ball) = ball_in_field
             && field.goal_containing(ball.x, ball.y).is_none()
         {
             check("ball".to_owned(), ball.x, ball.y)?;
         }
         for (index, robot) in robots.iter().enumerate() {
-            check(format!("robot {index}"), robot.robot_to_field.x, robot.robot_to_field.y)?;
+            check(format!("robot {index}"), robot.robot_to_field.x(), robot.robot_to_field.y())?;
         }
         Ok(Scene { field, head_geometry, viewer, ball_in_field, robots })
     }
@@ -102,7 +102,7 @@ impl Scene {
     }
 
     /// The ball's ground position in the field frame, if there is a ball.
-    pub fn ball_in_field(&self) -> Option<Point2<f64>> {
+    pub fn ball_in_field(&self) -> Option<Point2<frames::Field>> {
         self.ball_in_field
     }
 
@@ -117,27 +117,20 @@ impl Scene {
     }
 
     /// The viewer's camera frame in the field frame.
-    pub fn camera_to_field(&self) -> IsometryMatrix3<f64> {
-        robot_to_field_3d(&self.viewer.robot_to_field) * self.camera().camera_to_robot.inner()
+    pub fn camera_to_field(&self) -> Isometry3<Camera, frames::Field> {
+        self.viewer.robot_to_field.to_3d() * self.camera().camera_to_robot
     }
-}
-
-/// A planar pose as a 3D isometry turning about z.
-pub fn robot_to_field_3d(robot_to_field: &Pose2) -> IsometryMatrix3<f64> {
-    IsometryMatrix3::from_parts(
-        Translation3::new(robot_to_field.x, robot_to_field.y, 0.0),
-        Rotation3::from_axis_angle(&Vector3::z_axis(), robot_to_field.theta),
-    )
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use cmpack_geometry::Point3;
 
     fn viewer_at(x: f64, y: f64) -> Viewer {
         let posture = BodyPosture::default();
         let head = HeadAngles::level(&posture, &HeadGeometry::default()).unwrap();
-        Viewer { robot_to_field: Pose2::new(x, y, 0.0), posture, head }
+        Viewer { robot_to_field: Isometry2::new(x, y, 0.0), posture, head }
     }
 
     #[test]
@@ -154,10 +147,10 @@ mod tests {
     #[test]
     fn the_camera_in_the_field_follows_the_pose() {
         let mut viewer = viewer_at(1.0, 0.5);
-        viewer.robot_to_field.theta = std::f64::consts::FRAC_PI_2;
+        viewer.robot_to_field = Isometry2::new(1.0, 0.5, std::f64::consts::FRAC_PI_2);
         let scene = Scene::new(Field::default(), HeadGeometry::default(), viewer, None, vec![]).unwrap();
-        let lens = scene.camera_to_field().translation.vector;
+        let lens = scene.camera_to_field().origin();
         let in_robot = scene.camera().position_in_robot();
-        assert!((lens - Vector3::new(1.0 - in_robot.y, 0.5 + in_robot.x, in_robot.z)).norm() < 1e-12);
+        assert!((lens - Point3::new(1.0 - in_robot.y, 0.5 + in_robot.x, in_robot.z)).norm() < 1e-12);
     }
 }

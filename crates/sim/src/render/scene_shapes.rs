@@ -1,7 +1,7 @@
 //! A scene turned into shapes in the field frame (walls, goals, markers, ball, robots) and the objects they belong to.
 
 use cmpack_field::{ColourClass, Field, GoalEnd};
-use nalgebra::{Point2, Point3};
+use cmpack_geometry::{Point2, Point3};
 
 use crate::render::shapes::{Ground, MarkerCylinder, MarkerSection, Shape, Sphere, VerticalQuad};
 use crate::render::{ObjectKind, RobotAppearance, Scene, SceneObjects, Surface, Team, fixed_ids};
@@ -28,7 +28,7 @@ impl SceneShapes {
         add_markers(field, &mut shapes, &mut objects);
         if let Some(ball) = scene.ball_in_field() {
             let radius = field.ball.radius();
-            let centre = Point3::new(ball.x, ball.y, radius);
+            let centre = ball.with_z(radius);
             let id = objects.add("ball", ObjectKind::Ball, ColourClass::Orange, Some(centre));
             shapes.push(Shape::Sphere(Sphere::new(centre, radius, Surface::Orange, id)));
         }
@@ -37,7 +37,7 @@ impl SceneShapes {
                 Team::Red => (Surface::Red, ColourClass::Red),
                 Team::Blue => (Surface::Blue, ColourClass::Blue),
             };
-            let point = Some(Point3::new(robot.robot_to_field.x, robot.robot_to_field.y, 0.0));
+            let point = Some(robot.robot_to_field.origin().with_z(0.0));
             let body_id = objects.add(
                 &format!("robot {index}"),
                 ObjectKind::RobotBody { robot: index },
@@ -146,14 +146,14 @@ mod tests {
     use super::*;
     use crate::render::{RobotPlacement, Viewer};
     use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
-    use cmpack_geometry::Pose2;
+    use cmpack_geometry::Isometry2;
 
     #[test]
     fn the_default_field_has_ten_walls_six_goal_walls_six_markers_and_their_objects() {
         let posture = BodyPosture::default();
         let head = HeadAngles::level(&posture, &HeadGeometry::default()).unwrap();
-        let viewer = Viewer { robot_to_field: Pose2::default(), posture, head };
-        let robots = vec![RobotPlacement { team: Team::Blue, robot_to_field: Pose2::new(1.0, 0.0, 0.0) }];
+        let viewer = Viewer { robot_to_field: Isometry2::identity(), posture, head };
+        let robots = vec![RobotPlacement { team: Team::Blue, robot_to_field: Isometry2::new(1.0, 0.0, 0.0) }];
         let scene =
             Scene::new(Field::default(), HeadGeometry::default(), viewer, Some(Point2::new(0.5, 0.0)), robots).unwrap();
         let built = SceneShapes::new(&scene, &RobotAppearance::default());

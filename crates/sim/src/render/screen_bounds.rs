@@ -3,9 +3,8 @@
 //! pixel's ray is only tested against the shapes of its tile.
 
 use cmpack_aibo::CameraIntrinsics;
-use cmpack_geometry::Point3;
-use cmpack_geometry::frames::Camera;
-use nalgebra::IsometryMatrix3;
+use cmpack_geometry::frames::{Camera, Field};
+use cmpack_geometry::{Isometry3, Point3};
 
 use crate::render::shapes::{Bounds, Shape};
 
@@ -30,7 +29,12 @@ pub struct TileLists {
 impl TileLists {
     /// Lists every shape in the tiles that its projected box covers, for a camera with `intrinsics`
     /// at `camera_to_field`.
-    pub fn fill(&mut self, shapes: &[Shape], camera_to_field: &IsometryMatrix3<f64>, intrinsics: &CameraIntrinsics) {
+    pub fn fill(
+        &mut self,
+        shapes: &[Shape],
+        camera_to_field: &Isometry3<Camera, Field>,
+        intrinsics: &CameraIntrinsics,
+    ) {
         self.tiles_across = intrinsics.width.div_ceil(TILE_SIZE);
         self.tiles_down = intrinsics.height.div_ceil(TILE_SIZE);
         self.lists.resize_with((self.tiles_across * self.tiles_down) as usize, Vec::new);
@@ -57,10 +61,10 @@ impl TileLists {
 /// in front of the lens, or `None` when none of it is in front or it falls outside the image.
 fn pixel_rectangle(
     bounds: &Bounds,
-    camera_to_field: &IsometryMatrix3<f64>,
+    camera_to_field: &Isometry3<Camera, Field>,
     intrinsics: &CameraIntrinsics,
 ) -> Option<[u32; 4]> {
-    let corners = bounds.corners().map(|corner| Point3::wrap(camera_to_field.inverse_transform_point(&corner)));
+    let corners = bounds.corners().map(|corner| camera_to_field.inverse_transform(corner));
     let mut extent = [f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY];
     let mut include = |point: &Point3<Camera>| {
         if let Some(image) = intrinsics.project(point) {
@@ -99,14 +103,13 @@ mod tests {
     #[test]
     fn a_box_ahead_covers_the_centre_a_box_behind_nothing_and_a_box_around_the_lens_everything() {
         let intrinsics = CameraIntrinsics::from_head(&HeadGeometry::default());
-        let camera = IsometryMatrix3::identity();
-        let ahead = Bounds { min: nalgebra::Point3::new(1.0, -0.1, -0.1), max: nalgebra::Point3::new(1.2, 0.1, 0.1) };
+        let camera = Isometry3::identity();
+        let ahead = Bounds { min: Point3::new(1.0, -0.1, -0.1), max: Point3::new(1.2, 0.1, 0.1) };
         let [x0, y0, x1, y1] = pixel_rectangle(&ahead, &camera, &intrinsics).unwrap();
         assert!(x0 < 88 && x1 > 88 && y0 < 72 && y1 > 72 && x0 > 50 && x1 < 126);
-        let behind =
-            Bounds { min: nalgebra::Point3::new(-1.2, -0.1, -0.1), max: nalgebra::Point3::new(-1.0, 0.1, 0.1) };
+        let behind = Bounds { min: Point3::new(-1.2, -0.1, -0.1), max: Point3::new(-1.0, 0.1, 0.1) };
         assert!(pixel_rectangle(&behind, &camera, &intrinsics).is_none());
-        let around = Bounds { min: nalgebra::Point3::new(-1.0, -1.0, -1.0), max: nalgebra::Point3::new(1.0, 1.0, 1.0) };
+        let around = Bounds { min: Point3::new(-1.0, -1.0, -1.0), max: Point3::new(1.0, 1.0, 1.0) };
         assert_eq!(pixel_rectangle(&around, &camera, &intrinsics), Some([0, 0, 175, 143]));
     }
 }

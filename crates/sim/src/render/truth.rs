@@ -4,11 +4,10 @@
 
 use cmpack_aibo::CameraIntrinsics;
 use cmpack_field::ColourClass;
-use cmpack_geometry::Pose2;
-use nalgebra::IsometryMatrix3;
+use cmpack_geometry::frames::{Field, Robot};
+use cmpack_geometry::{Isometry2, Isometry3};
 use serde::Serialize;
 
-use crate::render::scene::robot_to_field_3d;
 use crate::render::{ObjectId, ObjectKind, RenderedView, Scene};
 
 /// A camera pose: lens position and the camera axes (columns: optical axis, left, up), both in the named frame.
@@ -24,7 +23,7 @@ pub struct CameraPoseTruth {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct CameraTruth {
     /// The viewer's robot frame in the field frame.
-    pub viewer_pose_in_field: Pose2,
+    pub viewer_pose_in_field: Isometry2<Robot, Field>,
     /// Body-centre height, metres.
     pub body_height: f64,
     /// Body pitch, radians, positive nose down.
@@ -72,10 +71,10 @@ pub struct ViewTruth {
     pub objects: Vec<ObjectTruth>,
 }
 
-fn pose_truth(pose: &IsometryMatrix3<f64>) -> CameraPoseTruth {
-    let matrix = pose.rotation.matrix();
+fn pose_truth<From, To>(pose: &Isometry3<From, To>) -> CameraPoseTruth {
+    let (position, matrix) = (pose.origin(), pose.rotation().matrix());
     CameraPoseTruth {
-        position: pose.translation.vector.into(),
+        position: [position.x, position.y, position.z],
         rotation: [0, 1, 2].map(|row| [matrix[(row, 0)], matrix[(row, 1)], matrix[(row, 2)]]),
     }
 }
@@ -91,7 +90,7 @@ impl ViewTruth {
             head_tilt: viewer.head.tilt(),
             head_pan: viewer.head.pan(),
             head_roll: viewer.head.roll(),
-            camera_in_robot: pose_truth(view.camera.camera_to_robot.inner()),
+            camera_in_robot: pose_truth(&view.camera.camera_to_robot),
             camera_in_field: pose_truth(&view.camera_to_field),
             intrinsics: view.camera.intrinsics,
         };
@@ -107,7 +106,7 @@ impl ViewTruth {
                 pixel_counts[id] += 1;
             }
         }
-        let field_to_robot = robot_to_field_3d(&viewer.robot_to_field).inverse();
+        let field_to_robot = viewer.robot_to_field.to_3d().inverse();
         let objects = view
             .objects
             .iter()
@@ -119,7 +118,10 @@ impl ViewTruth {
                 class: object.class,
                 pixel_box: boxes[usize::from(object.id)],
                 pixel_count: pixel_counts[usize::from(object.id)],
-                position_in_robot: object.point_in_field.map(|point| (field_to_robot * point).coords.into()),
+                position_in_robot: object.point_in_field.map(|point_in_field| {
+                    let point_in_robot = field_to_robot * point_in_field;
+                    [point_in_robot.x, point_in_robot.y, point_in_robot.z]
+                }),
             })
             .collect();
         ViewTruth { camera, objects }

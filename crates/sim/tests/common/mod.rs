@@ -4,20 +4,20 @@
 
 use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
 use cmpack_field::Field;
-use cmpack_geometry::Pose2;
+use cmpack_geometry::frames::{self, Image, Robot};
+use cmpack_geometry::{Isometry2, Point2, Point3};
 use cmpack_sim::render::{
     CameraEffects, RenderParameters, RenderedView, Renderer, RobotPlacement, Scene, SceneObject, Viewer,
 };
-use nalgebra::{Point2, Point3};
 use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 
 /// A scene on `field` from `pose` with head angles `[tilt, pan, roll]` in the default stance.
 pub fn scene(
     field: Field,
-    pose: Pose2,
+    pose: Isometry2<Robot, frames::Field>,
     head: [f64; 3],
-    ball: Option<Point2<f64>>,
+    ball: Option<Point2<frames::Field>>,
     robots: Vec<RobotPlacement>,
 ) -> Scene {
     let geometry = HeadGeometry::default();
@@ -33,18 +33,14 @@ pub fn render(scene: &Scene, effects: CameraEffects, seed: u64) -> RenderedView 
 }
 
 /// Where the viewer's camera model (robot frame) projects a field-frame point, in image coordinates.
-pub fn image_of(
-    scene: &Scene,
-    view: &RenderedView,
-    point_in_field: Point3<f64>,
-) -> Option<cmpack_geometry::Point2<cmpack_geometry::frames::Image>> {
+pub fn image_of(scene: &Scene, view: &RenderedView, point_in_field: Point3<frames::Field>) -> Option<Point2<Image>> {
     let field_to_robot = scene.viewer().robot_to_field.inverse();
-    let ground = field_to_robot.transform_point(Point2::new(point_in_field.x, point_in_field.y));
-    view.camera.project(&cmpack_geometry::Point3::new(ground.x, ground.y, point_in_field.z))
+    let ground = field_to_robot * point_in_field.xy();
+    view.camera.project(&ground.with_z(point_in_field.z))
 }
 
 /// The pixel whose area holds the projection of `point_in_field`, if it is in the image.
-pub fn pixel_of(scene: &Scene, view: &RenderedView, point_in_field: Point3<f64>) -> Option<(u32, u32)> {
+pub fn pixel_of(scene: &Scene, view: &RenderedView, point_in_field: Point3<frames::Field>) -> Option<(u32, u32)> {
     let image = image_of(scene, view, point_in_field)?;
     let (width, height) = (f64::from(view.labels.width), f64::from(view.labels.height));
     (image.x >= 0.0 && image.y >= 0.0 && image.x < width && image.y < height)
@@ -55,7 +51,7 @@ pub fn pixel_of(scene: &Scene, view: &RenderedView, point_in_field: Point3<f64>)
 pub fn object_seen_at<'a>(
     scene: &Scene,
     view: &'a RenderedView,
-    point_in_field: Point3<f64>,
+    point_in_field: Point3<frames::Field>,
 ) -> Option<&'a SceneObject> {
     let (x, y) = pixel_of(scene, view, point_in_field)?;
     view.objects.get(view.labels.object_at(x, y))

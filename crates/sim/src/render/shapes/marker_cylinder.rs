@@ -1,6 +1,7 @@
 //! A marker: an upright cylinder standing on the ground, a white base with two colour bands above it.
 
-use nalgebra::{Point2, Point3, Vector3};
+use cmpack_geometry::frames::Field;
+use cmpack_geometry::{Point2, Point3, Vector3};
 
 use super::{Bounds, Hit, MIN_HIT_DISTANCE, PixelRay};
 use crate::render::{ObjectId, Surface};
@@ -20,7 +21,7 @@ pub struct MarkerSection {
 /// three sections from the bottom up: base, lower band, upper band. Its flat top is a part of the upper band.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MarkerCylinder {
-    axis: Point2<f64>,
+    axis: Point2<Field>,
     radius: f64,
     top: f64,
     sections: [MarkerSection; 3],
@@ -28,7 +29,7 @@ pub struct MarkerCylinder {
 
 impl MarkerCylinder {
     /// A marker; `sections` are base, lower band, upper band, with increasing `from_height` below `top`.
-    pub fn new(axis: Point2<f64>, radius: f64, top: f64, sections: [MarkerSection; 3]) -> Self {
+    pub fn new(axis: Point2<Field>, radius: f64, top: f64, sections: [MarkerSection; 3]) -> Self {
         Self { axis, radius, top, sections }
     }
 
@@ -61,7 +62,7 @@ impl MarkerCylinder {
             let (x, y) = (ox + distance * dx, oy + distance * dy);
             if distance > MIN_HIT_DISTANCE && distance < max_distance && x * x + y * y <= self.radius * self.radius {
                 let upper = &self.sections[2];
-                best = Some(Hit { distance, normal: Vector3::z(), surface: upper.surface, object: upper.object });
+                best = Some(Hit { distance, normal: Vector3::z_axis(), surface: upper.surface, object: upper.object });
             }
         }
         best
@@ -93,15 +94,15 @@ mod tests {
     #[test]
     fn each_height_shows_its_section_and_the_top_is_the_upper_band() {
         for (height, object) in [(0.1, 5), (0.25, 6), (0.35, 7)] {
-            let ray = PixelRay { origin: Point3::new(0.0, 0.0, height), direction: Vector3::x() };
+            let ray = PixelRay { origin: Point3::new(0.0, 0.0, height), direction: Vector3::x_axis() };
             let hit = marker().intersect(&ray, f64::INFINITY).unwrap();
             assert_eq!(hit.object, object);
             assert!((hit.distance - 0.95).abs() < 1e-12);
         }
-        let from_above = PixelRay { origin: Point3::new(1.0, 0.0, 1.0), direction: -Vector3::z() };
+        let from_above = PixelRay { origin: Point3::new(1.0, 0.0, 1.0), direction: -Vector3::z_axis() };
         let hit = marker().intersect(&from_above, f64::INFINITY).unwrap();
-        assert_eq!((hit.object, hit.normal), (7, Vector3::z()));
-        let over = PixelRay { origin: Point3::new(0.0, 0.0, 0.45), direction: Vector3::x() };
+        assert_eq!((hit.object, hit.normal), (7, Vector3::z_axis()));
+        let over = PixelRay { origin: Point3::new(0.0, 0.0, 0.45), direction: Vector3::x_axis() };
         assert!(marker().intersect(&over, f64::INFINITY).is_none());
     }
 }

@@ -12,7 +12,8 @@ pub use oriented_box::OrientedBox;
 pub use sphere::Sphere;
 pub use vertical_quad::VerticalQuad;
 
-use nalgebra::{Point3, Vector3};
+use cmpack_geometry::frames::Field;
+use cmpack_geometry::{Point3, Vector3};
 
 use crate::render::{ObjectId, Surface};
 
@@ -22,15 +23,15 @@ pub const MIN_HIT_DISTANCE: f64 = 1e-9;
 /// A pixel's ray in the field frame: `origin + s * direction` for `s > 0`; `direction` need not be unit length.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PixelRay {
-    /// The lens, field frame, metres.
-    pub origin: Point3<f64>,
-    /// Direction, field frame.
-    pub direction: Vector3<f64>,
+    /// The lens, metres.
+    pub origin: Point3<Field>,
+    /// Direction.
+    pub direction: Vector3<Field>,
 }
 
 impl PixelRay {
     /// The point at parameter `s`.
-    pub fn at(&self, s: f64) -> Point3<f64> {
+    pub fn at(&self, s: f64) -> Point3<Field> {
         self.origin + self.direction * s
     }
 }
@@ -40,8 +41,8 @@ impl PixelRay {
 pub struct Hit {
     /// Ray parameter of the hit.
     pub distance: f64,
-    /// Unit surface normal at the hit, field frame, facing the ray.
-    pub normal: Vector3<f64>,
+    /// Unit surface normal at the hit, facing the ray.
+    pub normal: Vector3<Field>,
     /// The surface there.
     pub surface: Surface,
     /// The object there.
@@ -52,14 +53,14 @@ pub struct Hit {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Bounds {
     /// Smallest corner.
-    pub min: Point3<f64>,
+    pub min: Point3<Field>,
     /// Largest corner.
-    pub max: Point3<f64>,
+    pub max: Point3<Field>,
 }
 
 impl Bounds {
     /// The eight corners.
-    pub fn corners(&self) -> [Point3<f64>; 8] {
+    pub fn corners(&self) -> [Point3<Field>; 8] {
         let (a, b) = (self.min, self.max);
         [
             Point3::new(a.x, a.y, a.z),
@@ -110,6 +111,6 @@ impl Shape {
 }
 
 /// `normal` turned to face against `direction`.
-fn facing(normal: Vector3<f64>, direction: &Vector3<f64>) -> Vector3<f64> {
+fn facing(normal: Vector3<Field>, direction: &Vector3<Field>) -> Vector3<Field> {
     if normal.dot(direction) > 0.0 { -normal } else { normal }
 }

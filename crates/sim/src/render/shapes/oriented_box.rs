@@ -1,6 +1,7 @@
 //! A box turned about the vertical: a part of a robot.
 
-use nalgebra::{Point3, Vector3};
+use cmpack_geometry::frames::Field;
+use cmpack_geometry::{Point3, Vector3};
 
 use super::{Bounds, Hit, MIN_HIT_DISTANCE, PixelRay};
 use crate::render::{ObjectId, Surface};
@@ -8,30 +9,37 @@ use crate::render::{ObjectId, Surface};
 /// A box with its centre in the field frame, turned by `heading` about z, with half-sizes along its own axes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct OrientedBox {
-    centre: Point3<f64>,
+    centre: Point3<Field>,
     cos_heading: f64,
     sin_heading: f64,
-    half_size: Vector3<f64>,
+    half_size: nalgebra::Vector3<f64>,
     surface: Surface,
     object: ObjectId,
 }
 
 impl OrientedBox {
     /// A box around `centre` with its x axis at `heading` (radians, counter-clockwise) and these half-sizes.
-    pub fn new(centre: Point3<f64>, heading: f64, half_size: Vector3<f64>, surface: Surface, object: ObjectId) -> Self {
+    pub fn new(
+        centre: Point3<Field>,
+        heading: f64,
+        half_size: nalgebra::Vector3<f64>,
+        surface: Surface,
+        object: ObjectId,
+    ) -> Self {
         let (sin_heading, cos_heading) = heading.sin_cos();
         Self { centre, cos_heading, sin_heading, half_size, surface, object }
     }
 
-    fn to_local(&self, vector: &Vector3<f64>) -> Vector3<f64> {
-        Vector3::new(
+    /// A field-frame vector along the box's own axes (which have no frame tag of their own).
+    fn to_local(&self, vector: &Vector3<Field>) -> nalgebra::Vector3<f64> {
+        nalgebra::Vector3::new(
             self.cos_heading * vector.x + self.sin_heading * vector.y,
             -self.sin_heading * vector.x + self.cos_heading * vector.y,
             vector.z,
         )
     }
 
-    fn to_field(&self, vector: &Vector3<f64>) -> Vector3<f64> {
+    fn to_field(&self, vector: &nalgebra::Vector3<f64>) -> Vector3<Field> {
         Vector3::new(
             self.cos_heading * vector.x - self.sin_heading * vector.y,
             self.sin_heading * vector.x + self.cos_heading * vector.y,
@@ -73,7 +81,7 @@ impl OrientedBox {
     /// The first hit along `ray` nearer than `max_distance`, from outside.
     pub fn intersect(&self, ray: &PixelRay, max_distance: f64) -> Option<Hit> {
         let (distance, axis, sign) = self.entry(ray, max_distance)?;
-        let mut normal_local = Vector3::zeros();
+        let mut normal_local = nalgebra::Vector3::zeros();
         normal_local[axis] = sign;
         Some(Hit { distance, normal: self.to_field(&normal_local), surface: self.surface, object: self.object })
     }
@@ -94,16 +102,17 @@ mod tests {
 
     #[test]
     fn a_turned_box_is_hit_on_its_corner_side_and_its_bounds_hold_it() {
-        let cube = OrientedBox::new(Point3::new(2.0, 0.0, 0.5), FRAC_PI_4, Vector3::repeat(0.5), Surface::Red, 9);
-        let ray = PixelRay { origin: Point3::new(0.0, 0.0, 0.5), direction: Vector3::x() };
+        let cube =
+            OrientedBox::new(Point3::new(2.0, 0.0, 0.5), FRAC_PI_4, nalgebra::Vector3::repeat(0.5), Surface::Red, 9);
+        let ray = PixelRay { origin: Point3::new(0.0, 0.0, 0.5), direction: Vector3::x_axis() };
         let hit = cube.intersect(&ray, f64::INFINITY).unwrap();
         assert!((hit.distance - (2.0 - 0.5 * 2f64.sqrt())).abs() < 1e-9);
         assert!(hit.normal.x < 0.0 && hit.normal.z == 0.0);
         let bounds = cube.bounds();
         assert!((bounds.max.x - (2.0 + 0.5 * 2f64.sqrt())).abs() < 1e-9);
-        let above = PixelRay { origin: Point3::new(0.0, 0.0, 1.1), direction: Vector3::x() };
+        let above = PixelRay { origin: Point3::new(0.0, 0.0, 1.1), direction: Vector3::x_axis() };
         assert!(cube.intersect(&above, f64::INFINITY).is_none());
-        let down = PixelRay { origin: Point3::new(2.0, 0.0, 3.0), direction: -Vector3::z() };
-        assert_eq!(cube.intersect(&down, f64::INFINITY).unwrap().normal, Vector3::z());
+        let down = PixelRay { origin: Point3::new(2.0, 0.0, 3.0), direction: -Vector3::z_axis() };
+        assert_eq!(cube.intersect(&down, f64::INFINITY).unwrap().normal, Vector3::z_axis());
     }
 }

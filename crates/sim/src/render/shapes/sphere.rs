@@ -1,6 +1,7 @@
 //! A sphere: the ball.
 
-use nalgebra::{Point3, Vector3};
+use cmpack_geometry::frames::Field;
+use cmpack_geometry::{Point3, Vector3};
 
 use super::{Bounds, Hit, MIN_HIT_DISTANCE, PixelRay};
 use crate::render::{ObjectId, Surface};
@@ -8,7 +9,7 @@ use crate::render::{ObjectId, Surface};
 /// A sphere in the field frame.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Sphere {
-    centre: Point3<f64>,
+    centre: Point3<Field>,
     radius: f64,
     surface: Surface,
     object: ObjectId,
@@ -16,7 +17,7 @@ pub struct Sphere {
 
 impl Sphere {
     /// A sphere of `radius` around `centre`.
-    pub fn new(centre: Point3<f64>, radius: f64, surface: Surface, object: ObjectId) -> Self {
+    pub fn new(centre: Point3<Field>, radius: f64, surface: Surface, object: ObjectId) -> Self {
         Self { centre, radius, surface, object }
     }
 
@@ -34,13 +35,13 @@ impl Sphere {
         if !(distance > MIN_HIT_DISTANCE && distance < max_distance) {
             return None;
         }
-        let normal: Vector3<f64> = (ray.at(distance) - self.centre) / self.radius;
+        let normal = (ray.at(distance) - self.centre) / self.radius;
         Some(Hit { distance, normal, surface: self.surface, object: self.object })
     }
 
     /// The box around the sphere.
     pub fn bounds(&self) -> Bounds {
-        let half = Vector3::repeat(self.radius);
+        let half = Vector3::new(self.radius, self.radius, self.radius);
         Bounds { min: self.centre - half, max: self.centre + half }
     }
 }
@@ -52,11 +53,11 @@ mod tests {
     #[test]
     fn the_near_side_is_hit_with_an_outward_normal() {
         let sphere = Sphere::new(Point3::new(1.0, 0.0, 0.0), 0.5, Surface::Orange, 3);
-        let ray = PixelRay { origin: Point3::origin(), direction: Vector3::x() };
+        let ray = PixelRay { origin: Point3::origin(), direction: Vector3::x_axis() };
         let hit = sphere.intersect(&ray, f64::INFINITY).unwrap();
         assert!((hit.distance - 0.5).abs() < 1e-12);
-        assert!((hit.normal + Vector3::x()).norm() < 1e-12);
-        let above = PixelRay { origin: Point3::new(0.0, 0.0, 0.6), direction: Vector3::x() };
+        assert!((hit.normal + Vector3::x_axis()).norm() < 1e-12);
+        let above = PixelRay { origin: Point3::new(0.0, 0.0, 0.6), direction: Vector3::x_axis() };
         assert!(sphere.intersect(&above, f64::INFINITY).is_none());
     }
 }

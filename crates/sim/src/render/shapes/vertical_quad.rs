@@ -1,6 +1,7 @@
 //! A vertical rectangle standing on a segment of the ground: a wall, or a goal's wall; seen from both sides.
 
-use nalgebra::{Point2, Point3, Vector2, Vector3};
+use cmpack_geometry::frames::Field;
+use cmpack_geometry::{Point2, Point3, Vector2, Vector3};
 
 use super::{Bounds, Hit, MIN_HIT_DISTANCE, PixelRay, facing};
 use crate::render::{ObjectId, Surface};
@@ -8,10 +9,10 @@ use crate::render::{ObjectId, Surface};
 /// The rectangle over the segment `start..end` (field frame) from height `bottom` to `top`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct VerticalQuad {
-    start: Point2<f64>,
-    along: Vector2<f64>,
+    start: Point2<Field>,
+    along: Vector2<Field>,
     length: f64,
-    normal: Vector3<f64>,
+    normal: Vector3<Field>,
     bottom: f64,
     top: f64,
     surface: Surface,
@@ -21,8 +22,8 @@ pub struct VerticalQuad {
 impl VerticalQuad {
     /// A quad over `start..end` (distinct points) between heights `bottom < top`.
     pub fn new(
-        start: Point2<f64>,
-        end: Point2<f64>,
+        start: Point2<Field>,
+        end: Point2<Field>,
         bottom: f64,
         top: f64,
         surface: Surface,
@@ -40,7 +41,7 @@ impl VerticalQuad {
         if denominator.abs() < 1e-15 {
             return None;
         }
-        let offset = Vector2::new(self.start.x - ray.origin.x, self.start.y - ray.origin.y);
+        let offset = Vector2::<Field>::new(self.start.x - ray.origin.x, self.start.y - ray.origin.y);
         let distance = (self.normal.x * offset.x + self.normal.y * offset.y) / denominator;
         if !(distance > MIN_HIT_DISTANCE && distance < max_distance) {
             return None;
