@@ -1,7 +1,7 @@
 //! Shared geometry for cmpack: angle normalisation, the coordinate frames of the design as types
-//! (points, vectors and transforms that carry their frame), planar poses, the right-handed axis
-//! rotations of the design's conventions, and the Gaussians localization and the world model keep.
-//! SI units, counter-clockwise positive.
+//! (points, vectors and transforms that carry their frame; a planar pose is a transform), the
+//! right-handed axis rotations of the design's conventions, and the Gaussians localization and the
+//! world model keep. SI units, counter-clockwise positive.
 
 mod angle;
 mod angle_gaussian;
@@ -10,7 +10,6 @@ pub mod frames;
 mod gaussian2;
 mod isometry2;
 mod isometry3;
-mod pose2;
 mod rotation;
 
 pub use angle::{angle_difference, degrees, normalize_angle};
@@ -19,7 +18,6 @@ pub use framed::{Framed, Point2, Point3, Vector2, Vector3};
 pub use gaussian2::{EllipseAxes, Gaussian2};
 pub use isometry2::Isometry2;
 pub use isometry3::Isometry3;
-pub use pose2::Pose2;
 pub use rotation::{rotation_x, rotation_y, rotation_z};
 
 /// Re-exported so that dependants name the same nalgebra types.
