@@ -2,9 +2,9 @@
 //! (clipped at the lens plane) and the shape is listed in the image tiles its projection covers, so a
 //! pixel's ray is only tested against the shapes of its tile.
 
-use nalgebra::{IsometryMatrix3, Point3};
-
 use cmpack_aibo::CameraIntrinsics;
+use cmpack_geometry::frames::{Camera, Field};
+use cmpack_geometry::{Isometry3, Point3};
 
 use crate::render::shapes::{Bounds, Shape};
 
@@ -29,7 +29,12 @@ pub struct TileLists {
 impl TileLists {
     /// Lists every shape in the tiles that its projected box covers, for a camera with `intrinsics`
     /// at `camera_to_field`.
-    pub fn fill(&mut self, shapes: &[Shape], camera_to_field: &IsometryMatrix3<f64>, intrinsics: &CameraIntrinsics) {
+    pub fn fill(
+        &mut self,
+        shapes: &[Shape],
+        camera_to_field: &Isometry3<Camera, Field>,
+        intrinsics: &CameraIntrinsics,
+    ) {
         self.tiles_across = intrinsics.width.div_ceil(TILE_SIZE);
         self.tiles_down = intrinsics.height.div_ceil(TILE_SIZE);
         self.lists.resize_with((self.tiles_across * self.tiles_down) as usize, Vec::new);
@@ -56,12 +61,12 @@ impl TileLists {
 /// in front of the lens, or `None` when none of it is in front or it falls outside the image.
 fn pixel_rectangle(
     bounds: &Bounds,
-    camera_to_field: &IsometryMatrix3<f64>,
+    camera_to_field: &Isometry3<Camera, Field>,
     intrinsics: &CameraIntrinsics,
 ) -> Option<[u32; 4]> {
-    let corners = bounds.corners().map(|corner| camera_to_field.inverse_transform_point(&corner));
+    let corners = bounds.corners().map(|corner| camera_to_field.inverse_transform(corner));
     let mut extent = [f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY];
-    let mut include = |point: &Point3<f64>| {
+    let mut include = |point: &Point3<Camera>| {
         if let Some(image) = intrinsics.project(point) {
             extent = [extent[0].min(image.x), extent[1].min(image.y), extent[2].max(image.x), extent[3].max(image.y)];
         }
@@ -98,7 +103,7 @@ mod tests {
     #[test]
     fn a_box_ahead_covers_the_centre_a_box_behind_nothing_and_a_box_around_the_lens_everything() {
         let intrinsics = CameraIntrinsics::from_head(&HeadGeometry::default());
-        let camera = IsometryMatrix3::identity();
+        let camera = Isometry3::identity();
         let ahead = Bounds { min: Point3::new(1.0, -0.1, -0.1), max: Point3::new(1.2, 0.1, 0.1) };
         let [x0, y0, x1, y1] = pixel_rectangle(&ahead, &camera, &intrinsics).unwrap();
         assert!(x0 < 88 && x1 > 88 && y0 < 72 && y1 > 72 && x0 > 50 && x1 < 126);
