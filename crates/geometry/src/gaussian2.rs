@@ -41,7 +41,7 @@ impl<F> Gaussian2<F> {
         let (sin, cos) = angle.sin_cos();
         let rotation = Matrix2::new(cos, -sin, sin, cos);
         let axes = Matrix2::new(along * along, 0.0, 0.0, across * across);
-        Self { mean, covariance: rotation * axes * rotation.transpose() }
+        Self { mean, covariance: symmetric(rotation * axes * rotation.transpose()) }
     }
 
     /// A round Gaussian with the same deviation in every direction.
@@ -86,6 +86,17 @@ impl<F> Gaussian2<F> {
                 major_angle
             },
         }
+    }
+
+    /// The same Gaussian with no deviation below `floor` in any direction: the covariance's
+    /// eigenvalues raised to at least `floor^2`, its axes kept.
+    pub fn with_min_deviation(&self, floor: f64) -> Gaussian2<F> {
+        let axes = self.ellipse_axes();
+        if axes.minor_deviation >= floor {
+            return Gaussian2 { mean: self.mean, covariance: self.covariance };
+        }
+        let major = axes.major_deviation.max(floor);
+        Gaussian2::with_axes(self.mean, axes.major_angle, major, floor)
     }
 
     /// True when the mean and every covariance entry are finite.
@@ -142,6 +153,17 @@ mod tests {
         assert!((gaussian.variance_along(&direction) - 0.25).abs() < 1e-12);
     }
 
+    #[test]
+    fn a_floor_raises_only_the_narrow_axes() {
+        let thin = Gaussian2::<Field>::with_axes(Point2::new(1.0, 2.0), 0.4, 0.5, 0.01);
+        let floored = thin.with_min_deviation(0.05).ellipse_axes();
+        assert!((floored.major_deviation - 0.5).abs() < 1e-12 && (floored.minor_deviation - 0.05).abs() < 1e-12);
+        assert!((floored.major_angle - 0.4).abs() < 1e-12);
+        let tiny = Gaussian2::<Field>::isotropic(Point2::origin(), 0.001).with_min_deviation(0.05).ellipse_axes();
+        assert!((tiny.major_deviation - 0.05).abs() < 1e-12 && (tiny.minor_deviation - 0.05).abs() < 1e-12);
+        assert_eq!(thin.with_min_deviation(0.001), thin);
+    }
+
     proptest! {
         #[test]
         fn fusing_never_grows_the_variance_in_any_direction(
@@ -151,6 +173,7 @@ mod tests {
         ) {
             let prior = Gaussian2::<Field>::with_axes(Point2::origin(), angle_a, along_a, across_a);
             let measurement = Gaussian2::with_axes(Point2::new(x, y), angle_b, along_b, across_b);
+            prop_assert_eq!(measurement.covariance, measurement.covariance.transpose());
             let posterior = prior.fuse(&measurement).unwrap();
             prop_assert!(posterior.is_finite());
             let unit = Vector2::new(direction.cos(), direction.sin());

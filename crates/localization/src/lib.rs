@@ -19,7 +19,7 @@ pub use estimate::{Localizer, PoseEstimate};
 pub use landmark_map::{LandmarkId, LandmarkMap, MapLandmark};
 pub use motion_model::{MotionModel, MotionNoise};
 pub use observation::{LandmarkObservation, Odometry};
-pub use observation_model::{LandmarkNoise, LinearDeviation, ObservationModel};
+pub use observation_model::{DistanceDeviation, LandmarkNoise, MIN_DEVIATION_DISTANCE, ObservationModel};
 pub use particles::{ParticleFilter, ParticleParameters};
 pub use pcbl::{Pcbl, PcblParameters};
 pub use start::Start;

@@ -3,7 +3,7 @@
 use std::path::Path;
 
 use cmpack_config::{InvalidField, TomlFileError, checks, read_validated_toml_file};
-use cmpack_localization::LinearDeviation;
+use cmpack_localization::DistanceDeviation;
 use serde::{Deserialize, Serialize};
 
 /// The world model's constants (SI units).
@@ -16,9 +16,9 @@ pub struct WorldParameters {
     /// The ball's position variance grows by this much a second (it may roll), square metres per second.
     pub ball_variance_per_second: f64,
     /// Deviation of the vision's ball distance, metres, by distance.
-    pub ball_range_deviation: LinearDeviation,
+    pub ball_range_deviation: DistanceDeviation,
     /// Deviation of the vision's ball bearing, radians, by distance.
-    pub ball_bearing_deviation: LinearDeviation,
+    pub ball_bearing_deviation: DistanceDeviation,
     /// A ball seen farther from the belief than this many deviations has moved: the belief starts again from it.
     pub ball_jump_gate: f64,
     /// An opponent seen within this distance of a tracked one is the same robot, metres (0.5 m in the report).
@@ -26,9 +26,9 @@ pub struct WorldParameters {
     /// How many opponents are tracked (the other team's size).
     pub opponent_count: usize,
     /// Deviation of the vision's robot distance, metres, by distance.
-    pub robot_range_deviation: LinearDeviation,
+    pub robot_range_deviation: DistanceDeviation,
     /// Deviation of the vision's robot bearing, radians, by distance.
-    pub robot_bearing_deviation: LinearDeviation,
+    pub robot_bearing_deviation: DistanceDeviation,
 }
 
 impl Default for WorldParameters {
@@ -36,13 +36,13 @@ impl Default for WorldParameters {
         Self {
             ball_lost_after: 5.0,
             ball_variance_per_second: 0.05,
-            ball_range_deviation: LinearDeviation { fixed: 0.01, per_metre: 0.02 },
-            ball_bearing_deviation: LinearDeviation { fixed: 0.005, per_metre: 0.0 },
+            ball_range_deviation: DistanceDeviation::linear(0.01, 0.02),
+            ball_bearing_deviation: DistanceDeviation::linear(0.005, 0.0),
             ball_jump_gate: 5.0,
             opponent_match_distance: 0.5,
             opponent_count: 4,
-            robot_range_deviation: LinearDeviation { fixed: 0.05, per_metre: 0.2 },
-            robot_bearing_deviation: LinearDeviation { fixed: 0.05, per_metre: 0.0 },
+            robot_range_deviation: DistanceDeviation::linear(0.05, 0.2),
+            robot_bearing_deviation: DistanceDeviation::linear(0.05, 0.0),
         }
     }
 }
@@ -68,8 +68,7 @@ impl WorldParameters {
             ("robot_range_deviation", self.robot_range_deviation),
             ("robot_bearing_deviation", self.robot_bearing_deviation),
         ] {
-            checks::positive(&format!("{field}.fixed"), deviation.fixed)?;
-            checks::non_negative(&format!("{field}.per_metre"), deviation.per_metre)?;
+            deviation.validate(field)?;
         }
         Ok(())
     }

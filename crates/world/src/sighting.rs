@@ -3,7 +3,7 @@
 
 use cmpack_geometry::frames::{Field, Robot};
 use cmpack_geometry::{Gaussian2, Point2};
-use cmpack_localization::{LinearDeviation, PoseEstimate};
+use cmpack_localization::{DistanceDeviation, PoseEstimate};
 use nalgebra::Vector2;
 
 /// Where an object seen at `point_in_robot` is on the field, as a Gaussian: `range` and `bearing`
@@ -11,8 +11,8 @@ use nalgebra::Vector2;
 /// covariance adds, and its heading variance swings the point sideways by its distance.
 pub fn sighting_in_field(
     point_in_robot: Point2<Robot>,
-    range: &LinearDeviation,
-    bearing: &LinearDeviation,
+    range: &DistanceDeviation,
+    bearing: &DistanceDeviation,
     robot: &PoseEstimate,
 ) -> Gaussian2<Field> {
     let robot_to_field = robot.robot_to_field();
@@ -44,8 +44,8 @@ mod tests {
             heading: std::f64::consts::FRAC_PI_2,
             heading_variance: 1e-9,
         };
-        let range = LinearDeviation { fixed: 0.1, per_metre: 0.0 };
-        let bearing = LinearDeviation { fixed: 0.01, per_metre: 0.0 };
+        let range = DistanceDeviation::linear(0.1, 0.0);
+        let bearing = DistanceDeviation::linear(0.01, 0.0);
         let ball = sighting_in_field(Point2::new(2.0, 0.0), &range, &bearing, &robot);
         assert!(ball.mean.distance(&Point2::new(1.0, 2.0)) < 1e-12);
         let along_y = ball.variance_along(&FramedVector2::new(0.0, 1.0));

@@ -125,23 +125,32 @@ impl ParticleFilter {
             return None;
         }
         let noise = self.observation_model.noise(landmark.kind);
-        let scale = self.parameters.likelihood_deviation_scale;
         let distance = range.unwrap_or(1.0);
+        let parameters = &self.parameters;
         Some(Sighting {
             landmark: landmark.position,
             range,
             bearing: observation.bearing,
-            range_deviation: scale * noise.range.at(distance),
-            bearing_deviation: scale * noise.bearing.at(distance),
+            range_deviation: noise.range.at(distance).max(parameters.min_range_deviation_fraction * distance),
+            bearing_deviation: noise.bearing.at(distance).max(parameters.min_bearing_deviation),
         })
     }
 
-    fn likelihood(&self, sightings: &[Sighting], x: f64, y: f64, theta: f64) -> f64 {
+    /// The likelihood of a pose making these observations, each with its chance of being a
+    /// misreading, and the frame's likelihood without that chance (`exp(-z^2 / 2)` with `z^2` the
+    /// mean over the observations), which tells whether the particles still explain what is seen.
+    fn likelihood(&self, sightings: &[Sighting], x: f64, y: f64, theta: f64) -> (f64, f64) {
         if !self.field.contains(x, y) {
-            return 0.0;
+            return (0.0, 0.0);
         }
-        let squared_error: f64 = sightings.iter().map(|sighting| sighting.squared_error(x, y, theta)).sum();
-        (-0.5 * squared_error).exp()
+        let outlier = self.parameters.outlier_probability;
+        let (mut robust, mut squared_errors) = (1.0, 0.0);
+        for sighting in sightings {
+            let squared_error = sighting.squared_error(x, y, theta);
+            robust *= (1.0 - outlier) * (-0.5 * squared_error).exp() + outlier;
+            squared_errors += squared_error;
+        }
+        (robust, (-0.5 * squared_errors / sightings.len().max(1) as f64).exp())
     }
 
     /// A pose drawn from what `sightings` say: on the circle (or anywhere, without a range) of one
@@ -160,7 +169,7 @@ impl ParticleFilter {
             };
             let bearing = sighting.bearing + sighting.bearing_deviation * self.normal();
             let theta = implied_heading(sighting.landmark, Point2::new(x, y), bearing);
-            let weight = self.likelihood(sightings, x, y, theta);
+            let (weight, _) = self.likelihood(sightings, x, y, theta);
             if weight > best.weight {
                 best = Particle { x, y, theta, weight };
             }
@@ -224,15 +233,16 @@ impl Localizer for ParticleFilter {
         if sightings.is_empty() {
             return;
         }
-        let (mut weighted_likelihood, mut prior_total) = (0.0, 0.0);
+        let (mut weighted_likelihood, mut weighted_fit, mut prior_total) = (0.0, 0.0, 0.0);
         for index in 0..self.particles.len() {
             let Particle { x, y, theta, weight } = self.particles[index];
-            let likelihood = self.likelihood(&sightings, x, y, theta);
+            let (likelihood, fit) = self.likelihood(&sightings, x, y, theta);
             weighted_likelihood += weight * likelihood;
+            weighted_fit += weight * fit;
             prior_total += weight;
             self.particles[index].weight = weight * likelihood;
         }
-        let mean_likelihood = if prior_total > 0.0 { weighted_likelihood / prior_total } else { 0.0 };
+        let mean_likelihood = if prior_total > 0.0 { weighted_fit / prior_total } else { 0.0 };
         let count = self.particles.len();
         let reset_fraction = (1.0 - mean_likelihood / self.parameters.reset_below_likelihood)
             .clamp(0.0, self.parameters.max_reset_fraction);
@@ -260,11 +270,12 @@ impl Localizer for ParticleFilter {
     }
 
     fn estimate(&self) -> PoseEstimate {
-        let total: f64 = self.particles.iter().map(|particle| particle.weight).sum();
+        let cluster = self.densest_cluster();
+        let total: f64 = cluster.iter().map(|particle| particle.weight).sum();
         let share =
-            |particle: &Particle| if total > 0.0 { particle.weight / total } else { 1.0 / self.particles.len() as f64 };
+            |particle: &Particle| if total > 0.0 { particle.weight / total } else { 1.0 / cluster.len() as f64 };
         let (mut x, mut y, mut sin, mut cos) = (0.0, 0.0, 0.0, 0.0);
-        for particle in &self.particles {
+        for particle in &cluster {
             let w = share(particle);
             x += w * particle.x;
             y += w * particle.y;
@@ -273,7 +284,7 @@ impl Localizer for ParticleFilter {
         }
         let heading = if sin == 0.0 && cos == 0.0 { 0.0 } else { sin.atan2(cos) };
         let (mut covariance, mut heading_variance) = (Matrix2::zeros(), 0.0);
-        for particle in &self.particles {
+        for particle in &cluster {
             let w = share(particle);
             let offset = nalgebra::Vector2::new(particle.x - x, particle.y - y);
             covariance += offset * offset.transpose() * w;
@@ -284,5 +295,49 @@ impl Localizer for ParticleFilter {
             heading: normalize_angle(heading),
             heading_variance,
         }
+    }
+}
+
+impl ParticleFilter {
+    /// The particles in the square of `estimate_cells` grid cells a side that holds the most weight.
+    fn densest_cluster(&self) -> Vec<Particle> {
+        let (cell, span) = (self.parameters.estimate_cell, self.parameters.estimate_cells as i64);
+        let (columns, rows) = (
+            (2.0 * self.field.half_length() / cell).ceil() as i64 + 1,
+            (2.0 * self.field.half_width() / cell).ceil() as i64 + 1,
+        );
+        let cell_of = |particle: &Particle| {
+            let column = ((particle.x + self.field.half_length()) / cell).floor() as i64;
+            let row = ((particle.y + self.field.half_width()) / cell).floor() as i64;
+            (column.clamp(0, columns - 1), row.clamp(0, rows - 1))
+        };
+        let mut weights = vec![0.0; (columns * rows) as usize];
+        for particle in &self.particles {
+            let (column, row) = cell_of(particle);
+            weights[(row * columns + column) as usize] += particle.weight;
+        }
+        let mut best = (0, 0, f64::NEG_INFINITY);
+        for row in 0..=(rows - span).max(0) {
+            for column in 0..=(columns - span).max(0) {
+                let weight: f64 = (row..(row + span).min(rows))
+                    .flat_map(|r| (column..(column + span).min(columns)).map(move |c| (r, c)))
+                    .map(|(r, c)| weights[(r * columns + c) as usize])
+                    .sum();
+                if weight > best.2 {
+                    best = (column, row, weight);
+                }
+            }
+        }
+        let (first_column, first_row, _) = best;
+        let cluster: Vec<Particle> = self
+            .particles
+            .iter()
+            .filter(|particle| {
+                let (column, row) = cell_of(particle);
+                (first_column..first_column + span).contains(&column) && (first_row..first_row + span).contains(&row)
+            })
+            .copied()
+            .collect();
+        if cluster.is_empty() { self.particles.clone() } else { cluster }
     }
 }
