@@ -29,16 +29,23 @@ impl PerceptLandmarks {
     }
 
     /// The landmarks among `percepts`: identified markers and goal edges, each with the ground
-    /// distance and bearing the vision measured from the robot-frame origin.
+    /// distance and bearing the vision measured from the robot-frame origin. A marker cut by the
+    /// image's top or bottom gives its bearing only (its distance comes from where its bands'
+    /// centres are, which the cut moves); one cut at a side is left out (its bearing moves too).
     pub fn observations(&self, percepts: &Percepts) -> Vec<LandmarkObservation> {
         let seen = |landmark: LandmarkId, object: &VisualObject| LandmarkObservation {
             landmark,
             range: Some(object.distance),
             bearing: object.bearing,
         };
-        let markers = percepts.markers.iter().filter_map(|marker| {
+        let markers = percepts.markers.iter().filter(|marker| !marker.cut_at_side).filter_map(|marker| {
             let landmark = (*self.marker_landmarks.get(marker.marker_index?)?)?;
-            Some(seen(landmark, &marker.object))
+            let observation = seen(landmark, &marker.object);
+            Some(if marker.cut_at_top_or_bottom {
+                LandmarkObservation { range: None, ..observation }
+            } else {
+                observation
+            })
         });
         let edges = percepts.goals.iter().flat_map(|goal| {
             let landmarks =
@@ -54,11 +61,27 @@ impl PerceptLandmarks {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use cmpack_geometry::{Point2, Point3};
     use cmpack_vision::objects::{GoalCorners, GoalPercept, MarkerPercept};
-    use nalgebra::{Point2, Point3};
 
     fn object(x: f64, y: f64) -> VisualObject {
         VisualObject::new(Point3::new(x, y, 0.0), 0.0, 0.0, 1.0, vec![])
+    }
+
+    fn marker(
+        index: Option<usize>,
+        object: VisualObject,
+        cut_at_top_or_bottom: bool,
+        cut_at_side: bool,
+    ) -> MarkerPercept {
+        MarkerPercept {
+            top: ColourClass::Pink,
+            bottom: ColourClass::Cyan,
+            marker_index: index,
+            object,
+            cut_at_top_or_bottom,
+            cut_at_side,
+        }
     }
 
     #[test]
@@ -69,18 +92,10 @@ mod tests {
         let origin = Point2::origin();
         let percepts = Percepts {
             markers: vec![
-                MarkerPercept {
-                    top: ColourClass::Pink,
-                    bottom: ColourClass::Cyan,
-                    marker_index: Some(4),
-                    object: object(1.0, 1.0),
-                },
-                MarkerPercept {
-                    top: ColourClass::Pink,
-                    bottom: ColourClass::Pink,
-                    marker_index: None,
-                    object: object(1.0, 0.0),
-                },
+                marker(Some(4), object(1.0, 1.0), false, false),
+                marker(None, object(1.0, 0.0), false, false),
+                marker(Some(0), object(1.0, 0.5), true, false),
+                marker(Some(1), object(1.0, -0.5), false, true),
             ],
             goals: vec![GoalPercept {
                 color: field.goal_colour(GoalEnd::Defended),
@@ -92,10 +107,12 @@ mod tests {
             ..Percepts::default()
         };
         let observations = landmarks.observations(&percepts);
-        assert_eq!(observations.len(), 2);
+        assert_eq!(observations.len(), 3, "the unknown marker and the one cut at a side are left out");
         assert_eq!(map.get(observations[0].landmark).unwrap().name, field.markers[4].name);
         assert!((observations[0].range.unwrap() - 2f64.sqrt()).abs() < 1e-12);
         assert!((observations[0].bearing - std::f64::consts::FRAC_PI_4).abs() < 1e-12);
-        assert_eq!(map.get(observations[1].landmark).unwrap().name, "defended-goal-left-edge");
+        assert_eq!(map.get(observations[1].landmark).unwrap().name, field.markers[0].name);
+        assert_eq!(observations[1].range, None, "cut at the top: a bearing only");
+        assert_eq!(map.get(observations[2].landmark).unwrap().name, "defended-goal-left-edge");
     }
 }

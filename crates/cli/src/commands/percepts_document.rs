@@ -47,6 +47,10 @@ pub struct MarkerRecord {
     /// Where.
     #[serde(flatten)]
     pub object: ObjectRecord,
+    /// A band touches the top or bottom of the image (the distance may be off).
+    pub cut_at_top_or_bottom: bool,
+    /// A band touches the left or right of the image (the bearing may be off).
+    pub cut_at_side: bool,
 }
 
 /// A goal in JSON.
@@ -97,6 +101,8 @@ impl PerceptsDocument {
                     id: format!("{}/{}", marker.top.name(), marker.bottom.name()),
                     marker: marker.marker_index.and_then(|index| field.markers.get(index)).map(|m| m.name.clone()),
                     object: ObjectRecord::from(&marker.object),
+                    cut_at_top_or_bottom: marker.cut_at_top_or_bottom,
+                    cut_at_side: marker.cut_at_side,
                 })
                 .collect(),
             goals: percepts

@@ -25,6 +25,11 @@ pub struct MarkerPercept {
     pub marker_index: Option<usize>,
     /// Where: the marker's axis at the height where the bands meet. Region ids: upper band, lower band.
     pub object: VisualObject,
+    /// A band touches the top or bottom of the image: part of it may be out of view, which moves
+    /// its centre and so the distance (the bearing stays sound).
+    pub cut_at_top_or_bottom: bool,
+    /// A band touches the left or right of the image: the bearing may be off by up to the marker's width.
+    pub cut_at_side: bool,
 }
 
 /// The marker geometry the detector needs.
@@ -111,11 +116,15 @@ impl MarkerDetector {
         let right_angle = bearing_of_pixel(camera, &Point2::new(f64::from(x2) + 1.0, middle_row));
         let colour_of = |id: RegionId| ColourClass::from_index(segmentation.region(id).color);
         let (top_colour, bottom_colour) = (colour_of(top)?, colour_of(bottom)?);
+        let (last_column, last_row) = (segmentation.width() as u16 - 1, segmentation.height() as u16 - 1);
+        let bands = [pink_region, partner_region];
         Some(MarkerPercept {
             top: top_colour,
             bottom: bottom_colour,
             marker_index: self.markers.iter().position(|m| m.top == top_colour && m.bottom == bottom_colour),
             object: VisualObject::new(axis_where_bands_meet, left_angle, right_angle, confidence, vec![top, bottom]),
+            cut_at_top_or_bottom: bands.iter().any(|band| band.y1 == 0 || band.y2 >= last_row),
+            cut_at_side: bands.iter().any(|band| band.x1 == 0 || band.x2 >= last_column),
         })
     }
 }
