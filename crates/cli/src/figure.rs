@@ -15,7 +15,8 @@ const SANS_SERIF: &[u8] = include_bytes!("../fonts/DejaVuSans.ttf");
 /// The drawing area a figure is drawn on.
 pub type FigureArea<'a> = DrawingArea<BitMapBackend<'a>, plotters::coord::Shift>;
 
-fn register_fonts() {
+/// Registers the shipped font as plotters' sans-serif, once; every bitmap figure with text needs it.
+pub fn register_fonts() {
     static REGISTER: Once = Once::new();
     REGISTER.call_once(|| {
         for style in [FontStyle::Normal, FontStyle::Bold] {

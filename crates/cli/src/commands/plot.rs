@@ -14,9 +14,7 @@ use super::walk_setup::WalkSetupArgs;
 #[derive(Debug, Subcommand)]
 pub enum PlotKind {
     /// The gait's timing diagram (the CMPack'02 report's Figure 12: when each paw is in the air over
-    /// two cycles) and the paw paths seen from the side while walking. A `.svg` output is labelled;
-    /// a `.png` has no text (this build draws bitmaps without a font renderer): rows top to bottom
-    /// lf, rf, lh, rh; paths red lf, blue rf, green lh, magenta rh.
+    /// two cycles) and the paw paths seen from the side while walking, as a labelled PNG or SVG.
     Gait {
         /// Output file, `.png` or `.svg`.
         #[arg(short, long)]

@@ -10,6 +10,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::walk_setup::WalkSetupArgs;
+use crate::figure::register_fonts;
 use crate::output::write_atomically;
 
 /// Figure size, pixels.
@@ -31,16 +32,17 @@ struct GaitFigure {
 /// Runs the engine, draws the figure and writes it.
 pub fn run(output: &Path, velocity: [f64; 3], setup: &WalkSetupArgs) -> Result<()> {
     let figure = record(velocity, setup)?;
+    register_fonts();
     let extension = output.extension().and_then(|extension| extension.to_str()).unwrap_or_default();
     let bytes = match extension {
         "svg" => {
             let mut svg = String::new();
-            draw(SVGBackend::with_string(&mut svg, SIZE).into_drawing_area(), &figure, true)?;
+            draw(SVGBackend::with_string(&mut svg, SIZE).into_drawing_area(), &figure)?;
             svg.into_bytes()
         }
         "png" => {
             let mut pixels = vec![0; (SIZE.0 * SIZE.1 * 3) as usize];
-            draw(BitMapBackend::with_buffer(&mut pixels, SIZE).into_drawing_area(), &figure, false)?;
+            draw(BitMapBackend::with_buffer(&mut pixels, SIZE).into_drawing_area(), &figure)?;
             let image =
                 image::RgbImage::from_raw(SIZE.0, SIZE.1, pixels).ok_or_else(|| anyhow!("bitmap size mismatch"))?;
             let mut png = std::io::Cursor::new(Vec::new());
@@ -74,35 +76,29 @@ fn record(velocity: [f64; 3], setup: &WalkSetupArgs) -> Result<GaitFigure> {
     Ok(GaitFigure { parameters, paths })
 }
 
-fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, figure: &GaitFigure, labelled: bool) -> Result<()>
+fn draw<DB: DrawingBackend>(root: DrawingArea<DB, Shift>, figure: &GaitFigure) -> Result<()>
 where
     DB::ErrorType: 'static,
 {
     let failed = |error: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("cannot draw the figure: {error:?}");
     root.fill(&WHITE).map_err(failed)?;
     let (timing_area, paths_area) = root.split_vertically(SIZE.1 / 3);
-    let label_size = if labelled { 40 } else { 0 };
+    let label_size = 40;
 
     let mut timing = ChartBuilder::on(&timing_area);
     timing.margin(15).x_label_area_size(label_size).y_label_area_size(label_size);
-    if labelled {
-        timing.caption("paws in the air over two walk cycles", ("sans-serif", 18));
-    }
+    timing.caption("paws in the air over two walk cycles", ("sans-serif", 18));
     let mut timing = timing.build_cartesian_2d(0.0..2.0, -0.5..3.5).map_err(failed)?;
     let row_of = |index: usize| 3.0 - index as f64;
     let mut timing_mesh = timing.configure_mesh();
     timing_mesh.disable_y_mesh();
-    if labelled {
-        timing_mesh.x_desc("cycle").y_labels(5).y_label_formatter(&|value: &f64| {
-            let row = value.round();
-            if (value - row).abs() > 1e-6 || !(0.0..=3.0).contains(&row) {
-                return String::new();
-            }
-            Leg::ALL[3 - row as usize].name().to_owned()
-        });
-    } else {
-        timing_mesh.x_labels(0).y_labels(0);
-    }
+    timing_mesh.x_desc("cycle").y_labels(5).y_label_formatter(&|value: &f64| {
+        let row = value.round();
+        if (value - row).abs() > 1e-6 || !(0.0..=3.0).contains(&row) {
+            return String::new();
+        }
+        Leg::ALL[3 - row as usize].name().to_owned()
+    });
     timing_mesh.draw().map_err(failed)?;
     timing.draw_series(std::iter::once(Rectangle::new([(0.0, -0.5), (2.0, 3.5)], BLACK))).map_err(failed)?;
     for (index, leg) in Leg::ALL.into_iter().enumerate() {
@@ -123,16 +119,10 @@ where
     let (x_range_start, x_range_end) = (x_range.start, x_range.end);
     let mut paths = ChartBuilder::on(&paths_area);
     paths.margin(15).x_label_area_size(label_size).y_label_area_size(label_size + 20);
-    if labelled {
-        paths.caption("paw paths seen from the side (level frame, metres)", ("sans-serif", 18));
-    }
+    paths.caption("paw paths seen from the side (level frame, metres)", ("sans-serif", 18));
     let mut paths = paths.build_cartesian_2d(x_range, z_range).map_err(failed)?;
     let mut paths_mesh = paths.configure_mesh();
-    if labelled {
-        paths_mesh.x_desc("x forward (m)").y_desc("z up (m)");
-    } else {
-        paths_mesh.x_labels(0).y_labels(0);
-    }
+    paths_mesh.x_desc("x forward (m)").y_desc("z up (m)");
     paths_mesh.draw().map_err(failed)?;
     let (x_start, x_end) = (x_range_start, x_range_end);
     paths.draw_series(std::iter::once(PathElement::new(vec![(x_start, 0.0), (x_end, 0.0)], BLACK))).map_err(failed)?;
@@ -140,15 +130,9 @@ where
         let series =
             paths.draw_series(std::iter::once(PathElement::new(figure.paths[index].clone(), LEG_COLOURS[index])));
         let series = series.map_err(failed)?;
-        if labelled {
-            series
-                .label(leg.name())
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], LEG_COLOURS[index]));
-        }
+        series.label(leg.name()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], LEG_COLOURS[index]));
     }
-    if labelled {
-        paths.configure_series_labels().border_style(BLACK).background_style(WHITE).draw().map_err(failed)?;
-    }
+    paths.configure_series_labels().border_style(BLACK).background_style(WHITE).draw().map_err(failed)?;
     root.present().map_err(failed)?;
     Ok(())
 }
