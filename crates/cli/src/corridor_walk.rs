@@ -10,14 +10,12 @@ use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
 use cmpack_field::Field;
 use cmpack_geometry::Isometry2;
 use cmpack_geometry::frames::{self, Robot};
-use cmpack_sim::render::{RenderParameters, Renderer, Scene, Viewer};
+use cmpack_sim::render::{RenderParameters, Renderer, Scene, Viewer, shipped_segmenter};
 use cmpack_vision::sonar::{SonarLine, SonarParameters, VisualSonar};
 use cmpack_vision::{Segmentation, SegmenterOptions};
 use cmpack_world::{RadialModel, RadialParameters};
 use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
-
-use crate::rendered_table::rendered_frame_segmenter;
 
 /// How the walk goes (SI units).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -84,7 +82,8 @@ impl CorridorWalk {
     /// Walks for `seconds` of simulation time, one frame each `1 / frame_rate` seconds.
     pub fn run(&self, seconds: f64, sonar_parameters: SonarParameters, radial: RadialParameters) -> Result<WalkResult> {
         let field = self.field()?;
-        let segmenter = rendered_frame_segmenter(SegmenterOptions { merge_regions: false, ..Default::default() })?;
+        let segmenter = shipped_segmenter(SegmenterOptions { merge_regions: false, ..Default::default() })
+            .context("the built-in table for rendered frames")?;
         let mut sonar = VisualSonar::new(sonar_parameters, segmenter.classes())?;
         let mut model = RadialModel::new(radial)?;
         let mut renderer = Renderer::new(RenderParameters::default());

@@ -8,7 +8,6 @@ mod figure;
 mod output;
 mod picture;
 mod radial_picture;
-mod rendered_table;
 mod sonar_picture;
 mod values;
 

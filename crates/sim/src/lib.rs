@@ -1,8 +1,13 @@
 //! The cmpack simulator. So far: the camera renderer, which draws what a robot's camera sees on the
-//! field, with its truth, for testing every layer above the pixels without a robot; and random,
-//! plausible game views to render.
+//! field, with its truth, for testing every layer above the pixels without a robot; random,
+//! plausible game views to render; perception (the landmarks truly in view, modelled percepts and
+//! the fit of their noise); how a walking body slips; and the localization evaluation.
 
+pub mod localization_eval;
+pub mod perception;
 mod random_scene;
 pub mod render;
+mod walk_slip;
 
 pub use random_scene::random_scene;
+pub use walk_slip::{SlippingBody, WalkSlip};

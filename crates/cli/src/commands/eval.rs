@@ -3,6 +3,7 @@
 use anyhow::Result;
 use clap::Subcommand;
 
+use super::eval_localization::EvalLocalizationArgs;
 use super::eval_vision::EvalVisionArgs;
 
 /// What to evaluate.
@@ -10,6 +11,9 @@ use super::eval_vision::EvalVisionArgs;
 pub enum EvalTarget {
     /// The high-level vision over random rendered game views: detection, false reports and errors per object.
     Vision(EvalVisionArgs),
+    /// PCBL and the particle filter on a walking robot that slips and is carried off: errors,
+    /// convergence from an unknown start, recovery after each kidnap, cost of an update.
+    Localization(EvalLocalizationArgs),
 }
 
 impl EvalTarget {
@@ -17,6 +21,7 @@ impl EvalTarget {
     pub fn run(self) -> Result<()> {
         match self {
             EvalTarget::Vision(arguments) => arguments.run(),
+            EvalTarget::Localization(arguments) => arguments.run(),
         }
     }
 }

@@ -12,11 +12,11 @@
 
 use std::path::PathBuf;
 
-use anyhow::{Result, ensure};
+use anyhow::{Context, Result, ensure};
 use clap::Args;
 use cmpack_field::Field;
 use cmpack_sim::random_scene;
-use cmpack_sim::render::{RenderParameters, Renderer, ViewTruth};
+use cmpack_sim::render::{RenderParameters, Renderer, ViewTruth, shipped_segmenter};
 use cmpack_vision::objects::{ObjectDetector, ObjectParameters};
 use cmpack_vision::{Segmentation, SegmenterOptions};
 use rand::SeedableRng;
@@ -26,7 +26,6 @@ use serde::Serialize;
 use super::eval_scoring::VisionScores;
 use super::eval_tally::TallySummary;
 use crate::output::write_atomically;
-use crate::rendered_table::rendered_frame_segmenter;
 
 /// Scores the high-level vision over random rendered views.
 #[derive(Debug, Args)]
@@ -67,7 +66,8 @@ impl EvalVisionArgs {
         };
         let field = Field::default();
         let detector = ObjectDetector::new(parameters, &field);
-        let segmenter = rendered_frame_segmenter(SegmenterOptions::default())?;
+        let segmenter =
+            shipped_segmenter(SegmenterOptions::default()).context("the built-in table for rendered frames")?;
         let mut renderer = Renderer::new(RenderParameters::default());
         let mut rng = Pcg64Mcg::seed_from_u64(self.seed);
         let mut segmentation = Segmentation::new();

@@ -6,9 +6,14 @@ mod bench_vision;
 mod body_argument;
 mod camera_pose_args;
 mod eval;
+mod eval_localization;
+mod eval_localization_plot;
+mod eval_localization_summary;
 mod eval_scoring;
 mod eval_tally;
 mod eval_vision;
+mod fit;
+mod fit_observations;
 mod fk;
 mod ik;
 mod learn;
@@ -67,6 +72,9 @@ pub enum Command {
     /// Measures parts of the system against the simulator's truth.
     #[command(subcommand)]
     Eval(eval::EvalTarget),
+    /// Fits models to what the system measures.
+    #[command(subcommand)]
+    Fit(fit::FitTarget),
 }
 
 impl Command {
@@ -86,6 +94,7 @@ impl Command {
             Command::See(arguments) => arguments.run(),
             Command::Localize(arguments) => arguments.run(),
             Command::Eval(target) => target.run(),
+            Command::Fit(target) => target.run(),
         }
     }
 }

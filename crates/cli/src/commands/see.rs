@@ -3,9 +3,10 @@
 
 use std::path::{Path, PathBuf};
 
-use anyhow::{Result, bail};
+use anyhow::{Context, Result, bail};
 use clap::Args;
 use cmpack_field::{ColourClass, Field};
+use cmpack_sim::render::shipped_segmenter;
 use cmpack_vision::objects::{ObjectDetector, ObjectParameters};
 use cmpack_vision::{ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions, ThresholdTable};
 
@@ -15,7 +16,6 @@ use super::see_drawing::{Drawing, draw_percepts};
 use super::vision_input::ImageInputArgs;
 use crate::output::write_atomically;
 use crate::picture::png_from_rgb;
-use crate::rendered_table::rendered_frame_segmenter;
 
 /// Finds the ball, markers, goals and robots in one frame (angles in radians, or degrees with a `deg` suffix).
 #[derive(Debug, Args)]
@@ -77,7 +77,7 @@ impl SeeArgs {
                 let options = SegmenterOptions { uv_order: self.input.uv_order.into(), ..SegmenterOptions::default() };
                 Ok(ColorSegmenter::new(ThresholdTable::read_tm(thresholds)?, classes, options))
             }
-            _ => rendered_frame_segmenter(SegmenterOptions::default()),
+            _ => shipped_segmenter(SegmenterOptions::default()).context("the built-in table for rendered frames"),
         }
     }
 

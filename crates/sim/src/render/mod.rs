@@ -14,6 +14,7 @@ mod scene;
 mod scene_shapes;
 mod screen_bounds;
 pub mod shapes;
+mod shipped_table;
 mod truth;
 
 pub use effects::CameraEffects;
@@ -30,4 +31,5 @@ pub use renderer::{RenderedView, Renderer};
 pub use robot_model::RobotAppearance;
 pub use scene::{RobotPlacement, Scene, SceneError, Team, Viewer};
 pub use scene_shapes::SceneShapes;
+pub use shipped_table::shipped_segmenter;
 pub use truth::{CameraPoseTruth, CameraTruth, ObjectTruth, ViewTruth};

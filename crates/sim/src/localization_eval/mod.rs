@@ -1,0 +1,20 @@
+//! The localization evaluation (`cmpack eval localization`): one robot walks a random path on the
+//! field with its head scanning, its body slipping, carried off every so often; the filters localize
+//! from its odometry and what it perceives (rendered frames through the whole vision, or modelled
+//! percepts), and are scored against the truth.
+
+mod error_track;
+mod eval_error;
+mod head_scan;
+mod parameters;
+mod perception_mode;
+mod run;
+mod waypoint_walk;
+
+pub use error_track::{ErrorTrack, FilterScores, FrameError, mean, percentile};
+pub use eval_error::EvalError;
+pub use head_scan::scanning_head;
+pub use parameters::LocalizationEvalParameters;
+pub use perception_mode::{Perceiver, PerceptionKind, RenderedPerception};
+pub use run::{EstimateSample, FilterRun, MOTION_FRAMES_PER_CAMERA_FRAME, RunRecord, RunSetup, run_localization_eval};
+pub use waypoint_walk::{WaypointWalk, random_place};

@@ -1,0 +1,78 @@
+//! How the evaluated robot perceives: every camera frame rendered and run through the whole vision,
+//! or the vision's reports drawn from the truth with the fitted noise.
+
+use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
+use cmpack_field::Field;
+use cmpack_geometry::Isometry2;
+use cmpack_geometry::frames::{Field as FieldFrame, Robot};
+use cmpack_localization::ObservationModel;
+use cmpack_vision::objects::{ObjectDetector, ObjectParameters, Percepts};
+use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions};
+use rand::Rng;
+
+use crate::localization_eval::EvalError;
+use crate::perception::ModelledPerception;
+use crate::render::{RenderParameters, Renderer, Scene, Viewer, shipped_segmenter};
+
+/// Which perception the evaluation uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PerceptionKind {
+    /// Rendered camera frames through the real vision.
+    Rendered,
+    /// Percepts drawn from the truth with the observation model's noise.
+    Modelled,
+}
+
+/// Rendering and the whole vision, set up.
+pub struct RenderedPerception {
+    renderer: Renderer,
+    segmenter: ColorSegmenter,
+    detector: ObjectDetector,
+    segmentation: Segmentation,
+}
+
+/// The perception of one run, set up.
+pub enum Perceiver {
+    /// Renders, segments and detects.
+    Rendered(Box<RenderedPerception>),
+    /// Draws from the truth.
+    Modelled(Box<ModelledPerception>),
+}
+
+impl Perceiver {
+    /// The perception of `kind` on `field`; modelled perception draws with `model`'s noise.
+    pub fn new(kind: PerceptionKind, field: &Field, model: ObservationModel) -> Result<Self, EvalError> {
+        Ok(match kind {
+            PerceptionKind::Rendered => Perceiver::Rendered(Box::new(RenderedPerception {
+                renderer: Renderer::new(RenderParameters::default()),
+                segmenter: shipped_segmenter(SegmenterOptions::default())?,
+                detector: ObjectDetector::new(ObjectParameters::default(), field),
+                segmentation: Segmentation::new(),
+            })),
+            PerceptionKind::Modelled => Perceiver::Modelled(Box::new(ModelledPerception::new(field, model))),
+        })
+    }
+
+    /// What a robot truly at `robot_to_field`, standing as `posture` with its head at `head`, perceives.
+    pub fn perceive<R: Rng + ?Sized>(
+        &mut self,
+        field: &Field,
+        head_geometry: &HeadGeometry,
+        robot_to_field: Isometry2<Robot, FieldFrame>,
+        posture: BodyPosture,
+        head: HeadAngles,
+        rng: &mut R,
+    ) -> Result<Percepts, EvalError> {
+        let viewer = Viewer { robot_to_field, posture, head };
+        let scene = Scene::new(field.clone(), head_geometry.clone(), viewer, None, Vec::new())?;
+        Ok(match self {
+            Perceiver::Rendered(vision) => {
+                let view = vision.renderer.render(&scene, rng);
+                let image = view.frame.to_yuv_image().map_err(EvalError::Frame)?;
+                vision.segmenter.segment(&image, &mut vision.segmentation);
+                vision.detector.detect(&vision.segmentation, &view.camera)
+            }
+            Perceiver::Modelled(modelled) => modelled.perceive(&scene.camera(), &robot_to_field, rng),
+        })
+    }
+}

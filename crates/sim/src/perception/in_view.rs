@@ -1,0 +1,81 @@
+//! Which landmarks a camera has fully in view, and where they truly are from the robot: a marker
+//! when both its bands are inside the image, a goal edge when its post is from the ground to the
+//! goal's top. Both the modelled perception and the fit of the observation model use it.
+
+use cmpack_aibo::CameraModel;
+use cmpack_field::{Field, LandmarkKind};
+use cmpack_geometry::frames::{Field as FieldFrame, Robot};
+use cmpack_geometry::{Isometry2, Point2, Point3};
+use cmpack_localization::{LandmarkId, LandmarkMap};
+
+/// A landmark in view, with its true range and bearing from the robot-frame origin.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LandmarkInView {
+    /// Which landmark.
+    pub landmark: LandmarkId,
+    /// What kind.
+    pub kind: LandmarkKind,
+    /// Its ground distance from the robot-frame origin, metres.
+    pub range: f64,
+    /// Its bearing from the robot's heading, radians.
+    pub bearing: f64,
+}
+
+/// The vertical stretch of each landmark that must be in view: from and to which height, metres.
+fn visible_stretch(field: &Field, kind: LandmarkKind) -> (f64, f64) {
+    match kind {
+        LandmarkKind::Marker => (field.marker_shape.base_top_height(), field.marker_shape.top_height),
+        LandmarkKind::GoalLeftEdge | LandmarkKind::GoalRightEdge => (0.0, field.goals.height),
+    }
+}
+
+/// The landmarks of `map` (on `field`) that `camera`, on a robot at `robot_to_field`, has fully in
+/// view at least `margin` pixels inside the image's border.
+pub fn landmarks_in_view(
+    field: &Field,
+    map: &LandmarkMap,
+    camera: &CameraModel,
+    robot_to_field: &Isometry2<Robot, FieldFrame>,
+    margin: f64,
+) -> Vec<LandmarkInView> {
+    let (width, height) = (f64::from(camera.intrinsics.width), f64::from(camera.intrinsics.height));
+    let inside = |point: &Point3<Robot>| {
+        camera.project(point).is_some_and(|pixel| {
+            pixel.x >= margin && pixel.x <= width - margin && pixel.y >= margin && pixel.y <= height - margin
+        })
+    };
+    map.iter()
+        .filter_map(|(id, landmark)| {
+            let in_robot: Point2<Robot> = robot_to_field.inverse_transform(landmark.position);
+            let (low, high) = visible_stretch(field, landmark.kind);
+            let seen = inside(&in_robot.with_z(low)) && inside(&in_robot.with_z(high));
+            seen.then(|| LandmarkInView {
+                landmark: id,
+                kind: landmark.kind,
+                range: in_robot.coords().norm(),
+                bearing: in_robot.coords().angle(),
+            })
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
+
+    #[test]
+    fn facing_the_attacked_goal_from_midfield_shows_its_edges_and_not_the_defended_ones() {
+        let (field, head) = (Field::default(), HeadGeometry::default());
+        let map = LandmarkMap::from_field(&field);
+        let posture = BodyPosture::default();
+        let camera = CameraModel::new(&head, &posture, &HeadAngles::level(&posture, &head).unwrap());
+        let robot_to_field = Isometry2::new(0.5, 0.0, 0.0);
+        let seen = landmarks_in_view(&field, &map, &camera, &robot_to_field, 2.0);
+        let names: Vec<&str> = seen.iter().map(|in_view| map.get(in_view.landmark).unwrap().name.as_str()).collect();
+        assert!(names.contains(&"attacked-goal-left-edge") && names.contains(&"attacked-goal-right-edge"), "{names:?}");
+        assert!(!names.iter().any(|name| name.starts_with("defended")), "{names:?}");
+        let left = seen.iter().find(|in_view| in_view.kind == LandmarkKind::GoalLeftEdge).unwrap();
+        assert!((left.range - 1.7f64.hypot(0.3)).abs() < 1e-9 && left.bearing > 0.0);
+    }
+}
