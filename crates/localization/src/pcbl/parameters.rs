@@ -52,7 +52,7 @@ impl Default for PcblParameters {
             bearing_along_per_metre: 1.0,
             min_bearing_distance: 0.1,
             teleport_gate: 4.0,
-            teleport_frames: 3,
+            teleport_frames: 2,
             teleport_position_deviation: 1.0,
             teleport_heading_deviation: 1.0,
             min_landmarks_to_trust: 2,
