@@ -18,7 +18,9 @@ mod start;
 pub use estimate::{Localizer, PoseEstimate};
 pub use landmark_map::{LandmarkId, LandmarkMap, MapLandmark};
 pub use motion_model::{MotionModel, MotionNoise};
-pub use observation::{LandmarkObservation, Odometry};
+pub use observation::{
+    LandmarkObservation, MAX_LANDMARK_RANGE, MAX_ODOMETRY_STEP, Odometry, is_plausible_step, usable_range,
+};
 pub use observation_model::{DistanceDeviation, LandmarkNoise, MIN_DEVIATION_DISTANCE, ObservationModel};
 pub use particles::{ParticleFilter, ParticleParameters};
 pub use pcbl::{Pcbl, PcblParameters};

@@ -1,5 +1,6 @@
 //! Neither filter ever produces a NaN or a heading outside (-pi, pi], whatever finite odometry and
-//! observations it is given: unknown landmark ids, negative or huge ranges, bearings many turns round.
+//! observations it is given: steps of any length, unknown landmark ids, negative or huge ranges,
+//! bearings many turns round.
 
 use cmpack_field::Field;
 use cmpack_geometry::Isometry2;
@@ -10,12 +11,22 @@ use cmpack_localization::{
 use proptest::prelude::*;
 
 fn observation() -> impl Strategy<Value = LandmarkObservation> {
-    (0usize..12, proptest::option::of(-1.0f64..50.0), -10.0f64..10.0)
+    (0usize..12, proptest::option::of(prop_oneof![4 => -1.0f64..50.0, 1 => -1e300f64..1e300]), -10.0f64..10.0)
         .prop_map(|(landmark, range, bearing)| LandmarkObservation { landmark, range, bearing })
 }
 
+/// A length of odometry: mostly what a walk does in a step, sometimes anything a finite float holds.
+fn length() -> impl Strategy<Value = f64> {
+    prop_oneof![4 => -1.0f64..1.0, 1 => -1e300f64..1e300]
+}
+
 fn step() -> impl Strategy<Value = (f64, f64, f64, Vec<LandmarkObservation>)> {
-    (-1.0f64..1.0, -1.0f64..1.0, -7.0f64..7.0, proptest::collection::vec(observation(), 0..4))
+    (
+        length(),
+        length(),
+        prop_oneof![4 => -7.0f64..7.0, 1 => -1e300f64..1e300],
+        proptest::collection::vec(observation(), 0..4),
+    )
 }
 
 fn filters(known: bool, seed: u64) -> [Box<dyn Localizer>; 2] {

@@ -13,7 +13,7 @@ use rand_pcg::Pcg64Mcg;
 use crate::pcbl::constraints::{implied_heading, predicted_bearing};
 use crate::{
     LandmarkMap, LandmarkObservation, Localizer, MotionModel, ObservationModel, Odometry, ParticleParameters,
-    PoseEstimate, Start,
+    PoseEstimate, Start, is_plausible_step, usable_range,
 };
 
 /// One pose hypothesis and its weight.
@@ -120,10 +120,7 @@ impl ParticleFilter {
 
     fn sighting(&self, observation: &LandmarkObservation) -> Option<Sighting> {
         let landmark = self.map.get(observation.landmark)?;
-        let range = observation.range.filter(|range| range.is_finite() && *range >= 0.0);
-        if !observation.bearing.is_finite() {
-            return None;
-        }
+        let range = usable_range(observation)?;
         let noise = self.observation_model.noise(landmark.kind);
         let distance = range.unwrap_or(1.0);
         let parameters = &self.parameters;
@@ -209,7 +206,7 @@ impl ParticleFilter {
 
 impl Localizer for ParticleFilter {
     fn motion_update(&mut self, odometry: &Odometry) {
-        if !odometry.is_finite() {
+        if !is_plausible_step(odometry) {
             return;
         }
         let noise = self.motion_model.noise(odometry);
@@ -283,8 +280,13 @@ impl Localizer for ParticleFilter {
             cos += w * particle.theta.cos();
         }
         let heading = if sin == 0.0 && cos == 0.0 { 0.0 } else { sin.atan2(cos) };
+        // The spread is that of every particle about the cluster's mean: a belief that is still
+        // everywhere must not look certain because its densest square is small.
+        let all: f64 = self.particles.iter().map(|particle| particle.weight).sum();
+        let share =
+            |particle: &Particle| if all > 0.0 { particle.weight / all } else { 1.0 / self.particles.len() as f64 };
         let (mut covariance, mut heading_variance) = (Matrix2::zeros(), 0.0);
-        for particle in &cluster {
+        for particle in &self.particles {
             let w = share(particle);
             let offset = nalgebra::Vector2::new(particle.x - x, particle.y - y);
             covariance += offset * offset.transpose() * w;

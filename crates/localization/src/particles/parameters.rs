@@ -35,7 +35,8 @@ pub struct ParticleParameters {
     /// and the most likely try is kept.
     pub reset_tries: usize,
     /// The estimate is the mean of the particles in the densest square of this many cells a side
-    /// on a grid of `estimate_cell` metres: the mean of all would fall between two clusters.
+    /// on a grid of `estimate_cell` metres (the mean of all would fall between two clusters); its
+    /// spread is that of all the particles about it.
     pub estimate_cells: usize,
     /// See `estimate_cells`, metres.
     pub estimate_cell: f64,

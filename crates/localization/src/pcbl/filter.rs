@@ -12,7 +12,7 @@ use crate::pcbl::constraints::{
 };
 use crate::{
     LandmarkId, LandmarkMap, LandmarkObservation, Localizer, MotionModel, ObservationModel, Odometry, PcblParameters,
-    PoseEstimate, Start,
+    PoseEstimate, Start, is_plausible_step, usable_range,
 };
 
 /// The PCBL filter.
@@ -73,10 +73,7 @@ impl Pcbl {
 
     fn sighting(&self, observation: &LandmarkObservation) -> Option<Sighting> {
         let landmark = self.map.get(observation.landmark)?;
-        let range = observation.range.filter(|range| range.is_finite() && *range >= 0.0);
-        if !observation.bearing.is_finite() {
-            return None;
-        }
+        let range = usable_range(observation)?;
         let distance = range.unwrap_or_else(|| landmark.position.distance(&self.position.mean));
         let noise = self.observation_model.noise(landmark.kind);
         Some(Sighting {
@@ -188,7 +185,7 @@ impl Pcbl {
 
 impl Localizer for Pcbl {
     fn motion_update(&mut self, odometry: &Odometry) {
-        if !odometry.is_finite() {
+        if !is_plausible_step(odometry) {
             return;
         }
         let heading = self.heading.mean();
