@@ -62,4 +62,14 @@ fn with_modelled_percepts_both_filters_recover_from_a_kidnap_and_a_seed_repeats_
     let again = run_localization_eval(setup, &field, ObservationModel::default(), &parameters, filters(3)).unwrap();
     assert_eq!(again.truth, record.truth);
     assert_eq!(again.filters[1].track, record.filters[1].track);
+    let short = RunSetup { seconds: 2.0, ..setup };
+    let no_filters = Vec::new();
+    let modelled = run_localization_eval(short, &field, ObservationModel::default(), &parameters, no_filters).unwrap();
+    let rendered_setup = RunSetup { perception: PerceptionKind::Rendered, ..short };
+    let rendered =
+        run_localization_eval(rendered_setup, &field, ObservationModel::default(), &parameters, Vec::new()).unwrap();
+    assert_eq!(rendered.truth, modelled.truth, "the walk does not depend on how it is seen");
+    let far = LocalizationEvalParameters { kidnap_min_distance: 100.0, kidnap_interval: 1.0, ..parameters };
+    let error = run_localization_eval(short, &field, ObservationModel::default(), &far, Vec::new()).unwrap_err();
+    assert!(error.to_string().contains("kidnap_min_distance = 100"), "{error}");
 }

@@ -66,7 +66,7 @@ impl ErrorTrack {
                 .take_while(|later| later.time <= frame.time + parameters.converged_hold + 1e-9)
                 .all(|later| within(later));
             if holds {
-                return Some(frame.time - start);
+                return Some(to_milliseconds(frame.time - start));
             }
         }
         None
@@ -114,6 +114,11 @@ impl ErrorTrack {
             motion_update_us,
         }
     }
+}
+
+/// `seconds` rounded to the millisecond: times come from counting 8 ms frames in floating point.
+pub fn to_milliseconds(seconds: f64) -> f64 {
+    (seconds * 1000.0).round() / 1000.0
 }
 
 /// The mean, NaN for no values.

@@ -28,4 +28,12 @@ pub enum EvalError {
     /// The scan asked for head angles beyond the joint limits.
     #[error("the head scan: {0}")]
     Head(#[from] JointLimitError),
+    /// No place on the carpet meets the evaluation's constraints.
+    #[error("no place for {what}: {why}")]
+    NoPlace {
+        /// What was to be placed.
+        what: &'static str,
+        /// Which constraint leaves no room.
+        why: String,
+    },
 }

@@ -11,10 +11,10 @@ mod perception_mode;
 mod run;
 mod waypoint_walk;
 
-pub use error_track::{ErrorTrack, FilterScores, FrameError, mean, percentile};
+pub use error_track::{ErrorTrack, FilterScores, FrameError, mean, percentile, to_milliseconds};
 pub use eval_error::EvalError;
 pub use head_scan::scanning_head;
 pub use parameters::LocalizationEvalParameters;
 pub use perception_mode::{Perceiver, PerceptionKind, RenderedPerception};
 pub use run::{EstimateSample, FilterRun, MOTION_FRAMES_PER_CAMERA_FRAME, RunRecord, RunSetup, run_localization_eval};
-pub use waypoint_walk::{WaypointWalk, random_place};
+pub use waypoint_walk::{PLACE_TRIES, WaypointWalk, random_place};

@@ -11,13 +11,13 @@ use cmpack_geometry::frames::{Field as FieldFrame, Robot};
 use cmpack_geometry::{Isometry2, angle_difference};
 use cmpack_localization::{LandmarkMap, Localizer, ObservationModel, PoseEstimate};
 use cmpack_motion::{BuiltinGait, GaitSet, WalkEngine, WalkParameters, WalkSettings};
-use rand::{RngExt, SeedableRng};
+use rand::{Rng, RngExt, SeedableRng};
 use rand_pcg::Pcg64Mcg;
 
 use crate::SlippingBody;
 use crate::localization_eval::{
-    ErrorTrack, EvalError, FilterScores, FrameError, LocalizationEvalParameters, Perceiver, PerceptionKind,
-    WaypointWalk, random_place, scanning_head,
+    ErrorTrack, EvalError, FilterScores, FrameError, LocalizationEvalParameters, PLACE_TRIES, Perceiver,
+    PerceptionKind, WaypointWalk, random_place, scanning_head,
 };
 
 /// The camera runs every this many motion frames (25 Hz at 8 ms).
@@ -100,11 +100,15 @@ pub fn run_localization_eval(
     let mut perceiver = Perceiver::new(setup.perception, field, model)?;
     let map = LandmarkMap::from_field(field);
     let percept_landmarks = PerceptLandmarks::new(field, &map);
-    let mut rng = Pcg64Mcg::seed_from_u64(setup.seed);
-    let mut truth: Isometry2<Robot, FieldFrame> = Isometry2::from_origin_and_heading(
-        random_place(field, parameters.field_margin, &mut rng),
-        rng.random_range(-std::f64::consts::PI..std::f64::consts::PI),
-    );
+    // The world (path, slip, kidnaps) and the perception (camera noise, modelled reports) draw from
+    // streams of their own, so a run's walk is the same whichever perception it is seen through.
+    let mut streams = Pcg64Mcg::seed_from_u64(setup.seed);
+    let mut rng = Pcg64Mcg::seed_from_u64(streams.next_u64());
+    let mut perception_rng = Pcg64Mcg::seed_from_u64(streams.next_u64());
+    let start =
+        random_place(field, parameters.field_margin, &mut rng).ok_or_else(|| no_room("the start", parameters))?;
+    let mut truth: Isometry2<Robot, FieldFrame> =
+        Isometry2::from_origin_and_heading(start, rng.random_range(-std::f64::consts::PI..std::f64::consts::PI));
     let mut walk = WaypointWalk::new(field, parameters, &mut rng);
     let mut slip = SlippingBody::new(parameters.slip);
     let mut tracks: Vec<ErrorTrack> =
@@ -118,7 +122,7 @@ pub fn run_localization_eval(
     for tick in 1..=motion_frames {
         let time = tick as f64 * motion_frame;
         if time >= next_kidnap && time < setup.seconds {
-            truth = kidnapped(&truth, field, parameters, &mut rng);
+            truth = kidnapped(&truth, field, parameters, &mut rng)?;
             record.kidnaps.push(time);
             for track in &mut tracks {
                 track.segment_starts.push(time);
@@ -150,7 +154,7 @@ pub fn run_localization_eval(
         let (tilt, pan) = scanning_head(time, parameters);
         let head = HeadAngles::new(tilt, pan, 0.0, &body.head)?;
         let posture = BodyPosture::new(frame.posture.height, frame.posture.pitch)?;
-        let percepts = perceiver.perceive(field, &body.head, truth, posture, head, &mut rng)?;
+        let percepts = perceiver.perceive(field, &body.head, truth, posture, head, &mut perception_rng)?;
         let observations = percept_landmarks.observations(&percepts);
         record.frames.0 += 1;
         record.frames.1 += usize::from(!observations.is_empty());
@@ -186,20 +190,35 @@ pub fn run_localization_eval(
     Ok(record)
 }
 
+/// The error of a margin that leaves no room on the carpet.
+fn no_room(what: &'static str, parameters: &LocalizationEvalParameters) -> EvalError {
+    EvalError::NoPlace {
+        what,
+        why: format!("field_margin = {} m leaves no room on the carpet", parameters.field_margin),
+    }
+}
+
 /// A new true pose at least the kidnap distance away, facing anywhere.
-fn kidnapped<R: rand::Rng + ?Sized>(
+fn kidnapped<R: Rng + ?Sized>(
     from: &Isometry2<Robot, FieldFrame>,
     field: &Field,
     parameters: &LocalizationEvalParameters,
     rng: &mut R,
-) -> Isometry2<Robot, FieldFrame> {
-    loop {
-        let place = random_place(field, parameters.field_margin, rng);
+) -> Result<Isometry2<Robot, FieldFrame>, EvalError> {
+    for _ in 0..PLACE_TRIES {
+        let place = random_place(field, parameters.field_margin, rng).ok_or_else(|| no_room("a kidnap", parameters))?;
         if place.distance(&from.origin()) >= parameters.kidnap_min_distance {
-            return Isometry2::from_origin_and_heading(
-                place,
-                rng.random_range(-std::f64::consts::PI..std::f64::consts::PI),
-            );
+            let heading = rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
+            return Ok(Isometry2::from_origin_and_heading(place, heading));
         }
     }
+    Err(EvalError::NoPlace {
+        what: "a kidnap",
+        why: format!(
+            "no place on the carpet found kidnap_min_distance = {} m from ({:.2}, {:.2})",
+            parameters.kidnap_min_distance,
+            from.x(),
+            from.y()
+        ),
+    })
 }

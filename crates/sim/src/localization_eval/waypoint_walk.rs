@@ -19,7 +19,7 @@ pub struct WaypointWalk {
 }
 
 impl WaypointWalk {
-    /// A first leg, to a random waypoint.
+    /// A first leg, to a random waypoint (the centre spot when the margin leaves no room).
     pub fn new<R: Rng + ?Sized>(field: &Field, parameters: &LocalizationEvalParameters, rng: &mut R) -> Self {
         let mut walk = Self { waypoint: Point2::origin(), speed: parameters.min_speed, facing_offset: 0.0 };
         walk.next_leg(field, parameters, rng);
@@ -32,7 +32,9 @@ impl WaypointWalk {
     }
 
     fn next_leg<R: Rng + ?Sized>(&mut self, field: &Field, parameters: &LocalizationEvalParameters, rng: &mut R) {
-        self.waypoint = random_place(field, parameters.field_margin, rng);
+        if let Some(place) = random_place(field, parameters.field_margin, rng) {
+            self.waypoint = place;
+        }
         self.speed = rng.random_range(parameters.min_speed..=parameters.max_speed);
         self.facing_offset = if rng.random_bool(parameters.sideways_fraction) {
             [std::f64::consts::FRAC_PI_2, -std::f64::consts::FRAC_PI_2, std::f64::consts::PI][rng.random_range(0..3)]
@@ -60,18 +62,22 @@ impl WaypointWalk {
     }
 }
 
-/// A random point on the carpet at least `margin` inside its edges and cut corners.
-pub fn random_place<R: Rng + ?Sized>(field: &Field, margin: f64, rng: &mut R) -> Point2<FieldFrame> {
+/// How many random points [`random_place`] tries before it gives up.
+pub const PLACE_TRIES: usize = 10_000;
+
+/// A random point on the carpet at least `margin` inside its edges and cut corners, or `None` when
+/// [`PLACE_TRIES`] tries found none (the margin leaves no room).
+pub fn random_place<R: Rng + ?Sized>(field: &Field, margin: f64, rng: &mut R) -> Option<Point2<FieldFrame>> {
     let (half_length, half_width) = (field.half_length() - margin, field.half_width() - margin);
-    loop {
+    if half_length < 0.0 || half_width < 0.0 {
+        return None;
+    }
+    let corner_reach = field.half_length() + field.half_width() - field.carpet.corner_cut - margin * 2f64.sqrt();
+    (0..PLACE_TRIES).find_map(|_| {
         let x = rng.random_range(-half_length..=half_length);
         let y = rng.random_range(-half_width..=half_width);
-        let inside_corners = x.abs() + y.abs()
-            <= field.half_length() + field.half_width() - field.carpet.corner_cut - margin * 2f64.sqrt();
-        if inside_corners {
-            return Point2::new(x, y);
-        }
-    }
+        (x.abs() + y.abs() <= corner_reach).then(|| Point2::new(x, y))
+    })
 }
 
 #[cfg(test)]
@@ -85,9 +91,10 @@ mod tests {
         let (field, parameters) = (Field::default(), LocalizationEvalParameters::default());
         let mut rng = Pcg64Mcg::seed_from_u64(5);
         for _ in 0..500 {
-            let place = random_place(&field, parameters.field_margin, &mut rng);
+            let place = random_place(&field, parameters.field_margin, &mut rng).unwrap();
             assert!(field.contains(place.x, place.y));
         }
+        assert_eq!(random_place(&field, 1.5, &mut rng), None, "no room 1.5 m inside a 2.9 m wide carpet");
         let mut walk = WaypointWalk::new(&field, &parameters, &mut rng);
         walk.facing_offset = 0.0;
         let waypoint = walk.waypoint();

@@ -92,7 +92,10 @@ pub fn gather_landmark_reports(
     let mut samples = [KindSamples::default(), KindSamples::default()];
     let slot = |kind: LandmarkKind| usize::from(kind != LandmarkKind::Marker);
     for frame in 0..frames {
-        let place = random_place(field, parameters.field_margin, &mut rng);
+        let place = random_place(field, parameters.field_margin, &mut rng).ok_or_else(|| EvalError::NoPlace {
+            what: "a view",
+            why: format!("field_margin = {} m leaves no room on the carpet", parameters.field_margin),
+        })?;
         let robot_to_field =
             Isometry2::from_origin_and_heading(place, rng.random_range(-std::f64::consts::PI..std::f64::consts::PI));
         let tilt = rng.random_range(parameters.low_tilt..=parameters.high_tilt);

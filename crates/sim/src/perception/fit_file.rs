@@ -21,7 +21,7 @@ pub fn fitted_model_file(frames: u32, seed: u64, fits: &[KindFit; 2]) -> String 
          # `cmpack fit observations --frames {frames} --seed {seed}` to what the whole vision reports on\n\
          # rendered views. Deviations at distance d are fixed + per_metre d + per_square_metre d^2 + inverse / d:\n\
          # metres for ranges, radians for bearings; detection_rate is the share of landmarks fully in view\n\
-         # that the vision reports."
+         # that the vision reports. A kind given in a file is given whole: range, bearing and detection_rate."
     );
     for (name, fit) in [("marker", &fits[0]), ("goal_edge", &fits[1])] {
         let LandmarkNoise { range, bearing, detection_rate } = fit.noise;
