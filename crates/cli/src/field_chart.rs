@@ -133,13 +133,13 @@ pub fn draw_paths<'a, 'b: 'a>(
     Ok(())
 }
 
-/// Draws the legend of the series labelled so far, in the lower right corner.
+/// Draws the legend of the series labelled so far, in the lower left corner.
 pub fn draw_legend<'a, 'b: 'a>(chart: &mut FieldChart<'a, 'b>) -> Result<()> {
     drawing(
         chart
             .configure_series_labels()
-            .position(SeriesLabelPosition::LowerRight)
-            .background_style(WHITE.mix(0.85))
+            .position(SeriesLabelPosition::LowerLeft)
+            .background_style(WHITE)
             .border_style(BLACK)
             .label_font(("sans-serif", 13))
             .draw(),

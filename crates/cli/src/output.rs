@@ -7,6 +7,29 @@ use std::path::Path;
 
 use anyhow::{Context, Result};
 
+/// Checks before any work that `path` can be written: its folder exists, and it is not a folder
+/// itself; `what` names the option in the message.
+pub fn check_output_path(path: &Path, what: &str) -> Result<()> {
+    let folder = match path.parent() {
+        Some(parent) if !parent.as_os_str().is_empty() => parent,
+        _ => Path::new("."),
+    };
+    if !folder.is_dir() {
+        anyhow::bail!("{what} {}: the folder {} does not exist", path.display(), folder.display());
+    }
+    if path.is_dir() {
+        anyhow::bail!("{what} {}: is a folder, not a file", path.display());
+    }
+    Ok(())
+}
+
+/// True when `path` names a PNG file (`.png`, in any case).
+pub fn is_png_path(path: &Path) -> bool {
+    path.extension()
+        .and_then(|extension| extension.to_str())
+        .is_some_and(|extension| extension.eq_ignore_ascii_case("png"))
+}
+
 /// Writes `bytes` to `path` atomically (temporary file in the same directory, then rename).
 pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
     if std::fs::metadata(path).is_ok_and(|metadata| !metadata.is_file() && !metadata.is_dir()) {
@@ -44,6 +67,17 @@ mod tests {
         let null = Path::new("/dev/null");
         write_atomically(null, b"discarded").unwrap();
         assert!(std::fs::metadata(null).unwrap().file_type().is_char_device(), "/dev/null was replaced");
+    }
+
+    #[test]
+    fn output_paths_are_checked_before_the_work() {
+        let directory = tempfile::tempdir().unwrap();
+        assert!(check_output_path(&directory.path().join("out.json"), "-o").is_ok());
+        assert!(check_output_path(Path::new("out.json"), "-o").is_ok());
+        let message = check_output_path(&directory.path().join("missing/out.json"), "--plot").unwrap_err().to_string();
+        assert!(message.starts_with("--plot ") && message.contains("does not exist"), "{message}");
+        assert!(check_output_path(directory.path(), "-o").unwrap_err().to_string().contains("folder"));
+        assert!(is_png_path(Path::new("a.PNG")) && !is_png_path(Path::new("a.svg")) && !is_png_path(Path::new("png")));
     }
 
     #[test]

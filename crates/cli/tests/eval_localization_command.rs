@@ -32,7 +32,10 @@ fn a_short_modelled_run_reports_both_filters_and_draws_the_paths() {
     ]);
     assert!(output.status.success(), "{}", stderr(&output));
     let table = String::from_utf8_lossy(&output.stdout);
-    assert!(table.contains("pcbl") && table.contains("particles") && table.contains("sensor update (us)"), "{table}");
+    assert!(
+        table.contains("pcbl") && table.contains("particles") && table.contains("sensor update, in the run (us)"),
+        "{table}"
+    );
     let document: serde_json::Value = serde_json::from_slice(&std::fs::read(&report).unwrap()).unwrap();
     assert_eq!(document["seconds"], 6.0);
     assert_eq!(document["seed"], 4);
@@ -69,6 +72,9 @@ fn bad_arguments_name_the_problem_and_write_nothing() {
             "/nonexistent/m.toml",
         ),
         (vec!["fit", "observations", "--frames", "5", "-o", "model.json"], ".toml"),
+        (vec!["eval", "localization", "--plot", "/nonexistent/paths.png", "-o", report], "does not exist"),
+        (vec!["eval", "localization", "--filter", "pcbl", "--particles", "20", "-o", report], "particle filter only"),
+        (vec!["plot", "localization", "-o", "figure.svg"], "PNG"),
     ] {
         let output = cmpack(&arguments);
         assert_eq!(output.status.code(), Some(2), "{arguments:?}: {}", stderr(&output));

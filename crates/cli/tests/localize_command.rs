@@ -90,4 +90,23 @@ fn bad_lines_are_exit_code_2_with_the_line_number_and_no_output() {
     }
     let output = cmpack(&["localize", "--input", "/nonexistent/obs.jsonl", "-o", output_path.to_str().unwrap()]);
     assert!(String::from_utf8_lossy(&output.stderr).contains("/nonexistent/obs.jsonl: cannot read"));
+    std::fs::write(&input, "{\"t\": 0, \"odometry\": [0, 0, 0]}\n").unwrap();
+    let (input, output) = (input.to_str().unwrap(), output_path.to_str().unwrap());
+    for (arguments, expected) in [
+        (vec!["localize", "--input", input, "--start", "10,10,0", "-o", output], "not on the carpet"),
+        (vec!["localize", "--input", input, "--particles", "50", "-o", output], "particle filter only"),
+        (vec!["localize", "--input", input, "-o", input], "is the input log"),
+        (vec!["localize", "--input", input, "-o", "/nonexistent/est.jsonl"], "does not exist"),
+    ] {
+        let result = cmpack(&arguments);
+        let message = String::from_utf8_lossy(&result.stderr);
+        assert_eq!(result.status.code(), Some(2), "{arguments:?}: {message}");
+        assert!(message.contains(expected), "{arguments:?}: {message}");
+    }
+    assert!(!output_path.exists());
+    assert_eq!(
+        std::fs::read_to_string(input).unwrap(),
+        "{\"t\": 0, \"odometry\": [0, 0, 0]}\n",
+        "the log is untouched"
+    );
 }

@@ -13,11 +13,11 @@ fn draws_four_panels_with_the_combined_estimate() {
     assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
     assert!(String::from_utf8_lossy(&output.stdout).contains("combined estimate"));
     let picture = image::open(&path).unwrap().to_rgb8();
-    assert_eq!(picture.dimensions(), (1200, 1200));
+    assert_eq!(picture.dimensions(), (1200, 1240));
     let green_in_last_panel =
-        picture.enumerate_pixels().filter(|(x, y, pixel)| *x >= 600 && *y >= 600 && pixel.0 == [0, 140, 60]).count();
+        picture.enumerate_pixels().filter(|(x, y, pixel)| *x >= 600 && *y >= 640 && pixel.0 == [0, 140, 60]).count();
     assert!(green_in_last_panel > 100, "{green_in_last_panel}");
     let green_elsewhere =
-        picture.enumerate_pixels().filter(|(x, y, pixel)| (*x < 600 || *y < 600) && pixel.0 == [0, 140, 60]).count();
+        picture.enumerate_pixels().filter(|(x, y, pixel)| (*x < 600 || *y < 640) && pixel.0 == [0, 140, 60]).count();
     assert_eq!(green_elsewhere, 0);
 }

@@ -199,7 +199,14 @@ impl Field {
         }
         let corner_cut = self.carpet.corner_cut;
         if !(corner_cut.is_finite() && corner_cut >= 0.0 && corner_cut < self.half_width().min(self.half_length())) {
-            return Err(invalid("carpet.corner_cut", corner_cut.to_string(), "must be in [0, half the carpet width)"));
+            return Err(invalid(
+                "carpet.corner_cut",
+                corner_cut.to_string(),
+                &format!(
+                    "must be in [0, half the smaller of the carpet's width and length = {} m)",
+                    self.half_width().min(self.half_length())
+                ),
+            ));
         }
         if self.goals.width >= self.carpet.width - 2.0 * corner_cut {
             return Err(invalid("goals.width", self.goals.width.to_string(), "must leave room for the end walls"));

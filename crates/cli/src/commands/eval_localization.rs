@@ -11,6 +11,7 @@ use clap::{Args, ValueEnum};
 use cmpack_localization::{Localizer, Start};
 use cmpack_sim::localization_eval::{
     FilterScores, LocalizationEvalParameters, PerceptionKind, RunRecord, RunSetup, run_localization_eval,
+    to_milliseconds,
 };
 use rayon::prelude::*;
 use serde::Serialize;
@@ -18,7 +19,7 @@ use serde::Serialize;
 use super::eval_localization_plot::draw_run;
 use super::eval_localization_summary::{pooled_scores, print_table};
 use super::localization_setup::{FilterKind, LocalizationSetup, LocalizationSetupArgs};
-use crate::output::write_atomically;
+use crate::output::{check_output_path, is_png_path, write_atomically};
 
 /// Longest run the command takes, seconds.
 const MAX_SECONDS: f64 = 3600.0;
@@ -48,14 +49,14 @@ pub enum PerceptionChoice {
 /// Scores the localization filters on a walking, slipping, kidnapped robot.
 #[derive(Debug, Args)]
 pub struct EvalLocalizationArgs {
-    /// How long each run walks, seconds.
+    /// How long each run walks, seconds (at most 3600).
     #[arg(long, default_value_t = 60.0, allow_hyphen_values = true)]
     seconds: f64,
     /// Seed of the first run (path, slip, kidnaps, camera noise, particles); run k has seed S + k.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
     seed: u64,
-    /// How many runs, on consecutive seeds, in parallel.
-    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_RUNS)))]
+    /// How many runs, 1 to 1000, on consecutive seeds, in parallel.
+    #[arg(long, default_value_t = 1, allow_hyphen_values = true, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_RUNS)))]
     runs: u32,
     /// Which filters.
     #[arg(long, value_enum, default_value = "both")]
@@ -103,11 +104,19 @@ impl EvalLocalizationArgs {
         if !(self.seconds.is_finite() && self.seconds > 0.0 && self.seconds <= MAX_SECONDS) {
             bail!("--seconds {}: must be more than 0 and at most {MAX_SECONDS}", self.seconds);
         }
-        if let Some(path) = &self.plot
-            && path.extension().and_then(|extension| extension.to_str()) != Some("png")
-        {
-            bail!("--plot {}: the picture is a PNG; name it .png", path.display());
+        if self.seed.checked_add(u64::from(self.runs) - 1).is_none() {
+            bail!("--seed {} with --runs {}: the seeds would run past {}", self.seed, self.runs, u64::MAX);
         }
+        if let Some(path) = &self.plot {
+            if !is_png_path(path) {
+                bail!("--plot {}: the picture is written as PNG; give a .png name", path.display());
+            }
+            check_output_path(path, "--plot")?;
+        }
+        if let Some(path) = &self.output {
+            check_output_path(path, "-o")?;
+        }
+        self.setup.check_used_by(self.filter != FilterChoice::Pcbl)?;
         let setup = self.setup.load()?;
         let parameters = match &self.parameters {
             Some(path) => LocalizationEvalParameters::from_toml_file(path)?,
@@ -126,6 +135,7 @@ impl EvalLocalizationArgs {
         let records = self.run_all(&setup, &parameters, &kinds, perception, started)?;
         let pooled = pooled_scores(&records, &parameters);
         print_table(&records, &pooled, perception_name(perception), &parameters);
+        let pooled: std::collections::BTreeMap<String, FilterScores> = pooled.into_iter().collect();
         if let Some(path) = &self.plot {
             write_atomically(path, &draw_run(&records[0], &setup.field)?)?;
         }
@@ -183,7 +193,7 @@ fn perception_name(perception: PerceptionKind) -> &'static str {
 fn run_report(record: &RunRecord) -> RunReport {
     RunReport {
         seed: record.setup.seed,
-        kidnaps_s: record.kidnaps.clone(),
+        kidnaps_s: record.kidnaps.iter().map(|&time| to_milliseconds(time)).collect(),
         camera_frames: record.frames.0,
         frames_with_landmarks: record.frames.1,
         filters: record.filters.iter().map(|filter| (filter.name.clone(), filter.scores.clone())).collect(),

@@ -1,13 +1,12 @@
 //! The localization evaluation's scores over all runs, and the side-by-side table it prints.
 
-use std::collections::BTreeMap;
-
 use cmpack_sim::localization_eval::{FilterRun, FilterScores, LocalizationEvalParameters, RunRecord, mean, percentile};
 
-/// Each filter's scores over every run: errors pooled over all frames while walking, the slowest
-/// convergence (`null` if any run never converged), every recovery, and the mean update costs.
-pub fn pooled_scores(records: &[RunRecord], parameters: &LocalizationEvalParameters) -> BTreeMap<String, FilterScores> {
-    let mut pooled = BTreeMap::new();
+/// Each filter's scores over every run, in the runs' order of filters: errors pooled over all
+/// frames while walking, the slowest convergence (`null` if any run never converged), every
+/// recovery, and the mean update costs.
+pub fn pooled_scores(records: &[RunRecord], parameters: &LocalizationEvalParameters) -> Vec<(String, FilterScores)> {
+    let mut pooled = Vec::new();
     let Some(first) = records.first() else { return pooled };
     for (index, filter) in first.filters.iter().enumerate() {
         let runs: Vec<&FilterRun> = records.iter().filter_map(|record| record.filters.get(index)).collect();
@@ -16,7 +15,7 @@ pub fn pooled_scores(records: &[RunRecord], parameters: &LocalizationEvalParamet
         let positions: Vec<f64> = walking.iter().map(|error| error.0).collect();
         let headings: Vec<f64> = walking.iter().map(|error| error.1.to_degrees()).collect();
         let converged: Option<Vec<f64>> = runs.iter().map(|run| run.scores.converge_s).collect();
-        pooled.insert(
+        pooled.push((
             filter.name.clone(),
             FilterScores {
                 position_error_mean_m: mean(&positions),
@@ -28,7 +27,7 @@ pub fn pooled_scores(records: &[RunRecord], parameters: &LocalizationEvalParamet
                 update_us: mean(&runs.iter().map(|run| run.scores.update_us).collect::<Vec<_>>()),
                 motion_update_us: mean(&runs.iter().map(|run| run.scores.motion_update_us).collect::<Vec<_>>()),
             },
-        );
+        ));
     }
     pooled
 }
@@ -37,10 +36,15 @@ fn seconds(value: Option<f64>) -> String {
     value.map_or("never".to_owned(), |seconds| format!("{seconds:.2}"))
 }
 
+/// A number with `decimals` decimals, or `-` when there is none (NaN: no frame to average).
+fn number(value: f64, decimals: usize) -> String {
+    if value.is_nan() { "-".to_owned() } else { format!("{value:.decimals$}") }
+}
+
 /// Prints the filters side by side.
 pub fn print_table(
     records: &[RunRecord],
-    pooled: &BTreeMap<String, FilterScores>,
+    pooled: &[(String, FilterScores)],
     perception: &str,
     parameters: &LocalizationEvalParameters,
 ) {
@@ -54,41 +58,48 @@ pub fn print_table(
         seeds,
         100.0 * with_landmarks as f64 / frames.max(1) as f64
     );
-    let names: Vec<&String> = pooled.keys().collect();
-    print!("{:<38}", "");
-    for name in &names {
+    print!("{:<40}", "");
+    for (name, _) in pooled {
         print!("{name:>14}");
     }
     println!();
     type Row = (&'static str, fn(&FilterScores) -> String);
     let rows: [Row; 9] = [
-        ("position error while walking, mean (m)", |s| format!("{:.3}", s.position_error_mean_m)),
-        ("position error while walking, p90 (m)", |s| format!("{:.3}", s.position_error_p90_m)),
-        ("heading error while walking, mean (deg)", |s| format!("{:.2}", s.heading_error_mean_deg)),
-        ("heading error while walking, p90 (deg)", |s| format!("{:.2}", s.heading_error_p90_deg)),
+        ("position error while walking, mean (m)", |s| number(s.position_error_mean_m, 3)),
+        ("position error while walking, p90 (m)", |s| number(s.position_error_p90_m, 3)),
+        ("heading error while walking, mean (deg)", |s| number(s.heading_error_mean_deg, 2)),
+        ("heading error while walking, p90 (deg)", |s| number(s.heading_error_p90_deg, 2)),
         ("converge from unknown, slowest run (s)", |s| seconds(s.converge_s)),
         ("kidnap recovery, slowest (s)", |s| {
             let times: Option<Vec<f64>> = s.kidnap_recovery_s.iter().copied().collect();
-            times.map_or("never".to_owned(), |times| format!("{:.2}", times.iter().copied().fold(0.0, f64::max)))
+            match times {
+                None => "never".to_owned(),
+                Some(times) if times.is_empty() => "-".to_owned(),
+                Some(times) => format!("{:.2}", times.iter().copied().fold(0.0, f64::max)),
+            }
         }),
         ("kidnap recovery, mean (s)", |s| {
             let times: Vec<f64> = s.kidnap_recovery_s.iter().flatten().copied().collect();
             if times.is_empty() { "-".to_owned() } else { format!("{:.2}", mean(&times)) }
         }),
-        ("sensor update (us)", |s| format!("{:.2}", s.update_us)),
-        ("odometry update (us)", |s| format!("{:.3}", s.motion_update_us)),
+        ("sensor update, in the run (us)", |s| number(s.update_us, 2)),
+        ("odometry update, in the run (us)", |s| number(s.motion_update_us, 2)),
     ];
     for (label, value) in rows {
-        print!("{label:<38}");
-        for name in &names {
-            print!("{:>14}", value(&pooled[*name]));
+        print!("{label:<40}");
+        for (_, scores) in pooled {
+            print!("{:>14}", value(scores));
         }
         println!();
     }
-    let never: usize = pooled.values().map(|s| s.kidnap_recovery_s.iter().filter(|time| time.is_none()).count()).sum();
-    let kidnaps: usize = pooled.values().map(|s| s.kidnap_recovery_s.len()).sum();
+    let kidnaps: usize = records.iter().map(|record| record.kidnaps.len()).sum();
+    let never: Vec<String> = pooled
+        .iter()
+        .map(|(name, s)| format!("{name} {}", s.kidnap_recovery_s.iter().filter(|time| time.is_none()).count()))
+        .collect();
     println!(
-        "({kidnaps} kidnaps over the filters, {never} without recovery before the next; converged: within {} m and {} deg for {} s; errors while walking leave out {} s after the start and each kidnap)",
+        "({kidnaps} kidnaps; not recovered before the next: {}; converged: within {} m and {} deg for {} s; errors while walking leave out {} s after the start and each kidnap)",
+        never.join(", "),
         parameters.converged_position,
         parameters.converged_heading.to_degrees().round(),
         parameters.converged_hold,

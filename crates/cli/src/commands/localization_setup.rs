@@ -32,8 +32,8 @@ impl FilterKind {
 /// The parameter files of localization.
 #[derive(Debug, Args)]
 pub struct LocalizationSetupArgs {
-    /// Particles of the particle filter [default: particles.toml's, 500].
-    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
+    /// Particles of the particle filter, 1 to 1000000 [default: particles.toml's, 500].
+    #[arg(long, allow_hyphen_values = true, value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
     particles: Option<u32>,
     /// Field file (TOML) instead of the built-in field.
     #[arg(long, value_name = "FIELD.toml")]
@@ -68,6 +68,16 @@ pub struct LocalizationSetup {
 }
 
 impl LocalizationSetupArgs {
+    /// Refuses `--particles` and `--particle-parameters` when only PCBL runs: they would be ignored.
+    pub fn check_used_by(&self, runs_particles: bool) -> Result<()> {
+        if !runs_particles && (self.particles.is_some() || self.particle_parameters.is_some()) {
+            anyhow::bail!(
+                "--particles and --particle-parameters apply to the particle filter only (--filter particles)"
+            );
+        }
+        Ok(())
+    }
+
     /// Reads every file given, the built-in defaults for the rest.
     pub fn load(&self) -> Result<LocalizationSetup> {
         let field = match &self.field {

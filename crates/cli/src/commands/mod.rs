@@ -68,6 +68,13 @@ pub enum Command {
     /// Finds the ball, markers, goals and robots in one frame, located in the robot frame.
     See(see::SeeArgs),
     /// Localizes from a log of odometry and landmark observations (PCBL or the particle filter).
+    ///
+    /// Frames: the field's origin is the centre spot, +x towards the attacked (yellow) goal, +y to
+    /// the left; the robot's origin is the ground under its neck, +x where it faces. Angles are
+    /// radians, counter-clockwise positive. The landmarks are the markers attacked-left,
+    /// attacked-right, halfway-left, halfway-right, defended-left and defended-right (left is +y),
+    /// and the goal posts attacked-goal-left-edge, attacked-goal-right-edge, defended-goal-left-edge
+    /// and defended-goal-right-edge (left and right as seen from the field, looking into the goal).
     Localize(localize::LocalizeArgs),
     /// Measures parts of the system against the simulator's truth.
     #[command(subcommand)]

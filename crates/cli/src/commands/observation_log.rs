@@ -6,7 +6,9 @@
 use std::path::Path;
 
 use anyhow::{Result, bail};
-use cmpack_localization::{LandmarkMap, LandmarkObservation, Odometry};
+use cmpack_localization::{
+    LandmarkMap, LandmarkObservation, MAX_LANDMARK_RANGE, MAX_ODOMETRY_STEP, Odometry, is_plausible_step,
+};
 use serde_json::{Map, Value};
 
 /// What one line says.
@@ -84,7 +86,13 @@ fn parse_odometry(value: &Value) -> Result<Odometry, String> {
         format!("`odometry` = {value}: expected [dx, dy, dtheta] (metres, metres, radians in the robot frame)")
     })?;
     let [dx, dy, dtheta] = [0, 1, 2].map(|index| finite(&parts[index], &format!("`odometry[{index}]`")));
-    Ok(Odometry::new(dx?, dy?, dtheta?))
+    let odometry = Odometry::new(dx?, dy?, dtheta?);
+    if !is_plausible_step(&odometry) {
+        return Err(format!(
+            "`odometry` = {value}: a step longer than {MAX_ODOMETRY_STEP} m; expected the motion since the previous odometry line"
+        ));
+    }
+    Ok(odometry)
 }
 
 fn parse_landmarks(value: &Value, map: &LandmarkMap) -> Result<Vec<LandmarkObservation>, String> {
@@ -116,6 +124,11 @@ fn parse_landmark(value: &Value, index: usize, map: &LandmarkMap) -> Result<Land
             let range = finite(range, &format!("{what}.range"))?;
             if range < 0.0 {
                 return Err(format!("{what}.range = {range}: a distance cannot be negative"));
+            }
+            if range > MAX_LANDMARK_RANGE {
+                return Err(format!(
+                    "{what}.range = {range}: longer than {MAX_LANDMARK_RANGE} m, not a landmark on the field"
+                ));
             }
             Some(range)
         }
@@ -167,6 +180,11 @@ mod tests {
             ),
             ("{\"t\": 0, \"odometry\": [NaN, 0, 0]}", "obs.jsonl:1: not JSON"),
             ("{\"t\": 0, \"speed\": 1}", "unknown key `speed`"),
+            ("{\"t\": 0, \"odometry\": [1e300, 0, 0]}", "a step longer than 10 m"),
+            (
+                "{\"t\": 0, \"landmarks\": [{\"name\": \"attacked-left\", \"range\": 150, \"bearing\": 0}]}",
+                "longer than 100 m",
+            ),
             (
                 "{\"t\": 0, \"landmarks\": [{\"name\": \"attacked-left\", \"range\": -1, \"bearing\": 0}]}",
                 "cannot be negative",

@@ -20,7 +20,7 @@ use crate::field_chart::{
     FieldChart, FieldView, draw_field, draw_legend, draw_paths, ellipse, field_chart, robot_triangle,
 };
 use crate::figure::{drawing, png_figure};
-use crate::output::write_atomically;
+use crate::output::{check_output_path, is_png_path, write_atomically};
 
 /// Draws the report's Figure 8 from the live code.
 #[derive(Debug, Args)]
@@ -50,9 +50,9 @@ impl Situation {
         Ok(Self {
             truth: Isometry2::new(0.2, -0.5, 0.35),
             prior: Start::Known {
-                robot_to_field: Isometry2::new(0.55, -0.15, 0.3),
-                position_deviation: 0.35,
-                heading_deviation: 0.08,
+                robot_to_field: Isometry2::new(0.5, -0.25, 0.3),
+                position_deviation: 0.45,
+                heading_deviation: 0.05,
             },
             range_landmark: landmark("attacked-goal-left-edge")?,
             bearing_landmark: landmark("attacked-left")?,
@@ -121,15 +121,21 @@ const VIEW: FieldView = FieldView { x: -0.9..2.5, y: -1.6..1.7 };
 impl LocalizationPlotArgs {
     /// Draws the four panels and writes the PNG.
     pub fn run(self) -> Result<()> {
+        if !is_png_path(&self.output) {
+            bail!("-o {}: the figure is written as PNG; give a .png name", self.output.display());
+        }
+        check_output_path(&self.output, "-o")?;
         let situation = Situation::new()?;
         let shown = constraints(&situation)?;
-        let picture = png_figure(1200, 1200, |root| {
+        let picture = png_figure(1200, 1240, |root| {
+            let title = "PCBL's constraints (the CMPack'02 report's Figure 8), from the live code";
+            let root = drawing(root.titled(title, ("sans-serif", 22)), "the title")?;
             let panels = root.split_evenly((2, 2));
             let titles = [
-                "1. One range and one bearing, from two landmarks",
+                "1. A range to one landmark, a bearing to another",
                 "2. The range's circle and the bearing's line",
                 "3. Gaussians where they come nearest the prior",
-                "4. The prior and the two combined",
+                "4. The prior and both combined: a compromise",
             ];
             for (index, (panel, title)) in panels.iter().zip(titles).enumerate() {
                 let mut chart = field_chart(panel, title, &VIEW)?;
@@ -175,22 +181,21 @@ fn draw_panel<'a, 'b: 'a>(
         }),
         "the robot",
     )?;
-    for (at, name) in [(range_at, range_name), (bearing_at, bearing_name)] {
+    // Labels placed inside the view: the goal edge's to its left, below the goal; the marker's below it.
+    for (at, name, offset) in [(range_at, range_name, (-175, 40)), (bearing_at, bearing_name, (-45, 14))] {
         drawing(
-            chart
-                .draw_series([EmptyElement::at((at.x, at.y)) + Text::new(name.clone(), (-70, 14), ("sans-serif", 14))]),
+            chart.draw_series([EmptyElement::at((at.x, at.y)) + Text::new(name.clone(), offset, ("sans-serif", 14))]),
             "a landmark's name",
         )?;
     }
     let from_robot = |to: &Point2<FieldFrame>| line((truth.x(), truth.y()), (to.x, to.y));
     match panel {
-        0 => draw_paths(
-            chart,
-            &VIEW,
-            &[from_robot(range_at), from_robot(bearing_at)],
-            red.into(),
-            Some("what the robot measures"),
-        )?,
+        0 => {
+            let range_label = format!("range to {range_name}");
+            let bearing_label = format!("bearing to {bearing_name}");
+            draw_paths(chart, &VIEW, &[from_robot(range_at)], blue.stroke_width(2), Some(&range_label))?;
+            draw_paths(chart, &VIEW, &[from_robot(bearing_at)], red.stroke_width(2), Some(&bearing_label))?;
+        }
         1 => {
             let circle: Vec<(f64, f64)> = (0..=720)
                 .map(|step| {
@@ -235,7 +240,13 @@ fn draw_panel<'a, 'b: 'a>(
                 Some("combined estimate (1 and 2 deviations)"),
             )?;
             drawing(
-                chart.draw_series([Cross::new((combined.mean.x, combined.mean.y), 6, green.stroke_width(2))]),
+                chart.draw_series([Cross::new((combined.mean.x, combined.mean.y), 6, green.stroke_width(2))]).map(
+                    |series| {
+                        series
+                            .label("its mean: the estimate")
+                            .legend(move |(x, y)| Cross::new((x + 9, y), 5, green.stroke_width(2)))
+                    },
+                ),
                 "the estimate's mean",
             )?;
         }
