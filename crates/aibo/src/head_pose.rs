@@ -80,6 +80,11 @@ impl HeadAngles {
         })
     }
 
+    /// The allowed head angles nearest these (each joint clamped into its range).
+    pub fn clamped(tilt: f64, pan: f64, roll: f64, head: &HeadGeometry) -> Self {
+        Self { tilt: head.tilt.clamp(tilt), pan: head.pan.clamp(pan), roll: head.roll.clamp(roll) }
+    }
+
     /// The head held level: tilt equal to the body pitch, so the optical axis is horizontal, no pan or roll.
     pub fn level(posture: &BodyPosture, head: &HeadGeometry) -> Result<Self, JointLimitError> {
         Self::new(posture.angle(), 0.0, 0.0, head)
@@ -113,6 +118,8 @@ mod tests {
         assert_eq!(error.joint, "head pan");
         let error = HeadAngles::new(0.0, 0.0, f64::NAN, &head).unwrap_err();
         assert_eq!(error.joint, "head roll");
+        let clamped = HeadAngles::clamped(2.0, -3.0, 0.1, &head);
+        assert_eq!((clamped.tilt(), clamped.pan(), clamped.roll()), (head.tilt.max, head.pan.min, 0.1));
     }
 
     #[test]

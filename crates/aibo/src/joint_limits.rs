@@ -40,6 +40,11 @@ impl JointLimit {
         (self.min..=self.max).contains(&angle)
     }
 
+    /// The allowed angle nearest `angle` (the middle of the range for a NaN).
+    pub fn clamp(&self, angle: f64) -> f64 {
+        if angle.is_nan() { (self.min + self.max) / 2.0 } else { angle.clamp(self.min, self.max) }
+    }
+
     /// `Ok(angle)` when allowed, else an error naming `joint`.
     pub fn check(&self, joint: &str, angle: f64) -> Result<f64, JointLimitError> {
         if self.contains(angle) {
@@ -67,5 +72,7 @@ mod tests {
         let error = tilt.check("head tilt", 1.0).unwrap_err().to_string();
         assert!(error.contains("head tilt") && error.contains("57.3 deg"), "{error}");
         assert!(!tilt.contains(f64::NAN));
+        assert_eq!(tilt.clamp(1.0), tilt.max);
+        assert!(tilt.contains(tilt.clamp(f64::NAN)));
     }
 }

@@ -7,7 +7,9 @@ pub mod localization_eval;
 pub mod perception;
 mod random_scene;
 pub mod render;
+mod simulated_robot;
 mod walk_slip;
 
 pub use random_scene::random_scene;
+pub use simulated_robot::SimulatedRobot;
 pub use walk_slip::{SlippingBody, WalkSlip};

@@ -62,11 +62,13 @@ impl WorldModel {
         self.robot.as_ref()
     }
 
-    /// Takes in a teammate's message: where it is, and its ball.
-    pub fn heard(&mut self, now: f64, report: TeammateReport, ball: SharedBall) {
+    /// Takes in a teammate's message: where it is, and its ball if it has one.
+    pub fn heard(&mut self, now: f64, report: TeammateReport, ball: Option<SharedBall>) {
+        self.shared_balls.retain(|(known, _)| known.player != report.player);
         self.teammates.heard(report);
-        self.shared_balls.retain(|(known, _)| known.player != ball.player);
-        self.shared_balls.push((ball, now));
+        if let Some(ball) = ball {
+            self.shared_balls.push((ball, now));
+        }
     }
 
     /// One cycle: the pose estimate, the ball if seen, and the robots seen (teammates among them are dropped).
@@ -129,7 +131,7 @@ mod tests {
         world.update(0.0, robot_at(0.0, 0.0, 0.0), Some(Point2::new(1.0, 0.0)), &[]);
         for step in 1..=60 {
             let now = f64::from(step) * 0.1;
-            world.heard(now, report, ball);
+            world.heard(now, report, Some(ball));
             world.update(now, robot_at(0.0, 0.0, 0.0), None, &[]);
             let expected = if now > 5.0 { BallSource::Shared { player: 2 } } else { BallSource::Seen };
             assert_eq!(world.ball.belief().unwrap().source, expected, "at {now:.1} s");

@@ -5,7 +5,6 @@
 
 mod error_track;
 mod eval_error;
-mod head_scan;
 mod parameters;
 mod perception_mode;
 mod run;
@@ -13,7 +12,6 @@ mod waypoint_walk;
 
 pub use error_track::{ErrorTrack, FilterScores, FrameError, mean, percentile, to_milliseconds};
 pub use eval_error::EvalError;
-pub use head_scan::scanning_head;
 pub use parameters::LocalizationEvalParameters;
 pub use perception_mode::{Perceiver, PerceptionKind, RenderedPerception};
 pub use run::{EstimateSample, FilterRun, MOTION_FRAMES_PER_CAMERA_FRAME, RunRecord, RunSetup, run_localization_eval};

@@ -6,6 +6,8 @@ use std::path::Path;
 use cmpack_config::{InvalidField, TomlFileError, checks, read_validated_toml_file};
 use serde::{Deserialize, Serialize};
 
+use cmpack_agent::HeadScan;
+
 use crate::WalkSlip;
 
 /// The evaluation's constants (SI units).
@@ -28,14 +30,8 @@ pub struct LocalizationEvalParameters {
     pub turn_gain: f64,
     /// Fraction of waypoints walked to sideways or backwards rather than facing them.
     pub sideways_fraction: f64,
-    /// The head's largest pan either side, radians.
-    pub pan_amplitude: f64,
-    /// Time of one sweep from one side to the other, seconds.
-    pub sweep_time: f64,
-    /// Head tilt on the high sweeps (for markers and goals), radians.
-    pub high_tilt: f64,
-    /// Head tilt on the low sweeps (for the ball, near the feet), radians.
-    pub low_tilt: f64,
+    /// How the head scans.
+    pub head_scan: HeadScan,
     /// An estimate has converged when within this distance of the truth, metres ...
     pub converged_position: f64,
     /// ... and within this heading, radians ...
@@ -59,10 +55,7 @@ impl Default for LocalizationEvalParameters {
             max_speed: 0.2,
             turn_gain: 1.5,
             sideways_fraction: 0.25,
-            pan_amplitude: 1.4,
-            sweep_time: 1.6,
-            high_tilt: 0.05,
-            low_tilt: -0.35,
+            head_scan: HeadScan::default(),
             converged_position: 0.3,
             converged_heading: 15f64.to_radians(),
             converged_hold: 1.0,
@@ -87,7 +80,6 @@ impl LocalizationEvalParameters {
             ("min_speed", self.min_speed),
             ("max_speed", self.max_speed),
             ("turn_gain", self.turn_gain),
-            ("sweep_time", self.sweep_time),
             ("converged_position", self.converged_position),
             ("converged_heading", self.converged_heading),
         ] {
@@ -95,7 +87,6 @@ impl LocalizationEvalParameters {
         }
         for (field, value) in [
             ("field_margin", self.field_margin),
-            ("pan_amplitude", self.pan_amplitude),
             ("converged_hold", self.converged_hold),
             ("settle_time", self.settle_time),
         ] {
@@ -105,6 +96,23 @@ impl LocalizationEvalParameters {
         if self.min_speed > self.max_speed {
             return Err(InvalidField::new("min_speed", format!("{} must not exceed max_speed", self.min_speed)));
         }
+        self.head_scan.validate("head_scan")?;
         self.slip.validate("slip")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_shipped_file_holds_the_defaults_and_bad_values_name_their_key() {
+        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../config/eval/localization.toml");
+        assert_eq!(LocalizationEvalParameters::from_toml_file(&path).unwrap(), LocalizationEvalParameters::default());
+        let slow = LocalizationEvalParameters { min_speed: 0.3, ..LocalizationEvalParameters::default() };
+        assert_eq!(slow.validate().unwrap_err().field, "min_speed");
+        let mut still = LocalizationEvalParameters::default();
+        still.head_scan.sweep_time = 0.0;
+        assert_eq!(still.validate().unwrap_err().field, "head_scan.sweep_time");
     }
 }

@@ -17,7 +17,7 @@ use rand_pcg::Pcg64Mcg;
 use crate::SlippingBody;
 use crate::localization_eval::{
     ErrorTrack, EvalError, FilterScores, FrameError, LocalizationEvalParameters, PLACE_TRIES, Perceiver,
-    PerceptionKind, WaypointWalk, random_place, scanning_head,
+    PerceptionKind, WaypointWalk, random_place,
 };
 
 /// The camera runs every this many motion frames (25 Hz at 8 ms).
@@ -151,7 +151,7 @@ pub fn run_localization_eval(
         if tick % MOTION_FRAMES_PER_CAMERA_FRAME != 0 {
             continue;
         }
-        let (tilt, pan) = scanning_head(time, parameters);
+        let (tilt, pan) = parameters.head_scan.at(time);
         let head = HeadAngles::new(tilt, pan, 0.0, &body.head)?;
         let posture = BodyPosture::new(frame.posture.height, frame.posture.pitch)?;
         let percepts = perceiver.perceive(field, &body.head, truth, posture, head, &mut perception_rng)?;

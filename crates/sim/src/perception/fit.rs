@@ -98,8 +98,9 @@ pub fn gather_landmark_reports(
         })?;
         let robot_to_field =
             Isometry2::from_origin_and_heading(place, rng.random_range(-std::f64::consts::PI..std::f64::consts::PI));
-        let tilt = rng.random_range(parameters.low_tilt..=parameters.high_tilt);
-        let pan = rng.random_range(-parameters.pan_amplitude..=parameters.pan_amplitude);
+        let scan = &parameters.head_scan;
+        let tilt = rng.random_range(scan.low_tilt..=scan.high_tilt);
+        let pan = rng.random_range(-scan.pan_amplitude..=scan.pan_amplitude);
         let posture = BodyPosture::default();
         let head = HeadAngles::new(tilt, pan, 0.0, &head_geometry)?;
         let scene = Scene::new(

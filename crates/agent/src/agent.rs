@@ -1,0 +1,188 @@
+//! One robot's software, one motion frame at a time: odometry and the camera's frame in, through
+//! vision, visual sonar, PCBL and the world model, to the behaviour's decision, out as a motion
+//! request, head angles and, twice a second, a team message.
+
+use cmpack_aibo::{CameraModel, HeadGeometry};
+use cmpack_field::{ColourClass, Field};
+use cmpack_localization::{LandmarkMap, Localizer, MotionModel, ObservationModel, Pcbl, PcblParameters, Start};
+use cmpack_vision::objects::Percepts;
+use cmpack_world::{RadialModel, SeenRobot, SharedBall, TeammateReport, WorldModel, WorldParameters};
+
+use crate::kick_latch::KickLatch;
+use crate::{
+    Actions, AgentParameters, Behaviour, CameraInput, PerceptLandmarks, PlayerIdentity, Sensors, Situation,
+    TeamMessage, VisionPipeline, neck_ahead_of_body_centre, robot_odometry,
+};
+
+/// What an agent is built from, besides its behaviour and vision.
+#[derive(Debug, Clone)]
+pub struct AgentSetup {
+    /// The field.
+    pub field: Field,
+    /// The head and camera.
+    pub head: HeadGeometry,
+    /// The localization's observation model.
+    pub observation_model: ObservationModel,
+    /// The localization's odometry noise.
+    pub motion_model: MotionModel,
+    /// PCBL's constants.
+    pub pcbl: PcblParameters,
+    /// The world model's constants.
+    pub world: WorldParameters,
+    /// The radial model, empty.
+    pub radial: RadialModel,
+    /// The agent's own constants.
+    pub parameters: AgentParameters,
+}
+
+/// One robot's software.
+pub struct Agent {
+    identity: PlayerIdentity,
+    uniform: ColourClass,
+    setup: AgentSetup,
+    vision: VisionPipeline,
+    percept_landmarks: PerceptLandmarks,
+    localizer: Pcbl,
+    world: WorldModel,
+    behaviour: Box<dyn Behaviour>,
+    kicks: KickLatch,
+    pitch: Option<f64>,
+    next_message: f64,
+}
+
+impl Agent {
+    /// The software of player `identity` in a team wearing `uniform`, not knowing where it starts.
+    pub fn new(
+        identity: PlayerIdentity,
+        uniform: ColourClass,
+        setup: AgentSetup,
+        vision: VisionPipeline,
+        behaviour: Box<dyn Behaviour>,
+    ) -> Self {
+        let map = LandmarkMap::from_field(&setup.field);
+        let localizer =
+            Pcbl::new(&setup.field, setup.observation_model, setup.motion_model, setup.pcbl, Start::Unknown);
+        let world = WorldModel::new(&setup.field, setup.world, setup.radial.clone(), 0.0);
+        Self {
+            identity,
+            uniform,
+            percept_landmarks: PerceptLandmarks::new(&setup.field, &map),
+            setup,
+            vision,
+            localizer,
+            world,
+            behaviour,
+            kicks: KickLatch::default(),
+            pitch: None,
+            next_message: 0.0,
+        }
+    }
+
+    /// Who the robot is.
+    pub fn identity(&self) -> PlayerIdentity {
+        self.identity
+    }
+
+    /// What it believes of the field.
+    pub fn world(&self) -> &WorldModel {
+        &self.world
+    }
+
+    /// One motion frame.
+    pub fn step(&mut self, sensors: &Sensors) -> Actions {
+        let pitch = sensors.posture.angle();
+        let neck = |pitch: f64| neck_ahead_of_body_centre(&self.setup.head, pitch);
+        let odometry = robot_odometry(&sensors.body_odometry, neck(self.pitch.unwrap_or(pitch)), neck(pitch));
+        self.pitch = Some(pitch);
+        self.localizer.motion_update(&odometry);
+        let _ = self.world.radial.motion_update(&odometry);
+        for message in sensors.messages {
+            self.hear(sensors.time, message);
+        }
+        if let Some(camera) = sensors.camera {
+            self.perceive(sensors, camera);
+        }
+        let robot = self.localizer.estimate();
+        let situation = Situation {
+            time: sensors.time,
+            identity: self.identity,
+            game_state: sensors.game_state,
+            penalised: sensors.penalised,
+            robot: &robot,
+            world: &self.world,
+            field: &self.setup.field,
+            motion_state: sensors.motion_state,
+        };
+        let decision = self.behaviour.decide(&situation);
+        let ball = self.world.ball.in_robot(&robot).zip(self.world.ball.last_seen());
+        let head = self.setup.parameters.head.angles(
+            sensors.time,
+            decision.look,
+            ball,
+            self.setup.field.ball.radius(),
+            &sensors.posture,
+            &self.setup.head,
+        );
+        Actions {
+            motion: self.kicks.request(decision.motion, sensors.motion_state),
+            head,
+            message: self.message_due(sensors.time),
+        }
+    }
+
+    /// Vision (or the modelled percepts), then localization and the world model.
+    fn perceive(&mut self, sensors: &Sensors, camera: CameraInput) {
+        let percepts = match camera {
+            CameraInput::Frame(image) => {
+                let camera = CameraModel::new(&self.setup.head, &sensors.posture, &sensors.head);
+                let (percepts, lines) = self.vision.see(image, &camera);
+                self.world.radial.vision_update(lines, sensors.time);
+                percepts
+            }
+            CameraInput::Percepts(percepts) => percepts.clone(),
+        };
+        self.localizer.sensor_update(&self.percept_landmarks.observations(&percepts));
+        self.update_world(sensors.time, &percepts);
+    }
+
+    fn update_world(&mut self, time: f64, percepts: &Percepts) {
+        let robots: Vec<SeenRobot> = percepts
+            .robots
+            .iter()
+            .map(|robot| SeenRobot {
+                position_in_robot: robot.object.position_in_robot.xy(),
+                teammate: robot.team == self.uniform,
+            })
+            .collect();
+        let ball = percepts.ball.as_ref().map(|ball| ball.position_in_robot.xy());
+        self.world.update(time, self.localizer.estimate(), ball, &robots);
+    }
+
+    fn hear(&mut self, time: f64, message: &TeamMessage) {
+        let report =
+            TeammateReport { player: message.player, robot_to_field: message.robot_to_field, received_at: time };
+        let ball =
+            message.ball.map(|position| SharedBall { player: message.player, position, sees_ball: message.sees_ball });
+        self.world.heard(time, report, ball);
+    }
+
+    /// The team message, when one is due.
+    fn message_due(&mut self, time: f64) -> Option<TeamMessage> {
+        if time < self.next_message {
+            return None;
+        }
+        self.next_message = time + self.setup.parameters.message_interval;
+        let robot = self.localizer.estimate();
+        let ball = self.world.ball.belief().map(|belief| belief.position);
+        let sees_ball = !self.world.ball.is_lost(time, self.world.parameters())
+            && self.world.ball.last_seen().is_some_and(|seen| time - seen <= self.setup.parameters.message_interval);
+        Some(TeamMessage {
+            player: self.identity.player,
+            sent_at: time,
+            robot_to_field: robot.robot_to_field(),
+            ball,
+            sees_ball,
+            goalie: self.identity.goalie,
+        })
+    }
+}

@@ -1,0 +1,82 @@
+//! The decision layer's interface: what a behaviour sees of the robot's situation, and what it
+//! decides (a motion and where to look). The agent turns decisions into motion requests and head
+//! angles; every team's play (the baseline chasers, CMPack's roles) is a [`Behaviour`].
+
+use cmpack_field::Field;
+use cmpack_localization::PoseEstimate;
+use cmpack_motion::{BodyVelocity, BuiltinScript, MotionStateKind};
+use cmpack_world::WorldModel;
+
+use crate::GameState;
+
+/// Who a robot is in its team.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct PlayerIdentity {
+    /// Player number, 1 to 4; the goalie is player 1.
+    pub player: u8,
+    /// True for the goalie.
+    pub goalie: bool,
+}
+
+impl PlayerIdentity {
+    /// Player `player` (1 to 4) of a team whose goalie is player 1.
+    pub fn numbered(player: u8) -> Self {
+        Self { player, goalie: player == 1 }
+    }
+}
+
+/// What a behaviour decides about: the robot's situation this frame.
+#[derive(Debug, Clone, Copy)]
+pub struct Situation<'a> {
+    /// Match time, seconds.
+    pub time: f64,
+    /// Who the robot is.
+    pub identity: PlayerIdentity,
+    /// The referee's state.
+    pub game_state: GameState,
+    /// True while the robot is penalised.
+    pub penalised: bool,
+    /// Where the robot believes it is.
+    pub robot: &'a PoseEstimate,
+    /// What it believes of the field around it.
+    pub world: &'a WorldModel,
+    /// The field.
+    pub field: &'a Field,
+    /// What the motion system is doing.
+    pub motion_state: MotionStateKind,
+}
+
+/// A motion a behaviour asks for.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum MotionIntent {
+    /// Stand still.
+    Stand,
+    /// Walk at this velocity (the walk engine limits it).
+    Walk(BodyVelocity),
+    /// Play a kick script once.
+    Kick(BuiltinScript),
+}
+
+/// Where a behaviour wants the head to look.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Look {
+    /// At the ball while it was seen lately, else scanning.
+    Ball,
+    /// Scanning for landmarks and the ball.
+    Scan,
+}
+
+/// What a behaviour decides.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Decision {
+    /// The motion.
+    pub motion: MotionIntent,
+    /// Where to look.
+    pub look: Look,
+}
+
+/// A team's play for one robot.
+pub trait Behaviour: Send {
+    /// What to do this frame.
+    fn decide(&mut self, situation: &Situation) -> Decision;
+}
