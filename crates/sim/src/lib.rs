@@ -5,6 +5,7 @@
 
 pub mod localization_eval;
 pub mod perception;
+pub mod physics;
 mod random_scene;
 pub mod render;
 mod simulated_robot;
