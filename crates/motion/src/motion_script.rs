@@ -10,6 +10,7 @@ use cmpack_config::TomlFileError;
 use crate::hermite::smooth_step;
 use crate::leg_angles::{BodyLegAngles, LegAngles};
 use crate::motion_frame::HeadAngles;
+use crate::strike::Strike;
 
 /// Numbers on a keyframe line: the time, 12 leg joints, 3 head joints.
 const NUMBERS_PER_LINE: usize = 16;
@@ -33,6 +34,7 @@ pub struct Keyframe {
 pub struct MotionScript {
     name: String,
     keyframes: Vec<Keyframe>,
+    strike: Option<Strike>,
 }
 
 /// The scripts shipped in `crates/motion/scripts/`.
@@ -115,6 +117,7 @@ impl MotionScript {
         let columns = column_names();
         let limits = column_limits(body);
         let mut keyframes: Vec<Keyframe> = Vec::new();
+        let mut strike: Option<(usize, Strike)> = None;
         for (index, line) in text.lines().enumerate() {
             let number = index + 1;
             let content = line.split('#').next().unwrap_or("").trim();
@@ -122,6 +125,14 @@ impl MotionScript {
                 continue;
             }
             let words: Vec<&str> = content.split_whitespace().collect();
+            if words[0] == "strike" {
+                if strike.is_some() {
+                    return Err(invalid(number, "strike", "a script has one strike line".into()));
+                }
+                strike =
+                    Some((number, Strike::parse(&words[1..]).map_err(|message| invalid(number, "strike", message))?));
+                continue;
+            }
             if words.len() != NUMBERS_PER_LINE {
                 return Err(invalid(
                     number,
@@ -168,13 +179,28 @@ impl MotionScript {
         if keyframes.is_empty() {
             return Err(invalid(1, "keyframe", "the script has no keyframes".into()));
         }
+        let duration = keyframes.last().map_or(0.0, |last| last.time);
+        if let Some((line, strike)) = &strike
+            && strike.time > duration
+        {
+            return Err(invalid(
+                *line,
+                "strike",
+                format!("{} s is after the script's end at {duration} s", strike.time),
+            ));
+        }
         let name = path.file_stem().map_or_else(|| "script".to_owned(), |stem| stem.to_string_lossy().into_owned());
-        Ok(MotionScript { name, keyframes })
+        Ok(MotionScript { name, keyframes, strike: strike.map(|(_, strike)| strike) })
     }
 
     /// The script's name.
     pub fn name(&self) -> &str {
         &self.name
+    }
+
+    /// When and how the script strikes the ball, if it is a kick.
+    pub fn strike(&self) -> Option<&Strike> {
+        self.strike.as_ref()
     }
 
     /// The keyframes, in time order.
@@ -239,6 +265,33 @@ mod tests {
             let (first, last) = (parsed.keyframes()[0], *parsed.keyframes().last().unwrap());
             assert_eq!(first.leg_angles, last.leg_angles, "{script:?} ends in the pose it starts from");
         }
+    }
+
+    #[test]
+    fn the_kicks_strike_during_their_swing_and_the_get_up_does_not() {
+        for script in BuiltinScript::ALL {
+            let parsed = MotionScript::builtin(script);
+            match (script, parsed.strike()) {
+                (BuiltinScript::GetUp, None) => {}
+                (BuiltinScript::GetUp, Some(strike)) => panic!("the get-up strikes: {strike:?}"),
+                (_, None) => panic!("{} has no strike", script.name()),
+                (_, Some(strike)) => {
+                    assert!(strike.time > 0.0 && strike.time < parsed.duration() && strike.speed > 0.0)
+                }
+            }
+        }
+        let forward = MotionScript::builtin(BuiltinScript::ForwardKick);
+        assert_eq!(forward.strike().unwrap().direction, 0.0);
+        let left = MotionScript::builtin(BuiltinScript::SideKickLeft);
+        assert!(left.strike().unwrap().direction > 1.5);
+        let body = Ers210Body::default();
+        let still = "0 -0.485 0.146 0.650 -0.485 0.146 0.650 -0.839 0.191 1.744 -0.839 0.191 1.744 0 0 0\n";
+        let late = format!("{still}strike 2.0 lf 0 1\n");
+        let error = MotionScript::parse(&late, Path::new("k.txt"), &body).unwrap_err().to_string();
+        assert!(error.contains("k.txt:2") && error.contains("after the script's end"), "{error}");
+        let twice = format!("{still}strike 0 lf 0 1\nstrike 0 rf 0 1\n");
+        let error = MotionScript::parse(&twice, Path::new("k.txt"), &body).unwrap_err().to_string();
+        assert!(error.contains("k.txt:3") && error.contains("one strike"), "{error}");
     }
 
     #[test]

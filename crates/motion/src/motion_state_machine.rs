@@ -110,6 +110,14 @@ impl MotionStateMachine {
         }
     }
 
+    /// The script being played and how far into it it is, seconds (`None` when none is playing).
+    pub fn playing(&self) -> Option<(&MotionScript, f64)> {
+        match &self.state {
+            State::Playing { script, started } => Some((script.as_ref(), self.time - started)),
+            _ => None,
+        }
+    }
+
     /// The walk engine (for its settings and leg models).
     pub fn engine(&self) -> &WalkEngine {
         &self.engine

@@ -67,6 +67,9 @@ fn a_walk_request_during_a_kick_waits_for_the_kick_to_finish() {
     while machine.state() != MotionStateKind::Playing {
         machine.step();
     }
+    let (script, into) = machine.playing().expect("a script plays");
+    assert_eq!(script.name(), kick.name());
+    assert!((0.0..0.02).contains(&into), "{into} s into the kick");
     let started = machine.step().time;
     machine.request(MotionRequest::Walk(BodyVelocity::new(0.1, 0.0, 0.0)));
     let mut walked_at = None;

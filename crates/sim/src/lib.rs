@@ -12,5 +12,5 @@ mod simulated_robot;
 mod walk_slip;
 
 pub use random_scene::random_scene;
-pub use simulated_robot::SimulatedRobot;
+pub use simulated_robot::{RobotStep, SimulatedRobot, StrikeContact};
 pub use walk_slip::{SlippingBody, WalkSlip};

@@ -4,17 +4,38 @@
 //! puts them.
 
 use cmpack_agent::{Actions, neck_ahead_of_body_centre, robot_odometry};
-use cmpack_aibo::{BodyPosture, Ers210Body, HeadAngles, PostureError};
+use cmpack_aibo::{BodyPosture, CameraModel, Ers210Body, HeadAngles, Leg, PostureError};
 use cmpack_field::Field;
-use cmpack_geometry::Isometry2;
 use cmpack_geometry::frames::{Body, Field as FieldFrame, Robot};
+use cmpack_geometry::{Isometry2, Point2};
 use cmpack_motion::{
-    BuiltinGait, GaitSet, IkError, MotionFrame, MotionSettings, MotionStateKind, MotionStateMachine, WalkEngine,
-    WalkParameters, WalkSettings,
+    BuiltinGait, GaitSet, IkError, MotionFrame, MotionSettings, MotionStateKind, MotionStateMachine, StrikingPart,
+    WalkEngine, WalkParameters, WalkSettings,
 };
 use rand::Rng;
 
 use crate::{SlippingBody, WalkSlip};
+
+/// A kick's strike in this motion frame: where its striking parts are, and what it does to a ball
+/// one of them meets.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StrikeContact {
+    /// The striking parts, on the ground in the robot frame.
+    pub points_in_robot: Vec<Point2<Robot>>,
+    /// The ball's direction after the strike, radians from the robot's heading.
+    pub direction: f64,
+    /// The ball's speed after the strike, m/s.
+    pub speed: f64,
+}
+
+/// What one motion frame of a robot gave.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RobotStep {
+    /// The motion system's frame.
+    pub frame: MotionFrame,
+    /// The strike, when a kick's moment of contact came in this frame.
+    pub strike: Option<StrikeContact>,
+}
 
 /// One robot's body on the field.
 #[derive(Debug, Clone)]
@@ -27,6 +48,7 @@ pub struct SimulatedRobot {
     head_request: HeadAngles,
     posture: BodyPosture,
     body_odometry: Isometry2<Body, Body>,
+    script_time: Option<f64>,
 }
 
 impl SimulatedRobot {
@@ -51,6 +73,7 @@ impl SimulatedRobot {
             head_request: head,
             posture,
             body_odometry: Isometry2::identity(),
+            script_time: None,
         })
     }
 
@@ -97,12 +120,7 @@ impl SimulatedRobot {
 
     /// One motion frame at `time`: the motion system steps, the body moves by what the walk
     /// achieved (slipping), but not through the walls (it stays where it was instead).
-    pub fn step<R: Rng + ?Sized>(
-        &mut self,
-        time: f64,
-        field: &Field,
-        rng: &mut R,
-    ) -> Result<MotionFrame, PostureError> {
+    pub fn step<R: Rng + ?Sized>(&mut self, time: f64, field: &Field, rng: &mut R) -> Result<RobotStep, PostureError> {
         let pitch_before = self.posture.angle();
         let frame = self.motion.step();
         let posture = BodyPosture::new(frame.posture.height, frame.posture.pitch)?;
@@ -118,6 +136,36 @@ impl SimulatedRobot {
             Some(script) => HeadAngles::clamped(script.tilt, script.pan, script.roll, &self.body.head),
             None => self.head_request,
         };
-        Ok(frame)
+        let strike = self.strike_now(&frame);
+        Ok(RobotStep { frame, strike })
+    }
+
+    /// The strike, when the playing script's moment of contact falls in this frame.
+    fn strike_now(&mut self, frame: &MotionFrame) -> Option<StrikeContact> {
+        let before = self.script_time;
+        let playing = self.motion.playing();
+        self.script_time = playing.map(|(_, into)| into);
+        let (script, into) = playing?;
+        let strike = script.strike()?;
+        if before.is_some_and(|before| before >= strike.time) || into < strike.time {
+            return None;
+        }
+        let neck = neck_ahead_of_body_centre(&self.body.head, frame.posture.pitch);
+        let kinematics = self.motion.engine().kinematics();
+        let points_in_robot = strike
+            .parts
+            .iter()
+            .map(|part| match part {
+                StrikingPart::Paw(leg) => {
+                    let index = Leg::ALL.iter().position(|known| known == leg).unwrap_or(0);
+                    let paw = frame.posture.body_to_level(kinematics[index].paw_in_body(frame.leg_angles[index]));
+                    Point2::new(paw.x - neck, paw.y)
+                }
+                StrikingPart::Head => {
+                    CameraModel::new(&self.body.head, &self.posture, &self.head).position_in_robot().xy()
+                }
+            })
+            .collect();
+        Some(StrikeContact { points_in_robot, direction: strike.direction, speed: strike.speed })
     }
 }

@@ -8,6 +8,7 @@ use cmpack_geometry::{Isometry2, Point2, Vector2, angle_difference};
 use rapier2d::math::{Rotation, Vector as RapierVector};
 use rapier2d::prelude::{CoefficientCombineRule, ColliderBuilder, PhysicsWorld, RigidBodyBuilder, RigidBodyHandle};
 
+use crate::StrikeContact;
 use crate::physics::{PhysicsParameters, wall_outline};
 
 /// A point as rapier takes it (single precision).
@@ -129,6 +130,20 @@ impl FieldPhysics {
         let body = &mut self.world.bodies[self.robots[index]];
         body.set_linvel(to_rapier(velocity.x, velocity.y), true);
         body.set_angvel(turn as f32, true);
+    }
+
+    /// A kick's strike by a robot at `robot_to_field`: when one of its striking parts meets the
+    /// ball, the ball leaves in the strike's direction at its speed. True when it met the ball.
+    pub fn strike(&mut self, contact: &StrikeContact, robot_to_field: &Isometry2<Robot, FieldFrame>) -> bool {
+        let ball_in_robot = robot_to_field.inverse_transform(self.ball_position());
+        let reach = self.parameters.strike_reach;
+        if !contact.points_in_robot.iter().any(|point| point.distance(&ball_in_robot) <= reach) {
+            return false;
+        }
+        let heading = robot_to_field.theta() + contact.direction;
+        let velocity = Vector2::new(heading.cos(), heading.sin()) * contact.speed;
+        self.set_ball(self.ball_position(), velocity);
+        true
     }
 
     /// One step: contacts and motion, then the carpet's rolling friction on the ball; robots stop

@@ -28,6 +28,9 @@ pub struct PhysicsParameters {
     pub robot_restitution: f64,
     /// Friction between bodies.
     pub friction: f64,
+    /// A kick's striking part meets the ball when the ball's centre is this close to it, metres
+    /// (the ball's radius, a paw's, and the slack of a swing that passes close by).
+    pub strike_reach: f64,
 }
 
 impl Default for PhysicsParameters {
@@ -42,6 +45,7 @@ impl Default for PhysicsParameters {
             robot_half_width: 0.075,
             robot_restitution: 0.3,
             friction: 0.3,
+            strike_reach: 0.09,
         }
     }
 }
@@ -59,6 +63,7 @@ impl PhysicsParameters {
             ("robot_mass", self.robot_mass),
             ("robot_back", self.robot_back),
             ("robot_half_width", self.robot_half_width),
+            ("strike_reach", self.strike_reach),
         ] {
             checks::positive(field, value)?;
         }
