@@ -7,6 +7,7 @@ pub mod localization_eval;
 pub mod perception;
 pub mod physics;
 mod random_scene;
+pub mod referee;
 pub mod render;
 mod simulated_robot;
 mod walk_slip;

@@ -1,0 +1,98 @@
+//! What the referee calls: each event with its time, and the team and player it concerns.
+
+use serde::{Deserialize, Serialize};
+
+/// The two teams: home attacks the +x goal of the field frame the simulator keeps (the home
+/// team's own), away the -x goal.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TeamSide {
+    /// Attacks +x.
+    Home,
+    /// Attacks -x.
+    Away,
+}
+
+impl TeamSide {
+    /// Both teams, home first.
+    pub const BOTH: [TeamSide; 2] = [TeamSide::Home, TeamSide::Away];
+
+    /// The other team.
+    pub fn other(self) -> TeamSide {
+        match self {
+            TeamSide::Home => TeamSide::Away,
+            TeamSide::Away => TeamSide::Home,
+        }
+    }
+
+    /// +1 for home (it attacks +x), -1 for away.
+    pub fn attack_sign(self) -> f64 {
+        match self {
+            TeamSide::Home => 1.0,
+            TeamSide::Away => -1.0,
+        }
+    }
+
+    /// 0 for home, 1 for away: the team's slot in per-team arrays.
+    pub fn index(self) -> usize {
+        match self {
+            TeamSide::Home => 0,
+            TeamSide::Away => 1,
+        }
+    }
+}
+
+/// Why a robot was penalised.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PenaltyReason {
+    /// It held the ball longer than allowed.
+    BallHolding,
+    /// A field player inside its own penalty area.
+    IllegalDefender,
+}
+
+/// What happened.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", tag = "kind")]
+pub enum EventKind {
+    /// A half began (1 or 2).
+    HalfStarted {
+        /// Which half.
+        half: u8,
+    },
+    /// The team kicked off.
+    KickOff,
+    /// The team scored.
+    Goal,
+    /// The player was penalised.
+    Penalty {
+        /// Why.
+        reason: PenaltyReason,
+    },
+    /// The player came back from a penalty.
+    Returned,
+    /// The ball had not moved for too long and was put back in play.
+    BallPlacedBack,
+    /// A half ended.
+    HalfEnded {
+        /// Which half.
+        half: u8,
+    },
+    /// The match ended.
+    Finished,
+}
+
+/// One call of the referee.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct RefereeEvent {
+    /// Match time, seconds.
+    pub t: f64,
+    /// What.
+    #[serde(flatten)]
+    pub kind: EventKind,
+    /// The team it concerns, if one.
+    pub team: Option<TeamSide>,
+    /// The player it concerns, if one.
+    pub player: Option<u8>,
+}
