@@ -136,6 +136,26 @@ impl Field {
         }
     }
 
+    /// The same physical field in the other team's field frame (turned half a turn: +x towards the
+    /// goal this team defends): the goals' colours swap, each marker stands at the turned place
+    /// with its own band colours, and takes the name that place has (`attacked-left` ...).
+    pub fn seen_from_other_end(&self) -> Field {
+        let mut turned = self.clone();
+        turned.goals.attacked_colour = self.goals.defended_colour;
+        turned.goals.defended_colour = self.goals.attacked_colour;
+        for marker in &mut turned.markers {
+            marker.x = -marker.x;
+            marker.y = -marker.y;
+            let end = match marker.x {
+                x if x > 0.5 => "attacked",
+                x if x < -0.5 => "defended",
+                _ => "halfway",
+            };
+            marker.name = format!("{end}-{}", if marker.y > 0.0 { "left" } else { "right" });
+        }
+        turned
+    }
+
     /// Half the inside length: the x of the attacked goal's wall, metres.
     pub fn half_length(&self) -> f64 {
         self.carpet.length / 2.0
@@ -296,6 +316,31 @@ mod tests {
         assert!(error.contains("goals.width") && error.contains("-1"), "{error}");
         let error = Field::from_toml_str("[goals]\nwidth = 2.5\n", Path::new("f.toml")).unwrap_err().to_string();
         assert!(error.contains("end walls"), "{error}");
+    }
+
+    #[test]
+    fn the_other_end_sees_the_same_markers_at_turned_places_under_the_names_of_those_places() {
+        let field = Field::default();
+        let turned = field.seen_from_other_end();
+        assert_eq!(turned.goal_colour(GoalEnd::Attacked), ColourClass::Cyan);
+        for marker in &field.markers {
+            let same =
+                turned.markers.iter().find(|other| other.top == marker.top && other.bottom == marker.bottom).unwrap();
+            assert_eq!((same.x, same.y), (-marker.x, -marker.y));
+        }
+        let names: Vec<&str> = turned.markers.iter().map(|marker| marker.name.as_str()).collect();
+        for name in
+            ["attacked-left", "attacked-right", "halfway-left", "halfway-right", "defended-left", "defended-right"]
+        {
+            assert!(names.contains(&name), "{names:?}");
+        }
+        let attacked_left = turned.markers.iter().find(|marker| marker.name == "attacked-left").unwrap();
+        assert_eq!(
+            (attacked_left.top, attacked_left.bottom),
+            (ColourClass::Cyan, ColourClass::Pink),
+            "pink below on this side"
+        );
+        assert_eq!(turned.seen_from_other_end(), field);
     }
 
     #[test]

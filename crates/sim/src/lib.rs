@@ -4,6 +4,7 @@
 //! the fit of their noise); how a walking body slips; and the localization evaluation.
 
 pub mod localization_eval;
+mod network;
 pub mod perception;
 pub mod physics;
 mod random_scene;
@@ -12,6 +13,7 @@ pub mod render;
 mod simulated_robot;
 mod walk_slip;
 
+pub use network::{Network, NetworkParameters};
 pub use random_scene::random_scene;
 pub use simulated_robot::{RobotStep, SimulatedRobot, StrikeContact};
 pub use walk_slip::{SlippingBody, WalkSlip};
