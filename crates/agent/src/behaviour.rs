@@ -64,6 +64,8 @@ pub enum Look {
     Ball,
     /// Scanning for landmarks and the ball.
     Scan,
+    /// Looking low round the robot for a ball it has lost.
+    SearchBall,
 }
 
 /// What a behaviour decides.

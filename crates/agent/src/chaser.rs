@@ -41,13 +41,13 @@ impl Default for ChaserParameters {
     fn default() -> Self {
         Self {
             approach_behind: 0.15,
-            kick_reach: [0.05, 0.20],
+            kick_reach: [0.08, 0.125],
             kick_width: 0.05,
             kick_alignment: 0.35,
             walk_speed: 0.2,
             slow_within: 0.3,
             turn_gain: 2.0,
-            search_turn: 1.0,
+            search_turn: 0.6,
             goalie_line: 0.15,
             goalie_clear_within: 0.5,
         }
@@ -145,16 +145,21 @@ impl Chaser {
 
 impl Behaviour for Chaser {
     fn decide(&mut self, situation: &Situation) -> Decision {
-        if situation.penalised || situation.game_state != GameState::Playing {
-            return Decision { motion: MotionIntent::Stand, look: Look::Scan };
-        }
         let ball = situation.world.ball.belief().map(|belief| belief.position.mean);
+        if situation.penalised || situation.game_state != GameState::Playing {
+            // Placed for the kick-off, it looks for the ball; before, it looks round to localize.
+            let look = if situation.game_state == GameState::Set { Look::Ball } else { Look::Scan };
+            return Decision {
+                motion: MotionIntent::Stand,
+                look: if ball.is_none() && look == Look::Ball { Look::SearchBall } else { look },
+            };
+        }
         let motion = match (situation.identity.goalie, ball) {
             (true, ball) => self.keep_goal(situation, ball),
             (false, Some(ball)) => self.chase(situation, ball),
             (false, None) => MotionIntent::Walk(BodyVelocity::new(0.0, 0.0, self.parameters.search_turn)),
         };
-        Decision { motion, look: Look::Ball }
+        Decision { motion, look: if ball.is_some() { Look::Ball } else { Look::SearchBall } }
     }
 }
 

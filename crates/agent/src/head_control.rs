@@ -15,6 +15,8 @@ use crate::{HeadScan, Look};
 pub struct HeadControl {
     /// The scan used when there is nothing to track.
     pub scan: HeadScan,
+    /// The scan used to look for a lost ball: low, round the robot's feet.
+    pub ball_search: HeadScan,
     /// The ball is tracked while it was seen within this many seconds.
     pub track_after_seen: f64,
     /// While tracking, a glance round for landmarks comes this often, seconds ...
@@ -29,6 +31,7 @@ impl Default for HeadControl {
     fn default() -> Self {
         Self {
             scan: HeadScan::default(),
+            ball_search: HeadScan { pan_amplitude: 1.4, sweep_time: 1.2, high_tilt: -0.35, low_tilt: -0.75 },
             track_after_seen: 1.0,
             glance_period: 5.0,
             glance_time: 1.6,
@@ -41,6 +44,7 @@ impl HeadControl {
     /// Times positive (the glance shorter than its period) and the camera above the ground.
     pub fn validate(&self, field: &str) -> Result<(), InvalidField> {
         self.scan.validate(&format!("{field}.scan"))?;
+        self.ball_search.validate(&format!("{field}.ball_search"))?;
         for (name, value) in [
             ("track_after_seen", self.track_after_seen),
             ("glance_period", self.glance_period),
@@ -67,13 +71,16 @@ impl HeadControl {
         head: &HeadGeometry,
     ) -> HeadAngles {
         let glancing = time.rem_euclid(self.glance_period) < self.glance_time;
-        let tracked = ball.filter(|(_, seen)| look == Look::Ball && time - seen <= self.track_after_seen && !glancing);
+        let tracked = ball.filter(|(_, seen)| {
+            matches!(look, Look::Ball | Look::SearchBall) && time - seen <= self.track_after_seen && !glancing
+        });
         let (tilt, pan) = match tracked {
             Some((ball_in_robot, _)) => {
                 let distance = ball_in_robot.coords().norm().max(0.05);
                 let down = (self.camera_height - ball_radius).atan2(distance);
                 (posture.angle() - down, ball_in_robot.coords().angle())
             }
+            None if look == Look::SearchBall => self.ball_search.at(time),
             None => self.scan.at(time),
         };
         HeadAngles::clamped(tilt, pan, 0.0, head)
@@ -95,6 +102,9 @@ mod tests {
         assert!(near.tilt() < tracking.tilt(), "a nearer ball is looked at lower down");
         let scanning = control.angles(now, Look::Scan, ball, 0.0425, &posture, &head);
         assert_eq!((scanning.tilt(), scanning.pan()), control.scan.at(now));
+        let searching = control.angles(now + 3.0, Look::SearchBall, ball, 0.0425, &posture, &head);
+        assert_eq!((searching.tilt(), searching.pan()), control.ball_search.at(now + 3.0));
+        assert!(searching.tilt() <= control.ball_search.high_tilt, "the search looks low");
         let stale = control.angles(now + 1.5, Look::Ball, ball, 0.0425, &posture, &head);
         assert_eq!((stale.tilt(), stale.pan()), control.scan.at(now + 1.5), "a ball unseen for 1.7 s is not tracked");
         let glance = control.angles(15.0, Look::Ball, Some((Point2::new(0.5, 0.5), 14.9)), 0.0425, &posture, &head);

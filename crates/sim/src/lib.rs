@@ -8,12 +8,17 @@ mod network;
 pub mod perception;
 pub mod physics;
 mod random_scene;
+mod random_streams;
 pub mod referee;
 pub mod render;
+mod sim_error;
+pub mod simulated_match;
 mod simulated_robot;
 mod walk_slip;
 
 pub use network::{Network, NetworkParameters};
 pub use random_scene::random_scene;
+pub use random_streams::random_stream;
+pub use sim_error::SimError;
 pub use simulated_robot::{RobotStep, SimulatedRobot, StrikeContact};
 pub use walk_slip::{SlippingBody, WalkSlip};

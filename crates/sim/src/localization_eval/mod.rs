@@ -4,14 +4,12 @@
 //! percepts), and are scored against the truth.
 
 mod error_track;
-mod eval_error;
 mod parameters;
 mod perception_mode;
 mod run;
 mod waypoint_walk;
 
 pub use error_track::{ErrorTrack, FilterScores, FrameError, mean, percentile, to_milliseconds};
-pub use eval_error::EvalError;
 pub use parameters::LocalizationEvalParameters;
 pub use perception_mode::{Perceiver, PerceptionKind, RenderedPerception};
 pub use run::{EstimateSample, FilterRun, MOTION_FRAMES_PER_CAMERA_FRAME, RunRecord, RunSetup, run_localization_eval};

@@ -10,7 +10,7 @@ use cmpack_vision::objects::{ObjectDetector, ObjectParameters, Percepts};
 use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions};
 use rand::Rng;
 
-use crate::localization_eval::EvalError;
+use crate::SimError;
 use crate::perception::ModelledPerception;
 use crate::render::{RenderParameters, Renderer, Scene, Viewer, shipped_segmenter};
 
@@ -41,7 +41,7 @@ pub enum Perceiver {
 
 impl Perceiver {
     /// The perception of `kind` on `field`; modelled perception draws with `model`'s noise.
-    pub fn new(kind: PerceptionKind, field: &Field, model: ObservationModel) -> Result<Self, EvalError> {
+    pub fn new(kind: PerceptionKind, field: &Field, model: ObservationModel) -> Result<Self, SimError> {
         Ok(match kind {
             PerceptionKind::Rendered => Perceiver::Rendered(Box::new(RenderedPerception {
                 renderer: Renderer::new(RenderParameters::default()),
@@ -62,13 +62,13 @@ impl Perceiver {
         posture: BodyPosture,
         head: HeadAngles,
         rng: &mut R,
-    ) -> Result<Percepts, EvalError> {
+    ) -> Result<Percepts, SimError> {
         let viewer = Viewer { robot_to_field, posture, head };
         let scene = Scene::new(field.clone(), head_geometry.clone(), viewer, None, Vec::new())?;
         Ok(match self {
             Perceiver::Rendered(vision) => {
                 let view = vision.renderer.render(&scene, rng);
-                let image = view.frame.to_yuv_image().map_err(EvalError::Frame)?;
+                let image = view.frame.to_yuv_image().map_err(SimError::Frame)?;
                 vision.segmenter.segment(&image, &mut vision.segmentation);
                 vision.detector.detect(&vision.segmentation, &view.camera)
             }

@@ -14,11 +14,11 @@ use cmpack_motion::{BuiltinGait, GaitSet, WalkEngine, WalkParameters, WalkSettin
 use rand::{Rng, RngExt, SeedableRng};
 use rand_pcg::Pcg64Mcg;
 
-use crate::SlippingBody;
 use crate::localization_eval::{
-    ErrorTrack, EvalError, FilterScores, FrameError, LocalizationEvalParameters, PLACE_TRIES, Perceiver,
-    PerceptionKind, WaypointWalk, random_place,
+    ErrorTrack, FilterScores, FrameError, LocalizationEvalParameters, PLACE_TRIES, Perceiver, PerceptionKind,
+    WaypointWalk, random_place,
 };
+use crate::{SimError, SlippingBody};
 
 /// The camera runs every this many motion frames (25 Hz at 8 ms).
 pub const MOTION_FRAMES_PER_CAMERA_FRAME: u64 = 5;
@@ -88,7 +88,7 @@ pub fn run_localization_eval(
     model: ObservationModel,
     parameters: &LocalizationEvalParameters,
     mut filters: Vec<(String, Box<dyn Localizer + Send>)>,
-) -> Result<RunRecord, EvalError> {
+) -> Result<RunRecord, SimError> {
     let body = Ers210Body::default();
     let gaits = GaitSet {
         normal: WalkParameters::builtin(BuiltinGait::Trot),
@@ -191,8 +191,8 @@ pub fn run_localization_eval(
 }
 
 /// The error of a margin that leaves no room on the carpet.
-fn no_room(what: &'static str, parameters: &LocalizationEvalParameters) -> EvalError {
-    EvalError::NoPlace {
+fn no_room(what: &'static str, parameters: &LocalizationEvalParameters) -> SimError {
+    SimError::NoPlace {
         what,
         why: format!("field_margin = {} m leaves no room on the carpet", parameters.field_margin),
     }
@@ -204,7 +204,7 @@ fn kidnapped<R: Rng + ?Sized>(
     field: &Field,
     parameters: &LocalizationEvalParameters,
     rng: &mut R,
-) -> Result<Isometry2<Robot, FieldFrame>, EvalError> {
+) -> Result<Isometry2<Robot, FieldFrame>, SimError> {
     for _ in 0..PLACE_TRIES {
         let place = random_place(field, parameters.field_margin, rng).ok_or_else(|| no_room("a kidnap", parameters))?;
         if place.distance(&from.origin()) >= parameters.kidnap_min_distance {
@@ -212,7 +212,7 @@ fn kidnapped<R: Rng + ?Sized>(
             return Ok(Isometry2::from_origin_and_heading(place, heading));
         }
     }
-    Err(EvalError::NoPlace {
+    Err(SimError::NoPlace {
         what: "a kidnap",
         why: format!(
             "no place on the carpet found kidnap_min_distance = {} m from ({:.2}, {:.2})",

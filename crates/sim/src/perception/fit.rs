@@ -16,7 +16,8 @@ use rand::{RngExt, SeedableRng};
 use rand_pcg::Pcg64Mcg;
 use serde::Serialize;
 
-use crate::localization_eval::{EvalError, LocalizationEvalParameters, random_place};
+use crate::SimError;
+use crate::localization_eval::{LocalizationEvalParameters, random_place};
 use crate::perception::{IN_VIEW_MARGIN, landmarks_in_view};
 use crate::render::{RenderParameters, Renderer, Scene, Viewer, shipped_segmenter};
 
@@ -80,7 +81,7 @@ pub fn gather_landmark_reports(
     field: &Field,
     parameters: &LocalizationEvalParameters,
     mut progress: impl FnMut(usize),
-) -> Result<[KindSamples; 2], EvalError> {
+) -> Result<[KindSamples; 2], SimError> {
     let head_geometry = HeadGeometry::default();
     let map = LandmarkMap::from_field(field);
     let percept_landmarks = PerceptLandmarks::new(field, &map);
@@ -92,7 +93,7 @@ pub fn gather_landmark_reports(
     let mut samples = [KindSamples::default(), KindSamples::default()];
     let slot = |kind: LandmarkKind| usize::from(kind != LandmarkKind::Marker);
     for frame in 0..frames {
-        let place = random_place(field, parameters.field_margin, &mut rng).ok_or_else(|| EvalError::NoPlace {
+        let place = random_place(field, parameters.field_margin, &mut rng).ok_or_else(|| SimError::NoPlace {
             what: "a view",
             why: format!("field_margin = {} m leaves no room on the carpet", parameters.field_margin),
         })?;
@@ -111,7 +112,7 @@ pub fn gather_landmark_reports(
             Vec::new(),
         )?;
         let view = renderer.render(&scene, &mut rng);
-        let image = view.frame.to_yuv_image().map_err(EvalError::Frame)?;
+        let image = view.frame.to_yuv_image().map_err(SimError::Frame)?;
         segmenter.segment(&image, &mut segmentation);
         let observations = percept_landmarks.observations(&detector.detect(&segmentation, &view.camera));
         let in_view = landmarks_in_view(field, &map, &view.camera, &robot_to_field, IN_VIEW_MARGIN);

@@ -45,7 +45,7 @@ impl Default for PhysicsParameters {
             robot_half_width: 0.075,
             robot_restitution: 0.3,
             friction: 0.3,
-            strike_reach: 0.09,
+            strike_reach: 0.1,
         }
     }
 }

@@ -1,0 +1,50 @@
+//! What can stop a simulation: a match, an evaluation run, a fit.
+
+use cmpack_aibo::{JointLimitError, PostureError};
+use cmpack_motion::IkError;
+use cmpack_vision::FileError;
+use cmpack_vision::sonar::SonarError;
+use cmpack_world::RadialParameterError;
+use thiserror::Error;
+
+use crate::render::SceneError;
+
+/// A simulation that could not be set up or go on.
+#[derive(Debug, Error)]
+pub enum SimError {
+    /// The vision's shipped table or colour classes did not load.
+    #[error("the vision's shipped table: {0}")]
+    Table(#[from] FileError),
+    /// The visual sonar's colours are missing from the table.
+    #[error("the visual sonar: {0}")]
+    Sonar(#[from] SonarError),
+    /// The radial model's constants are out of range.
+    #[error("the radial model: {0}")]
+    Radial(#[from] RadialParameterError),
+    /// A robot or the ball was placed where it cannot be.
+    #[error("the scene: {0}")]
+    Scene(#[from] SceneError),
+    /// A rendered frame could not become an image.
+    #[error("a rendered frame: {0}")]
+    Frame(String),
+    /// The walk engine's standing pose is out of reach.
+    #[error("the walk engine: {0}")]
+    Walk(#[from] IkError),
+    /// A body stood in a posture the camera chain refuses.
+    #[error("a body's posture: {0}")]
+    Posture(#[from] PostureError),
+    /// A head scan asked for angles beyond the joint limits.
+    #[error("the head scan: {0}")]
+    Head(#[from] JointLimitError),
+    /// No place on the carpet meets the constraints.
+    #[error("no place for {what}: {why}")]
+    NoPlace {
+        /// What was to be placed.
+        what: &'static str,
+        /// Which constraint leaves no room.
+        why: String,
+    },
+    /// The same robot twice, or a player number out of 1 to 4.
+    #[error("the players: {0}")]
+    Players(String),
+}

@@ -1,0 +1,188 @@
+//! One robot in a match: its software (an agent with the chasers' behaviour), its body, its camera
+//! (the renderer of its own view), its random stream, and the messages waiting for it.
+
+use cmpack_agent::{
+    Actions, Agent, AgentSetup, CameraInput, Chaser, GameState, PlayerIdentity, Sensors, TeamMessage, VisionPipeline,
+};
+use cmpack_field::{ColourClass, Field};
+use cmpack_geometry::frames::{Field as FieldFrame, Robot};
+use cmpack_geometry::{Isometry2, Point2};
+use cmpack_vision::SegmenterOptions;
+use cmpack_world::RadialModel;
+use rand_pcg::Pcg64Mcg;
+
+use crate::SimError;
+use crate::referee::TeamSide;
+use crate::render::{RenderParameters, Renderer, RobotPlacement, Scene, Team, Viewer, shipped_segmenter};
+use crate::simulated_match::MatchSetup;
+use crate::simulated_match::team_frame::team_to_home;
+use crate::{SimulatedRobot, StrikeContact, random_stream};
+
+/// The uniform each team wears: home red, away blue.
+pub fn uniform(side: TeamSide) -> (Team, ColourClass) {
+    match side {
+        TeamSide::Home => (Team::Red, ColourClass::Red),
+        TeamSide::Away => (Team::Blue, ColourClass::Blue),
+    }
+}
+
+/// The truth every robot's camera sees this frame: the ball and the robots on the field.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FieldTruth {
+    /// The ball, home frame.
+    pub ball: Point2<FieldFrame>,
+    /// Each robot's team, pose (home frame) and whether it is on the field.
+    pub robots: Vec<(TeamSide, Isometry2<Robot, FieldFrame>, bool)>,
+}
+
+/// What one motion frame of a player gave.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlayerStep {
+    /// Where its walk takes it, home frame (before contacts).
+    pub target: Isometry2<Robot, FieldFrame>,
+    /// A kick's strike, if one came.
+    pub strike: Option<StrikeContact>,
+    /// A team message, if one is due.
+    pub message: Option<TeamMessage>,
+}
+
+/// One robot of a match.
+pub struct MatchPlayer {
+    /// Its team.
+    pub side: TeamSide,
+    /// Its player number.
+    pub player: u8,
+    agent: Agent,
+    robot: SimulatedRobot,
+    renderer: Renderer,
+    rng: Pcg64Mcg,
+    inbox: Vec<TeamMessage>,
+    own_field: Field,
+}
+
+impl MatchPlayer {
+    /// Player `player` of `side`, standing at `robot_to_field` (home frame).
+    pub fn new(
+        setup: &MatchSetup,
+        side: TeamSide,
+        player: u8,
+        robot_to_field: Isometry2<Robot, FieldFrame>,
+    ) -> Result<Self, SimError> {
+        let own_field = match side {
+            TeamSide::Home => setup.field.clone(),
+            TeamSide::Away => setup.field.seen_from_other_end(),
+        };
+        let agent_setup = AgentSetup {
+            field: own_field.clone(),
+            head: setup.body.head.clone(),
+            observation_model: setup.observation_model,
+            motion_model: setup.motion_model,
+            pcbl: setup.pcbl,
+            world: setup.world,
+            radial: RadialModel::new(setup.radial)?,
+            parameters: setup.agent,
+        };
+        let vision = VisionPipeline::new(
+            shipped_segmenter(SegmenterOptions::default())?,
+            setup.objects.clone(),
+            setup.sonar,
+            &own_field,
+        )?;
+        let identity = PlayerIdentity::numbered(player);
+        let agent = Agent::new(identity, uniform(side).1, agent_setup, vision, Box::new(Chaser::new(setup.chaser)));
+        Ok(Self {
+            side,
+            player,
+            agent,
+            robot: SimulatedRobot::new(robot_to_field, setup.slip)?,
+            renderer: Renderer::new(RenderParameters::default()),
+            rng: random_stream(setup.seed, 16 * side.index() as u64 + u64::from(player)),
+            inbox: Vec::new(),
+            own_field,
+        })
+    }
+
+    /// The body.
+    pub fn robot(&self) -> &SimulatedRobot {
+        &self.robot
+    }
+
+    /// The software.
+    pub fn agent(&self) -> &Agent {
+        &self.agent
+    }
+
+    /// Puts the body somewhere (a placement, after contacts).
+    pub fn place(&mut self, robot_to_field: Isometry2<Robot, FieldFrame>) {
+        self.robot.place(robot_to_field);
+    }
+
+    /// Queues a message that arrived for this robot.
+    pub fn receive(&mut self, message: TeamMessage) {
+        self.inbox.push(message);
+    }
+
+    /// One motion frame at `time`: on camera frames its view of `truth` is rendered; its software
+    /// decides; its body moves.
+    pub fn step(
+        &mut self,
+        time: f64,
+        camera_frame: bool,
+        truth: &FieldTruth,
+        game_state: GameState,
+        penalised: bool,
+        field: &Field,
+    ) -> Result<PlayerStep, SimError> {
+        let image = if camera_frame && !penalised { Some(self.view(truth, field)?) } else { None };
+        let messages = std::mem::take(&mut self.inbox);
+        let sensors = Sensors {
+            time,
+            camera: image.as_ref().map(CameraInput::Frame),
+            posture: self.robot.posture(),
+            head: self.robot.head(),
+            body_odometry: self.robot.body_odometry(),
+            motion_state: self.robot.motion_state(),
+            messages: &messages,
+            game_state,
+            penalised,
+        };
+        let actions = self.agent.step(&sensors);
+        let actions =
+            if penalised { Actions { motion: cmpack_motion::MotionRequest::Stand, ..actions } } else { actions };
+        self.robot.apply(&actions);
+        let step = self.robot.step(time, field, &mut self.rng)?;
+        Ok(PlayerStep { target: self.robot.robot_to_field(), strike: step.strike, message: actions.message })
+    }
+
+    /// What this robot's camera sees of `truth`.
+    fn view(&mut self, truth: &FieldTruth, field: &Field) -> Result<cmpack_vision::YuvImage, SimError> {
+        let own_pose = self.robot.robot_to_field();
+        let robots = truth
+            .robots
+            .iter()
+            .filter(|(_, pose, on_field)| {
+                *on_field && field.contains(pose.x(), pose.y()) && pose.origin().distance(&own_pose.origin()) > 1e-6
+            })
+            .map(|&(side, robot_to_field, _)| RobotPlacement { team: uniform(side).0, robot_to_field })
+            .collect();
+        let viewer = Viewer { robot_to_field: own_pose, posture: self.robot.posture(), head: self.robot.head() };
+        let (x, y) = (truth.ball.x, truth.ball.y);
+        let ball = (field.contains(x, y) || field.goal_containing(x, y).is_some()).then_some(truth.ball);
+        let scene = Scene::new(field.clone(), self.robot.body().head.clone(), viewer, ball, robots)?;
+        self.renderer.render(&scene, &mut self.rng).frame.to_yuv_image().map_err(SimError::Frame)
+    }
+
+    /// What the robot believes, in the home frame: its pose and its ball.
+    pub fn belief_in_home(&self) -> (Isometry2<Robot, FieldFrame>, Option<Point2<FieldFrame>>) {
+        let to_home = team_to_home(self.side);
+        let robot =
+            self.agent.world().robot().map_or(Isometry2::identity(), |estimate| to_home * estimate.robot_to_field());
+        let ball = self.agent.world().ball.belief().map(|belief| to_home * belief.position.mean);
+        (robot, ball)
+    }
+
+    /// The field as this robot's team sees it.
+    pub fn own_field(&self) -> &Field {
+        &self.own_field
+    }
+}

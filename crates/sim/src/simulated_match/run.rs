@@ -1,0 +1,287 @@
+//! The match loop, one 8 ms motion frame at a time (DESIGN §3a): the referee's state and calls;
+//! every robot's software and motion (in parallel, each with its own random stream, combined in
+//! the robots' order); the bodies driven in the physics and stepped with the ball; the kicks'
+//! strikes; the team network; and, 25 times a second, the record.
+
+use cmpack_agent::GameState;
+use cmpack_geometry::frames::{Field as FieldFrame, Robot};
+use cmpack_geometry::{Isometry2, Point2, Vector2};
+use rand_pcg::Pcg64Mcg;
+use rayon::prelude::*;
+
+use crate::{Network, SimError, random_stream};
+
+/// The network's random stream (the robots' are numbered below it).
+const NETWORK_STREAM: u64 = 1_000;
+use crate::physics::FieldPhysics;
+use crate::referee::{EventKind, Referee, RefereeCommand, RobotOnField, TeamSide, kick_off_pose};
+use crate::simulated_match::player::{FieldTruth, MatchPlayer, PlayerStep};
+use crate::simulated_match::stats::{PlayCounts, PlayerStats, player_stats};
+use crate::simulated_match::{MatchFrame, MatchRecord, MatchSetup, RobotFrame};
+
+/// The motion frame's period, seconds.
+pub const MOTION_FRAME: f64 = 0.008;
+/// The camera runs every this many motion frames (25 Hz).
+pub const CAMERA_EVERY: u64 = 5;
+
+/// A match being played.
+pub struct SimulatedMatch {
+    setup: MatchSetup,
+    physics: FieldPhysics,
+    referee: Referee,
+    network: Network,
+    network_rng: Pcg64Mcg,
+    players: Vec<MatchPlayer>,
+    counts: Vec<PlayCounts>,
+    last_touch: Option<usize>,
+    tick: u64,
+    record: MatchRecord,
+}
+
+impl SimulatedMatch {
+    /// The match of `setup`, its robots at their kick-off places, the ball on the centre spot.
+    pub fn new(setup: MatchSetup) -> Result<Self, SimError> {
+        for (index, &(side, player)) in setup.players.iter().enumerate() {
+            if !(1..=4).contains(&player) || setup.players[..index].contains(&(side, player)) {
+                return Err(SimError::Players(format!("{side:?} player {player} is out of 1 to 4 or listed twice")));
+            }
+        }
+        let poses: Vec<Isometry2<Robot, FieldFrame>> = setup
+            .players
+            .iter()
+            .map(|&(side, player)| kick_off_pose(&setup.field, side, player, side == TeamSide::Home))
+            .collect();
+        let players = setup
+            .players
+            .iter()
+            .zip(&poses)
+            .map(|(&(side, player), pose)| MatchPlayer::new(&setup, side, player, *pose))
+            .collect::<Result<Vec<_>, _>>()?;
+        let physics = FieldPhysics::new(&setup.field, setup.physics, Point2::origin(), &poses, MOTION_FRAME);
+        Ok(Self {
+            referee: Referee::new(&setup.field, setup.referee),
+            network: Network::new(setup.network),
+            network_rng: random_stream(setup.seed, NETWORK_STREAM),
+            counts: vec![PlayCounts::default(); players.len()],
+            players,
+            physics,
+            last_touch: None,
+            tick: 0,
+            record: MatchRecord::default(),
+            setup,
+        })
+    }
+
+    /// Match time, seconds.
+    pub fn time(&self) -> f64 {
+        self.tick as f64 * MOTION_FRAME
+    }
+
+    /// The referee.
+    pub fn referee(&self) -> &Referee {
+        &self.referee
+    }
+
+    /// The robots, in the setup's order.
+    pub fn players(&self) -> &[MatchPlayer] {
+        &self.players
+    }
+
+    /// Where the ball is.
+    pub fn ball(&self) -> Point2<FieldFrame> {
+        self.physics.ball_position()
+    }
+
+    /// The record so far.
+    pub fn record(&self) -> &MatchRecord {
+        &self.record
+    }
+
+    /// Each robot's numbers so far.
+    pub fn player_stats(&self) -> Vec<PlayerStats> {
+        (0..self.players.len()).filter_map(|index| player_stats(&self.record, index, &self.counts[index])).collect()
+    }
+
+    /// Plays motion frames until the referee calls the match finished or `seconds` have passed;
+    /// `progress` is told after every camera frame.
+    pub fn play(&mut self, seconds: f64, mut progress: impl FnMut(&Self)) -> Result<(), SimError> {
+        while self.time() < seconds && self.referee.state() != GameState::Finished {
+            self.step()?;
+            if self.tick.is_multiple_of(CAMERA_EVERY) {
+                progress(self);
+            }
+        }
+        Ok(())
+    }
+
+    /// One motion frame.
+    pub fn step(&mut self) -> Result<(), SimError> {
+        self.tick += 1;
+        let now = self.time();
+        let ball = self.physics.ball_position();
+        let on_field: Vec<RobotOnField> = self
+            .players
+            .iter()
+            .enumerate()
+            .map(|(index, player)| RobotOnField {
+                side: player.side,
+                player: player.player,
+                robot_to_field: self.physics.robot_pose(index),
+                holding_ball: false,
+            })
+            .collect();
+        let goals_before = self.referee.score();
+        let commands = self.referee.step(now, ball, &on_field);
+        self.credit_goals(goals_before);
+        for command in commands {
+            self.carry_out(command);
+        }
+        let penalised: Vec<bool> =
+            self.players.iter().map(|player| self.referee.is_penalised(player.side, player.player)).collect();
+        let truth = FieldTruth {
+            ball: self.physics.ball_position(),
+            robots: self
+                .players
+                .iter()
+                .enumerate()
+                .map(|(index, player)| (player.side, self.physics.robot_pose(index), !penalised[index]))
+                .collect(),
+        };
+        let camera_frame = self.tick.is_multiple_of(CAMERA_EVERY);
+        let state = self.referee.state();
+        let field = &self.setup.field;
+        let steps: Vec<PlayerStep> = self
+            .players
+            .par_iter_mut()
+            .enumerate()
+            .map(|(index, player)| player.step(now, camera_frame, &truth, state, penalised[index], field))
+            .collect::<Result<_, _>>()?;
+        self.move_bodies(&steps, &penalised);
+        self.strike(&steps);
+        self.talk(now, &steps);
+        if camera_frame {
+            self.record_frame(now, &penalised);
+        }
+        Ok(())
+    }
+
+    fn credit_goals(&mut self, before: [u32; 2]) {
+        let after = self.referee.score();
+        for side in TeamSide::BOTH {
+            if after[side.index()] > before[side.index()]
+                && let Some(index) = self.last_touch.filter(|&index| self.players[index].side == side)
+            {
+                self.counts[index].goals += 1;
+            }
+        }
+    }
+
+    fn carry_out(&mut self, command: RefereeCommand) {
+        match command {
+            RefereeCommand::PlaceBall(at) => {
+                self.physics.set_ball(at, Vector2::zeros());
+                self.last_touch = None;
+            }
+            RefereeCommand::PlaceRobot { side, player, robot_to_field } => {
+                if let Some(index) = self.index_of(side, player) {
+                    self.physics.place_robot(index, &robot_to_field);
+                    self.players[index].place(robot_to_field);
+                }
+            }
+            RefereeCommand::TakeOff { side, player } => {
+                if let Some(index) = self.index_of(side, player) {
+                    let bench = Isometry2::new(-1.6 + 0.45 * index as f64, -(self.setup.field.half_width() + 0.8), 0.0);
+                    self.physics.place_robot(index, &bench);
+                    self.players[index].place(bench);
+                }
+            }
+        }
+    }
+
+    fn index_of(&self, side: TeamSide, player: u8) -> Option<usize> {
+        self.players.iter().position(|known| known.side == side && known.player == player)
+    }
+
+    fn move_bodies(&mut self, steps: &[PlayerStep], penalised: &[bool]) {
+        let before: Vec<Isometry2<Robot, FieldFrame>> =
+            (0..self.players.len()).map(|index| self.physics.robot_pose(index)).collect();
+        for (index, step) in steps.iter().enumerate() {
+            if !penalised[index] {
+                self.physics.drive_robot(index, &step.target);
+            }
+        }
+        self.physics.step();
+        for (index, player) in self.players.iter_mut().enumerate() {
+            let after = self.physics.robot_pose(index);
+            if !penalised[index] {
+                self.counts[index].distance_walked += after.origin().distance(&before[index].origin());
+            }
+            player.place(after);
+        }
+    }
+
+    fn strike(&mut self, steps: &[PlayerStep]) {
+        for (index, step) in steps.iter().enumerate() {
+            if let Some(contact) = &step.strike {
+                self.counts[index].kicks += 1;
+                if self.physics.strike(contact, &self.physics.robot_pose(index)) {
+                    self.counts[index].touches += 1;
+                    self.last_touch = Some(index);
+                }
+            }
+        }
+    }
+
+    fn talk(&mut self, now: f64, steps: &[PlayerStep]) {
+        for (index, step) in steps.iter().enumerate() {
+            if let Some(message) = &step.message {
+                let side = self.players[index].side;
+                let teammates: Vec<u8> =
+                    self.players.iter().filter(|player| player.side == side).map(|player| player.player).collect();
+                self.network.send(now, side, &teammates, message, &mut self.network_rng);
+            }
+        }
+        for (side, receiver, message) in self.network.deliver(now) {
+            if let Some(index) = self.index_of(side, receiver) {
+                self.players[index].receive(message);
+            }
+        }
+    }
+
+    fn record_frame(&mut self, now: f64, penalised: &[bool]) {
+        let ball = self.physics.ball_position();
+        let robots = self
+            .players
+            .iter()
+            .enumerate()
+            .map(|(index, player)| {
+                let pose = self.physics.robot_pose(index);
+                let (believed, believed_ball) = player.belief_in_home();
+                let seen = player.agent().world().ball.last_seen();
+                RobotFrame {
+                    team: player.side,
+                    player: player.player,
+                    x: pose.x(),
+                    y: pose.y(),
+                    theta: pose.theta(),
+                    penalised: penalised[index],
+                    believed: [believed.x(), believed.y(), believed.theta()],
+                    believed_ball: believed_ball.map(|ball| [ball.x, ball.y]),
+                    sees_ball: seen.is_some_and(|seen| now - seen <= 0.1),
+                }
+            })
+            .collect();
+        self.record.frames.push(MatchFrame { t: now, ball: [ball.x, ball.y], robots });
+        self.record.events = self.referee.events().to_vec();
+    }
+
+    /// The goals so far: home, away.
+    pub fn score(&self) -> [u32; 2] {
+        self.referee.score()
+    }
+
+    /// True when a goal has been scored.
+    pub fn goal_scored(&self) -> bool {
+        self.referee.events().iter().any(|event| event.kind == EventKind::Goal)
+    }
+}

@@ -1,0 +1,41 @@
+//! Short matches with every robot running the real stack in the loop (each camera frame rendered
+//! and run through the vision): a robot alone with the ball on the halfway line scores; a seed
+//! repeats its match exactly, whatever the number of threads.
+
+use cmpack_agent::GameState;
+use cmpack_sim::referee::{EventKind, TeamSide};
+use cmpack_sim::simulated_match::{MatchSetup, SimulatedMatch};
+
+#[test]
+fn a_robot_alone_with_the_ball_on_the_halfway_line_scores_within_a_minute() {
+    let mut game = SimulatedMatch::new(MatchSetup::with_players(vec![(TeamSide::Home, 2)], 1)).unwrap();
+    while game.time() < 60.0 && !game.goal_scored() {
+        game.step().unwrap();
+    }
+    let goal = game.referee().events().iter().find(|event| event.kind == EventKind::Goal).copied();
+    let goal = goal.unwrap_or_else(|| panic!("no goal in 60 s; the ball is at {:?}", game.ball()));
+    assert_eq!(goal.team, Some(TeamSide::Home));
+    assert_eq!(game.score(), [1, 0]);
+    let stats = game.player_stats();
+    assert!(stats[0].ball_touches >= 1 && stats[0].goals == 1, "{stats:?}");
+    assert!(stats[0].localization_error_mean_m.is_some_and(|error| error < 0.3), "{stats:?}");
+    game.step().unwrap();
+    assert_eq!(game.referee().state(), GameState::Ready, "after a goal the teams get ready for the kick-off");
+}
+
+#[test]
+fn a_seed_repeats_its_match_exactly_with_one_thread_or_two() {
+    let play = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        pool.install(|| {
+            let players = vec![(TeamSide::Home, 1), (TeamSide::Home, 2), (TeamSide::Away, 1), (TeamSide::Away, 2)];
+            let mut game = SimulatedMatch::new(MatchSetup::with_players(players, 7)).unwrap();
+            game.play(6.0, |_| {}).unwrap();
+            serde_json::to_string(game.record()).unwrap()
+        })
+    };
+    let one = play(1);
+    assert!(one.len() > 10_000);
+    assert_eq!(one, play(2));
+    assert_eq!(one, play(1));
+}
