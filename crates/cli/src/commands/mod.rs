@@ -23,6 +23,7 @@ mod localize;
 mod motion;
 mod observation_log;
 mod percepts_document;
+mod play_match;
 mod plot;
 mod plot_gait;
 mod plot_localization;
@@ -82,6 +83,8 @@ pub enum Command {
     /// Fits models to what the system measures.
     #[command(subcommand)]
     Fit(fit::FitTarget),
+    /// Plays a match of the baseline chasers in the simulator, every robot running the whole stack.
+    Match(play_match::MatchArgs),
 }
 
 impl Command {
@@ -102,6 +105,7 @@ impl Command {
             Command::Localize(arguments) => arguments.run(),
             Command::Eval(target) => target.run(),
             Command::Fit(target) => target.run(),
+            Command::Match(arguments) => arguments.run(),
         }
     }
 }

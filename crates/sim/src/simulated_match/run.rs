@@ -132,6 +132,9 @@ impl SimulatedMatch {
             .collect();
         let goals_before = self.referee.score();
         let commands = self.referee.step(now, ball, &on_field);
+        if self.referee.events().len() != self.record.events.len() {
+            self.record.events = self.referee.events().to_vec();
+        }
         self.credit_goals(goals_before);
         for command in commands {
             self.carry_out(command);
@@ -272,7 +275,6 @@ impl SimulatedMatch {
             })
             .collect();
         self.record.frames.push(MatchFrame { t: now, ball: [ball.x, ball.y], robots });
-        self.record.events = self.referee.events().to_vec();
     }
 
     /// The goals so far: home, away.
