@@ -8,7 +8,7 @@ use cmpack_localization::{LandmarkMap, Localizer, MotionModel, ObservationModel,
 use cmpack_vision::objects::Percepts;
 use cmpack_world::{RadialModel, SeenRobot, SharedBall, TeammateReport, WorldModel, WorldParameters};
 
-use crate::kick_latch::KickLatch;
+use crate::script_latch::ScriptLatch;
 use crate::{
     Actions, AgentParameters, Behaviour, CameraInput, PerceptLandmarks, PlayerIdentity, Sensors, Situation,
     TeamMessage, VisionPipeline, neck_ahead_of_body_centre, robot_odometry,
@@ -45,7 +45,7 @@ pub struct Agent {
     localizer: Pcbl,
     world: WorldModel,
     behaviour: Box<dyn Behaviour>,
-    kicks: KickLatch,
+    kicks: ScriptLatch,
     pitch: Option<f64>,
     next_message: f64,
 }
@@ -72,7 +72,7 @@ impl Agent {
             localizer,
             world,
             behaviour,
-            kicks: KickLatch::default(),
+            kicks: ScriptLatch::default(),
             pitch: None,
             next_message: 0.0,
         }
@@ -81,6 +81,11 @@ impl Agent {
     /// Who the robot is.
     pub fn identity(&self) -> PlayerIdentity {
         self.identity
+    }
+
+    /// What its behaviour says it is doing (its role or state).
+    pub fn role(&self) -> &'static str {
+        self.behaviour.role()
     }
 
     /// What it believes of the field.

@@ -53,8 +53,8 @@ pub enum MotionIntent {
     Stand,
     /// Walk at this velocity (the walk engine limits it).
     Walk(BodyVelocity),
-    /// Play a kick script once.
-    Kick(BuiltinScript),
+    /// Play a motion script once (a kick, the trap).
+    Play(BuiltinScript),
 }
 
 /// Where a behaviour wants the head to look.
@@ -66,6 +66,8 @@ pub enum Look {
     Scan,
     /// Looking low round the robot for a ball it has lost.
     SearchBall,
+    /// The head pressed down as far as it goes, straight ahead: holding a trapped ball under the chin.
+    Hold,
 }
 
 /// What a behaviour decides.
@@ -81,4 +83,8 @@ pub struct Decision {
 pub trait Behaviour: Send {
     /// What to do this frame.
     fn decide(&mut self, situation: &Situation) -> Decision;
+
+    /// What the robot is doing after its last decision, in a word or two (its role or its
+    /// state: "goalie", "chasing"), for the record and the viewer.
+    fn role(&self) -> &'static str;
 }

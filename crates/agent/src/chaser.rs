@@ -85,12 +85,13 @@ impl ChaserParameters {
 #[derive(Debug, Clone, PartialEq)]
 pub struct Chaser {
     parameters: ChaserParameters,
+    role: &'static str,
 }
 
 impl Chaser {
     /// A chaser with these constants.
     pub fn new(parameters: ChaserParameters) -> Self {
-        Self { parameters }
+        Self { parameters, role: "waiting" }
     }
 
     /// Walks towards `target` (robot frame), turning to face `facing` (radians, robot frame).
@@ -113,7 +114,7 @@ impl Chaser {
         let [near, far] = self.parameters.kick_reach;
         let in_reach = (near..=far).contains(&ball.x) && ball.y.abs() <= self.parameters.kick_width;
         if in_reach && facing.abs() <= self.parameters.kick_alignment {
-            return MotionIntent::Kick(BuiltinScript::ForwardKick);
+            return MotionIntent::Play(BuiltinScript::ForwardKick);
         }
         // Close to the ball, walk straight at it; farther, to the point behind it.
         let target = if ball.coords().norm() < self.parameters.approach_behind * 1.5
@@ -147,6 +148,7 @@ impl Behaviour for Chaser {
     fn decide(&mut self, situation: &Situation) -> Decision {
         let ball = situation.world.ball.belief().map(|belief| belief.position.mean);
         if situation.penalised || situation.game_state != GameState::Playing {
+            self.role = if situation.penalised { "penalised" } else { "waiting" };
             // Placed for the kick-off, it looks for the ball; before, it looks round to localize.
             let look = if situation.game_state == GameState::Set { Look::Ball } else { Look::Scan };
             return Decision {
@@ -154,12 +156,19 @@ impl Behaviour for Chaser {
                 look: if ball.is_none() && look == Look::Ball { Look::SearchBall } else { look },
             };
         }
-        let motion = match (situation.identity.goalie, ball) {
-            (true, ball) => self.keep_goal(situation, ball),
-            (false, Some(ball)) => self.chase(situation, ball),
-            (false, None) => MotionIntent::Walk(BodyVelocity::new(0.0, 0.0, self.parameters.search_turn)),
+        let (role, motion) = match (situation.identity.goalie, ball) {
+            (true, ball) => ("goalie", self.keep_goal(situation, ball)),
+            (false, Some(ball)) => ("chasing", self.chase(situation, ball)),
+            (false, None) => {
+                ("searching", MotionIntent::Walk(BodyVelocity::new(0.0, 0.0, self.parameters.search_turn)))
+            }
         };
+        self.role = role;
         Decision { motion, look: if ball.is_some() { Look::Ball } else { Look::SearchBall } }
+    }
+
+    fn role(&self) -> &'static str {
+        self.role
     }
 }
 
@@ -181,6 +190,16 @@ mod tests {
     }
 
     fn decide(goalie: bool, state: GameState, robot: (f64, f64, f64), ball: Option<(f64, f64)>) -> Decision {
+        decide_with_role(goalie, state, robot, ball).0
+    }
+
+    /// The decision and the role the chaser gives after it.
+    fn decide_with_role(
+        goalie: bool,
+        state: GameState,
+        robot: (f64, f64, f64),
+        ball: Option<(f64, f64)>,
+    ) -> (Decision, &'static str) {
         let field = Field::default();
         let robot = PoseEstimate {
             position: Gaussian2::isotropic(Point2::new(robot.0, robot.1), 0.02),
@@ -198,13 +217,23 @@ mod tests {
             field: &field,
             motion_state: MotionStateKind::Walking,
         };
-        Chaser::new(ChaserParameters::default()).decide(&situation)
+        let mut chaser = Chaser::new(ChaserParameters::default());
+        (chaser.decide(&situation), chaser.role())
+    }
+
+    #[test]
+    fn the_role_says_what_the_chaser_does() {
+        let role = |goalie, state, ball| decide_with_role(goalie, state, (0.0, 0.0, 0.0), ball).1;
+        assert_eq!(role(false, GameState::Playing, Some((0.5, 0.0))), "chasing");
+        assert_eq!(role(false, GameState::Playing, None), "searching");
+        assert_eq!(role(true, GameState::Playing, None), "goalie");
+        assert_eq!(role(false, GameState::Set, Some((0.5, 0.0))), "waiting");
     }
 
     #[test]
     fn a_field_player_kicks_a_ball_in_reach_when_facing_the_goal_and_otherwise_goes_behind_it() {
         let kick = decide(false, GameState::Playing, (0.0, 0.0, 0.0), Some((0.12, 0.0)));
-        assert_eq!(kick.motion, MotionIntent::Kick(BuiltinScript::ForwardKick));
+        assert_eq!(kick.motion, MotionIntent::Play(BuiltinScript::ForwardKick));
         let MotionIntent::Walk(towards) = decide(false, GameState::Playing, (-1.0, 0.5, 0.0), Some((0.5, 0.0))).motion
         else {
             panic!("a far ball is walked to")
@@ -236,6 +265,6 @@ mod tests {
         };
         assert!(step.sideways > 0.0 && step.forward.abs() < 0.05, "{step:?}");
         let near = decide(true, GameState::Playing, (line_x, 0.0, 0.0), Some((line_x + 0.12, 0.0)));
-        assert_eq!(near.motion, MotionIntent::Kick(BuiltinScript::ForwardKick));
+        assert_eq!(near.motion, MotionIntent::Play(BuiltinScript::ForwardKick));
     }
 }

@@ -81,6 +81,7 @@ impl HeadControl {
                 (posture.angle() - down, ball_in_robot.coords().angle())
             }
             None if look == Look::SearchBall => self.ball_search.at(time),
+            None if look == Look::Hold => (head.tilt.min, 0.0),
             None => self.scan.at(time),
         };
         HeadAngles::clamped(tilt, pan, 0.0, head)
@@ -110,5 +111,14 @@ mod tests {
         let glance = control.angles(15.0, Look::Ball, Some((Point2::new(0.5, 0.5), 14.9)), 0.0425, &posture, &head);
         assert_eq!((glance.tilt(), glance.pan()), control.scan.at(15.0), "every glance_period a glance round");
         assert!(HeadControl { glance_time: 6.0, ..control }.validate("head").is_err());
+    }
+
+    #[test]
+    fn holding_presses_the_head_down_straight_ahead_whether_or_not_the_ball_is_seen() {
+        let (control, head, posture) = (HeadControl::default(), HeadGeometry::default(), BodyPosture::default());
+        for ball in [None, Some((Point2::new(0.1, 0.0), 9.9))] {
+            let holding = control.angles(10.0, Look::Hold, ball, 0.0425, &posture, &head);
+            assert_eq!((holding.tilt(), holding.pan()), (head.tilt.min, 0.0));
+        }
     }
 }

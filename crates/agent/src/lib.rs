@@ -9,10 +9,10 @@ mod behaviour;
 mod chaser;
 mod head_control;
 mod head_scan;
-mod kick_latch;
 mod parameters;
 mod percept_landmarks;
 mod robot_odometry;
+mod script_latch;
 mod sensors;
 mod vision_pipeline;
 
@@ -22,9 +22,9 @@ pub use behaviour::{Behaviour, Decision, Look, MotionIntent, PlayerIdentity, Sit
 pub use chaser::{Chaser, ChaserParameters};
 pub use head_control::HeadControl;
 pub use head_scan::HeadScan;
-pub use kick_latch::KickLatch;
 pub use parameters::AgentParameters;
 pub use percept_landmarks::PerceptLandmarks;
 pub use robot_odometry::{neck_ahead_of_body_centre, robot_odometry};
+pub use script_latch::ScriptLatch;
 pub use sensors::{CameraInput, GameState, Sensors};
 pub use vision_pipeline::VisionPipeline;

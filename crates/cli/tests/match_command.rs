@@ -1,5 +1,6 @@
-//! `cmpack match` as a user runs it: a short match writes the result in the documented shape; bad
-//! arguments are exit code 2 and a message.
+//! `cmpack match` and `cmpack replay` as a user runs them: a short match writes the result and the
+//! replay in the documented shapes, the replay is summarised and exported; bad arguments and a
+//! replay of another version are exit code 2 and a message.
 
 use std::process::{Command, Output};
 
@@ -11,9 +12,12 @@ fn cmpack(arguments: &[&str]) -> Output {
 fn a_short_match_reports_the_score_the_events_and_every_robot() {
     let directory = tempfile::tempdir().unwrap();
     let json = directory.path().join("result.json");
-    let output =
-        cmpack(&["match", "--half-minutes", "0.1", "--players", "2", "--seed", "3", "--json", json.to_str().unwrap()]);
+    let replay = directory.path().join("match.replay");
+    let (json_path, replay_path) = (json.to_str().unwrap(), replay.to_str().unwrap());
+    let arguments = ["match", "--half-minutes", "0.1", "--players", "2", "--seed", "3", "--json", json_path];
+    let output = cmpack(&[&arguments[..], &["-o", replay_path]].concat());
     assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    check_the_replay(&replay, directory.path());
     assert!(String::from_utf8_lossy(&output.stdout).contains("chasers (home, red)"));
     let result: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
     assert_eq!(
@@ -44,12 +48,65 @@ fn a_short_match_reports_the_score_the_events_and_every_robot() {
     }
 }
 
+/// `replay info` summarises the replay of a match of 2 x 6 s with 2 robots a side; `replay export`
+/// writes its frames and events as JSON lines; a replay of another version is refused.
+fn check_the_replay(replay: &std::path::Path, directory: &std::path::Path) {
+    let info = cmpack(&["replay", "info", replay.to_str().unwrap()]);
+    assert!(info.status.success(), "{}", String::from_utf8_lossy(&info.stderr));
+    let text = String::from_utf8_lossy(&info.stdout);
+    for expected in ["version 1", "chasers (home, red)", "seed 3, rendered perception", "frames at 25 Hz", "1 finished"]
+    {
+        assert!(text.contains(expected), "{expected:?} in {text}");
+    }
+    assert_eq!(text.lines().filter(|line| line.starts_with("home ") || line.starts_with("away ")).count(), 4);
+    let frames = directory.join("frames.jsonl");
+    let export = cmpack(&["replay", "export", replay.to_str().unwrap(), "-o", frames.to_str().unwrap()]);
+    assert!(export.status.success(), "{}", String::from_utf8_lossy(&export.stderr));
+    let lines: Vec<serde_json::Value> = std::fs::read_to_string(&frames)
+        .unwrap()
+        .lines()
+        .map(|line| serde_json::from_str(line).expect("a JSON line"))
+        .collect();
+    let (events, frames): (Vec<_>, Vec<_>) = lines.iter().partition(|line| line.get("event").is_some());
+    assert!(frames.len() > 25 * 12, "{} frames", frames.len());
+    let robot = &frames[0]["robots"][0];
+    for key in ["team", "player", "x", "y", "theta", "penalised"] {
+        assert!(!robot[key].is_null(), "{key} in {robot}");
+    }
+    assert_eq!(frames[0]["ball"].as_array().map(Vec::len), Some(2));
+    assert_eq!(events.first().unwrap()["event"], "half_started");
+    assert_eq!(events.last().unwrap()["event"], "finished");
+    let times: Vec<f64> = lines.iter().map(|line| line["t"].as_f64().unwrap()).collect();
+    assert!(times.windows(2).all(|pair| pair[0] <= pair[1]), "in the order of match time");
+    let future = directory.join("future.replay");
+    std::fs::write(&future, rewrite_version(&std::fs::read(replay).unwrap())).unwrap();
+    let refused = cmpack(&["replay", "info", future.to_str().unwrap()]);
+    assert_eq!(refused.status.code(), Some(2));
+    let message = String::from_utf8_lossy(&refused.stderr);
+    assert!(message.contains("future.replay: line 1: replay version 99"), "{message}");
+}
+
+/// The replay `gzip` with its header saying version 99.
+fn rewrite_version(gzip: &[u8]) -> Vec<u8> {
+    use std::io::{Read, Write};
+    let mut text = String::new();
+    flate2::read::GzDecoder::new(gzip).read_to_string(&mut text).unwrap();
+    let text = text.replacen(r#""version":1"#, r#""version":99"#, 1);
+    let mut out = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::fast());
+    out.write_all(text.as_bytes()).unwrap();
+    out.finish().unwrap()
+}
+
 #[test]
 fn bad_arguments_are_refused_with_a_message() {
     for (arguments, expected) in [
         (vec!["match", "--half-minutes", "0"], "--half-minutes 0"),
         (vec!["match", "--players", "5"], "5 is not in 1..=4"),
         (vec!["match", "--json", "/nonexistent/result.json"], "does not exist"),
+        (vec!["match", "-o", "/nonexistent/match.replay"], "--output /nonexistent/match.replay"),
+        (vec!["match", "--home", "cmpack"], "invalid value 'cmpack'"),
+        (vec!["replay", "info", "/nonexistent.replay"], "/nonexistent.replay: cannot open"),
+        (vec!["replay", "info", "Cargo.toml"], "Cargo.toml: not a cmpack replay"),
     ] {
         let output = cmpack(&arguments);
         assert_eq!(output.status.code(), Some(2), "{arguments:?}");

@@ -20,6 +20,11 @@ pub fn non_negative(field: &str, value: f64) -> Result<(), InvalidField> {
     }
 }
 
+/// `value` must be a finite number.
+pub fn finite(field: &str, value: f64) -> Result<(), InvalidField> {
+    if value.is_finite() { Ok(()) } else { Err(InvalidField::new(field, format!("{value} must be a finite number"))) }
+}
+
 /// `value` must be a fraction in `[0, 1]`.
 pub fn fraction(field: &str, value: f64) -> Result<(), InvalidField> {
     if (0.0..=1.0).contains(&value) {
@@ -38,6 +43,7 @@ mod tests {
         assert!(positive("a", 1.0).is_ok() && positive("a", 0.0).is_err() && positive("a", f64::INFINITY).is_err());
         assert!(non_negative("b", 0.0).is_ok() && non_negative("b", -1e-9).is_err());
         assert!(fraction("c", 1.0).is_ok() && fraction("c", f64::NAN).is_err());
+        assert!(finite("d", -3.0).is_ok() && finite("d", f64::NAN).unwrap_err().field == "d");
         let error = positive("motion.forward", -2.0).unwrap_err();
         assert_eq!(error.field, "motion.forward");
         assert!(error.message.contains("-2"), "{}", error.message);

@@ -5,6 +5,7 @@
 mod air_path;
 mod body_posture;
 mod body_velocity;
+mod catch;
 mod fast_atan2;
 mod foot_placement;
 mod gait_blend;
@@ -30,6 +31,7 @@ mod workspace_samples;
 pub use air_path::AirPath;
 pub use body_posture::{BodyPosture, paws_in_ground};
 pub use body_velocity::BodyVelocity;
+pub use catch::Catch;
 pub use foot_placement::{PlacementInputs, SetDownTarget, set_down_target};
 pub use gait_blend::{GaitBlend, GaitSet};
 pub use hermite::{HermiteSegment, smooth_step};

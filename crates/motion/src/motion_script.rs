@@ -1,5 +1,6 @@
-//! Keyframe motion scripts (kicks, get-up) in text files: a line per keyframe with its time and
-//! the 15 joint angles (12 leg joints, then head tilt, pan and roll); between keyframes every joint
+//! Keyframe motion scripts (kicks, the trap, get-up) in text files: a line per keyframe with its
+//! time and the 15 joint angles (12 leg joints, then head tilt, pan and roll), and at most one
+//! `strike` line (a kick's contact) and one `catch` line (a trap's); between keyframes every joint
 //! eases from rest to rest, so a script never jumps.
 
 use std::path::{Path, PathBuf};
@@ -7,6 +8,7 @@ use std::path::{Path, PathBuf};
 use cmpack_aibo::{Ers210Body, JointLimit, Leg, LegJoint};
 use cmpack_config::TomlFileError;
 
+use crate::catch::Catch;
 use crate::hermite::smooth_step;
 use crate::leg_angles::{BodyLegAngles, LegAngles};
 use crate::motion_frame::HeadAngles;
@@ -35,6 +37,7 @@ pub struct MotionScript {
     name: String,
     keyframes: Vec<Keyframe>,
     strike: Option<Strike>,
+    catch: Option<Catch>,
 }
 
 /// The scripts shipped in `crates/motion/scripts/`.
@@ -48,17 +51,20 @@ pub enum BuiltinScript {
     SideKickRight,
     /// The head sweeps across the ball.
     HeadKick,
+    /// The head comes down onto a ball between the front legs and holds it under the chin.
+    Trap,
     /// Rolls upright from lying on the right side.
     GetUp,
 }
 
 impl BuiltinScript {
     /// Every shipped script.
-    pub const ALL: [BuiltinScript; 5] = [
+    pub const ALL: [BuiltinScript; 6] = [
         BuiltinScript::ForwardKick,
         BuiltinScript::SideKickLeft,
         BuiltinScript::SideKickRight,
         BuiltinScript::HeadKick,
+        BuiltinScript::Trap,
         BuiltinScript::GetUp,
     ];
 
@@ -69,6 +75,7 @@ impl BuiltinScript {
             BuiltinScript::SideKickLeft => "side_kick_left",
             BuiltinScript::SideKickRight => "side_kick_right",
             BuiltinScript::HeadKick => "head_kick",
+            BuiltinScript::Trap => "trap",
             BuiltinScript::GetUp => "get_up",
         }
     }
@@ -84,6 +91,7 @@ impl BuiltinScript {
             BuiltinScript::SideKickLeft => include_str!("../scripts/side_kick_left.txt"),
             BuiltinScript::SideKickRight => include_str!("../scripts/side_kick_right.txt"),
             BuiltinScript::HeadKick => include_str!("../scripts/head_kick.txt"),
+            BuiltinScript::Trap => include_str!("../scripts/trap.txt"),
             BuiltinScript::GetUp => include_str!("../scripts/get_up.txt"),
         }
     }
@@ -118,6 +126,7 @@ impl MotionScript {
         let limits = column_limits(body);
         let mut keyframes: Vec<Keyframe> = Vec::new();
         let mut strike: Option<(usize, Strike)> = None;
+        let mut catch: Option<(usize, Catch)> = None;
         for (index, line) in text.lines().enumerate() {
             let number = index + 1;
             let content = line.split('#').next().unwrap_or("").trim();
@@ -125,12 +134,18 @@ impl MotionScript {
                 continue;
             }
             let words: Vec<&str> = content.split_whitespace().collect();
-            if words[0] == "strike" {
-                if strike.is_some() {
-                    return Err(invalid(number, "strike", "a script has one strike line".into()));
+            if words[0] == "strike" || words[0] == "catch" {
+                let directive = words[0];
+                let once = |taken: bool| match taken {
+                    true => Err(invalid(number, directive, format!("a script has one {directive} line"))),
+                    false => Ok(number),
+                };
+                let bad = |message| invalid(number, directive, message);
+                if directive == "strike" {
+                    strike = Some((once(strike.is_some())?, Strike::parse(&words[1..]).map_err(bad)?));
+                } else {
+                    catch = Some((once(catch.is_some())?, Catch::parse(&words[1..]).map_err(bad)?));
                 }
-                strike =
-                    Some((number, Strike::parse(&words[1..]).map_err(|message| invalid(number, "strike", message))?));
                 continue;
             }
             if words.len() != NUMBERS_PER_LINE {
@@ -180,17 +195,24 @@ impl MotionScript {
             return Err(invalid(1, "keyframe", "the script has no keyframes".into()));
         }
         let duration = keyframes.last().map_or(0.0, |last| last.time);
-        if let Some((line, strike)) = &strike
-            && strike.time > duration
-        {
-            return Err(invalid(
-                *line,
-                "strike",
-                format!("{} s is after the script's end at {duration} s", strike.time),
-            ));
+        let moments = [
+            ("strike", strike.as_ref().map(|(line, strike)| (*line, strike.time))),
+            ("catch", catch.map(|(line, catch)| (line, catch.time))),
+        ];
+        for (directive, moment) in moments {
+            if let Some((line, time)) = moment
+                && time > duration
+            {
+                return Err(invalid(line, directive, format!("{time} s is after the script's end at {duration} s")));
+            }
         }
         let name = path.file_stem().map_or_else(|| "script".to_owned(), |stem| stem.to_string_lossy().into_owned());
-        Ok(MotionScript { name, keyframes, strike: strike.map(|(_, strike)| strike) })
+        Ok(MotionScript {
+            name,
+            keyframes,
+            strike: strike.map(|(_, strike)| strike),
+            catch: catch.map(|(_, catch)| catch),
+        })
     }
 
     /// The script's name.
@@ -201,6 +223,11 @@ impl MotionScript {
     /// When and how the script strikes the ball, if it is a kick.
     pub fn strike(&self) -> Option<&Strike> {
         self.strike.as_ref()
+    }
+
+    /// When the script's trap closes on the ball, if it is a trap.
+    pub fn catch(&self) -> Option<Catch> {
+        self.catch
     }
 
     /// The keyframes, in time order.
@@ -268,15 +295,24 @@ mod tests {
     }
 
     #[test]
-    fn the_kicks_strike_during_their_swing_and_the_get_up_does_not() {
+    fn the_kicks_strike_during_their_swing_the_trap_catches_and_the_get_up_does_neither() {
         for script in BuiltinScript::ALL {
             let parsed = MotionScript::builtin(script);
-            match (script, parsed.strike()) {
-                (BuiltinScript::GetUp, None) => {}
-                (BuiltinScript::GetUp, Some(strike)) => panic!("the get-up strikes: {strike:?}"),
-                (_, None) => panic!("{} has no strike", script.name()),
-                (_, Some(strike)) => {
-                    assert!(strike.time > 0.0 && strike.time < parsed.duration() && strike.speed > 0.0)
+            match (script, parsed.strike(), parsed.catch()) {
+                (BuiltinScript::GetUp, None, None) => {}
+                (BuiltinScript::Trap, None, Some(catch)) => {
+                    assert!(catch.time > 0.0 && catch.time < parsed.duration());
+                    assert!(parsed.sample(catch.time).head.tilt < -1.0, "the head is down when the trap closes");
+                    let last = parsed.keyframes().last().unwrap();
+                    assert!(last.head.tilt < -1.0, "the trap ends with the head down on the ball");
+                }
+                (BuiltinScript::GetUp | BuiltinScript::Trap, strike, catch) => {
+                    panic!("{}: strike {strike:?}, catch {catch:?}", script.name())
+                }
+                (_, None, _) => panic!("{} has no strike", script.name()),
+                (_, Some(strike), catch) => {
+                    assert!(strike.time > 0.0 && strike.time < parsed.duration() && strike.speed > 0.0);
+                    assert_eq!(catch, None, "{} kicks and does not catch", script.name());
                 }
             }
         }
@@ -286,12 +322,16 @@ mod tests {
         assert!(left.strike().unwrap().direction > 1.5);
         let body = Ers210Body::default();
         let still = "0 -0.485 0.146 0.650 -0.485 0.146 0.650 -0.839 0.191 1.744 -0.839 0.191 1.744 0 0 0\n";
-        let late = format!("{still}strike 2.0 lf 0 1\n");
-        let error = MotionScript::parse(&late, Path::new("k.txt"), &body).unwrap_err().to_string();
-        assert!(error.contains("k.txt:2") && error.contains("after the script's end"), "{error}");
-        let twice = format!("{still}strike 0 lf 0 1\nstrike 0 rf 0 1\n");
-        let error = MotionScript::parse(&twice, Path::new("k.txt"), &body).unwrap_err().to_string();
-        assert!(error.contains("k.txt:3") && error.contains("one strike"), "{error}");
+        for (directive, line, complaint) in [
+            ("strike 2.0 lf 0 1\n", "k.txt:2: strike:", "after the script's end"),
+            ("strike 0 lf 0 1\nstrike 0 rf 0 1\n", "k.txt:3", "one strike"),
+            ("catch 1.5\n", "k.txt:2: catch:", "after the script's end"),
+            ("catch 0\ncatch 0\n", "k.txt:3", "one catch"),
+        ] {
+            let text = format!("{still}{directive}");
+            let error = MotionScript::parse(&text, Path::new("k.txt"), &body).unwrap_err().to_string();
+            assert!(error.contains(line) && error.contains(complaint), "{directive:?}: {error}");
+        }
     }
 
     #[test]

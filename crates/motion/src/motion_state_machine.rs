@@ -161,7 +161,7 @@ impl MotionStateMachine {
                 self.leg_angles = keyframe.leg_angles;
                 self.head = Some(keyframe.head);
                 if self.time - started >= script.duration() {
-                    self.begin_transition(self.standing, Some(HeadAngles::default()), AfterTransition::Stand);
+                    self.begin_transition(self.standing, Some(keyframe.head), AfterTransition::Stand);
                 }
             }
         }
@@ -187,7 +187,8 @@ impl MotionStateMachine {
         }
     }
 
-    /// Eases from the current pose to `to` (head from its last commanded angles, or straight ahead).
+    /// Eases from the current pose to `to` (head from its last commanded angles, or straight ahead,
+    /// to `to_head`, or straight ahead). After a script the head stays where its end put it.
     fn begin_transition(&mut self, to: BodyLegAngles, to_head: Option<HeadAngles>, then: AfterTransition) {
         let from_head = self.head.unwrap_or_default();
         let to_head = to_head.unwrap_or_default();

@@ -1,5 +1,5 @@
-//! The motion state machine reaches each requested state smoothly and finishes a kick before
-//! walking again.
+//! The motion state machine reaches each requested state smoothly, finishes a kick before
+//! walking again, and leaves the head where a script's end put it.
 
 use std::sync::Arc;
 
@@ -82,6 +82,24 @@ fn a_walk_request_during_a_kick_waits_for_the_kick_to_finish() {
     }
     let walked_at = walked_at.expect("the machine walks after the kick");
     assert!(walked_at - started >= kick.duration() - 0.01, "walked {walked_at} s, kick started {started} s");
+}
+
+#[test]
+fn after_the_trap_the_head_stays_down_while_the_legs_ease_back_to_standing() {
+    let mut machine = machine();
+    machine.request(MotionRequest::Play(Arc::new(MotionScript::builtin(BuiltinScript::Trap))));
+    let mut heads_after_playing = Vec::new();
+    let mut played = false;
+    for _ in 0..400 {
+        let frame = machine.step();
+        played |= machine.state() == MotionStateKind::Playing;
+        if played && machine.state() == MotionStateKind::Transition {
+            heads_after_playing.push(frame.head.expect("a transition drives the head").tilt);
+        }
+    }
+    assert_eq!(machine.state(), MotionStateKind::Standing);
+    assert!(!heads_after_playing.is_empty(), "the legs eased back after the trap");
+    assert!(heads_after_playing.iter().all(|&tilt| (tilt + 1.35).abs() < 1e-9), "{heads_after_playing:?}");
 }
 
 #[test]

@@ -11,6 +11,7 @@ mod random_scene;
 mod random_streams;
 pub mod referee;
 pub mod render;
+pub mod replay;
 mod sim_error;
 pub mod simulated_match;
 mod simulated_robot;

@@ -9,8 +9,8 @@ use cmpack_field::Field;
 use cmpack_geometry::frames::{Body, Field as FieldFrame, Robot};
 use cmpack_geometry::{Isometry2, Point2};
 use cmpack_motion::{
-    BuiltinGait, GaitSet, IkError, MotionFrame, MotionSettings, MotionStateKind, MotionStateMachine, StrikingPart,
-    WalkEngine, WalkParameters, WalkSettings,
+    BuiltinGait, GaitSet, IkError, MotionFrame, MotionSettings, MotionStateKind, MotionStateMachine, Strike,
+    StrikingPart, WalkEngine, WalkParameters, WalkSettings,
 };
 use rand::Rng;
 
@@ -35,6 +35,8 @@ pub struct RobotStep {
     pub frame: MotionFrame,
     /// The strike, when a kick's moment of contact came in this frame.
     pub strike: Option<StrikeContact>,
+    /// True when a trap's moment of closing came in this frame.
+    pub catch: bool,
 }
 
 /// One robot's body on the field.
@@ -136,20 +138,20 @@ impl SimulatedRobot {
             Some(script) => HeadAngles::clamped(script.tilt, script.pan, script.roll, &self.body.head),
             None => self.head_request,
         };
-        let strike = self.strike_now(&frame);
-        Ok(RobotStep { frame, strike })
+        let before = self.script_time;
+        self.script_time = self.motion.playing().map(|(_, into)| into);
+        let came = |moment: f64| {
+            before.is_none_or(|before| before < moment) && self.script_time.is_some_and(|into| into >= moment)
+        };
+        let script = self.motion.playing().map(|(script, _)| script);
+        let catch = script.and_then(|script| script.catch()).is_some_and(|catch| came(catch.time));
+        let strike = script.and_then(|script| script.strike()).filter(|strike| came(strike.time)).cloned();
+        let strike = strike.map(|strike| self.contact(&strike, &frame));
+        Ok(RobotStep { frame, strike, catch })
     }
 
-    /// The strike, when the playing script's moment of contact falls in this frame.
-    fn strike_now(&mut self, frame: &MotionFrame) -> Option<StrikeContact> {
-        let before = self.script_time;
-        let playing = self.motion.playing();
-        self.script_time = playing.map(|(_, into)| into);
-        let (script, into) = playing?;
-        let strike = script.strike()?;
-        if before.is_some_and(|before| before >= strike.time) || into < strike.time {
-            return None;
-        }
+    /// Where the striking parts of `strike` are in this frame, and what they do to the ball.
+    fn contact(&self, strike: &Strike, frame: &MotionFrame) -> StrikeContact {
         let neck = neck_ahead_of_body_centre(&self.body.head, frame.posture.pitch);
         let kinematics = self.motion.engine().kinematics();
         let points_in_robot = strike
@@ -166,6 +168,6 @@ impl SimulatedRobot {
                 }
             })
             .collect();
-        Some(StrikeContact { points_in_robot, direction: strike.direction, speed: strike.speed })
+        StrikeContact { points_in_robot, direction: strike.direction, speed: strike.speed }
     }
 }

@@ -1,9 +1,10 @@
 //! Short matches with every robot running the real stack in the loop (each camera frame rendered
 //! and run through the vision): a robot alone with the ball on the halfway line scores; a seed
-//! repeats its match exactly, whatever the number of threads.
+//! repeats its match exactly, to the replay's bytes, whatever the number of threads.
 
 use cmpack_agent::GameState;
 use cmpack_sim::referee::{EventKind, TeamSide};
+use cmpack_sim::replay::{Replay, ReplayHeader, read_replay, write_replay};
 use cmpack_sim::simulated_match::{MatchSetup, SimulatedMatch};
 
 #[test]
@@ -31,11 +32,17 @@ fn a_seed_repeats_its_match_exactly_with_one_thread_or_two() {
             let players = vec![(TeamSide::Home, 1), (TeamSide::Home, 2), (TeamSide::Away, 1), (TeamSide::Away, 2)];
             let mut game = SimulatedMatch::new(MatchSetup::with_players(players, 7)).unwrap();
             game.play(6.0, |_| {}).unwrap();
-            serde_json::to_string(game.record()).unwrap()
+            let ids = game.players().iter().map(|player| player.id()).collect();
+            let header = ReplayHeader::current("chasers", "chasers", 7, "rendered", 10.0, ids);
+            let replay = Replay { header, record: game.record().clone(), players: game.player_stats() };
+            let mut bytes = Vec::new();
+            write_replay(&mut bytes, &replay).unwrap();
+            assert_eq!(read_replay(bytes.as_slice()).unwrap(), replay, "the replay reads back as it was");
+            bytes
         })
     };
     let one = play(1);
-    assert!(one.len() > 10_000);
+    assert!(one.len() > 10_000, "{} bytes", one.len());
     assert_eq!(one, play(2));
     assert_eq!(one, play(1));
 }

@@ -119,8 +119,11 @@ fn a_ball_that_stops_is_put_back_and_the_match_ends_after_two_halves() {
     let (_, commands) = run(&mut referee, 0.0, 15.0, still);
     assert!(commands.contains(&RefereeCommand::PlaceBall(Point2::new(1.1, 0.725))), "{commands:?}");
     assert!(referee.events().iter().any(|event| event.kind == EventKind::BallPlacedBack));
+    let clock = referee.game_clock();
+    assert!(clock > 5.0 && clock < 15.0, "the clock stops while the teams get ready: {clock}");
     run(&mut referee, 15.0, 60.0, |now| (Point2::new(0.1 * (now * 3.0).sin(), 0.0), Vec::new()));
     assert_eq!(referee.state(), GameState::Finished);
+    assert!((referee.game_clock() - 40.0).abs() < 0.02, "two halves of 20 s: {}", referee.game_clock());
     let kinds: Vec<EventKind> = referee
         .events()
         .iter()

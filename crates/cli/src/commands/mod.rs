@@ -24,11 +24,13 @@ mod motion;
 mod observation_log;
 mod percepts_document;
 mod play_match;
+mod player_table;
 mod plot;
 mod plot_gait;
 mod plot_localization;
 mod plot_radial;
 mod render;
+mod replay;
 mod see;
 mod see_drawing;
 mod segment;
@@ -85,6 +87,9 @@ pub enum Command {
     Fit(fit::FitTarget),
     /// Plays a match of the baseline chasers in the simulator, every robot running the whole stack.
     Match(play_match::MatchArgs),
+    /// Reads a match's replay: a summary, or JSON lines for other tools.
+    #[command(subcommand)]
+    Replay(replay::ReplayCommand),
 }
 
 impl Command {
@@ -106,6 +111,7 @@ impl Command {
             Command::Eval(target) => target.run(),
             Command::Fit(target) => target.run(),
             Command::Match(arguments) => arguments.run(),
+            Command::Replay(command) => command.run(),
         }
     }
 }

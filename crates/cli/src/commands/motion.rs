@@ -18,7 +18,7 @@ const SETTLING_ALLOWANCE: f64 = 5.0;
 /// Arguments of `cmpack motion`.
 #[derive(Debug, Args)]
 pub struct MotionArgs {
-    /// A shipped script (forward_kick, side_kick_left, side_kick_right, head_kick, get_up) or a script file.
+    /// A shipped script (forward_kick, side_kick_left, side_kick_right, head_kick, trap, get_up) or a script file.
     script: String,
     /// Write a CSV row per 8 ms frame here (the columns of `cmpack walk --trace`).
     #[arg(long)]

@@ -1,17 +1,37 @@
 //! `cmpack match`: plays a match of the baseline chasers against themselves with every robot
 //! running the whole stack (rendered camera frames through the vision, PCBL, the world model, the
-//! chasers' behaviour, the motion system) in the simulator, and prints the score and each robot's numbers.
+//! chasers' behaviour, the motion system) in the simulator, showing its progress; prints the score
+//! and each robot's numbers, and writes the replay and the result when asked.
 
 use std::path::PathBuf;
 use std::time::Instant;
 
-use anyhow::{Result, bail};
-use clap::Args;
+use anyhow::{Context, Result, bail};
+use clap::{Args, ValueEnum};
 use cmpack_sim::referee::{RefereeEvent, TeamSide};
+use cmpack_sim::replay::{Replay, ReplayHeader, write_replay};
 use cmpack_sim::simulated_match::{MatchSetup, PlayerStats, SimulatedMatch};
+use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 
+use super::player_table::print_players;
 use crate::output::{check_output_path, write_atomically};
+
+/// A team's play.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum TeamPlay {
+    /// The baseline: every field player walks to the ball and kicks it at the goal; the goalie
+    /// keeps its line.
+    Chasers,
+}
+
+impl TeamPlay {
+    fn name(self) -> &'static str {
+        match self {
+            TeamPlay::Chasers => "chasers",
+        }
+    }
+}
 
 /// The longest half the command takes, minutes.
 const MAX_HALF_MINUTES: f64 = 60.0;
@@ -19,6 +39,12 @@ const MAX_HALF_MINUTES: f64 = 60.0;
 /// Plays a match in the simulator.
 #[derive(Debug, Args)]
 pub struct MatchArgs {
+    /// The home team's play (red, kicks off first).
+    #[arg(long, value_enum, default_value_t = TeamPlay::Chasers)]
+    home: TeamPlay,
+    /// The away team's play (blue).
+    #[arg(long, value_enum, default_value_t = TeamPlay::Chasers)]
+    away: TeamPlay,
     /// Seed of every random stream (the walks' slip, camera noise, the network).
     #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
     seed: u64,
@@ -31,6 +57,10 @@ pub struct MatchArgs {
     /// Threads the robots run on [default: one per core].
     #[arg(long, allow_hyphen_values = true, value_parser = clap::value_parser!(u16).range(1..=256))]
     threads: Option<u16>,
+    /// Writes the replay: at 25 Hz the truth and every robot's belief, the messages, the referee's
+    /// calls (see `cmpack replay`).
+    #[arg(short, long, value_name = "MATCH.replay")]
+    output: Option<PathBuf>,
     /// Writes the result as JSON: teams, seed, score, the referee's events and each robot's numbers.
     #[arg(long, value_name = "RESULT.json")]
     json: Option<PathBuf>,
@@ -58,6 +88,9 @@ impl MatchArgs {
         if let Some(path) = &self.json {
             check_output_path(path, "--json")?;
         }
+        if let Some(path) = &self.output {
+            check_output_path(path, "--output")?;
+        }
         let players =
             TeamSide::BOTH.into_iter().flat_map(|side| (1..=self.players).map(move |player| (side, player))).collect();
         let mut setup = MatchSetup::with_players(players, self.seed);
@@ -65,32 +98,46 @@ impl MatchArgs {
         let threads = self.threads.map_or(0, usize::from);
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build()?;
         let started = Instant::now();
+        let match_seconds = 2.0 * setup.referee.half_duration;
+        let progress = ProgressBar::new((match_seconds * 1000.0) as u64)
+            .with_style(ProgressStyle::with_template("{bar:30} {msg}").context("the progress bar's template")?);
         let game = pool.install(|| -> Result<SimulatedMatch> {
             let mut game = SimulatedMatch::new(setup)?;
-            let mut next_report = 0.0;
             game.play(f64::INFINITY, |game| {
-                if game.time() >= next_report {
-                    next_report += 30.0;
-                    let [home, away] = game.score();
-                    let speed = game.time() / started.elapsed().as_secs_f64().max(1e-9);
-                    eprintln!(
-                        "{:>5.0} s  half {}  {home}-{away}  {speed:.1}x real time",
-                        game.time(),
-                        game.referee().half()
-                    );
-                }
+                let clock = game.referee().game_clock();
+                let [home, away] = game.score();
+                let speed = game.time() / started.elapsed().as_secs_f64().max(1e-9);
+                progress.set_position((clock * 1000.0) as u64);
+                progress.set_message(format!(
+                    "{:02}:{:02} of {:02}:{:02}  half {}  {home}-{away}  {speed:.1}x real time",
+                    (clock / 60.0) as u64,
+                    (clock % 60.0) as u64,
+                    (match_seconds / 60.0) as u64,
+                    (match_seconds % 60.0) as u64,
+                    game.referee().half()
+                ));
             })?;
             Ok(game)
         })?;
+        progress.finish_and_clear();
         let wall = started.elapsed().as_secs_f64();
         let [home, away] = game.score();
-        println!("chasers (home, red) {home} - {away} chasers (away, blue) after {:.0} s of play", game.time());
+        let (home_name, away_name) = (self.home.name(), self.away.name());
+        println!("{home_name} (home, red) {home} - {away} {away_name} (away, blue) after {:.0} s", game.time());
         println!("{:.1} s wall clock, {:.1}x real time", wall, game.time() / wall);
         print_players(&game.player_stats());
+        if let Some(path) = &self.output {
+            let players = game.players().iter().map(|player| player.id()).collect();
+            let header = ReplayHeader::current(home_name, away_name, self.seed, "rendered", self.half_minutes, players);
+            let replay = Replay { header, record: game.record().clone(), players: game.player_stats() };
+            let mut bytes = Vec::new();
+            write_replay(&mut bytes, &replay)?;
+            write_atomically(path, &bytes)?;
+        }
         if let Some(path) = &self.json {
             let result = MatchResult {
-                home: "chasers",
-                away: "chasers",
+                home: home_name,
+                away: away_name,
                 seed: self.seed,
                 perception: "rendered",
                 half_minutes: self.half_minutes,
@@ -103,40 +150,5 @@ impl MatchArgs {
             write_atomically(path, &json)?;
         }
         Ok(())
-    }
-}
-
-fn print_players(players: &[PlayerStats]) {
-    println!(
-        "{:<5} {:>6} {:>10} {:>8} {:>6} {:>6} {:>9} {:>12} {:>11} {:>9}",
-        "team",
-        "player",
-        "walked (m)",
-        "touches",
-        "kicks",
-        "goals",
-        "penalties",
-        "loc mean (m)",
-        "loc p90 (m)",
-        "saw ball"
-    );
-    let metres = |value: Option<f64>| value.map_or("-".to_owned(), |metres| format!("{metres:.3}"));
-    for stats in players {
-        println!(
-            "{:<5} {:>6} {:>10.1} {:>8} {:>6} {:>6} {:>9} {:>12} {:>11} {:>9}",
-            match stats.team {
-                TeamSide::Home => "home",
-                TeamSide::Away => "away",
-            },
-            stats.player,
-            stats.distance_walked_m,
-            stats.ball_touches,
-            stats.kicks,
-            stats.goals,
-            stats.penalties,
-            metres(stats.localization_error_mean_m),
-            metres(stats.localization_error_p90_m),
-            stats.saw_ball_fraction.map_or("-".to_owned(), |fraction| format!("{:.0}%", 100.0 * fraction)),
-        );
     }
 }

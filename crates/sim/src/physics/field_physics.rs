@@ -1,12 +1,16 @@
 //! The field's physics, on rapier2d: the ball (rolling friction, bouncing off the walls, the goals'
 //! insides and the robots), the walls and goal boxes, and the robots as boxes of the ERS-210's
-//! footprint that are driven to where their walks take them, and that push and are pushed.
+//! footprint that are driven to where their walks take them, and that push and are pushed. A
+//! robot whose trap closes on the ball holds it under its chin: the ball then moves with that
+//! robot's body until it is struck or let go.
 
 use cmpack_field::Field;
 use cmpack_geometry::frames::{Field as FieldFrame, Robot};
 use cmpack_geometry::{Isometry2, Point2, Vector2, angle_difference};
 use rapier2d::math::{Rotation, Vector as RapierVector};
-use rapier2d::prelude::{CoefficientCombineRule, ColliderBuilder, PhysicsWorld, RigidBodyBuilder, RigidBodyHandle};
+use rapier2d::prelude::{
+    CoefficientCombineRule, ColliderBuilder, ColliderHandle, PhysicsWorld, RigidBodyBuilder, RigidBodyHandle,
+};
 
 use crate::StrikeContact;
 use crate::physics::{PhysicsParameters, wall_outline};
@@ -16,12 +20,24 @@ fn to_rapier(x: f64, y: f64) -> RapierVector {
     RapierVector::new(x as f32, y as f32)
 }
 
+/// The ball's shape and surface.
+fn ball_collider(radius: f64, parameters: &PhysicsParameters) -> ColliderBuilder {
+    ColliderBuilder::ball(radius as f32)
+        .mass(parameters.ball_mass as f32)
+        .restitution(parameters.ball_restitution as f32)
+        .restitution_combine_rule(CoefficientCombineRule::Min)
+        .friction(parameters.friction as f32)
+}
+
 /// The ball, the walls and the robots, stepped at the motion frame's period.
 pub struct FieldPhysics {
     world: PhysicsWorld,
     parameters: PhysicsParameters,
     ball: RigidBodyHandle,
+    ball_radius: f64,
     robots: Vec<RigidBodyHandle>,
+    /// The robot holding the ball, and the ball's shape on its body while it does.
+    holder: Option<(usize, ColliderHandle)>,
     step_time: f64,
 }
 
@@ -46,13 +62,9 @@ impl FieldPhysics {
             .lock_rotations()
             .ccd_enabled(true)
             .can_sleep(false);
-        let ball_shape = ColliderBuilder::ball(field.ball.radius() as f32)
-            .mass(parameters.ball_mass as f32)
-            .restitution(parameters.ball_restitution as f32)
-            .restitution_combine_rule(CoefficientCombineRule::Min)
-            .friction(parameters.friction as f32);
-        let (ball, _) = world.insert(ball, ball_shape);
-        let mut physics = Self { world, parameters, ball, robots: Vec::new(), step_time };
+        let ball_radius = field.ball.radius();
+        let (ball, _) = world.insert(ball, ball_collider(ball_radius, &parameters));
+        let mut physics = Self { world, parameters, ball, ball_radius, robots: Vec::new(), holder: None, step_time };
         for robot in robots {
             physics.add_robot(robot);
         }
@@ -81,20 +93,27 @@ impl FieldPhysics {
         &self.parameters
     }
 
-    /// Where the ball is.
+    /// Where the ball is (under the holder's chin while it is held).
     pub fn ball_position(&self) -> Point2<FieldFrame> {
+        if let Some((holder, _)) = self.holder {
+            return self.under_chin(holder);
+        }
         let at = self.world.bodies[self.ball].translation();
         Point2::new(f64::from(at.x), f64::from(at.y))
     }
 
-    /// How fast the ball rolls, m/s.
+    /// How fast the ball rolls, m/s (none while it is held).
     pub fn ball_velocity(&self) -> Vector2<FieldFrame> {
+        if self.holder.is_some() {
+            return Vector2::zeros();
+        }
         let velocity = self.world.bodies[self.ball].linvel();
         Vector2::new(f64::from(velocity.x), f64::from(velocity.y))
     }
 
-    /// Puts the ball at `position`, rolling at `velocity`.
+    /// Puts the ball at `position`, rolling at `velocity` (out of any robot's hold).
     pub fn set_ball(&mut self, position: Point2<FieldFrame>, velocity: Vector2<FieldFrame>) {
+        self.let_go();
         let ball = &mut self.world.bodies[self.ball];
         ball.set_translation(to_rapier(position.x, position.y), true);
         ball.set_linvel(to_rapier(velocity.x, velocity.y), true);
@@ -112,8 +131,53 @@ impl FieldPhysics {
         Isometry2::new(f64::from(at.x), f64::from(at.y), f64::from(body.rotation().angle()))
     }
 
-    /// Puts robot `index` at `robot_to_field`, standing still.
+    /// Where the ball sits when robot `index` holds it: touching its front, straight ahead.
+    fn under_chin_in_robot(&self) -> Point2<Robot> {
+        Point2::new(self.parameters.robot_front + self.ball_radius, 0.0)
+    }
+
+    /// [`Self::under_chin_in_robot`] of robot `index`, in the field.
+    fn under_chin(&self, index: usize) -> Point2<FieldFrame> {
+        self.robot_pose(index) * self.under_chin_in_robot()
+    }
+
+    /// The robot holding the ball, if one is.
+    pub fn holder(&self) -> Option<usize> {
+        self.holder.map(|(holder, _)| holder)
+    }
+
+    /// Robot `index`'s trap closes: when the ball is within the trap's reach of the place under its
+    /// chin (and no one else holds it), the robot holds it from now on. True when it caught the ball.
+    pub fn catch(&mut self, index: usize) -> bool {
+        if self.holder.is_some() || self.ball_position().distance(&self.under_chin(index)) > self.parameters.trap_reach
+        {
+            return false;
+        }
+        self.world.bodies[self.ball].set_enabled(false);
+        let chin = self.under_chin_in_robot();
+        let shape = ball_collider(self.ball_radius, &self.parameters).translation(to_rapier(chin.x, chin.y));
+        let attached = self.world.insert_collider(shape, Some(self.robots[index]));
+        self.holder = Some((index, attached));
+        true
+    }
+
+    /// The holder, if any, lets the ball go where it is, still.
+    pub fn let_go(&mut self) {
+        let Some((holder, attached)) = self.holder else { return };
+        let at = self.under_chin(holder);
+        self.world.remove_collider(attached);
+        self.holder = None;
+        let ball = &mut self.world.bodies[self.ball];
+        ball.set_enabled(true);
+        ball.set_translation(to_rapier(at.x, at.y), true);
+        ball.set_linvel(RapierVector::ZERO, true);
+    }
+
+    /// Puts robot `index` at `robot_to_field`, standing still (a ball it holds stays where it was).
     pub fn place_robot(&mut self, index: usize, robot_to_field: &Isometry2<Robot, FieldFrame>) {
+        if self.holder() == Some(index) {
+            self.let_go();
+        }
         let body = &mut self.world.bodies[self.robots[index]];
         body.set_translation(to_rapier(robot_to_field.x(), robot_to_field.y()), true);
         body.set_rotation(Rotation::new(robot_to_field.theta() as f32), true);
@@ -132,12 +196,15 @@ impl FieldPhysics {
         body.set_angvel(turn as f32, true);
     }
 
-    /// A kick's strike by a robot at `robot_to_field`: when one of its striking parts meets the
-    /// ball, the ball leaves in the strike's direction at its speed. True when it met the ball.
-    pub fn strike(&mut self, contact: &StrikeContact, robot_to_field: &Isometry2<Robot, FieldFrame>) -> bool {
+    /// A kick's strike by robot `index`: when one of its striking parts meets the ball, or it holds
+    /// the ball, the ball leaves in the strike's direction at its speed (out of any hold). True
+    /// when it met the ball.
+    pub fn strike(&mut self, index: usize, contact: &StrikeContact) -> bool {
+        let robot_to_field = self.robot_pose(index);
         let ball_in_robot = robot_to_field.inverse_transform(self.ball_position());
         let reach = self.parameters.strike_reach;
-        if !contact.points_in_robot.iter().any(|point| point.distance(&ball_in_robot) <= reach) {
+        let meets = contact.points_in_robot.iter().any(|point| point.distance(&ball_in_robot) <= reach);
+        if !meets && self.holder() != Some(index) {
             return false;
         }
         let heading = robot_to_field.theta() + contact.direction;

@@ -31,6 +31,12 @@ pub struct PhysicsParameters {
     /// A kick's striking part meets the ball when the ball's centre is this close to it, metres
     /// (the ball's radius, a paw's, and the slack of a swing that passes close by).
     pub strike_reach: f64,
+    /// A trap closes on the ball when the ball's centre is this close to the place under the chin
+    /// (the ball touching the robot's front, straight ahead), metres.
+    pub trap_reach: f64,
+    /// A held ball stays held while the head's tilt is at most this, radians (the head pressed down
+    /// on it); a head raised higher lets it go.
+    pub hold_max_tilt: f64,
 }
 
 impl Default for PhysicsParameters {
@@ -46,6 +52,8 @@ impl Default for PhysicsParameters {
             robot_restitution: 0.3,
             friction: 0.3,
             strike_reach: 0.1,
+            trap_reach: 0.06,
+            hold_max_tilt: -1.0,
         }
     }
 }
@@ -64,6 +72,7 @@ impl PhysicsParameters {
             ("robot_back", self.robot_back),
             ("robot_half_width", self.robot_half_width),
             ("strike_reach", self.strike_reach),
+            ("trap_reach", self.trap_reach),
         ] {
             checks::positive(field, value)?;
         }
@@ -71,7 +80,8 @@ impl PhysicsParameters {
         checks::non_negative("robot_front", self.robot_front)?;
         checks::non_negative("friction", self.friction)?;
         checks::fraction("ball_restitution", self.ball_restitution)?;
-        checks::fraction("robot_restitution", self.robot_restitution)
+        checks::fraction("robot_restitution", self.robot_restitution)?;
+        checks::finite("hold_max_tilt", self.hold_max_tilt)
     }
 
     /// How far a ball rolling at `speed` goes before it stops, metres.

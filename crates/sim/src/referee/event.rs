@@ -83,6 +83,22 @@ pub enum EventKind {
     Finished,
 }
 
+impl EventKind {
+    /// The kind's name, as the record writes it: `goal`, `penalty`, `kick_off` ...
+    pub fn name(&self) -> &'static str {
+        match self {
+            EventKind::HalfStarted { .. } => "half_started",
+            EventKind::KickOff => "kick_off",
+            EventKind::Goal => "goal",
+            EventKind::Penalty { .. } => "penalty",
+            EventKind::Returned => "returned",
+            EventKind::BallPlacedBack => "ball_placed_back",
+            EventKind::HalfEnded { .. } => "half_ended",
+            EventKind::Finished => "finished",
+        }
+    }
+}
+
 /// One call of the referee.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RefereeEvent {
@@ -95,4 +111,27 @@ pub struct RefereeEvent {
     pub team: Option<TeamSide>,
     /// The player it concerns, if one.
     pub player: Option<u8>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_kind_is_named_as_the_record_writes_it() {
+        let kinds = [
+            EventKind::HalfStarted { half: 1 },
+            EventKind::KickOff,
+            EventKind::Goal,
+            EventKind::Penalty { reason: PenaltyReason::IllegalDefender },
+            EventKind::Returned,
+            EventKind::BallPlacedBack,
+            EventKind::HalfEnded { half: 2 },
+            EventKind::Finished,
+        ];
+        for kind in kinds {
+            let written = serde_json::to_value(kind).unwrap();
+            assert_eq!(written["kind"], kind.name(), "{written}");
+        }
+    }
 }

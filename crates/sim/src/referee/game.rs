@@ -104,6 +104,11 @@ impl Referee {
         self.half
     }
 
+    /// Seconds of play so far over both halves: the clock stops outside play.
+    pub fn game_clock(&self) -> f64 {
+        f64::from(self.half - 1) * self.parameters.half_duration + self.half_playing_time
+    }
+
     /// Every call so far, in time order.
     pub fn events(&self) -> &[RefereeEvent] {
         &self.events

@@ -10,7 +10,11 @@ mod stats;
 mod team_frame;
 
 pub use player::{FieldTruth, MatchPlayer, PlayerStep, uniform};
-pub use record::{MatchFrame, MatchRecord, RobotFrame};
+pub use record::{
+    BallBelief, MatchFrame, MatchRecord, PlayerId, PoseBelief, PostureFrame, RECORD_LENGTH_STEPS,
+    RECORD_VARIANCE_STEPS, RobotFrame, RobotTruth, SentMessage, recorded_covariance, recorded_length,
+    recorded_variance,
+};
 pub use run::{CAMERA_EVERY, MOTION_FRAME, SimulatedMatch};
 pub use setup::MatchSetup;
 pub use stats::{PlayCounts, PlayerStats, player_stats};

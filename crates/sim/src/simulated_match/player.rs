@@ -1,12 +1,13 @@
-//! One robot in a match: its software (an agent with the chasers' behaviour), its body, its camera
+//! One robot in a match: its software (an agent with its team's behaviour), its body, its camera
 //! (the renderer of its own view), its random stream, and the messages waiting for it.
 
 use cmpack_agent::{
-    Actions, Agent, AgentSetup, CameraInput, Chaser, GameState, PlayerIdentity, Sensors, TeamMessage, VisionPipeline,
+    Actions, Agent, AgentSetup, Behaviour, CameraInput, GameState, PlayerIdentity, Sensors, TeamMessage, VisionPipeline,
 };
 use cmpack_field::{ColourClass, Field};
 use cmpack_geometry::frames::{Field as FieldFrame, Robot};
 use cmpack_geometry::{Isometry2, Point2};
+use cmpack_motion::MotionStateKind;
 use cmpack_vision::SegmenterOptions;
 use cmpack_world::RadialModel;
 use rand_pcg::Pcg64Mcg;
@@ -15,7 +16,10 @@ use crate::SimError;
 use crate::referee::TeamSide;
 use crate::render::{RenderParameters, Renderer, RobotPlacement, Scene, Team, Viewer, shipped_segmenter};
 use crate::simulated_match::MatchSetup;
-use crate::simulated_match::team_frame::team_to_home;
+use crate::simulated_match::team_frame::{gaussian_to_home, team_to_home};
+use crate::simulated_match::{
+    BallBelief, PlayerId, PoseBelief, PostureFrame, recorded_covariance, recorded_length, recorded_variance,
+};
 use crate::{SimulatedRobot, StrikeContact, random_stream};
 
 /// The uniform each team wears: home red, away blue.
@@ -42,6 +46,12 @@ pub struct PlayerStep {
     pub target: Isometry2<Robot, FieldFrame>,
     /// A kick's strike, if one came.
     pub strike: Option<StrikeContact>,
+    /// True when a trap closed in this frame.
+    pub catch: bool,
+    /// The head's tilt, radians (a held ball stays held while it is pressed down) ...
+    pub head_tilt: f64,
+    /// ... or while a script is under way (a kick from the hold).
+    pub motion_state: MotionStateKind,
     /// A team message, if one is due.
     pub message: Option<TeamMessage>,
 }
@@ -61,12 +71,13 @@ pub struct MatchPlayer {
 }
 
 impl MatchPlayer {
-    /// Player `player` of `side`, standing at `robot_to_field` (home frame).
+    /// Player `player` of `side` playing `behaviour`, standing at `robot_to_field` (home frame).
     pub fn new(
         setup: &MatchSetup,
         side: TeamSide,
         player: u8,
         robot_to_field: Isometry2<Robot, FieldFrame>,
+        behaviour: Box<dyn Behaviour>,
     ) -> Result<Self, SimError> {
         let own_field = match side {
             TeamSide::Home => setup.field.clone(),
@@ -89,7 +100,7 @@ impl MatchPlayer {
             &own_field,
         )?;
         let identity = PlayerIdentity::numbered(player);
-        let agent = Agent::new(identity, uniform(side).1, agent_setup, vision, Box::new(Chaser::new(setup.chaser)));
+        let agent = Agent::new(identity, uniform(side).1, agent_setup, vision, behaviour);
         Ok(Self {
             side,
             player,
@@ -100,6 +111,11 @@ impl MatchPlayer {
             inbox: Vec::new(),
             own_field,
         })
+    }
+
+    /// Its team and number.
+    pub fn id(&self) -> PlayerId {
+        PlayerId { team: self.side, player: self.player }
     }
 
     /// The body.
@@ -151,7 +167,14 @@ impl MatchPlayer {
             if penalised { Actions { motion: cmpack_motion::MotionRequest::Stand, ..actions } } else { actions };
         self.robot.apply(&actions);
         let step = self.robot.step(time, field, &mut self.rng)?;
-        Ok(PlayerStep { target: self.robot.robot_to_field(), strike: step.strike, message: actions.message })
+        Ok(PlayerStep {
+            target: self.robot.robot_to_field(),
+            strike: step.strike,
+            catch: step.catch,
+            head_tilt: self.robot.head().tilt(),
+            motion_state: self.robot.motion_state(),
+            message: actions.message,
+        })
     }
 
     /// What this robot's camera sees of `truth`.
@@ -172,13 +195,38 @@ impl MatchPlayer {
         self.renderer.render(&scene, &mut self.rng).frame.to_yuv_image().map_err(SimError::Frame)
     }
 
-    /// What the robot believes, in the home frame: its pose and its ball.
-    pub fn belief_in_home(&self) -> (Isometry2<Robot, FieldFrame>, Option<Point2<FieldFrame>>) {
-        let to_home = team_to_home(self.side);
-        let robot =
-            self.agent.world().robot().map_or(Isometry2::identity(), |estimate| to_home * estimate.robot_to_field());
-        let ball = self.agent.world().ball.belief().map(|belief| to_home * belief.position.mean);
-        (robot, ball)
+    /// What the robot believes, in the home frame, as the record keeps it: its pose and its ball,
+    /// with their covariances (a half turn leaves a covariance as it is).
+    pub fn belief_in_home(&self) -> (Option<PoseBelief>, Option<BallBelief>) {
+        let world = self.agent.world();
+        let pose = world.robot().map(|estimate| {
+            let pose = team_to_home(self.side) * estimate.robot_to_field();
+            PoseBelief {
+                pose: [pose.x(), pose.y(), pose.theta()].map(recorded_length),
+                position_covariance: recorded_covariance(&estimate.position.covariance),
+                heading_variance: recorded_variance(estimate.heading_variance),
+            }
+        });
+        let ball = world.ball.belief().map(|belief| {
+            let ball = gaussian_to_home(self.side, &belief.position);
+            BallBelief {
+                position: [ball.mean.x, ball.mean.y].map(recorded_length),
+                covariance: recorded_covariance(&ball.covariance),
+            }
+        });
+        (pose, ball)
+    }
+
+    /// How the body stands and where the head points, as the record keeps it.
+    pub fn posture(&self) -> PostureFrame {
+        let (posture, head) = (self.robot.posture(), self.robot.head());
+        PostureFrame {
+            body_height: recorded_length(posture.height()),
+            body_pitch: recorded_length(posture.angle()),
+            head_tilt: recorded_length(head.tilt()),
+            head_pan: recorded_length(head.pan()),
+            head_roll: recorded_length(head.roll()),
+        }
     }
 
     /// The field as this robot's team sees it.

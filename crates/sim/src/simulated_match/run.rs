@@ -1,11 +1,13 @@
 //! The match loop, one 8 ms motion frame at a time (DESIGN §3a): the referee's state and calls;
 //! every robot's software and motion (in parallel, each with its own random stream, combined in
 //! the robots' order); the bodies driven in the physics and stepped with the ball; the kicks'
-//! strikes; the team network; and, 25 times a second, the record.
+//! strikes, the traps' catches and the holds let go; the team network; and, 25 times a second,
+//! the record.
 
-use cmpack_agent::GameState;
+use cmpack_agent::{Behaviour, Chaser, GameState};
 use cmpack_geometry::frames::{Field as FieldFrame, Robot};
 use cmpack_geometry::{Isometry2, Point2, Vector2};
+use cmpack_motion::MotionStateKind;
 use rand_pcg::Pcg64Mcg;
 use rayon::prelude::*;
 
@@ -17,7 +19,9 @@ use crate::physics::FieldPhysics;
 use crate::referee::{EventKind, Referee, RefereeCommand, RobotOnField, TeamSide, kick_off_pose};
 use crate::simulated_match::player::{FieldTruth, MatchPlayer, PlayerStep};
 use crate::simulated_match::stats::{PlayCounts, PlayerStats, player_stats};
-use crate::simulated_match::{MatchFrame, MatchRecord, MatchSetup, RobotFrame};
+use crate::simulated_match::{
+    MatchFrame, MatchRecord, MatchSetup, RobotFrame, RobotTruth, SentMessage, recorded_length,
+};
 
 /// The motion frame's period, seconds.
 pub const MOTION_FRAME: f64 = 0.008;
@@ -39,8 +43,18 @@ pub struct SimulatedMatch {
 }
 
 impl SimulatedMatch {
-    /// The match of `setup`, its robots at their kick-off places, the ball on the centre spot.
+    /// The match of `setup` between two teams of chasers, its robots at their kick-off places, the
+    /// ball on the centre spot.
     pub fn new(setup: MatchSetup) -> Result<Self, SimError> {
+        let chaser = setup.chaser;
+        Self::with_behaviours(setup, |_, _| Box::new(Chaser::new(chaser)))
+    }
+
+    /// The match of `setup` with each robot playing the behaviour `behaviour(team, player)` gives.
+    pub fn with_behaviours(
+        setup: MatchSetup,
+        mut behaviour: impl FnMut(TeamSide, u8) -> Box<dyn Behaviour>,
+    ) -> Result<Self, SimError> {
         for (index, &(side, player)) in setup.players.iter().enumerate() {
             if !(1..=4).contains(&player) || setup.players[..index].contains(&(side, player)) {
                 return Err(SimError::Players(format!("{side:?} player {player} is out of 1 to 4 or listed twice")));
@@ -55,7 +69,7 @@ impl SimulatedMatch {
             .players
             .iter()
             .zip(&poses)
-            .map(|(&(side, player), pose)| MatchPlayer::new(&setup, side, player, *pose))
+            .map(|(&(side, player), pose)| MatchPlayer::new(&setup, side, player, *pose, behaviour(side, player)))
             .collect::<Result<Vec<_>, _>>()?;
         let physics = FieldPhysics::new(&setup.field, setup.physics, Point2::origin(), &poses, MOTION_FRAME);
         Ok(Self {
@@ -90,6 +104,11 @@ impl SimulatedMatch {
     /// Where the ball is.
     pub fn ball(&self) -> Point2<FieldFrame> {
         self.physics.ball_position()
+    }
+
+    /// The robot holding the ball, if one is: its team and player number.
+    pub fn ball_holder(&self) -> Option<(TeamSide, u8)> {
+        self.physics.holder().map(|index| (self.players[index].side, self.players[index].player))
     }
 
     /// The record so far.
@@ -127,7 +146,7 @@ impl SimulatedMatch {
                 side: player.side,
                 player: player.player,
                 robot_to_field: self.physics.robot_pose(index),
-                holding_ball: false,
+                holding_ball: self.physics.holder() == Some(index),
             })
             .collect();
         let goals_before = self.referee.score();
@@ -161,6 +180,7 @@ impl SimulatedMatch {
             .collect::<Result<_, _>>()?;
         self.move_bodies(&steps, &penalised);
         self.strike(&steps);
+        self.catch(&steps);
         self.talk(now, &steps);
         if camera_frame {
             self.record_frame(now, &penalised);
@@ -227,7 +247,7 @@ impl SimulatedMatch {
         for (index, step) in steps.iter().enumerate() {
             if let Some(contact) = &step.strike {
                 self.counts[index].kicks += 1;
-                if self.physics.strike(contact, &self.physics.robot_pose(index)) {
+                if self.physics.strike(index, contact) {
                     self.counts[index].touches += 1;
                     self.last_touch = Some(index);
                 }
@@ -235,10 +255,28 @@ impl SimulatedMatch {
         }
     }
 
+    /// Traps that close on the ball catch it; a holder whose head comes up lets it go, unless a
+    /// script is under way (a kick from the hold, whose strike sends the ball off).
+    fn catch(&mut self, steps: &[PlayerStep]) {
+        for (index, step) in steps.iter().enumerate() {
+            if step.catch && self.physics.catch(index) {
+                self.counts[index].touches += 1;
+                self.last_touch = Some(index);
+            }
+        }
+        if let Some(holder) = self.physics.holder()
+            && steps[holder].head_tilt > self.setup.physics.hold_max_tilt
+            && matches!(steps[holder].motion_state, MotionStateKind::Standing | MotionStateKind::Walking)
+        {
+            self.physics.let_go();
+        }
+    }
+
     fn talk(&mut self, now: f64, steps: &[PlayerStep]) {
         for (index, step) in steps.iter().enumerate() {
             if let Some(message) = &step.message {
                 let side = self.players[index].side;
+                self.record.messages.push(SentMessage::new(now, self.players[index].id(), message));
                 let teammates: Vec<u8> =
                     self.players.iter().filter(|player| player.side == side).map(|player| player.player).collect();
                 self.network.send(now, side, &teammates, message, &mut self.network_rng);
@@ -259,22 +297,31 @@ impl SimulatedMatch {
             .enumerate()
             .map(|(index, player)| {
                 let pose = self.physics.robot_pose(index);
-                let (believed, believed_ball) = player.belief_in_home();
+                let (belief, ball_belief) = player.belief_in_home();
                 let seen = player.agent().world().ball.last_seen();
                 RobotFrame {
-                    team: player.side,
-                    player: player.player,
-                    x: pose.x(),
-                    y: pose.y(),
-                    theta: pose.theta(),
-                    penalised: penalised[index],
-                    believed: [believed.x(), believed.y(), believed.theta()],
-                    believed_ball: believed_ball.map(|ball| [ball.x, ball.y]),
+                    truth: RobotTruth {
+                        team: player.side,
+                        player: player.player,
+                        x: recorded_length(pose.x()),
+                        y: recorded_length(pose.y()),
+                        theta: recorded_length(pose.theta()),
+                        penalised: penalised[index],
+                    },
+                    posture: player.posture(),
+                    belief,
+                    ball_belief,
                     sees_ball: seen.is_some_and(|seen| now - seen <= 0.1),
+                    role: player.agent().role().to_owned(),
                 }
             })
             .collect();
-        self.record.frames.push(MatchFrame { t: now, ball: [ball.x, ball.y], robots });
+        self.record.frames.push(MatchFrame {
+            t: now,
+            ball: [ball.x, ball.y].map(recorded_length),
+            ball_held_by: self.physics.holder().map(|index| self.players[index].id()),
+            robots,
+        });
     }
 
     /// The goals so far: home, away.

@@ -1,14 +1,14 @@
 //! Each robot's match in numbers: how far it walked, how often it kicked and touched the ball, its
 //! penalties, how well it knew where it was, and how often it saw the ball.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::localization_eval::{mean, percentile};
 use crate::referee::{EventKind, TeamSide};
 use crate::simulated_match::MatchRecord;
 
 /// One robot's numbers.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PlayerStats {
     /// Its team.
     pub team: TeamSide,
@@ -48,11 +48,19 @@ pub struct PlayCounts {
 /// The numbers of robot `index` from the record and its counts.
 pub fn player_stats(record: &MatchRecord, index: usize, counts: &PlayCounts) -> Option<PlayerStats> {
     let first = record.frames.first()?.robots.get(index)?;
-    let (team, player) = (first.team, first.player);
-    let on_field: Vec<_> =
-        record.frames.iter().filter_map(|frame| frame.robots.get(index)).filter(|robot| !robot.penalised).collect();
-    let errors: Vec<f64> =
-        on_field.iter().map(|robot| (robot.believed[0] - robot.x).hypot(robot.believed[1] - robot.y)).collect();
+    let (team, player) = (first.truth.team, first.truth.player);
+    let on_field: Vec<_> = record
+        .frames
+        .iter()
+        .filter_map(|frame| frame.robots.get(index))
+        .filter(|robot| !robot.truth.penalised)
+        .collect();
+    let errors: Vec<f64> = on_field
+        .iter()
+        .filter_map(|robot| {
+            robot.belief.map(|belief| (belief.pose[0] - robot.truth.x).hypot(belief.pose[1] - robot.truth.y))
+        })
+        .collect();
     let saw = on_field.iter().filter(|robot| robot.sees_ball).count();
     let penalties = record
         .events

@@ -1,5 +1,5 @@
-//! Turning motion intents into motion requests: a kick is asked for once, until the motion system
-//! has played it, rather than every frame (which would play it again and again).
+//! Turning motion intents into motion requests: a script (a kick, the trap) is asked for once,
+//! until the motion system has played it, rather than every frame (which would play it again and again).
 
 use std::sync::Arc;
 
@@ -7,44 +7,44 @@ use cmpack_motion::{BuiltinScript, MotionRequest, MotionScript, MotionStateKind}
 
 use crate::MotionIntent;
 
-/// The kick in progress, if any.
+/// The script in progress, if any.
 #[derive(Debug, Clone, Default)]
-pub struct KickLatch {
-    kicking: Option<(BuiltinScript, bool)>,
+pub struct ScriptLatch {
+    playing: Option<(BuiltinScript, bool)>,
     scripts: Vec<(BuiltinScript, Arc<MotionScript>)>,
 }
 
-impl KickLatch {
-    /// The script of `kick`, parsed once.
-    fn script(&mut self, kick: BuiltinScript) -> Arc<MotionScript> {
-        if let Some((_, script)) = self.scripts.iter().find(|(known, _)| *known == kick) {
+impl ScriptLatch {
+    /// The script of `builtin`, parsed once.
+    fn script(&mut self, builtin: BuiltinScript) -> Arc<MotionScript> {
+        if let Some((_, script)) = self.scripts.iter().find(|(known, _)| *known == builtin) {
             return script.clone();
         }
-        let script = Arc::new(MotionScript::builtin(kick));
-        self.scripts.push((kick, script.clone()));
+        let script = Arc::new(MotionScript::builtin(builtin));
+        self.scripts.push((builtin, script.clone()));
         script
     }
 
-    /// The request for `intent` while the motion system is in `state`: a kick is requested until
+    /// The request for `intent` while the motion system is in `state`: a script is requested until
     /// the system plays it, then nothing more is asked of it until it has finished.
     pub fn request(&mut self, intent: MotionIntent, state: MotionStateKind) -> MotionRequest {
-        if let Some((kick, seen_playing)) = self.kicking {
+        if let Some((builtin, seen_playing)) = self.playing {
             let playing = state == MotionStateKind::Playing;
             match (seen_playing, playing) {
-                (false, false) => return MotionRequest::Play(self.script(kick)),
+                (false, false) => return MotionRequest::Play(self.script(builtin)),
                 (_, true) => {
-                    self.kicking = Some((kick, true));
+                    self.playing = Some((builtin, true));
                     return MotionRequest::Stand;
                 }
-                (true, false) => self.kicking = None,
+                (true, false) => self.playing = None,
             }
         }
         match intent {
             MotionIntent::Stand => MotionRequest::Stand,
             MotionIntent::Walk(velocity) => MotionRequest::Walk(velocity),
-            MotionIntent::Kick(kick) => {
-                self.kicking = Some((kick, false));
-                MotionRequest::Play(self.script(kick))
+            MotionIntent::Play(builtin) => {
+                self.playing = Some((builtin, false));
+                MotionRequest::Play(self.script(builtin))
             }
         }
     }
@@ -57,8 +57,8 @@ mod tests {
 
     #[test]
     fn a_kick_is_asked_for_until_it_plays_and_not_again_until_it_has_finished() {
-        let mut latch = KickLatch::default();
-        let kick = MotionIntent::Kick(BuiltinScript::ForwardKick);
+        let mut latch = ScriptLatch::default();
+        let kick = MotionIntent::Play(BuiltinScript::ForwardKick);
         let walk = MotionIntent::Walk(BodyVelocity::new(0.1, 0.0, 0.0));
         assert!(matches!(latch.request(kick, MotionStateKind::Walking), MotionRequest::Play(_)));
         assert!(matches!(latch.request(walk, MotionStateKind::Transition), MotionRequest::Play(_)), "still to start");
