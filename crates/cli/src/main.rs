@@ -2,7 +2,6 @@
 //! every error is reported once, with its context, and exits with code 2.
 
 mod commands;
-mod corridor_walk;
 mod field_chart;
 mod figure;
 mod output;

@@ -1,8 +1,10 @@
 //! The cmpack simulator. So far: the camera renderer, which draws what a robot's camera sees on the
 //! field, with its truth, for testing every layer above the pixels without a robot; random,
 //! plausible game views to render; perception (the landmarks truly in view, modelled percepts and
-//! the fit of their noise); how a walking body slips; and the localization evaluation.
+//! the fit of their noise); how a walking body slips; the corridor walk of the radial model; and the
+//! localization evaluation.
 
+pub mod corridor_walk;
 pub mod localization_eval;
 mod network;
 pub mod perception;

@@ -6,11 +6,11 @@ use std::path::PathBuf;
 
 use anyhow::{Result, bail};
 use clap::Args;
+use cmpack_sim::corridor_walk::{CorridorWalk, bin_runs};
 use cmpack_sim::render::RobotAppearance;
 use cmpack_vision::sonar::{SonarObjectKind, SonarParameters};
 use cmpack_world::{RadialModel, RadialParameters};
 
-use crate::corridor_walk::CorridorWalk;
 use crate::output::write_atomically;
 use crate::radial_picture::draw_radial_model;
 
@@ -98,45 +98,5 @@ fn print_model(model: &RadialModel) {
             })
             .collect();
         println!("{:<12} {count:>3} bins in {} runs: {}", kind.name(), runs.len(), spans.join(", "));
-    }
-}
-
-/// The runs of consecutive occupied bins of `kind` round the circle, as (first bin, length).
-fn bin_runs(model: &RadialModel, kind: SonarObjectKind) -> Vec<(usize, usize)> {
-    let bins = model.bin_count();
-    let occupied = |bin: usize| model.entry(kind, bin % bins).is_some();
-    let Some(start) = (0..bins).find(|&bin| !occupied(bin)) else {
-        return if bins > 0 { vec![(0, bins)] } else { Vec::new() };
-    };
-    let mut runs = Vec::new();
-    let mut offset = 0;
-    while offset < bins {
-        let bin = start + offset;
-        if occupied(bin) {
-            let length = (0..bins - offset).take_while(|step| occupied(bin + step)).count();
-            runs.push((bin % bins, length));
-            offset += length;
-        } else {
-            offset += 1;
-        }
-    }
-    runs
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use cmpack_geometry::Point2;
-    use cmpack_world::RadialEntry;
-
-    #[test]
-    fn runs_of_bins_wrap_round_the_circle() {
-        let mut model = RadialModel::new(RadialParameters::default()).unwrap();
-        let entry = Some(RadialEntry::at(Point2::new(1.0, 0.0), 0.0));
-        for bin in [70, 71, 0, 1, 5, 6] {
-            model.set(SonarObjectKind::Wall, bin, entry);
-        }
-        assert_eq!(bin_runs(&model, SonarObjectKind::Wall), [(5, 2), (70, 4)]);
-        assert!(bin_runs(&model, SonarObjectKind::Ball).is_empty());
     }
 }

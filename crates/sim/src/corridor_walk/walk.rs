@@ -1,21 +1,19 @@
-//! A simulated walk between two white walls: the robot walks by a commanded motion with its head
-//! scanning from side to side; each camera frame is rendered, segmented with the table shipped for
-//! rendered frames, and fed to the visual sonar; the radial model takes the odometry (the commanded
-//! motion) and the sonar lines of every frame.
+//! The walk itself: how it goes ([`CorridorWalk`]) and what it leaves ([`WalkResult`]).
 
 use std::path::Path;
 
-use anyhow::{Context, Result};
 use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
 use cmpack_field::Field;
 use cmpack_geometry::Isometry2;
 use cmpack_geometry::frames::{self, Robot};
-use cmpack_sim::render::{RenderParameters, Renderer, Scene, Viewer, shipped_segmenter};
 use cmpack_vision::sonar::{SonarLine, SonarParameters, VisualSonar};
 use cmpack_vision::{Segmentation, SegmenterOptions};
 use cmpack_world::{RadialModel, RadialParameters};
 use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
+
+use crate::corridor_walk::CorridorWalkError;
+use crate::render::{RenderParameters, Renderer, Scene, Viewer, shipped_segmenter};
 
 /// How the walk goes (SI units).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -74,16 +72,21 @@ pub struct WalkResult {
 
 impl CorridorWalk {
     /// The corridor: the default field, narrowed to `corridor_width` between its side walls.
-    pub fn field(&self) -> Result<Field> {
+    pub fn field(&self) -> Result<Field, CorridorWalkError> {
         let text = format!("[carpet]\nwidth = {}\ncorner_cut = {}\n", self.corridor_width, self.corner_cut);
-        Field::from_toml_str(&text, Path::new("<corridor>")).context("the corridor's field")
+        Field::from_toml_str(&text, Path::new("<corridor>")).map_err(CorridorWalkError::Field)
     }
 
     /// Walks for `seconds` of simulation time, one frame each `1 / frame_rate` seconds.
-    pub fn run(&self, seconds: f64, sonar_parameters: SonarParameters, radial: RadialParameters) -> Result<WalkResult> {
+    pub fn run(
+        &self,
+        seconds: f64,
+        sonar_parameters: SonarParameters,
+        radial: RadialParameters,
+    ) -> Result<WalkResult, CorridorWalkError> {
         let field = self.field()?;
         let segmenter = shipped_segmenter(SegmenterOptions { merge_regions: false, ..Default::default() })
-            .context("the built-in table for rendered frames")?;
+            .map_err(CorridorWalkError::Table)?;
         let mut sonar = VisualSonar::new(sonar_parameters, segmenter.classes())?;
         let mut model = RadialModel::new(radial)?;
         let mut renderer = Renderer::new(RenderParameters::default());
@@ -104,12 +107,12 @@ impl CorridorWalk {
                 model.motion_update(&motion_per_frame)?;
             }
             let pan = self.pan_amplitude * (std::f64::consts::TAU * now / self.pan_period).sin();
-            let head = HeadAngles::new(self.head_tilt, pan, 0.0, &geometry).context("the scanning head")?;
+            let head = HeadAngles::new(self.head_tilt, pan, 0.0, &geometry).map_err(CorridorWalkError::Head)?;
             let viewer = Viewer { robot_to_field, posture, head };
             let scene = Scene::new(field.clone(), geometry.clone(), viewer, None, Vec::new())
-                .with_context(|| format!("frame {frame} at {now:.2} s"))?;
+                .map_err(|source| CorridorWalkError::Scene { frame, time: now, source })?;
             let view = renderer.render(&scene, &mut rng);
-            let image = view.frame.to_yuv_image().map_err(anyhow::Error::msg)?;
+            let image = view.frame.to_yuv_image().map_err(CorridorWalkError::Image)?;
             segmenter.segment(&image, &mut segmentation);
             let lines = sonar.observe(&view.camera, &segmentation);
             model.vision_update(lines, now);
