@@ -2,7 +2,7 @@
 //! field, with its truth, for testing every layer above the pixels without a robot; random,
 //! plausible game views to render; perception (the landmarks truly in view, modelled percepts and
 //! the fit of their noise); how a walking body slips; the corridor walk of the radial model; and the
-//! localization evaluation.
+//! evaluations of the localization and of the vision.
 
 pub mod corridor_walk;
 pub mod localization_eval;
@@ -16,6 +16,7 @@ pub mod render;
 mod sim_error;
 pub mod simulated_match;
 mod simulated_robot;
+pub mod vision_eval;
 mod walk_slip;
 
 pub use network::{Network, NetworkParameters};

@@ -1,30 +1,14 @@
 //! `cmpack eval vision`: renders random, plausible game views with sensor noise, runs the whole
-//! vision on each through the true head pose, and scores what it reports against the truth.
-//!
-//! What counts, per kind: the ball must be found when at least 30 of its pixels are visible (errors
-//! within 1.5 m), and a ball reported in a frame where none is visible is false; a marker must be
-//! found when both its bands are fully in view (off the image border, not occluded), its identity is
-//! checked on those, and a reported marker with no visible marker near its bearing is false; a goal
-//! edge must be found when both its corners are in the image and not hidden, and an edge reported
-//! far from its post's bearing is false; a goal centre must be found when 200 of the goal's pixels
-//! are visible; a robot when 30 of its uniform pixels are, and a robot reported outside the bearings
-//! its team's visible uniforms span (give or take 5 degrees) is false.
+//! vision on each through the true head pose, and scores what it reports against the truth (see
+//! `cmpack_sim::vision_eval` for what counts).
 
 use std::path::PathBuf;
 
-use anyhow::{Context, Result, ensure};
+use anyhow::{Result, ensure};
 use clap::Args;
-use cmpack_field::Field;
-use cmpack_sim::random_scene;
-use cmpack_sim::render::{RenderParameters, Renderer, ViewTruth, shipped_segmenter};
-use cmpack_vision::objects::{ObjectDetector, ObjectParameters};
-use cmpack_vision::{Segmentation, SegmenterOptions};
-use rand::SeedableRng;
-use rand_pcg::Pcg64Mcg;
-use serde::Serialize;
+use cmpack_sim::vision_eval::{VisionReport, run_vision_eval};
+use cmpack_vision::objects::ObjectParameters;
 
-use super::eval_scoring::VisionScores;
-use super::eval_tally::TallySummary;
 use crate::output::write_atomically;
 
 /// Scores the high-level vision over random rendered views.
@@ -44,18 +28,6 @@ pub struct EvalVisionArgs {
     output: Option<PathBuf>,
 }
 
-/// The `--output` document.
-#[derive(Debug, Serialize)]
-struct VisionReport {
-    frames: u32,
-    seed: u64,
-    ball: TallySummary,
-    markers: TallySummary,
-    goal_edges: TallySummary,
-    goal_centres: TallySummary,
-    robots: TallySummary,
-}
-
 impl EvalVisionArgs {
     /// Renders, sees and scores every view, then prints the table and writes the JSON.
     pub fn run(self) -> Result<()> {
@@ -64,35 +36,12 @@ impl EvalVisionArgs {
             Some(path) => ObjectParameters::from_toml_file(path)?,
             None => ObjectParameters::default(),
         };
-        let field = Field::default();
-        let detector = ObjectDetector::new(parameters, &field);
-        let segmenter =
-            shipped_segmenter(SegmenterOptions::default()).context("the built-in table for rendered frames")?;
-        let mut renderer = Renderer::new(RenderParameters::default());
-        let mut rng = Pcg64Mcg::seed_from_u64(self.seed);
-        let mut segmentation = Segmentation::new();
-        let mut scores = VisionScores::default();
         let report_every = (self.frames / 10).max(1);
-        for frame in 0..self.frames {
-            let scene = random_scene(&field, &mut rng);
-            let view = renderer.render(&scene, &mut rng);
-            let image = view.frame.to_yuv_image().map_err(anyhow::Error::msg)?;
-            segmenter.segment(&image, &mut segmentation);
-            let percepts = detector.detect(&segmentation, &view.camera);
-            scores.add_frame(&scene, &view, &ViewTruth::new(&view, &scene), &percepts);
-            if (frame + 1) % report_every == 0 {
-                eprintln!("{} / {} frames", frame + 1, self.frames);
+        let report = run_vision_eval(self.frames, self.seed, parameters, |done| {
+            if done % report_every == 0 {
+                eprintln!("{done} / {} frames", self.frames);
             }
-        }
-        let report = VisionReport {
-            frames: self.frames,
-            seed: self.seed,
-            ball: scores.ball.summary(),
-            markers: scores.markers.summary(),
-            goal_edges: scores.goal_edges.summary(),
-            goal_centres: scores.goal_centres.summary(),
-            robots: scores.robots.summary(),
-        };
+        })?;
         print_table(&report);
         if let Some(path) = &self.output {
             let mut json = serde_json::to_vec_pretty(&report)?;

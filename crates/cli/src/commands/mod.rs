@@ -9,8 +9,6 @@ mod eval;
 mod eval_localization;
 mod eval_localization_plot;
 mod eval_localization_summary;
-mod eval_scoring;
-mod eval_tally;
 mod eval_vision;
 mod fit;
 mod fit_observations;

@@ -1,17 +1,13 @@
-//! What `cmpack eval vision` counts for one kind of object: how many could have been found and were,
+//! What the vision evaluation counts for one kind of object: how many could have been found and were,
 //! how many reports were false, the distance and bearing errors, and (for markers) identities.
 
 use serde::Serialize;
 
+use crate::localization_eval;
+
 /// The value below which `fraction` of `values` lie (nearest rank); `None` if there are none.
-pub fn percentile(values: &[f64], fraction: f64) -> Option<f64> {
-    if values.is_empty() {
-        return None;
-    }
-    let mut sorted = values.to_vec();
-    sorted.sort_by(f64::total_cmp);
-    let rank = ((fraction * sorted.len() as f64).ceil() as usize).clamp(1, sorted.len());
-    Some(sorted[rank - 1])
+fn percentile(values: &[f64], fraction: f64) -> Option<f64> {
+    (!values.is_empty()).then(|| localization_eval::percentile(values, fraction))
 }
 
 /// The counts and errors of one kind of object over all frames.

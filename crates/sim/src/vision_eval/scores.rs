@@ -1,22 +1,22 @@
-//! Scoring one rendered frame's percepts against its truth, per kind of object (see `eval_vision`
-//! for what counts as eligible and what as false).
+//! Scoring one rendered frame's percepts against its truth, per kind of object (see the module
+//! [`vision_eval`](crate::vision_eval) for what counts as eligible and what as false).
 
 use cmpack_field::{Field, GoalEnd};
 use cmpack_geometry::frames::{self, Image, Robot};
 use cmpack_geometry::{Isometry2, Point2, Point3, Vector3};
-use cmpack_sim::render::{ObjectKind, ObjectTruth, RenderedView, Scene, Team, ViewTruth};
 use cmpack_vision::objects::{Percepts, VisualObject};
 
-use super::eval_tally::Tally;
+use crate::render::{ObjectKind, ObjectTruth, RenderedView, Scene, Team, ViewTruth};
+use crate::vision_eval::Tally;
 
 /// The least visible pixels of a ball that must be found.
-pub const BALL_MIN_PIXELS: u32 = 30;
+const BALL_MIN_PIXELS: u32 = 30;
 /// Ball errors are measured within this distance, metres.
-pub const BALL_ERROR_RANGE: f64 = 1.5;
+const BALL_ERROR_RANGE: f64 = 1.5;
 /// The least visible uniform pixels of a robot that must be found.
-pub const ROBOT_MIN_PIXELS: u32 = 30;
+const ROBOT_MIN_PIXELS: u32 = 30;
 /// The least visible pixels of a goal whose centre must be found.
-pub const GOAL_MIN_PIXELS: u32 = 200;
+const GOAL_MIN_PIXELS: u32 = 200;
 /// A report this close in bearing to a truth object is taken to be of it, radians.
 const MATCH_BEARING: f64 = 0.1745;
 /// A marker band is fully visible if its pixels fill at least this much of its box (off the image border).
