@@ -10,14 +10,14 @@ use anyhow::{Result, bail};
 use clap::{Args, ValueEnum};
 use cmpack_localization::{Localizer, Start};
 use cmpack_sim::localization_eval::{
-    FilterScores, LocalizationEvalParameters, PerceptionKind, RunRecord, RunSetup, run_localization_eval,
-    to_milliseconds,
+    FilterScores, LocalizationEvalParameters, PerceptionKind, RunRecord, RunSetup, pooled_scores,
+    run_localization_eval, to_milliseconds,
 };
 use rayon::prelude::*;
 use serde::Serialize;
 
 use super::eval_localization_plot::draw_run;
-use super::eval_localization_summary::{pooled_scores, print_table};
+use super::eval_localization_summary::print_table;
 use super::localization_setup::{FilterKind, LocalizationSetup, LocalizationSetupArgs};
 use crate::output::{check_output_path, is_png_path, write_atomically};
 
