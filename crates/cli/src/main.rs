@@ -1,5 +1,5 @@
-//! The `cmpack` command. Each subcommand lives in its own file under `commands/`;
-//! every error is reported once, with its context, and exits with code 2.
+//! The `cmpack` command. Each subcommand lives in its own file under `commands/`, in a folder per
+//! family; the work is done by the libraries. Every error is reported once, with its context, and exits with code 2.
 
 mod commands;
 mod field_chart;

@@ -37,6 +37,11 @@ pub fn parse_tuple<const N: usize>(text: &str, what: &str, parsers: [NumberParse
     Ok(values)
 }
 
+/// Parses head angles `TILT,PAN,ROLL` (radians, or degrees with a `deg` suffix).
+pub fn parse_head(text: &str) -> Result<[f64; 3], String> {
+    parse_tuple(text, "TILT,PAN,ROLL", [parse_angle, parse_angle, parse_angle])
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

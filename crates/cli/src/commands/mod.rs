@@ -1,40 +1,15 @@
-//! The subcommands, one file each.
+//! The subcommands, one folder per family: `vision` (segment, learn, sonar, see), `motion` (ik, fk,
+//! walk, motion), `localization` (localize) and `simulator` (render, match), and a folder for each
+//! group of subcommands (`plot`, `bench`, `eval`, `fit`).
 
 mod bench;
-mod bench_ik;
-mod bench_vision;
-mod body_argument;
-mod camera_pose_args;
 mod eval;
-mod eval_localization;
-mod eval_localization_plot;
-mod eval_localization_summary;
-mod eval_vision;
 mod fit;
-mod fit_observations;
-mod fk;
-mod ik;
-mod learn;
-mod leg_arguments;
-mod localization_setup;
-mod localize;
+mod localization;
 mod motion;
-mod observation_log;
-mod percepts_document;
-mod play_match;
 mod plot;
-mod plot_gait;
-mod plot_localization;
-mod plot_radial;
-mod render;
-mod see;
-mod see_drawing;
-mod segment;
-mod sonar;
-mod trace_output;
-mod vision_input;
-mod walk;
-mod walk_setup;
+mod simulator;
+mod vision;
 
 use anyhow::Result;
 use clap::Subcommand;
@@ -43,19 +18,19 @@ use clap::Subcommand;
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Segments an image with a CMVision threshold table (colour map, runs, regions).
-    Segment(segment::SegmentArgs),
+    Segment(vision::segment::SegmentArgs),
     /// Learns a threshold table from labelled images.
-    Learn(learn::LearnArgs),
+    Learn(vision::learn::LearnArgs),
     /// Renders a robot's camera view of the field, with labels and truth.
-    Render(render::RenderArgs),
+    Render(simulator::render::RenderArgs),
     /// Leg inverse kinematics: the joint angles that put a paw at a target (body frame, metres, radians).
-    Ik(ik::IkArgs),
+    Ik(motion::ik::IkArgs),
     /// Leg forward kinematics: where a paw is for given joint angles (body frame, metres, radians).
-    Fk(fk::FkArgs),
+    Fk(motion::fk::FkArgs),
     /// Runs the walk engine at a requested velocity and reports (or traces) what the legs do.
-    Walk(walk::WalkArgs),
+    Walk(motion::walk::WalkArgs),
     /// Plays a motion script (kick, get-up) through the motion state machine.
-    Motion(motion::MotionArgs),
+    Motion(motion::script::MotionArgs),
     /// Draws a figure.
     #[command(subcommand)]
     Plot(plot::PlotKind),
@@ -63,9 +38,9 @@ pub enum Command {
     #[command(subcommand)]
     Bench(bench::BenchTarget),
     /// Runs the visual sonar on an image: scan lines, and per line the objects found and their distances.
-    Sonar(sonar::SonarArgs),
+    Sonar(vision::sonar::SonarArgs),
     /// Finds the ball, markers, goals and robots in one frame, located in the robot frame.
-    See(see::SeeArgs),
+    See(vision::see::SeeArgs),
     /// Localizes from a log of odometry and landmark observations (PCBL or the particle filter).
     ///
     /// Frames: the field's origin is the centre spot, +x towards the attacked (yellow) goal, +y to
@@ -74,7 +49,7 @@ pub enum Command {
     /// attacked-right, halfway-left, halfway-right, defended-left and defended-right (left is +y),
     /// and the goal posts attacked-goal-left-edge, attacked-goal-right-edge, defended-goal-left-edge
     /// and defended-goal-right-edge (left and right as seen from the field, looking into the goal).
-    Localize(localize::LocalizeArgs),
+    Localize(localization::localize::LocalizeArgs),
     /// Measures parts of the system against the simulator's truth.
     #[command(subcommand)]
     Eval(eval::EvalTarget),
@@ -82,7 +57,7 @@ pub enum Command {
     #[command(subcommand)]
     Fit(fit::FitTarget),
     /// Plays a match of the baseline chasers in the simulator, every robot running the whole stack.
-    Match(play_match::MatchArgs),
+    Match(simulator::play_match::MatchArgs),
 }
 
 impl Command {
@@ -92,10 +67,10 @@ impl Command {
             Command::Segment(args) => args.run(),
             Command::Learn(args) => args.run(),
             Command::Render(args) => args.run(),
-            Command::Ik(args) => ik::run(args),
-            Command::Fk(args) => fk::run(args),
-            Command::Walk(args) => walk::run(args),
-            Command::Motion(args) => motion::run(args),
+            Command::Ik(args) => motion::ik::run(args),
+            Command::Fk(args) => motion::fk::run(args),
+            Command::Walk(args) => motion::walk::run(args),
+            Command::Motion(args) => motion::script::run(args),
             Command::Plot(kind) => kind.run(),
             Command::Bench(target) => target.run(),
             Command::Sonar(arguments) => arguments.run(),

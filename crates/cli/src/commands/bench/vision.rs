@@ -9,7 +9,7 @@ use anyhow::{Result, ensure};
 use clap::Args;
 use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions, Stage};
 
-use super::vision_input::{ImageInputArgs, TableArgs};
+use crate::commands::vision::image_input::{ImageInputArgs, TableArgs};
 
 /// Times the low-level vision per frame.
 #[derive(Debug, Args)]

@@ -10,7 +10,7 @@ use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions};
 use serde::Serialize;
 
 use super::camera_pose_args::CameraPoseArgs;
-use super::vision_input::{ImageInputArgs, TableArgs};
+use super::image_input::{ImageInputArgs, TableArgs};
 use crate::output::write_atomically;
 use crate::sonar_picture::draw_sonar_lines;
 

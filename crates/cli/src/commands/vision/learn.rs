@@ -8,7 +8,7 @@ use cmpack_vision::{
     ColorClasses, DEFAULT_CONFIDENCE, DEFAULT_FALLOFF, TableBits, ThresholdLearner, ThresholdTable, YuvImage,
 };
 
-use super::vision_input::ImageInputArgs;
+use super::image_input::ImageInputArgs;
 use crate::output::write_atomically;
 
 /// Learns a threshold table from labelled images (labels: 8-bit PNGs of class indices, 0 = background).

@@ -9,7 +9,7 @@ use cmpack_geometry::Isometry2;
 use cmpack_localization::{LandmarkMap, Start};
 use serde::Serialize;
 
-use super::localization_setup::{FilterKind, LocalizationSetupArgs};
+use super::filter_setup::{FilterKind, LocalizationSetupArgs};
 use super::observation_log::{LogEvent, parse_observation_log};
 use crate::output::{check_output_path, write_atomically};
 use crate::values::{parse_angle, parse_metres, parse_tuple};

@@ -10,8 +10,7 @@ use cmpack_aibo::{
 };
 use cmpack_vision::YuvImage;
 
-use super::render::parse_head;
-use crate::values::{parse_angle, parse_metres};
+use crate::values::{parse_angle, parse_head, parse_metres};
 
 /// The head and body a frame was taken with (angles in radians, or degrees with a `deg` suffix).
 #[derive(Debug, Args)]

@@ -3,8 +3,11 @@
 use anyhow::Result;
 use clap::Subcommand;
 
-use super::bench_ik::BenchIkArgs;
-use super::bench_vision::BenchVisionArgs;
+mod ik;
+mod vision;
+
+use ik::BenchIkArgs;
+use vision::BenchVisionArgs;
 
 /// What to measure.
 #[derive(Debug, Subcommand)]

@@ -7,7 +7,7 @@ use clap::Args;
 use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions, YuvImage};
 use serde::Serialize;
 
-use super::vision_input::{ImageInputArgs, TableArgs};
+use super::image_input::{ImageInputArgs, TableArgs};
 use crate::output::write_atomically;
 use crate::picture::{color_map_to_rgb, png_from_gray, png_from_rgb, side_by_side};
 

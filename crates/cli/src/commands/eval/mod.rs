@@ -3,8 +3,13 @@
 use anyhow::Result;
 use clap::Subcommand;
 
-use super::eval_localization::EvalLocalizationArgs;
-use super::eval_vision::EvalVisionArgs;
+mod localization;
+mod localization_plot;
+mod localization_table;
+mod vision;
+
+use localization::EvalLocalizationArgs;
+use vision::EvalVisionArgs;
 
 /// What to evaluate.
 #[derive(Debug, Subcommand)]

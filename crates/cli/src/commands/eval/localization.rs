@@ -16,9 +16,9 @@ use cmpack_sim::localization_eval::{
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::eval_localization_plot::draw_run;
-use super::eval_localization_summary::print_table;
-use super::localization_setup::{FilterKind, LocalizationSetup, LocalizationSetupArgs};
+use super::localization_plot::draw_run;
+use super::localization_table::print_table;
+use crate::commands::localization::filter_setup::{FilterKind, LocalizationSetup, LocalizationSetupArgs};
 use crate::output::{check_output_path, is_png_path, write_atomically};
 
 /// Longest run the command takes, seconds.

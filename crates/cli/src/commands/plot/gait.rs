@@ -9,7 +9,7 @@ use cmpack_motion::{BodyVelocity, WalkParameters};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use super::walk_setup::WalkSetupArgs;
+use crate::commands::motion::walk_setup::WalkSetupArgs;
 use crate::figure::register_fonts;
 use crate::output::write_atomically;
 

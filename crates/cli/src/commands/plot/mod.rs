@@ -5,10 +5,15 @@ use std::path::PathBuf;
 use anyhow::Result;
 use clap::Subcommand;
 
-use super::plot_gait;
-use super::plot_localization::LocalizationPlotArgs;
-use super::plot_radial::RadialPlotArgs;
-use super::walk_setup::WalkSetupArgs;
+mod gait;
+mod localization;
+mod radial;
+
+use localization::LocalizationPlotArgs;
+use radial::RadialPlotArgs;
+
+use crate::commands::motion::leg_arguments::parse_triple;
+use crate::commands::motion::walk_setup::WalkSetupArgs;
 
 /// Which figure to draw.
 #[derive(Debug, Subcommand)]
@@ -20,7 +25,7 @@ pub enum PlotKind {
         #[arg(short, long)]
         output: PathBuf,
         /// Velocity VX,VY,W at which the paw paths are drawn: forward and left (m/s), turn (rad/s).
-        #[arg(long, value_parser = super::leg_arguments::parse_triple, allow_hyphen_values = true, default_value = "0.2,0,0")]
+        #[arg(long, value_parser = parse_triple, allow_hyphen_values = true, default_value = "0.2,0,0")]
         velocity: [f64; 3],
         #[command(flatten)]
         setup: WalkSetupArgs,
@@ -37,7 +42,7 @@ impl PlotKind {
     /// Draws the figure.
     pub fn run(self) -> Result<()> {
         match self {
-            PlotKind::Gait { output, velocity, setup } => plot_gait::run(&output, velocity, &setup),
+            PlotKind::Gait { output, velocity, setup } => gait::run(&output, velocity, &setup),
             PlotKind::Radial(arguments) => arguments.run(),
             PlotKind::Localization(arguments) => arguments.run(),
         }

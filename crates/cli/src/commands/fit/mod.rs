@@ -3,7 +3,9 @@
 use anyhow::Result;
 use clap::Subcommand;
 
-use super::fit_observations::FitObservationsArgs;
+mod observations;
+
+use observations::FitObservationsArgs;
 
 /// What to fit.
 #[derive(Debug, Subcommand)]

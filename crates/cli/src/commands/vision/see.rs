@@ -11,9 +11,9 @@ use cmpack_vision::objects::{ObjectDetector, ObjectParameters};
 use cmpack_vision::{ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions, ThresholdTable};
 
 use super::camera_pose_args::CameraPoseArgs;
+use super::image_input::ImageInputArgs;
 use super::percepts_document::PerceptsDocument;
 use super::see_drawing::{Drawing, draw_percepts};
-use super::vision_input::ImageInputArgs;
 use crate::output::write_atomically;
 use crate::picture::png_from_rgb;
 

@@ -16,7 +16,7 @@ use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 
 use crate::output::write_atomically;
-use crate::values::{parse_angle, parse_metres, parse_tuple};
+use crate::values::{parse_angle, parse_head, parse_metres, parse_tuple};
 
 /// Render a robot's camera view of the field (positions in metres in the field frame; angles in
 /// radians, or degrees with a `deg` suffix).
@@ -69,11 +69,6 @@ pub struct RenderArgs {
 fn parse_pose(text: &str) -> Result<Isometry2<Robot, frames::Field>, String> {
     let [x, y, theta] = parse_tuple(text, "X,Y,THETA", [parse_metres, parse_metres, parse_angle])?;
     Ok(Isometry2::new(x, y, theta))
-}
-
-/// Parses head angles `TILT,PAN,ROLL` (radians, or degrees with a `deg` suffix).
-pub fn parse_head(text: &str) -> Result<[f64; 3], String> {
-    parse_tuple(text, "TILT,PAN,ROLL", [parse_angle, parse_angle, parse_angle])
 }
 
 fn parse_point(text: &str) -> Result<Point2<frames::Field>, String> {

@@ -1,0 +1,11 @@
+//! The vision's commands (`segment`, `learn`, `sonar`, `see`) and the options they share: the image
+//! and its table, and the pose a frame was taken with.
+
+mod camera_pose_args;
+pub mod image_input;
+pub mod learn;
+mod percepts_document;
+pub mod see;
+mod see_drawing;
+pub mod segment;
+pub mod sonar;
