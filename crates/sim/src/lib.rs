@@ -1,8 +1,10 @@
 //! The cmpack simulator. So far: the camera renderer, which draws what a robot's camera sees on the
 //! field, with its truth, for testing every layer above the pixels without a robot; random,
 //! plausible game views to render; perception (the landmarks truly in view, modelled percepts and
-//! the fit of their noise); how a walking body slips; and the localization evaluation.
+//! the fit of their noise); how a walking body slips; the corridor walk of the radial model; and the
+//! evaluations of the localization and of the vision.
 
+pub mod corridor_walk;
 pub mod localization_eval;
 mod network;
 pub mod perception;
@@ -15,6 +17,7 @@ pub mod replay;
 mod sim_error;
 pub mod simulated_match;
 mod simulated_robot;
+pub mod vision_eval;
 mod walk_slip;
 
 pub use network::{Network, NetworkParameters};

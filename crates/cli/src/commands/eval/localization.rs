@@ -10,15 +10,15 @@ use anyhow::{Result, bail};
 use clap::{Args, ValueEnum};
 use cmpack_localization::{Localizer, Start};
 use cmpack_sim::localization_eval::{
-    FilterScores, LocalizationEvalParameters, PerceptionKind, RunRecord, RunSetup, run_localization_eval,
-    to_milliseconds,
+    FilterScores, LocalizationEvalParameters, PerceptionKind, RunRecord, RunSetup, pooled_scores,
+    run_localization_eval, to_milliseconds,
 };
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::eval_localization_plot::draw_run;
-use super::eval_localization_summary::{pooled_scores, print_table};
-use super::localization_setup::{FilterKind, LocalizationSetup, LocalizationSetupArgs};
+use super::localization_plot::draw_run;
+use super::localization_table::print_table;
+use crate::commands::localization::filter_setup::{FilterKind, LocalizationSetup, LocalizationSetupArgs};
 use crate::output::{check_output_path, is_png_path, write_atomically};
 
 /// Longest run the command takes, seconds.
