@@ -1,6 +1,7 @@
 //! Short matches with every robot running the real stack in the loop (each camera frame rendered
-//! and run through the vision): a robot alone with the ball on the halfway line scores; a seed
-//! repeats its match exactly, to the replay's bytes, whatever the number of threads.
+//! and run through the vision): a robot alone with the ball on the halfway line scores, and the
+//! other team kicks off after; a seed repeats its match exactly, to the replay's bytes, whatever
+//! the number of threads.
 
 use cmpack_agent::GameState;
 use cmpack_sim::referee::{EventKind, TeamSide};
@@ -22,6 +23,18 @@ fn a_robot_alone_with_the_ball_on_the_halfway_line_scores_within_a_minute() {
     assert!(stats[0].localization_error_mean_m.is_some_and(|error| error < 0.3), "{stats:?}");
     game.step().unwrap();
     assert_eq!(game.referee().state(), GameState::Ready, "after a goal the teams get ready for the kick-off");
+    while game.referee().state() != GameState::Playing {
+        assert!(game.time() < goal.t + 30.0, "no kick-off after the goal");
+        game.step().unwrap();
+    }
+    let kick_offs: Vec<Option<TeamSide>> = game
+        .referee()
+        .events()
+        .iter()
+        .filter(|event| event.kind == EventKind::KickOff)
+        .map(|event| event.team)
+        .collect();
+    assert_eq!(kick_offs, [Some(TeamSide::Home), Some(TeamSide::Away)], "the team that conceded kicks off");
 }
 
 #[test]
