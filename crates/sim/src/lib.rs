@@ -1,7 +1,8 @@
 //! The cmpack simulator. So far: the camera renderer, which draws what a robot's camera sees on the
 //! field, with its truth, for testing every layer above the pixels without a robot; random,
-//! plausible game views to render; perception (the landmarks truly in view, modelled percepts and
-//! the fit of their noise); how a walking body slips; and the localization evaluation.
+//! plausible game views to render; perception (the landmarks, the ball and the robots truly in view,
+//! robots hiding what is behind them, modelled percepts and the fits of their noise); how a walking
+//! body slips; and the localization evaluation.
 
 pub mod localization_eval;
 mod network;

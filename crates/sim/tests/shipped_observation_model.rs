@@ -33,7 +33,7 @@ fn the_reports_of_a_few_views_agree_with_the_shipped_model() {
     for (name, kind, noise) in
         [("marker", &samples[0], &shipped.marker), ("goal edge", &samples[1], &shipped.goal_edge)]
     {
-        let rate = kind.detected as f64 / kind.in_view as f64;
+        let rate = kind.detection_rate();
         assert!((rate - noise.detection_rate).abs() < 0.15, "{name}: detected {rate} against {}", noise.detection_rate);
         let middle: Vec<_> = kind.reports.iter().filter(|report| (1.5..2.5).contains(&report.distance)).collect();
         assert!(middle.len() >= 15, "{name}: {} reports between 1.5 and 2.5 m", middle.len());

@@ -14,6 +14,7 @@ mod eval_tally;
 mod eval_vision;
 mod fit;
 mod fit_observations;
+mod fit_perception;
 mod fk;
 mod ik;
 mod learn;

@@ -11,6 +11,6 @@ mod waypoint_walk;
 
 pub use error_track::{ErrorTrack, FilterScores, FrameError, mean, percentile, to_milliseconds};
 pub use parameters::LocalizationEvalParameters;
-pub use perception_mode::{Perceiver, PerceptionKind, RenderedPerception};
+pub use perception_mode::{Perceiver, PerceptionKind};
 pub use run::{EstimateSample, FilterRun, MOTION_FRAMES_PER_CAMERA_FRAME, RunRecord, RunSetup, run_localization_eval};
 pub use waypoint_walk::{PLACE_TRIES, WaypointWalk, random_place};

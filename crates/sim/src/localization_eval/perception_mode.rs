@@ -6,13 +6,12 @@ use cmpack_field::Field;
 use cmpack_geometry::Isometry2;
 use cmpack_geometry::frames::{Field as FieldFrame, Robot};
 use cmpack_localization::ObservationModel;
-use cmpack_vision::objects::{ObjectDetector, ObjectParameters, Percepts};
-use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions};
+use cmpack_vision::objects::Percepts;
 use rand::Rng;
 
 use crate::SimError;
-use crate::perception::ModelledPerception;
-use crate::render::{RenderParameters, Renderer, Scene, Viewer, shipped_segmenter};
+use crate::perception::{ModelledPerception, PerceptionNoise, RenderedPerception};
+use crate::render::{RenderParameters, Scene, Viewer};
 
 /// Which perception the evaluation uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -21,14 +20,6 @@ pub enum PerceptionKind {
     Rendered,
     /// Percepts drawn from the truth with the observation model's noise.
     Modelled,
-}
-
-/// Rendering and the whole vision, set up.
-pub struct RenderedPerception {
-    renderer: Renderer,
-    segmenter: ColorSegmenter,
-    detector: ObjectDetector,
-    segmentation: Segmentation,
 }
 
 /// The perception of one run, set up.
@@ -40,16 +31,17 @@ pub enum Perceiver {
 }
 
 impl Perceiver {
-    /// The perception of `kind` on `field`; modelled perception draws with `model`'s noise.
+    /// The perception of `kind` on `field`; modelled perception draws the landmarks with `model`'s
+    /// noise (the evaluation's field has no ball and no other robots).
     pub fn new(kind: PerceptionKind, field: &Field, model: ObservationModel) -> Result<Self, SimError> {
         Ok(match kind {
-            PerceptionKind::Rendered => Perceiver::Rendered(Box::new(RenderedPerception {
-                renderer: Renderer::new(RenderParameters::default()),
-                segmenter: shipped_segmenter(SegmenterOptions::default())?,
-                detector: ObjectDetector::new(ObjectParameters::default(), field),
-                segmentation: Segmentation::new(),
-            })),
-            PerceptionKind::Modelled => Perceiver::Modelled(Box::new(ModelledPerception::new(field, model))),
+            PerceptionKind::Rendered => Perceiver::Rendered(Box::new(RenderedPerception::new(field)?)),
+            PerceptionKind::Modelled => Perceiver::Modelled(Box::new(ModelledPerception::new(
+                field,
+                model,
+                PerceptionNoise::default(),
+                &RenderParameters::default().robot_appearance,
+            ))),
         })
     }
 
@@ -65,14 +57,9 @@ impl Perceiver {
     ) -> Result<Percepts, SimError> {
         let viewer = Viewer { robot_to_field, posture, head };
         let scene = Scene::new(field.clone(), head_geometry.clone(), viewer, None, Vec::new())?;
-        Ok(match self {
-            Perceiver::Rendered(vision) => {
-                let view = vision.renderer.render(&scene, rng);
-                let image = view.frame.to_yuv_image().map_err(SimError::Frame)?;
-                vision.segmenter.segment(&image, &mut vision.segmentation);
-                vision.detector.detect(&vision.segmentation, &view.camera)
-            }
-            Perceiver::Modelled(modelled) => modelled.perceive(&scene.camera(), &robot_to_field, rng),
-        })
+        match self {
+            Perceiver::Rendered(vision) => vision.perceive(&scene, rng),
+            Perceiver::Modelled(modelled) => Ok(modelled.perceive(&scene, rng)),
+        }
     }
 }

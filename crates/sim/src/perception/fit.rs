@@ -1,25 +1,12 @@
-//! Fitting the observation model to what the vision measures: random views from the evaluation's
-//! head scan are rendered and run through the whole vision; each marker or goal edge it reports is
-//! compared with where that landmark truly is, and each landmark fully in view counts towards the
-//! detection rate. Per kind, a deviation model of distance (`fixed + a d + b d^2 + c / d`, the
-//! terms that fit best, none negative) is fitted to robust spreads per distance bin (1.4826 times
-//! the median absolute error, so that a rare misreading does not widen the model for all).
+//! Fitting noise to what the vision measures: the reports of one kind of landmark or object, each
+//! compared with where the thing truly is, and each time one was in view, reported or not. Per kind,
+//! a deviation model of distance (`fixed + a d + b d^2 + c / d`, the terms that fit best, none
+//! negative) is fitted to robust spreads per distance bin (1.4826 times the median absolute error,
+//! so that a rare misreading does not widen the model for all), and the detection rate is the share
+//! of the sightings reported.
 
-use cmpack_agent::PerceptLandmarks;
-use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
-use cmpack_field::{Field, LandmarkKind};
-use cmpack_geometry::{Isometry2, angle_difference};
-use cmpack_localization::{DistanceDeviation, LandmarkMap, LandmarkNoise, MIN_DEVIATION_DISTANCE, ObservationModel};
-use cmpack_vision::objects::{ObjectDetector, ObjectParameters};
-use cmpack_vision::{Segmentation, SegmenterOptions};
-use rand::{RngExt, SeedableRng};
-use rand_pcg::Pcg64Mcg;
+use cmpack_localization::{DistanceDeviation, LandmarkNoise, MIN_DEVIATION_DISTANCE, ObservationModel};
 use serde::Serialize;
-
-use crate::SimError;
-use crate::localization_eval::{LocalizationEvalParameters, random_place};
-use crate::perception::{IN_VIEW_MARGIN, landmarks_in_view};
-use crate::render::{RenderParameters, Renderer, Scene, Viewer, shipped_segmenter};
 
 /// Width of a distance bin, metres.
 pub const FIT_BIN_WIDTH: f64 = 0.25;
@@ -39,15 +26,38 @@ pub struct ReportError {
     pub bearing: f64,
 }
 
-/// Everything gathered for one kind of landmark.
+/// One thing of a kind in view (by the modelled perception's test), and whether the vision reported it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sighting {
+    /// Its true ground distance, metres.
+    pub distance: f64,
+    /// True when the vision reported it.
+    pub detected: bool,
+}
+
+/// Everything gathered for one kind of landmark or object.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct KindSamples {
     /// Every report's errors.
     pub reports: Vec<ReportError>,
-    /// Landmarks fully in view.
-    pub in_view: usize,
-    /// Of those, reported.
-    pub detected: usize,
+    /// Every time one was in view.
+    pub sightings: Vec<Sighting>,
+}
+
+impl KindSamples {
+    /// The share of the sightings the vision reported (0 for none).
+    pub fn detection_rate(&self) -> f64 {
+        let detected = self.sightings.iter().filter(|sighting| sighting.detected).count();
+        if self.sightings.is_empty() { 0.0 } else { detected as f64 / self.sightings.len() as f64 }
+    }
+
+    /// The samples of things no farther than `distance`.
+    pub fn within(&self, distance: f64) -> KindSamples {
+        KindSamples {
+            reports: self.reports.iter().filter(|report| report.distance <= distance).copied().collect(),
+            sightings: self.sightings.iter().filter(|sighting| sighting.distance <= distance).copied().collect(),
+        }
+    }
 }
 
 /// One distance bin of a fit, as the fitted file records it.
@@ -72,68 +82,6 @@ pub struct KindFit {
     pub bins: Vec<FitBin>,
     /// Median range error (bias), metres.
     pub range_bias: f64,
-}
-
-/// Renders `frames` random views (seed `seed`) and gathers the reports of markers and goal edges.
-pub fn gather_landmark_reports(
-    frames: usize,
-    seed: u64,
-    field: &Field,
-    parameters: &LocalizationEvalParameters,
-    mut progress: impl FnMut(usize),
-) -> Result<[KindSamples; 2], SimError> {
-    let head_geometry = HeadGeometry::default();
-    let map = LandmarkMap::from_field(field);
-    let percept_landmarks = PerceptLandmarks::new(field, &map);
-    let segmenter = shipped_segmenter(SegmenterOptions::default())?;
-    let detector = ObjectDetector::new(ObjectParameters::default(), field);
-    let mut renderer = Renderer::new(RenderParameters::default());
-    let mut segmentation = Segmentation::new();
-    let mut rng = Pcg64Mcg::seed_from_u64(seed);
-    let mut samples = [KindSamples::default(), KindSamples::default()];
-    let slot = |kind: LandmarkKind| usize::from(kind != LandmarkKind::Marker);
-    for frame in 0..frames {
-        let place = random_place(field, parameters.field_margin, &mut rng).ok_or_else(|| SimError::NoPlace {
-            what: "a view",
-            why: format!("field_margin = {} m leaves no room on the carpet", parameters.field_margin),
-        })?;
-        let robot_to_field =
-            Isometry2::from_origin_and_heading(place, rng.random_range(-std::f64::consts::PI..std::f64::consts::PI));
-        let scan = &parameters.head_scan;
-        let tilt = rng.random_range(scan.low_tilt..=scan.high_tilt);
-        let pan = rng.random_range(-scan.pan_amplitude..=scan.pan_amplitude);
-        let posture = BodyPosture::default();
-        let head = HeadAngles::new(tilt, pan, 0.0, &head_geometry)?;
-        let scene = Scene::new(
-            field.clone(),
-            head_geometry.clone(),
-            Viewer { robot_to_field, posture, head },
-            None,
-            Vec::new(),
-        )?;
-        let view = renderer.render(&scene, &mut rng);
-        let image = view.frame.to_yuv_image().map_err(SimError::Frame)?;
-        segmenter.segment(&image, &mut segmentation);
-        let observations = percept_landmarks.observations(&detector.detect(&segmentation, &view.camera));
-        let in_view = landmarks_in_view(field, &map, &view.camera, &robot_to_field, IN_VIEW_MARGIN);
-        for landmark in &in_view {
-            let kind = &mut samples[slot(landmark.kind)];
-            kind.in_view += 1;
-            kind.detected += usize::from(observations.iter().any(|seen| seen.landmark == landmark.landmark));
-        }
-        for observation in &observations {
-            let Some(landmark) = map.get(observation.landmark) else { continue };
-            let in_robot = robot_to_field.inverse_transform(landmark.position).coords();
-            let (distance, bearing) = (in_robot.norm(), in_robot.angle());
-            samples[slot(landmark.kind)].reports.push(ReportError {
-                distance,
-                range: observation.range.map(|range| range - distance),
-                bearing: angle_difference(observation.bearing, bearing),
-            });
-        }
-        progress(frame + 1);
-    }
-    Ok(samples)
 }
 
 /// The median of `values` (NaN for none).
@@ -244,7 +192,7 @@ pub fn fit_kind(samples: &KindSamples) -> KindFit {
         noise: LandmarkNoise {
             range: fit_deviation(&per_bin(|bin| bin.range_deviation)),
             bearing: fit_deviation(&per_bin(|bin| bin.bearing_deviation)),
-            detection_rate: if samples.in_view == 0 { 0.0 } else { samples.detected as f64 / samples.in_view as f64 },
+            detection_rate: samples.detection_rate(),
         },
         bins,
         range_bias: median(&mut range_errors),
@@ -260,6 +208,8 @@ pub fn fit_observation_model(samples: &[KindSamples; 2]) -> (ObservationModel, [
 #[cfg(test)]
 mod tests {
     use super::*;
+    use rand::{RngExt, SeedableRng};
+    use rand_pcg::Pcg64Mcg;
 
     #[test]
     fn the_terms_a_spread_was_made_of_are_found_again_and_kept_positive() {

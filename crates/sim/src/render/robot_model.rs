@@ -2,7 +2,7 @@
 //! four legs with uniform-coloured upper parts, sized like an ERS-210.
 
 use cmpack_geometry::frames::{Field, Robot};
-use cmpack_geometry::{Isometry2, Point2};
+use cmpack_geometry::{Isometry2, Point3};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
@@ -55,7 +55,54 @@ impl Default for RobotAppearance {
     }
 }
 
+/// One box of the drawn robot, in its robot frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RobotPart {
+    /// The box's centre, metres.
+    pub centre: Point3<Robot>,
+    /// Its length, width and height along the robot frame's axes, metres.
+    pub size: [f64; 3],
+    /// True for a uniform-coloured part, false for a grey one.
+    pub uniform: bool,
+}
+
 impl RobotAppearance {
+    /// The centre of the uniform band round the body, in the robot frame: the point of a robot that
+    /// shows its team.
+    pub fn uniform_centre(&self) -> Point3<Robot> {
+        Point3::new(-self.neck_ahead_of_body_centre, 0.0, self.body_centre_height)
+    }
+
+    /// The robot's boxes in its own frame: the body (uniform band in the middle, grey ends), the
+    /// head, and four legs with uniform-coloured upper parts.
+    pub fn parts(&self) -> Vec<RobotPart> {
+        let [length, width, height] = self.body_size;
+        let centre = self.uniform_centre();
+        let end_length = (length - self.uniform_band_length) / 2.0;
+        let end_offset = self.uniform_band_length / 2.0 + end_length / 2.0;
+        let part = |x: f64, y: f64, z: f64, size: [f64; 3], uniform: bool| RobotPart {
+            centre: Point3::new(x, y, z),
+            size,
+            uniform,
+        };
+        let z = centre.z;
+        let mut parts = vec![
+            part(centre.x, 0.0, z, [self.uniform_band_length, width, height], true),
+            part(centre.x + end_offset, 0.0, z, [end_length, width, height], false),
+            part(centre.x - end_offset, 0.0, z, [end_length, width, height], false),
+            part(self.head_centre_ahead_of_neck, 0.0, z + self.head_centre_above_neck, self.head_size, false),
+        ];
+        let knee = z - self.upper_leg_length;
+        let side = self.leg_thickness;
+        for x in [centre.x + self.shoulder_x, centre.x - self.shoulder_x] {
+            for y in [self.leg_y, -self.leg_y] {
+                parts.push(part(x, y, (z + knee) / 2.0, [side, side, z - knee], true));
+                parts.push(part(x, y, knee / 2.0, [side, side, knee], false));
+            }
+        }
+        parts
+    }
+
     /// The robot's boxes in the field frame: grey parts with `body_object`, uniform parts (of `uniform`)
     /// with `uniform_object`.
     pub fn boxes(
@@ -65,34 +112,14 @@ impl RobotAppearance {
         body_object: ObjectId,
         uniform_object: ObjectId,
     ) -> Vec<OrientedBox> {
-        let grey = (Surface::RobotBody, body_object);
-        let patch = (uniform, uniform_object);
-        let [length, width, height] = self.body_size;
-        let centre_x = -self.neck_ahead_of_body_centre;
-        let z = self.body_centre_height;
-        let end_length = (length - self.uniform_band_length) / 2.0;
-        let end_offset = self.uniform_band_length / 2.0 + end_length / 2.0;
-        let mut parts = vec![
-            ((centre_x, 0.0, z), [self.uniform_band_length, width, height], patch),
-            ((centre_x + end_offset, 0.0, z), [end_length, width, height], grey),
-            ((centre_x - end_offset, 0.0, z), [end_length, width, height], grey),
-            ((self.head_centre_ahead_of_neck, 0.0, z + self.head_centre_above_neck), self.head_size, grey),
-        ];
-        let leg_top = z;
-        let knee = leg_top - self.upper_leg_length;
-        for x in [centre_x + self.shoulder_x, centre_x - self.shoulder_x] {
-            for y in [self.leg_y, -self.leg_y] {
-                let side = self.leg_thickness;
-                parts.push(((x, y, (leg_top + knee) / 2.0), [side, side, leg_top - knee], patch));
-                parts.push(((x, y, knee / 2.0), [side, side, knee], grey));
-            }
-        }
-        parts
+        self.parts()
             .into_iter()
-            .map(|((x, y, z), size, (surface, object))| {
-                let centre = robot_to_field.transform(Point2::new(x, y));
-                let half_size = Vector3::from(size) / 2.0;
-                OrientedBox::new(centre.with_z(z), robot_to_field.theta(), half_size, surface, object)
+            .map(|part| {
+                let (surface, object) =
+                    if part.uniform { (uniform, uniform_object) } else { (Surface::RobotBody, body_object) };
+                let centre = robot_to_field.transform(part.centre.xy());
+                let half_size = Vector3::from(part.size) / 2.0;
+                OrientedBox::new(centre.with_z(part.centre.z), robot_to_field.theta(), half_size, surface, object)
             })
             .collect()
     }
@@ -102,7 +129,6 @@ impl RobotAppearance {
 mod tests {
     use super::*;
     use crate::render::shapes::PixelRay;
-    use cmpack_geometry::Point3;
 
     #[test]
     fn the_robot_stands_on_the_ground_with_its_uniform_band_in_the_middle() {

@@ -8,7 +8,7 @@ mod vertical_quad;
 
 pub use ground::Ground;
 pub use marker_cylinder::{MarkerCylinder, MarkerSection};
-pub use oriented_box::OrientedBox;
+pub use oriented_box::{OrientedBox, slab_entry};
 pub use sphere::Sphere;
 pub use vertical_quad::VerticalQuad;
 

@@ -48,34 +48,12 @@ impl OrientedBox {
     }
 
     /// Where `ray` enters the box, if it does nearer than `max_distance`: the distance and the
-    /// box-frame axis of the face it enters through, with that face's outward sign (slab test).
+    /// box-frame axis of the face it enters through, with that face's outward sign.
     fn entry(&self, ray: &PixelRay, max_distance: f64) -> Option<(f64, usize, f64)> {
         let origin = self.to_local(&(ray.origin - self.centre));
         let direction = self.to_local(&ray.direction);
-        let mut entry = f64::NEG_INFINITY;
-        let mut exit = max_distance;
-        let mut entry_axis = 0;
-        for axis in 0..3 {
-            let (o, d, half) = (origin[axis], direction[axis], self.half_size[axis]);
-            if d.abs() < 1e-15 {
-                if o.abs() > half {
-                    return None;
-                }
-                continue;
-            }
-            let inverse = 1.0 / d;
-            let (first, second) = ((-half - o) * inverse, (half - o) * inverse);
-            let (near, far) = if first < second { (first, second) } else { (second, first) };
-            if near > entry {
-                entry = near;
-                entry_axis = axis;
-            }
-            exit = exit.min(far);
-            if entry > exit {
-                return None;
-            }
-        }
-        (entry > MIN_HIT_DISTANCE && entry < max_distance).then(|| (entry, entry_axis, -direction[entry_axis].signum()))
+        let (entry, axis) = slab_entry(&origin, &direction, &self.half_size, max_distance)?;
+        Some((entry, axis, -direction[axis].signum()))
     }
 
     /// The first hit along `ray` nearer than `max_distance`, from outside.
@@ -93,6 +71,42 @@ impl OrientedBox {
         let reach = Vector3::new(reach_x, reach_y, self.half_size.z);
         Bounds { min: self.centre - reach, max: self.centre + reach }
     }
+}
+
+/// Where the line `origin + s * direction` enters the box of `half_size` centred on the origin of
+/// its own axes (all three given along those axes), if it does at an `s` between
+/// [`MIN_HIT_DISTANCE`] and `max_distance`: that `s` and the axis of the face it enters through
+/// (the slab test).
+pub fn slab_entry(
+    origin: &nalgebra::Vector3<f64>,
+    direction: &nalgebra::Vector3<f64>,
+    half_size: &nalgebra::Vector3<f64>,
+    max_distance: f64,
+) -> Option<(f64, usize)> {
+    let mut entry = f64::NEG_INFINITY;
+    let mut exit = max_distance;
+    let mut entry_axis = 0;
+    for axis in 0..3 {
+        let (o, d, half) = (origin[axis], direction[axis], half_size[axis]);
+        if d.abs() < 1e-15 {
+            if o.abs() > half {
+                return None;
+            }
+            continue;
+        }
+        let inverse = 1.0 / d;
+        let (first, second) = ((-half - o) * inverse, (half - o) * inverse);
+        let (near, far) = if first < second { (first, second) } else { (second, first) };
+        if near > entry {
+            entry = near;
+            entry_axis = axis;
+        }
+        exit = exit.min(far);
+        if entry > exit {
+            return None;
+        }
+    }
+    (entry > MIN_HIT_DISTANCE && entry < max_distance).then_some((entry, entry_axis))
 }
 
 #[cfg(test)]

@@ -1,0 +1,120 @@
+//! Robots' bodies hiding what is behind them: a line of sight from a lens to a point is blocked when
+//! it passes through a part of a robot, each robot's parts being the boxes the renderer draws.
+
+use cmpack_geometry::frames::{Field, Robot};
+use cmpack_geometry::{Isometry2, Point2, Point3};
+
+use crate::render::RobotAppearance;
+use crate::render::shapes::slab_entry;
+
+/// One box of a robot's body, in that robot's frame.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Part {
+    centre: Point3<Robot>,
+    half_size: nalgebra::Vector3<f64>,
+}
+
+/// The shape of a robot's body as an obstacle, in its own frame.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BodyShape {
+    parts: Vec<Part>,
+    /// No part reaches farther from the robot-frame origin on the ground than this, metres.
+    reach: f64,
+    /// No part is higher than this, metres.
+    top: f64,
+}
+
+impl BodyShape {
+    /// The body the renderer draws as `appearance`.
+    pub fn new(appearance: &RobotAppearance) -> Self {
+        let parts: Vec<Part> = appearance
+            .parts()
+            .into_iter()
+            .map(|part| Part { centre: part.centre, half_size: nalgebra::Vector3::from(part.size) / 2.0 })
+            .collect();
+        let reach = parts
+            .iter()
+            .map(|part| (part.centre.x.abs() + part.half_size.x).hypot(part.centre.y.abs() + part.half_size.y))
+            .fold(0.0, f64::max);
+        let top = parts.iter().map(|part| part.centre.z + part.half_size.z).fold(0.0, f64::max);
+        Self { parts, reach, top }
+    }
+
+    /// Whether the straight line from `from` to `to` (both in this robot's frame) passes through
+    /// one of its parts, short of `to`.
+    pub fn blocks(&self, from: &Point3<Robot>, to: &Point3<Robot>) -> bool {
+        if from.z > self.top && to.z > self.top {
+            return false;
+        }
+        if distance_to_segment(&Point2::origin(), &from.xy(), &to.xy()) > self.reach {
+            return false;
+        }
+        let direction = (*to - *from).inner;
+        self.parts.iter().any(|part| {
+            let origin = (*from - part.centre).inner;
+            slab_entry(&origin, &direction, &part.half_size, 1.0).is_some()
+        })
+    }
+}
+
+/// The ground distance from `point` to the segment from `start` to `end`.
+fn distance_to_segment(point: &Point2<Robot>, start: &Point2<Robot>, end: &Point2<Robot>) -> f64 {
+    let along = *end - *start;
+    let length_squared = along.dot(&along);
+    let share =
+        if length_squared > 0.0 { ((*point - *start).dot(&along) / length_squared).clamp(0.0, 1.0) } else { 0.0 };
+    (*start + along * share).distance(point)
+}
+
+/// The robots standing on the field, as obstacles to lines of sight.
+#[derive(Debug, Clone, Copy)]
+pub struct RobotBodies<'a> {
+    shape: &'a BodyShape,
+    robots: &'a [Isometry2<Robot, Field>],
+}
+
+impl<'a> RobotBodies<'a> {
+    /// Robots of body `shape` standing at `robots`.
+    pub fn new(shape: &'a BodyShape, robots: &'a [Isometry2<Robot, Field>]) -> Self {
+        Self { shape, robots }
+    }
+
+    /// Whether a robot other than robot `except` (an index into the robots given) stands between
+    /// `from` and `to`.
+    pub fn hide(&self, from: &Point3<Field>, to: &Point3<Field>, except: Option<usize>) -> bool {
+        self.robots.iter().enumerate().filter(|(index, _)| Some(*index) != except).any(|(_, robot_to_field)| {
+            let in_robot = |point: &Point3<Field>| robot_to_field.inverse_transform(point.xy()).with_z(point.z);
+            self.shape.blocks(&in_robot(from), &in_robot(to))
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_robot_between_hides_and_one_beside_or_below_the_line_does_not() {
+        let shape = BodyShape::new(&RobotAppearance::default());
+        let lens = Point3::<Field>::new(0.0, 0.0, 0.2);
+        let ball = Point3::new(1.0, 0.0, 0.0425);
+        let between = [Isometry2::new(0.5, 0.0, 1.0)];
+        assert!(RobotBodies::new(&shape, &between).hide(&lens, &ball, None));
+        assert!(!RobotBodies::new(&shape, &between).hide(&lens, &ball, Some(0)), "a robot does not hide itself");
+        let beside = [Isometry2::new(0.5, 0.3, 1.0)];
+        assert!(!RobotBodies::new(&shape, &beside).hide(&lens, &ball, None));
+        let behind = [Isometry2::new(1.5, 0.0, 0.0)];
+        assert!(!RobotBodies::new(&shape, &behind).hide(&lens, &ball, None), "a robot beyond the ball");
+        let high_lens = Point3::new(0.0, 0.0, 2.0);
+        let near_ball = [Isometry2::new(0.3, 0.0, 0.0)];
+        assert!(!RobotBodies::new(&shape, &near_ball).hide(&high_lens, &ball, None), "seen from above");
+    }
+
+    #[test]
+    fn the_ground_distance_to_a_segment_is_to_its_nearest_point() {
+        let (start, end) = (Point2::new(1.0, 1.0), Point2::new(3.0, 1.0));
+        assert!((distance_to_segment(&Point2::origin(), &start, &end) - 2f64.sqrt()).abs() < 1e-12);
+        assert!((distance_to_segment(&Point2::new(2.0, 0.0), &start, &end) - 1.0).abs() < 1e-12);
+        assert!((distance_to_segment(&Point2::new(2.0, 0.0), &start, &start) - 2f64.sqrt()).abs() < 1e-12);
+    }
+}
