@@ -1,5 +1,5 @@
-//! `cmpack match` as a user runs it: a short match writes the result in the documented shape; bad
-//! arguments are exit code 2 and a message.
+//! `cmpack match` as a user runs it: a short match writes the result in the documented shape, with
+//! the perception it was played with; bad arguments are exit code 2 and a message.
 
 use std::process::{Command, Output};
 
@@ -45,10 +45,23 @@ fn a_short_match_reports_the_score_the_events_and_every_robot() {
 }
 
 #[test]
+fn a_modelled_match_says_so_in_its_result() {
+    let directory = tempfile::tempdir().unwrap();
+    let json = directory.path().join("modelled.json");
+    let arguments = ["match", "--half-minutes", "0.1", "--players", "2", "--perception", "modelled", "--json"];
+    let output = cmpack(&[&arguments[..], &[json.to_str().unwrap()]].concat());
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let result: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    assert_eq!(result["perception"], "modelled");
+    assert_eq!(result["players"].as_array().unwrap().len(), 4);
+}
+
+#[test]
 fn bad_arguments_are_refused_with_a_message() {
     for (arguments, expected) in [
         (vec!["match", "--half-minutes", "0"], "--half-minutes 0"),
         (vec!["match", "--players", "5"], "5 is not in 1..=4"),
+        (vec!["match", "--perception", "imagined"], "invalid value 'imagined'"),
         (vec!["match", "--json", "/nonexistent/result.json"], "does not exist"),
     ] {
         let output = cmpack(&arguments);

@@ -1,14 +1,15 @@
-//! Short matches with every robot running the real stack in the loop (each camera frame rendered
-//! and run through the vision): a robot alone with the ball on the halfway line scores; a seed
-//! repeats its match exactly, whatever the number of threads.
+//! Short matches with every robot running the real stack in the loop, each camera frame rendered and
+//! run through the vision or drawn as modelled percepts: a robot alone with the ball on the halfway
+//! line scores; a seed repeats its match exactly, whatever the number of threads.
 
 use cmpack_agent::GameState;
 use cmpack_sim::referee::{EventKind, TeamSide};
-use cmpack_sim::simulated_match::{MatchSetup, SimulatedMatch};
+use cmpack_sim::simulated_match::{MatchSetup, Perception, SimulatedMatch};
 
-#[test]
-fn a_robot_alone_with_the_ball_on_the_halfway_line_scores_within_a_minute() {
-    let mut game = SimulatedMatch::new(MatchSetup::with_players(vec![(TeamSide::Home, 2)], 1)).unwrap();
+fn a_robot_alone_with_the_ball_on_the_halfway_line_scores_within_a_minute(perception: Perception) {
+    let mut setup = MatchSetup::with_players(vec![(TeamSide::Home, 2)], 1);
+    setup.perception = perception;
+    let mut game = SimulatedMatch::new(setup).unwrap();
     while game.time() < 60.0 && !game.goal_scored() {
         game.step().unwrap();
     }
@@ -24,12 +25,24 @@ fn a_robot_alone_with_the_ball_on_the_halfway_line_scores_within_a_minute() {
 }
 
 #[test]
-fn a_seed_repeats_its_match_exactly_with_one_thread_or_two() {
+fn a_robot_alone_with_the_ball_scores_within_a_minute_seeing_rendered_frames() {
+    a_robot_alone_with_the_ball_on_the_halfway_line_scores_within_a_minute(Perception::Rendered);
+}
+
+#[test]
+fn a_robot_alone_with_the_ball_scores_within_a_minute_seeing_modelled_percepts() {
+    a_robot_alone_with_the_ball_on_the_halfway_line_scores_within_a_minute(Perception::modelled());
+}
+
+/// Two a side for 6 s with `perception`: the record on one thread, on two, and on one again agree.
+fn a_seed_repeats_its_match_exactly_with_one_thread_or_two(perception: Perception) {
     let play = |threads: usize| {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
         pool.install(|| {
             let players = vec![(TeamSide::Home, 1), (TeamSide::Home, 2), (TeamSide::Away, 1), (TeamSide::Away, 2)];
-            let mut game = SimulatedMatch::new(MatchSetup::with_players(players, 7)).unwrap();
+            let mut setup = MatchSetup::with_players(players, 7);
+            setup.perception = perception;
+            let mut game = SimulatedMatch::new(setup).unwrap();
             game.play(6.0, |_| {}).unwrap();
             serde_json::to_string(game.record()).unwrap()
         })
@@ -38,4 +51,14 @@ fn a_seed_repeats_its_match_exactly_with_one_thread_or_two() {
     assert!(one.len() > 10_000);
     assert_eq!(one, play(2));
     assert_eq!(one, play(1));
+}
+
+#[test]
+fn a_seed_repeats_its_rendered_match_exactly_with_one_thread_or_two() {
+    a_seed_repeats_its_match_exactly_with_one_thread_or_two(Perception::Rendered);
+}
+
+#[test]
+fn a_seed_repeats_its_modelled_match_exactly_with_one_thread_or_two() {
+    a_seed_repeats_its_match_exactly_with_one_thread_or_two(Perception::modelled());
 }

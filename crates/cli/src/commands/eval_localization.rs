@@ -42,7 +42,7 @@ pub enum FilterChoice {
 pub enum PerceptionChoice {
     /// Every camera frame rendered and run through the whole vision.
     Rendered,
-    /// The vision's reports drawn from the truth with the fitted observation model's noise.
+    /// The vision's reports drawn from the truth with the fitted noise.
     Modelled,
 }
 

@@ -1,6 +1,7 @@
 //! `cmpack match`: plays a match of the baseline chasers against themselves with every robot
-//! running the whole stack (rendered camera frames through the vision, PCBL, the world model, the
-//! chasers' behaviour, the motion system) in the simulator, and prints the score and each robot's numbers.
+//! running the whole stack (rendered camera frames through the vision or modelled percepts, PCBL,
+//! the world model, the chasers' behaviour, the motion system) in the simulator, and prints the
+//! score and each robot's numbers.
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -8,9 +9,10 @@ use std::time::Instant;
 use anyhow::{Result, bail};
 use clap::Args;
 use cmpack_sim::referee::{RefereeEvent, TeamSide};
-use cmpack_sim::simulated_match::{MatchSetup, PlayerStats, SimulatedMatch};
+use cmpack_sim::simulated_match::{MatchSetup, Perception, PlayerStats, SimulatedMatch};
 use serde::Serialize;
 
+use super::eval_localization::PerceptionChoice;
 use crate::output::{check_output_path, write_atomically};
 
 /// The longest half the command takes, minutes.
@@ -28,6 +30,10 @@ pub struct MatchArgs {
     /// Robots a side, 1 to 4 (player 1, the goalie, always plays).
     #[arg(long, default_value_t = 4, allow_hyphen_values = true, value_parser = clap::value_parser!(u8).range(1..=4))]
     players: u8,
+    /// How the robots perceive: each camera frame rendered and run through the whole vision, or the
+    /// vision's reports drawn from the truth with the fitted noise.
+    #[arg(long, value_enum, default_value = "rendered")]
+    perception: PerceptionChoice,
     /// Threads the robots run on [default: one per core].
     #[arg(long, allow_hyphen_values = true, value_parser = clap::value_parser!(u16).range(1..=256))]
     threads: Option<u16>,
@@ -62,6 +68,11 @@ impl MatchArgs {
             TeamSide::BOTH.into_iter().flat_map(|side| (1..=self.players).map(move |player| (side, player))).collect();
         let mut setup = MatchSetup::with_players(players, self.seed);
         setup.referee.half_duration = self.half_minutes * 60.0;
+        setup.perception = match self.perception {
+            PerceptionChoice::Rendered => Perception::Rendered,
+            PerceptionChoice::Modelled => Perception::modelled(),
+        };
+        let perception = setup.perception.name();
         let threads = self.threads.map_or(0, usize::from);
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build()?;
         let started = Instant::now();
@@ -92,7 +103,7 @@ impl MatchArgs {
                 home: "chasers",
                 away: "chasers",
                 seed: self.seed,
-                perception: "rendered",
+                perception,
                 half_minutes: self.half_minutes,
                 score: game.score(),
                 events: &game.record().events,

@@ -1,6 +1,6 @@
 //! A simulated match: every robot running the real stack (rendered camera frames through the
-//! vision, PCBL, the world model, the chasers' behaviour, the motion system), their bodies and the
-//! ball in the physics, the referee, the team network, and the record.
+//! vision, or modelled percepts, then PCBL, the world model, the chasers' behaviour, the motion
+//! system), their bodies and the ball in the physics, the referee, the team network, and the record.
 
 mod player;
 mod record;
@@ -12,6 +12,6 @@ mod team_frame;
 pub use player::{FieldTruth, MatchPlayer, PlayerStep, uniform};
 pub use record::{MatchFrame, MatchRecord, RobotFrame};
 pub use run::{CAMERA_EVERY, MOTION_FRAME, SimulatedMatch};
-pub use setup::MatchSetup;
+pub use setup::{MatchSetup, Perception};
 pub use stats::{PlayCounts, PlayerStats, player_stats};
 pub use team_frame::{gaussian_to_home, point_to_home, team_to_home};

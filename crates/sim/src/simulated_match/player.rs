@@ -1,5 +1,6 @@
 //! One robot in a match: its software (an agent with the chasers' behaviour), its body, its camera
-//! (the renderer of its own view), its random stream, and the messages waiting for it.
+//! (the renderer of its own view, or the modelled perception), its random stream, and the messages
+//! waiting for it.
 
 use cmpack_agent::{
     Actions, Agent, AgentSetup, CameraInput, Chaser, GameState, PlayerIdentity, Sensors, TeamMessage, VisionPipeline,
@@ -7,15 +8,17 @@ use cmpack_agent::{
 use cmpack_field::{ColourClass, Field};
 use cmpack_geometry::frames::{Field as FieldFrame, Robot};
 use cmpack_geometry::{Isometry2, Point2};
-use cmpack_vision::SegmenterOptions;
+use cmpack_vision::objects::Percepts;
+use cmpack_vision::{SegmenterOptions, YuvImage};
 use cmpack_world::RadialModel;
 use rand_pcg::Pcg64Mcg;
 
 use crate::SimError;
+use crate::perception::ModelledPerception;
 use crate::referee::TeamSide;
 use crate::render::{RenderParameters, Renderer, RobotPlacement, Scene, Team, Viewer, shipped_segmenter};
-use crate::simulated_match::MatchSetup;
 use crate::simulated_match::team_frame::team_to_home;
+use crate::simulated_match::{MatchSetup, Perception};
 use crate::{SimulatedRobot, StrikeContact, random_stream};
 
 /// The uniform each team wears: home red, away blue.
@@ -46,6 +49,32 @@ pub struct PlayerStep {
     pub message: Option<TeamMessage>,
 }
 
+/// How a robot's camera frames come to its software.
+enum PlayerCamera {
+    /// Rendered, for the agent's vision.
+    Rendered(Box<Renderer>),
+    /// Drawn from the truth as the vision would report it.
+    Modelled(Box<ModelledPerception>),
+}
+
+/// What the camera gave on one frame.
+enum CameraOutput {
+    /// A rendered frame.
+    Frame(YuvImage),
+    /// Modelled percepts.
+    Percepts(Percepts),
+}
+
+impl CameraOutput {
+    /// The agent's view of it.
+    fn input(&self) -> CameraInput<'_> {
+        match self {
+            CameraOutput::Frame(image) => CameraInput::Frame(image),
+            CameraOutput::Percepts(percepts) => CameraInput::Percepts(percepts),
+        }
+    }
+}
+
 /// One robot of a match.
 pub struct MatchPlayer {
     /// Its team.
@@ -54,7 +83,7 @@ pub struct MatchPlayer {
     pub player: u8,
     agent: Agent,
     robot: SimulatedRobot,
-    renderer: Renderer,
+    camera: PlayerCamera,
     rng: Pcg64Mcg,
     inbox: Vec<TeamMessage>,
     own_field: Field,
@@ -95,7 +124,17 @@ impl MatchPlayer {
             player,
             agent,
             robot: SimulatedRobot::new(robot_to_field, setup.slip)?,
-            renderer: Renderer::new(RenderParameters::default()),
+            camera: match setup.perception {
+                Perception::Rendered => PlayerCamera::Rendered(Box::new(Renderer::new(RenderParameters::default()))),
+                Perception::Modelled { landmarks, objects } => {
+                    PlayerCamera::Modelled(Box::new(ModelledPerception::new(
+                        &setup.field,
+                        landmarks,
+                        objects,
+                        &RenderParameters::default().robot_appearance,
+                    )))
+                }
+            },
             rng: random_stream(setup.seed, 16 * side.index() as u64 + u64::from(player)),
             inbox: Vec::new(),
             own_field,
@@ -122,8 +161,8 @@ impl MatchPlayer {
         self.inbox.push(message);
     }
 
-    /// One motion frame at `time`: on camera frames its view of `truth` is rendered; its software
-    /// decides; its body moves.
+    /// One motion frame at `time`: on camera frames its view of `truth` is rendered or modelled; its
+    /// software decides; its body moves.
     pub fn step(
         &mut self,
         time: f64,
@@ -133,11 +172,11 @@ impl MatchPlayer {
         penalised: bool,
         field: &Field,
     ) -> Result<PlayerStep, SimError> {
-        let image = if camera_frame && !penalised { Some(self.view(truth, field)?) } else { None };
+        let seen = if camera_frame && !penalised { Some(self.look(truth, field)?) } else { None };
         let messages = std::mem::take(&mut self.inbox);
         let sensors = Sensors {
             time,
-            camera: image.as_ref().map(CameraInput::Frame),
+            camera: seen.as_ref().map(CameraOutput::input),
             posture: self.robot.posture(),
             head: self.robot.head(),
             body_odometry: self.robot.body_odometry(),
@@ -154,8 +193,8 @@ impl MatchPlayer {
         Ok(PlayerStep { target: self.robot.robot_to_field(), strike: step.strike, message: actions.message })
     }
 
-    /// What this robot's camera sees of `truth`.
-    fn view(&mut self, truth: &FieldTruth, field: &Field) -> Result<cmpack_vision::YuvImage, SimError> {
+    /// What this robot's camera gives of `truth`.
+    fn look(&mut self, truth: &FieldTruth, field: &Field) -> Result<CameraOutput, SimError> {
         let own_pose = self.robot.robot_to_field();
         let robots = truth
             .robots
@@ -169,7 +208,12 @@ impl MatchPlayer {
         let (x, y) = (truth.ball.x, truth.ball.y);
         let ball = (field.contains(x, y) || field.goal_containing(x, y).is_some()).then_some(truth.ball);
         let scene = Scene::new(field.clone(), self.robot.body().head.clone(), viewer, ball, robots)?;
-        self.renderer.render(&scene, &mut self.rng).frame.to_yuv_image().map_err(SimError::Frame)
+        Ok(match &mut self.camera {
+            PlayerCamera::Rendered(renderer) => CameraOutput::Frame(
+                renderer.render(&scene, &mut self.rng).frame.to_yuv_image().map_err(SimError::Frame)?,
+            ),
+            PlayerCamera::Modelled(modelled) => CameraOutput::Percepts(modelled.perceive(&scene, &mut self.rng)),
+        })
     }
 
     /// What the robot believes, in the home frame: its pose and its ball.

@@ -1,5 +1,5 @@
-//! What a match is played with: the field, who plays, the seed, the half's length, and every
-//! part's constants.
+//! What a match is played with: the field, who plays, the seed, how the robots perceive, and every
+//! part's constants (the half's length among the referee's).
 
 use cmpack_agent::{AgentParameters, ChaserParameters};
 use cmpack_aibo::Ers210Body;
@@ -9,9 +9,42 @@ use cmpack_vision::objects::ObjectParameters;
 use cmpack_vision::sonar::SonarParameters;
 use cmpack_world::{RadialParameters, WorldParameters};
 
+use crate::perception::PerceptionNoise;
 use crate::physics::PhysicsParameters;
 use crate::referee::{RefereeParameters, TeamSide};
 use crate::{NetworkParameters, WalkSlip};
+
+/// How the robots perceive (DESIGN §3a); their software cannot tell which.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[expect(clippy::large_enum_variant, reason = "one per match; inline, the noise keeps it Copy like its parts")]
+pub enum Perception {
+    /// Each camera frame rendered from the robot's true pose, posture and head, and run through the
+    /// whole vision and the visual sonar.
+    Rendered,
+    /// The vision's reports drawn from the truth (the same pose, posture and head) with this noise,
+    /// without rendering; the visual sonar sees nothing.
+    Modelled {
+        /// The landmarks' noise.
+        landmarks: ObservationModel,
+        /// The ball's and the robots' noise.
+        objects: PerceptionNoise,
+    },
+}
+
+impl Perception {
+    /// Modelled perception with the shipped fits.
+    pub fn modelled() -> Self {
+        Perception::Modelled { landmarks: ObservationModel::default(), objects: PerceptionNoise::default() }
+    }
+
+    /// `rendered` or `modelled`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Perception::Rendered => "rendered",
+            Perception::Modelled { .. } => "modelled",
+        }
+    }
+}
 
 /// Everything a match is played with.
 #[derive(Debug, Clone, PartialEq)]
@@ -22,6 +55,8 @@ pub struct MatchSetup {
     pub players: Vec<(TeamSide, u8)>,
     /// The seed of every random stream.
     pub seed: u64,
+    /// How the robots perceive.
+    pub perception: Perception,
     /// The physics.
     pub physics: PhysicsParameters,
     /// The rules.
@@ -53,18 +88,20 @@ pub struct MatchSetup {
 }
 
 impl MatchSetup {
-    /// Four robots a side (player 1 each side's goalie), every constant at its default.
+    /// Four robots a side (player 1 each side's goalie), every constant at its default, perceiving
+    /// through rendered frames.
     pub fn four_a_side(seed: u64) -> Self {
         let players = TeamSide::BOTH.into_iter().flat_map(|side| (1..=4).map(move |player| (side, player))).collect();
         Self::with_players(players, seed)
     }
 
-    /// These robots, every constant at its default.
+    /// These robots, every constant at its default, perceiving through rendered frames.
     pub fn with_players(players: Vec<(TeamSide, u8)>, seed: u64) -> Self {
         Self {
             field: Field::default(),
             players,
             seed,
+            perception: Perception::Rendered,
             physics: PhysicsParameters::default(),
             referee: RefereeParameters::default(),
             network: NetworkParameters::default(),
