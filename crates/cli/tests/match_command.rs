@@ -1,6 +1,7 @@
 //! `cmpack match` and `cmpack replay` as a user runs them: a short match writes the result and the
-//! replay in the documented shapes, the replay is summarised and exported; bad arguments and a
-//! replay of another version are exit code 2 and a message.
+//! replay in the documented shapes, with the perception it was played with; the replay is
+//! summarised and exported; bad arguments and a replay of another version are exit code 2 and a
+//! message.
 
 use std::process::{Command, Output};
 
@@ -98,10 +99,23 @@ fn rewrite_version(gzip: &[u8]) -> Vec<u8> {
 }
 
 #[test]
+fn a_modelled_match_says_so_in_its_result() {
+    let directory = tempfile::tempdir().unwrap();
+    let json = directory.path().join("modelled.json");
+    let arguments = ["match", "--half-minutes", "0.1", "--players", "2", "--perception", "modelled", "--json"];
+    let output = cmpack(&[&arguments[..], &[json.to_str().unwrap()]].concat());
+    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let result: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
+    assert_eq!(result["perception"], "modelled");
+    assert_eq!(result["players"].as_array().unwrap().len(), 4);
+}
+
+#[test]
 fn bad_arguments_are_refused_with_a_message() {
     for (arguments, expected) in [
         (vec!["match", "--half-minutes", "0"], "--half-minutes 0"),
         (vec!["match", "--players", "5"], "5 is not in 1..=4"),
+        (vec!["match", "--perception", "imagined"], "invalid value 'imagined'"),
         (vec!["match", "--json", "/nonexistent/result.json"], "does not exist"),
         (vec!["match", "-o", "/nonexistent/match.replay"], "--output /nonexistent/match.replay"),
         (vec!["match", "--home", "cmpack"], "invalid value 'cmpack'"),

@@ -1,16 +1,17 @@
-//! Short matches with every robot running the real stack in the loop (each camera frame rendered
-//! and run through the vision): a robot alone with the ball on the halfway line scores, and the
-//! other team kicks off after; a seed repeats its match exactly, to the replay's bytes, whatever
-//! the number of threads.
+//! Short matches with every robot running the real stack in the loop, each camera frame rendered and
+//! run through the vision or drawn as modelled percepts: a robot alone with the ball on the halfway
+//! line scores, and the other team kicks off after; a seed repeats its match exactly, to the
+//! replay's bytes, whatever the number of threads.
 
 use cmpack_agent::GameState;
 use cmpack_sim::referee::{EventKind, TeamSide};
 use cmpack_sim::replay::{Replay, ReplayHeader, read_replay, write_replay};
-use cmpack_sim::simulated_match::{MatchSetup, SimulatedMatch};
+use cmpack_sim::simulated_match::{MatchSetup, Perception, SimulatedMatch};
 
-#[test]
-fn a_robot_alone_with_the_ball_on_the_halfway_line_scores_within_a_minute() {
-    let mut game = SimulatedMatch::new(MatchSetup::with_players(vec![(TeamSide::Home, 2)], 1)).unwrap();
+fn a_robot_alone_with_the_ball_on_the_halfway_line_scores_within_a_minute(perception: Perception) {
+    let mut setup = MatchSetup::with_players(vec![(TeamSide::Home, 2)], 1);
+    setup.perception = perception;
+    let mut game = SimulatedMatch::new(setup).unwrap();
     while game.time() < 60.0 && !game.goal_scored() {
         game.step().unwrap();
     }
@@ -38,15 +39,27 @@ fn a_robot_alone_with_the_ball_on_the_halfway_line_scores_within_a_minute() {
 }
 
 #[test]
-fn a_seed_repeats_its_match_exactly_with_one_thread_or_two() {
+fn a_robot_alone_with_the_ball_scores_within_a_minute_seeing_rendered_frames() {
+    a_robot_alone_with_the_ball_on_the_halfway_line_scores_within_a_minute(Perception::Rendered);
+}
+
+#[test]
+fn a_robot_alone_with_the_ball_scores_within_a_minute_seeing_modelled_percepts() {
+    a_robot_alone_with_the_ball_on_the_halfway_line_scores_within_a_minute(Perception::modelled());
+}
+
+/// Two a side for 6 s with `perception`: the replay on one thread, on two, and on one again agree.
+fn a_seed_repeats_its_match_exactly_with_one_thread_or_two(perception: Perception) {
     let play = |threads: usize| {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
         pool.install(|| {
             let players = vec![(TeamSide::Home, 1), (TeamSide::Home, 2), (TeamSide::Away, 1), (TeamSide::Away, 2)];
-            let mut game = SimulatedMatch::new(MatchSetup::with_players(players, 7)).unwrap();
+            let mut setup = MatchSetup::with_players(players, 7);
+            setup.perception = perception;
+            let mut game = SimulatedMatch::new(setup).unwrap();
             game.play(6.0, |_| {}).unwrap();
             let ids = game.players().iter().map(|player| player.id()).collect();
-            let header = ReplayHeader::current("chasers", "chasers", 7, "rendered", 10.0, ids);
+            let header = ReplayHeader::current("chasers", "chasers", 7, perception.name(), 10.0, ids);
             let replay = Replay { header, record: game.record().clone(), players: game.player_stats() };
             let mut bytes = Vec::new();
             write_replay(&mut bytes, &replay).unwrap();
@@ -58,4 +71,14 @@ fn a_seed_repeats_its_match_exactly_with_one_thread_or_two() {
     assert!(one.len() > 10_000, "{} bytes", one.len());
     assert_eq!(one, play(2));
     assert_eq!(one, play(1));
+}
+
+#[test]
+fn a_seed_repeats_its_rendered_match_exactly_with_one_thread_or_two() {
+    a_seed_repeats_its_match_exactly_with_one_thread_or_two(Perception::Rendered);
+}
+
+#[test]
+fn a_seed_repeats_its_modelled_match_exactly_with_one_thread_or_two() {
+    a_seed_repeats_its_match_exactly_with_one_thread_or_two(Perception::modelled());
 }

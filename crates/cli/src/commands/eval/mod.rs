@@ -3,7 +3,7 @@
 use anyhow::Result;
 use clap::Subcommand;
 
-mod localization;
+pub mod localization;
 mod localization_plot;
 mod localization_table;
 mod vision;

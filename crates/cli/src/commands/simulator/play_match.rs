@@ -1,7 +1,8 @@
 //! `cmpack match`: plays a match of the baseline chasers against themselves with every robot
-//! running the whole stack (rendered camera frames through the vision, PCBL, the world model, the
-//! chasers' behaviour, the motion system) in the simulator, showing its progress; prints the score
-//! and each robot's numbers, and writes the replay and the result when asked.
+//! running the whole stack (rendered camera frames through the vision or modelled percepts, PCBL,
+//! the world model, the chasers' behaviour, the motion system) in the simulator, showing its
+//! progress; prints the score and each robot's numbers, and writes the replay and the result when
+//! asked.
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -10,11 +11,12 @@ use anyhow::{Context, Result, bail};
 use clap::{Args, ValueEnum};
 use cmpack_sim::referee::{RefereeEvent, TeamSide};
 use cmpack_sim::replay::{Replay, ReplayHeader, write_replay};
-use cmpack_sim::simulated_match::{MatchSetup, PlayerStats, SimulatedMatch};
+use cmpack_sim::simulated_match::{MatchSetup, Perception, PlayerStats, SimulatedMatch};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 
 use super::player_table::print_players;
+use crate::commands::eval::localization::PerceptionChoice;
 use crate::output::{check_output_path, write_atomically};
 
 /// A team's play.
@@ -54,6 +56,10 @@ pub struct MatchArgs {
     /// Robots a side, 1 to 4 (player 1, the goalie, always plays).
     #[arg(long, default_value_t = 4, allow_hyphen_values = true, value_parser = clap::value_parser!(u8).range(1..=4))]
     players: u8,
+    /// How the robots perceive: each camera frame rendered and run through the whole vision, or the
+    /// vision's reports drawn from the truth with the fitted noise.
+    #[arg(long, value_enum, default_value = "rendered")]
+    perception: PerceptionChoice,
     /// Threads the robots run on [default: one per core].
     #[arg(long, allow_hyphen_values = true, value_parser = clap::value_parser!(u16).range(1..=256))]
     threads: Option<u16>,
@@ -95,6 +101,11 @@ impl MatchArgs {
             TeamSide::BOTH.into_iter().flat_map(|side| (1..=self.players).map(move |player| (side, player))).collect();
         let mut setup = MatchSetup::with_players(players, self.seed);
         setup.referee.half_duration = self.half_minutes * 60.0;
+        setup.perception = match self.perception {
+            PerceptionChoice::Rendered => Perception::Rendered,
+            PerceptionChoice::Modelled => Perception::modelled(),
+        };
+        let perception = setup.perception.name();
         let threads = self.threads.map_or(0, usize::from);
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build()?;
         let started = Instant::now();
@@ -128,7 +139,7 @@ impl MatchArgs {
         print_players(&game.player_stats());
         if let Some(path) = &self.output {
             let players = game.players().iter().map(|player| player.id()).collect();
-            let header = ReplayHeader::current(home_name, away_name, self.seed, "rendered", self.half_minutes, players);
+            let header = ReplayHeader::current(home_name, away_name, self.seed, perception, self.half_minutes, players);
             let replay = Replay { header, record: game.record().clone(), players: game.player_stats() };
             let mut bytes = Vec::new();
             write_replay(&mut bytes, &replay)?;
@@ -139,7 +150,7 @@ impl MatchArgs {
                 home: home_name,
                 away: away_name,
                 seed: self.seed,
-                perception: "rendered",
+                perception,
                 half_minutes: self.half_minutes,
                 score: game.score(),
                 events: &game.record().events,
