@@ -50,7 +50,7 @@ pub struct Viewer {
 /// Something placed where it cannot be.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SceneError {
-    /// A position is not on the carpet inside the walls (nor, for the ball, in a goal).
+    /// A position is neither on the carpet inside the walls nor in a goal.
     #[error("{what} at ({x}, {y}) is off the field")]
     OffField {
         /// What was placed (`viewer pose`, `ball`, `robot 2`).
@@ -73,7 +73,8 @@ pub struct Scene {
 }
 
 impl Scene {
-    /// A scene; every position must be on the field, except that the ball may also be in a goal.
+    /// A scene; every position must be on the field or in a goal (a robot pushed into a goal's
+    /// mouth still sees and is seen).
     pub fn new(
         field: Field,
         head_geometry: HeadGeometry,
@@ -82,12 +83,14 @@ impl Scene {
         robots: Vec<RobotPlacement>,
     ) -> Result<Scene, SceneError> {
         let check = |what: String, x: f64, y: f64| {
-            if field.contains(x, y) { Ok(()) } else { Err(SceneError::OffField { what, x, y }) }
+            if field.contains(x, y) || field.goal_containing(x, y).is_some() {
+                Ok(())
+            } else {
+                Err(SceneError::OffField { what, x, y })
+            }
         };
         check("viewer pose".to_owned(), viewer.robot_to_field.x(), viewer.robot_to_field.y())?;
-        if let Some(ball) = ball_in_field
-            && field.goal_containing(ball.x, ball.y).is_none()
-        {
+        if let Some(ball) = ball_in_field {
             check("ball".to_owned(), ball.x, ball.y)?;
         }
         for (index, robot) in robots.iter().enumerate() {
@@ -152,6 +155,11 @@ mod tests {
         let error = scene(viewer_at(0.0, 0.0), Some(Point2::new(0.0, -1.6))).unwrap_err().to_string();
         assert!(error.contains("ball"), "{error}");
         assert!(scene(viewer_at(0.0, 0.0), Some(Point2::new(2.35, 0.1))).is_ok(), "a ball in the goal");
+        assert!(scene(viewer_at(2.2005, 0.06), None).is_ok(), "a robot pushed into the goal's mouth");
+        let in_goal = RobotPlacement { team: crate::render::Team::Blue, robot_to_field: Isometry2::new(2.3, 0.0, 0.0) };
+        assert!(
+            Scene::new(Field::default(), HeadGeometry::default(), viewer_at(0.0, 0.0), None, vec![in_goal]).is_ok()
+        );
     }
 
     #[test]

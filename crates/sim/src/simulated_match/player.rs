@@ -223,7 +223,9 @@ impl MatchPlayer {
             .robots
             .iter()
             .filter(|(_, pose, on_field)| {
-                *on_field && field.contains(pose.x(), pose.y()) && pose.origin().distance(&own_pose.origin()) > 1e-6
+                let (x, y) = (pose.x(), pose.y());
+                let in_play = field.contains(x, y) || field.goal_containing(x, y).is_some();
+                *on_field && in_play && pose.origin().distance(&own_pose.origin()) > 1e-6
             })
             .map(|&(side, robot_to_field, _)| RobotPlacement { team: uniform(side).0, robot_to_field })
             .collect();
