@@ -14,6 +14,7 @@ mod percept_landmarks;
 mod robot_odometry;
 mod script_latch;
 mod sensors;
+mod team_packet;
 mod vision_pipeline;
 
 pub use actions::{Actions, TeamMessage};
@@ -27,4 +28,5 @@ pub use percept_landmarks::PerceptLandmarks;
 pub use robot_odometry::{neck_ahead_of_body_centre, robot_odometry};
 pub use script_latch::ScriptLatch;
 pub use sensors::{CameraInput, GameState, Sensors};
+pub use team_packet::PacketContext;
 pub use vision_pipeline::VisionPipeline;
