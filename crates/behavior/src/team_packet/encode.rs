@@ -13,7 +13,8 @@ use super::layout::{
 use super::packet::TeamPacket;
 
 /// The bytes of `packet` in the version-1 layout (see the module's table). Every packet can be
-/// written: values beyond a field's range are sent as its nearest limit.
+/// written: values beyond a field's range are sent as its nearest limit, and a player number
+/// outside 1 to 4 as it is, which [`decode`](super::decode) then refuses.
 pub fn encode(packet: &TeamPacket) -> [u8; PACKET_SIZE] {
     let mut writer = PacketWriter { bytes: [0; PACKET_SIZE], length: 0 };
     writer.put(&MAGIC);
