@@ -12,8 +12,8 @@ use plotters::prelude::*;
 
 use crate::figure::drawing;
 
-/// A chart of field-frame metres on a bitmap.
-pub type FieldChart<'a, 'b> = ChartContext<'a, BitMapBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+/// A chart of field-frame metres on a plotters backend (a bitmap unless said otherwise).
+pub type FieldChart<'a, 'b, DB = BitMapBackend<'b>> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
 /// The colour a field colour class is drawn in.
 pub fn class_colour(class: ColourClass) -> RGBColor {
@@ -55,11 +55,11 @@ impl FieldView {
 }
 
 /// A chart titled `caption` over `view` (metres), axes labelled, on `area`.
-pub fn field_chart<'a, 'b>(
-    area: &'a DrawingArea<BitMapBackend<'b>, Shift>,
+pub fn field_chart<'a, 'b, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
     caption: &str,
     view: &FieldView,
-) -> Result<FieldChart<'a, 'b>> {
+) -> Result<FieldChart<'a, 'b, DB>> {
     let mut chart = drawing(
         ChartBuilder::on(area)
             .caption(caption, ("sans-serif", 17))
@@ -84,8 +84,14 @@ pub fn field_chart<'a, 'b>(
 
 /// The carpet's outline with its cut corners, the goals in their colours and the markers.
 pub fn draw_field(chart: &mut FieldChart, field: &Field) -> Result<()> {
+    drawing(chart.draw_series([Polygon::new(carpet_outline(field), RGBColor(225, 240, 225).filled())]), "the carpet")?;
+    draw_field_markings(chart, field)
+}
+
+/// The carpet's outline, closed: the walls with the corners cut, field frame, metres.
+pub fn carpet_outline(field: &Field) -> Vec<(f64, f64)> {
     let (x, y, cut) = (field.half_length(), field.half_width(), field.carpet.corner_cut);
-    let outline = vec![
+    vec![
         (x - cut, y),
         (-x + cut, y),
         (-x, y - cut),
@@ -95,9 +101,13 @@ pub fn draw_field(chart: &mut FieldChart, field: &Field) -> Result<()> {
         (x, -y + cut),
         (x, y - cut),
         (x - cut, y),
-    ];
-    drawing(chart.draw_series([Polygon::new(outline.clone(), RGBColor(225, 240, 225).filled())]), "the carpet")?;
-    drawing(chart.draw_series([PathElement::new(outline, BLACK.stroke_width(2))]), "the walls")?;
+    ]
+}
+
+/// What is drawn over the carpet: the walls, the halfway line, the goals in their colours and the markers.
+pub fn draw_field_markings<DB: DrawingBackend>(chart: &mut FieldChart<'_, '_, DB>, field: &Field) -> Result<()> {
+    let (x, y) = (field.half_length(), field.half_width());
+    drawing(chart.draw_series([PathElement::new(carpet_outline(field), BLACK.stroke_width(2))]), "the walls")?;
     let halfway = vec![(0.0, -y), (0.0, y)];
     drawing(chart.draw_series([PathElement::new(halfway, RGBColor(160, 160, 160))]), "the halfway line")?;
     for end in GoalEnd::BOTH {

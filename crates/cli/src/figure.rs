@@ -3,8 +3,11 @@
 
 use std::sync::Once;
 
-use anyhow::{Result, anyhow};
-use plotters::prelude::{BitMapBackend, DrawingArea, IntoDrawingArea};
+use std::path::Path;
+
+use anyhow::{Result, anyhow, bail};
+use plotters::coord::Shift;
+use plotters::prelude::{BitMapBackend, DrawingArea, DrawingBackend, IntoDrawingArea, SVGBackend};
 use plotters::style::FontStyle;
 
 use crate::picture::png_from_rgb;
@@ -36,6 +39,34 @@ pub fn png_figure(width: u32, height: u32, draw: impl FnOnce(&FigureArea) -> Res
         area.present().map_err(|error| anyhow!("drawing the figure: {error}"))?;
     }
     png_from_rgb(width as usize, height as usize, &rgb)
+}
+
+/// A figure that draws itself on any plotters backend, so that it can be written as PNG or SVG.
+pub trait Figure {
+    /// Draws the whole figure on `root`.
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static;
+}
+
+/// Draws `figure` at `size` pixels as PNG or SVG bytes, as `path` ends in `.png` or `.svg`;
+/// `option` names the output option in the error for any other name.
+pub fn png_or_svg_figure(figure: &impl Figure, size: (u32, u32), path: &Path, option: &str) -> Result<Vec<u8>> {
+    let extension = path.extension().and_then(|extension| extension.to_str()).unwrap_or_default();
+    if extension.eq_ignore_ascii_case("svg") {
+        register_fonts();
+        let mut svg = String::new();
+        {
+            let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+            figure.draw(&root)?;
+            root.present().map_err(|error| anyhow!("drawing the figure: {error}"))?;
+        }
+        Ok(svg.into_bytes())
+    } else if extension.eq_ignore_ascii_case("png") {
+        png_figure(size.0, size.1, |root| figure.draw(root))
+    } else {
+        bail!("{option} {}: the figure is written as PNG or SVG; give a .png or .svg name", path.display())
+    }
 }
 
 /// Turns a plotters drawing error into an error that says what was being drawn.

@@ -2,10 +2,13 @@
 //! family; the work is done by the libraries. Every error is reported once, with its context, and exits with code 2.
 
 mod commands;
+mod contour_bands;
 mod field_chart;
 mod figure;
 mod output;
 mod picture;
+mod potential_grid;
+mod potential_picture;
 mod radial_picture;
 mod sonar_picture;
 mod values;

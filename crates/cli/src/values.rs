@@ -1,4 +1,8 @@
-//! Parsers for command-line values: angles in radians or with a `deg` suffix, and comma-separated tuples.
+//! Parsers for command-line values: angles in radians or with a `deg` suffix, comma-separated
+//! tuples, and field-frame points.
+
+use cmpack_geometry::Point2;
+use cmpack_geometry::frames::Field as FieldFrame;
 
 /// An angle: radians, or degrees when written with a `deg` suffix (`30deg`); normalised by the caller where needed.
 pub fn parse_angle(text: &str) -> Result<f64, String> {
@@ -40,6 +44,12 @@ pub fn parse_tuple<const N: usize>(text: &str, what: &str, parsers: [NumberParse
 /// Parses head angles `TILT,PAN,ROLL` (radians, or degrees with a `deg` suffix).
 pub fn parse_head(text: &str) -> Result<[f64; 3], String> {
     parse_tuple(text, "TILT,PAN,ROLL", [parse_angle, parse_angle, parse_angle])
+}
+
+/// Parses a field-frame point `X,Y` (metres).
+pub fn parse_field_point(text: &str) -> Result<Point2<FieldFrame>, String> {
+    let [x, y] = parse_tuple(text, "X,Y", [parse_metres, parse_metres])?;
+    Ok(Point2::new(x, y))
 }
 
 #[cfg(test)]

@@ -3,14 +3,14 @@
 
 use std::path::Path;
 
-use anyhow::{Result, anyhow, bail};
+use anyhow::{Result, anyhow};
 use cmpack_aibo::Leg;
 use cmpack_motion::{BodyVelocity, WalkParameters};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use crate::commands::motion::walk_setup::WalkSetupArgs;
-use crate::figure::register_fonts;
+use crate::figure::{Figure, png_or_svg_figure};
 use crate::output::write_atomically;
 
 /// Figure size, pixels.
@@ -32,28 +32,19 @@ struct GaitFigure {
 /// Runs the engine, draws the figure and writes it.
 pub fn run(output: &Path, velocity: [f64; 3], setup: &WalkSetupArgs) -> Result<()> {
     let figure = record(velocity, setup)?;
-    register_fonts();
-    let extension = output.extension().and_then(|extension| extension.to_str()).unwrap_or_default();
-    let bytes = match extension {
-        "svg" => {
-            let mut svg = String::new();
-            draw(SVGBackend::with_string(&mut svg, SIZE).into_drawing_area(), &figure)?;
-            svg.into_bytes()
-        }
-        "png" => {
-            let mut pixels = vec![0; (SIZE.0 * SIZE.1 * 3) as usize];
-            draw(BitMapBackend::with_buffer(&mut pixels, SIZE).into_drawing_area(), &figure)?;
-            let image =
-                image::RgbImage::from_raw(SIZE.0, SIZE.1, pixels).ok_or_else(|| anyhow!("bitmap size mismatch"))?;
-            let mut png = std::io::Cursor::new(Vec::new());
-            image.write_to(&mut png, image::ImageFormat::Png)?;
-            png.into_inner()
-        }
-        _ => bail!("{}: the output must end in .png or .svg", output.display()),
-    };
+    let bytes = png_or_svg_figure(&figure, SIZE, output, "-o")?;
     write_atomically(output, &bytes)?;
     println!("figure: {}", output.display());
     Ok(())
+}
+
+impl Figure for GaitFigure {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        draw(root.clone(), self)
+    }
 }
 
 fn record(velocity: [f64; 3], setup: &WalkSetupArgs) -> Result<GaitFigure> {

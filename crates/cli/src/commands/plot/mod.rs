@@ -5,10 +5,12 @@ use std::path::PathBuf;
 use anyhow::Result;
 use clap::Subcommand;
 
+mod field;
 mod gait;
 mod localization;
 mod radial;
 
+use field::FieldPlotArgs;
 use localization::LocalizationPlotArgs;
 use radial::RadialPlotArgs;
 
@@ -36,6 +38,9 @@ pub enum PlotKind {
     /// The CMPack'02 report's Figure 8 from the live PCBL code: a range and a bearing to two
     /// landmarks, their circle and line constraints, the Gaussians fitted to them and the estimate.
     Localization(LocalizationPlotArgs),
+    /// A supporter's potential field as a contour plot (the report's Figures 10 and 11) from the live
+    /// code, over a scene given here, with the descent from a start if one is given.
+    Field(FieldPlotArgs),
 }
 
 impl PlotKind {
@@ -45,6 +50,7 @@ impl PlotKind {
             PlotKind::Gait { output, velocity, setup } => gait::run(&output, velocity, &setup),
             PlotKind::Radial(arguments) => arguments.run(),
             PlotKind::Localization(arguments) => arguments.run(),
+            PlotKind::Field(arguments) => arguments.run(),
         }
     }
 }

@@ -16,7 +16,7 @@ use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 
 use crate::output::write_atomically;
-use crate::values::{parse_angle, parse_head, parse_metres, parse_tuple};
+use crate::values::{parse_angle, parse_field_point, parse_head, parse_metres, parse_tuple};
 
 /// Render a robot's camera view of the field (positions in metres in the field frame; angles in
 /// radians, or degrees with a `deg` suffix).
@@ -35,7 +35,7 @@ pub struct RenderArgs {
     #[arg(long, value_name = "P", allow_hyphen_values = true, value_parser = parse_angle, default_value_t = DEFAULT_STANCE_BODY_ANGLE)]
     body_angle: f64,
     /// The ball's position X,Y (default: no ball).
-    #[arg(long = "ball", value_name = "X,Y", allow_hyphen_values = true, value_parser = parse_point)]
+    #[arg(long = "ball", value_name = "X,Y", allow_hyphen_values = true, value_parser = parse_field_point)]
     ball_in_field: Option<Point2<frames::Field>>,
     /// Another robot, TEAM:X,Y,THETA with TEAM red or blue; repeat for more.
     #[arg(long = "robot", value_name = "red|blue:X,Y,THETA", allow_hyphen_values = true, value_parser = parse_robot)]
@@ -69,11 +69,6 @@ pub struct RenderArgs {
 fn parse_pose(text: &str) -> Result<Isometry2<Robot, frames::Field>, String> {
     let [x, y, theta] = parse_tuple(text, "X,Y,THETA", [parse_metres, parse_metres, parse_angle])?;
     Ok(Isometry2::new(x, y, theta))
-}
-
-fn parse_point(text: &str) -> Result<Point2<frames::Field>, String> {
-    let [x, y] = parse_tuple(text, "X,Y", [parse_metres, parse_metres])?;
-    Ok(Point2::new(x, y))
 }
 
 fn parse_robot(text: &str) -> Result<RobotPlacement, String> {
