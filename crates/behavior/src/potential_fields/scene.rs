@@ -81,11 +81,6 @@ impl PotentialScene {
         self.attacker
     }
 
-    /// The other teammates the supporter avoids.
-    pub fn teammates(&self) -> &[Point2<FieldFrame>] {
-        &self.teammates
-    }
-
     /// Every robot the supporter keeps away from: the attacker, then the teammates.
     pub fn robots_to_avoid(&self) -> impl Iterator<Item = Point2<FieldFrame>> + '_ {
         self.attacker.into_iter().chain(self.teammates.iter().copied())
