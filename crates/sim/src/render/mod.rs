@@ -8,13 +8,16 @@ mod objects;
 mod palette;
 mod palette_threshold;
 mod parameters;
+mod pixel_rays;
 mod renderer;
 mod robot_model;
+mod row_hits;
 mod scene;
 mod scene_shapes;
 mod screen_bounds;
 pub mod shapes;
 mod shipped_table;
+mod surface_shading;
 mod truth;
 
 pub use effects::CameraEffects;

@@ -1,16 +1,18 @@
-//! The renderer: one ray per pixel centre against the ground and the shapes of the pixel's tile,
-//! the nearest hit's palette colour through the camera effects, and its class and object in the labels.
+//! The renderer, row by row: each pixel's ray against the ground, then each shape over the part of
+//! the row inside the shape's screen rectangle; the nearest hit's shaded colour through the
+//! vignetting and the sensor noise, and its class and object in the labels.
 
 use cmpack_aibo::CameraModel;
+use cmpack_geometry::Isometry3;
 use cmpack_geometry::frames::{Camera, Field};
-use cmpack_geometry::{Isometry3, Vector3};
 use rand::Rng;
 
-use crate::render::screen_bounds::TileLists;
-use crate::render::shapes::{Hit, PixelRay, Shape};
+use crate::render::pixel_rays::PixelRays;
+use crate::render::row_hits::RowHits;
+use crate::render::screen_bounds::ScreenRectangles;
+use crate::render::surface_shading::SurfaceShading;
 use crate::render::{
-    CameraEffects, LabelImage, Palette, RenderParameters, RobotAppearance, Scene, SceneObjects, SceneShapes, Surface,
-    YuvFrame, fixed_ids,
+    CameraEffects, LabelImage, RenderParameters, RobotAppearance, Scene, SceneObjects, SceneShapes, YuvFrame,
 };
 
 /// One rendered view and what it shows.
@@ -31,20 +33,22 @@ pub struct RenderedView {
 /// Renders scenes; keeps its per-frame working memory between frames.
 #[derive(Debug, Clone)]
 pub struct Renderer {
-    palette: Palette,
+    shading: SurfaceShading,
     effects: CameraEffects,
     appearance: RobotAppearance,
-    tiles: TileLists,
+    rectangles: ScreenRectangles,
+    row: RowHits,
 }
 
 impl Renderer {
     /// A renderer with these colours, camera effects and robot looks.
     pub fn new(parameters: RenderParameters) -> Self {
         Self {
-            palette: parameters.palette,
+            shading: SurfaceShading::new(&parameters.palette, &parameters.effects),
             effects: parameters.effects,
             appearance: parameters.robot_appearance,
-            tiles: TileLists::default(),
+            rectangles: ScreenRectangles::default(),
+            row: RowHits::default(),
         }
     }
 
@@ -54,33 +58,22 @@ impl Renderer {
         let camera_to_field = scene.camera_to_field();
         let intrinsics = camera.intrinsics;
         let built = SceneShapes::new(scene, &self.appearance);
-        self.tiles.fill(&built.shapes, &camera_to_field, &intrinsics);
-        let base_colours = Surface::ALL.map(|surface| self.palette.yuv(surface));
-        let light = self.effects.unit_light_direction();
+        self.rectangles.fill(&built.shapes, &camera_to_field, &intrinsics);
+        let rays = PixelRays::new(&camera_to_field, &intrinsics);
 
         let (width, height) = (intrinsics.width, intrinsics.height);
         let mut frame = YuvFrame::new(width, height);
         let mut labels = LabelImage::new(width, height);
-        let origin = camera_to_field.origin();
-        // The ray through (u, v) is R * (1, -(u - cu)/fx, -(v - cv)/fy).
-        let per_u = camera_to_field.rotate(Vector3::new(0.0, -1.0 / intrinsics.fx, 0.0));
-        let per_v = camera_to_field.rotate(Vector3::new(0.0, 0.0, -1.0 / intrinsics.fy));
-        let through_centre = camera_to_field.rotate(Vector3::x_axis());
         let (centre_u, centre_v) = (intrinsics.centre_u(), intrinsics.centre_v());
         for y in 0..height {
-            let row_direction = through_centre + per_v * (f64::from(y) + 0.5 - centre_v);
+            let row_rays = rays.row(y);
+            self.row.start_with_ground(width, &row_rays, &built.ground, &self.shading);
+            for (index, columns) in self.rectangles.in_row(y) {
+                self.row.add_shape(&built.shapes[index], columns, &row_rays, &self.shading);
+            }
             let vertical_position = ((f64::from(y) + 0.5 - centre_v) / centre_v) as f32;
-            for x in 0..width {
-                let direction = row_direction + per_u * (f64::from(x) + 0.5 - centre_u);
-                let ray = PixelRay { origin, direction };
-                let hit = nearest_hit(&built, self.tiles.at_pixel(x, y), &ray);
-                let mut colour = base_colours[hit.surface as usize];
-                if hit.surface != Surface::Sky {
-                    colour = self.effects.shade(colour, hit.normal.dot(&light).max(0.0) as f32);
-                }
-                if hit.surface == Surface::Orange {
-                    colour[0] *= self.effects.ball_brightness(hit.normal.z as f32);
-                }
+            for (x, hit) in (0..width).zip(self.row.hits()) {
+                let mut colour = hit.colour;
                 let horizontal_position = ((f64::from(x) + 0.5 - centre_u) / centre_u) as f32;
                 let radius_squared =
                     (horizontal_position * horizontal_position + vertical_position * vertical_position) / 2.0;
@@ -98,26 +91,6 @@ impl Renderer {
     }
 }
 
-/// The nearest of the ground (or the sky, when the ray rises) and the listed shapes.
-#[inline(always)]
-fn nearest_hit(built: &SceneShapes, candidates: &[u32], ray: &PixelRay) -> Hit {
-    let mut best = if ray.direction.z < 0.0 {
-        let distance = -ray.origin.z / ray.direction.z;
-        let point = ray.at(distance);
-        let (surface, object) = built.ground.surface_at(point.x, point.y);
-        Hit { distance, normal: Vector3::z_axis(), surface, object }
-    } else {
-        Hit { distance: f64::INFINITY, normal: Vector3::z_axis(), surface: Surface::Sky, object: fixed_ids::SKY }
-    };
-    for &index in candidates {
-        let shape: &Shape = &built.shapes[index as usize];
-        if let Some(hit) = shape.intersect(ray, best.distance) {
-            best = hit;
-        }
-    }
-    best
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -126,12 +99,14 @@ mod tests {
     use cmpack_geometry::{Isometry2, Point2};
 
     #[test]
-    fn tile_culling_hides_no_shape_from_any_pixel() {
+    fn screen_rectangles_hide_no_shape_from_any_pixel() {
         let geometry = HeadGeometry::default();
         let posture = BodyPosture::default();
         let robots = [(Team::Red, 0.5, 0.1, 2.0), (Team::Blue, 0.25, -0.15, 0.7), (Team::Red, 1.9, 0.0, 3.0)]
             .map(|(team, x, y, theta)| RobotPlacement { team, robot_to_field: Isometry2::new(x, y, theta) })
             .to_vec();
+        let parameters = RenderParameters::clean();
+        let mut renderer = Renderer::new(parameters);
         for (pose, [tilt, pan, roll]) in [
             (Isometry2::new(0.0, 0.0, 0.0), [0.0, 0.0, 0.0]),
             (Isometry2::new(1.2, 1.2, 0.8), [-0.4, 0.5, 0.3]),
@@ -142,20 +117,23 @@ mod tests {
             let ball = Some(Point2::new(0.3, 0.05));
             let scene =
                 Scene::new(cmpack_field::Field::default(), geometry.clone(), viewer, ball, robots.clone()).unwrap();
-            let built = SceneShapes::new(&scene, &RobotAppearance::default());
-            let camera_to_field = scene.camera_to_field();
-            let intrinsics = scene.camera().intrinsics;
-            let mut tiles = TileLists::default();
-            tiles.fill(&built.shapes, &camera_to_field, &intrinsics);
-            let every_shape: Vec<u32> = (0..built.shapes.len() as u32).collect();
+            let view = renderer.render(&scene, &mut rand_pcg::Pcg64Mcg::new(0));
+            let built = SceneShapes::new(&scene, &parameters.robot_appearance);
+            let intrinsics = view.camera.intrinsics;
+            let rays = PixelRays::new(&view.camera_to_field, &intrinsics);
+            let mut every_shape_everywhere = RowHits::default();
             for y in 0..intrinsics.height {
-                for x in 0..intrinsics.width {
-                    let centre = Point2::new(f64::from(x) + 0.5, f64::from(y) + 0.5);
-                    let direction = camera_to_field.rotate(intrinsics.direction_in_camera(&centre));
-                    let ray = PixelRay { origin: camera_to_field.origin(), direction };
-                    let culled = nearest_hit(&built, tiles.at_pixel(x, y), &ray);
-                    let brute_force = nearest_hit(&built, &every_shape, &ray);
-                    assert_eq!(culled.object, brute_force.object, "pose {pose:?}, pixel ({x}, {y})");
+                every_shape_everywhere.start_with_ground(
+                    intrinsics.width,
+                    &rays.row(y),
+                    &built.ground,
+                    &renderer.shading,
+                );
+                for shape in &built.shapes {
+                    every_shape_everywhere.add_shape(shape, 0..=intrinsics.width - 1, &rays.row(y), &renderer.shading);
+                }
+                for (x, hit) in (0..intrinsics.width).zip(every_shape_everywhere.hits()) {
+                    assert_eq!(view.labels.object_at(x, y), hit.object, "pose {pose:?}, pixel ({x}, {y})");
                 }
             }
         }

@@ -1,15 +1,13 @@
-//! Which shapes can appear in which part of the image: each shape's box is projected once per frame
-//! (clipped at the lens plane) and the shape is listed in the image tiles its projection covers, so a
-//! pixel's ray is only tested against the shapes of its tile.
+//! Where each shape can appear in the image: its box is projected once per frame (clipped at the lens
+//! plane), and only the pixels of the rectangle around that projection test their rays against the shape.
+
+use std::ops::RangeInclusive;
 
 use cmpack_aibo::CameraIntrinsics;
 use cmpack_geometry::frames::{Camera, Field};
 use cmpack_geometry::{Isometry3, Point3};
 
 use crate::render::shapes::{Bounds, Shape};
-
-/// Side of a square image tile, pixels.
-pub const TILE_SIZE: u32 = 4;
 
 /// Camera-frame depth below which a box corner counts as behind the lens, metres.
 const NEAR_PLANE: f64 = 1e-4;
@@ -18,42 +16,32 @@ const NEAR_PLANE: f64 = 1e-4;
 const EDGES: [(usize, usize); 12] =
     [(0, 1), (2, 3), (4, 5), (6, 7), (0, 2), (1, 3), (4, 6), (5, 7), (0, 4), (1, 5), (2, 6), (3, 7)];
 
-/// The shape indices listed per image tile; reused from frame to frame.
+/// The pixel rectangle of every shape in view, in shape order; reused from frame to frame.
 #[derive(Debug, Clone, Default)]
-pub struct TileLists {
-    tiles_across: u32,
-    tiles_down: u32,
-    lists: Vec<Vec<u32>>,
+pub struct ScreenRectangles {
+    rectangles: Vec<(usize, [u32; 4])>,
 }
 
-impl TileLists {
-    /// Lists every shape in the tiles that its projected box covers, for a camera with `intrinsics`
-    /// at `camera_to_field`.
+impl ScreenRectangles {
+    /// The rectangles of `shapes` for a camera with `intrinsics` at `camera_to_field`.
     pub fn fill(
         &mut self,
         shapes: &[Shape],
         camera_to_field: &Isometry3<Camera, Field>,
         intrinsics: &CameraIntrinsics,
     ) {
-        self.tiles_across = intrinsics.width.div_ceil(TILE_SIZE);
-        self.tiles_down = intrinsics.height.div_ceil(TILE_SIZE);
-        self.lists.resize_with((self.tiles_across * self.tiles_down) as usize, Vec::new);
-        self.lists.iter_mut().for_each(Vec::clear);
-        for (index, shape) in shapes.iter().enumerate() {
-            let Some([x0, y0, x1, y1]) = pixel_rectangle(&shape.bounds(), camera_to_field, intrinsics) else {
-                continue;
-            };
-            for tile_y in y0 / TILE_SIZE..=y1 / TILE_SIZE {
-                for tile_x in x0 / TILE_SIZE..=x1 / TILE_SIZE {
-                    self.lists[(tile_y * self.tiles_across + tile_x) as usize].push(index as u32);
-                }
-            }
-        }
+        self.rectangles.clear();
+        self.rectangles.extend(shapes.iter().enumerate().filter_map(|(index, shape)| {
+            pixel_rectangle(&shape.bounds(), camera_to_field, intrinsics).map(|rectangle| (index, rectangle))
+        }));
     }
 
-    /// The shapes that may be seen at pixel `(x, y)`.
-    pub fn at_pixel(&self, x: u32, y: u32) -> &[u32] {
-        &self.lists[((y / TILE_SIZE) * self.tiles_across + x / TILE_SIZE) as usize]
+    /// The shapes that may be seen in row `y`, in shape order, each with the columns where it may be.
+    pub fn in_row(&self, y: u32) -> impl Iterator<Item = (usize, RangeInclusive<u32>)> + '_ {
+        self.rectangles
+            .iter()
+            .filter(move |(_, [_, y0, _, y1])| (*y0..=*y1).contains(&y))
+            .map(|&(index, [x0, _, x1, _])| (index, x0..=x1))
     }
 }
 
