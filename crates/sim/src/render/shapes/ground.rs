@@ -11,38 +11,57 @@ pub struct Ground {
     field: Field,
     half_line_width: f64,
     centre_circle_radius: f64,
+    /// How far from the centre spot, along x and along y, the centre circle's paint reaches.
+    circle_reach: f64,
     penalty_line_x: f64,
+    half_area_width: f64,
 }
 
 impl Ground {
     /// The ground of `field`.
     pub fn new(field: &Field) -> Self {
+        let half_line_width = field.lines.width / 2.0;
+        let centre_circle_radius = field.lines.centre_circle_diameter / 2.0;
         Self {
             field: field.clone(),
-            half_line_width: field.lines.width / 2.0,
-            centre_circle_radius: field.lines.centre_circle_diameter / 2.0,
+            half_line_width,
+            centre_circle_radius,
+            circle_reach: centre_circle_radius + half_line_width,
             penalty_line_x: field.half_length() - field.lines.penalty_area_depth,
+            half_area_width: field.lines.penalty_area_width / 2.0,
         }
     }
 
+    /// On a painted line, at `(ax, ay) = (|x|, |y|)`: the cheap tests that rule out most of the
+    /// carpet come first, since this runs for nearly every pixel.
     fn on_line(&self, ax: f64, ay: f64) -> bool {
         let half = self.half_line_width;
         let halfway = ax <= half;
-        let circle_reach = self.centre_circle_radius + half;
-        let circle = ax <= circle_reach
-            && ay <= circle_reach
-            && ((ax * ax + ay * ay).sqrt() - self.centre_circle_radius).abs() <= half;
-        let half_area_width = self.field.lines.penalty_area_width / 2.0;
-        let area_front = (ax - self.penalty_line_x).abs() <= half && ay <= half_area_width + half;
-        let area_sides = (ay - half_area_width).abs() <= half && ax >= self.penalty_line_x - half;
-        halfway || circle || area_front || area_sides
+        halfway || self.on_centre_circle(ax, ay) || (ax >= self.penalty_line_x - half && self.on_penalty_area(ax, ay))
+    }
+
+    fn on_centre_circle(&self, ax: f64, ay: f64) -> bool {
+        ax <= self.circle_reach
+            && ay <= self.circle_reach
+            && ((ax * ax + ay * ay).sqrt() - self.centre_circle_radius).abs() <= self.half_line_width
+    }
+
+    fn on_penalty_area(&self, ax: f64, ay: f64) -> bool {
+        let half = self.half_line_width;
+        let front = (ax - self.penalty_line_x).abs() <= half && ay <= self.half_area_width + half;
+        let sides = (ay - self.half_area_width).abs() <= half && ax >= self.penalty_line_x - half;
+        front || sides
     }
 
     /// The surface and object at field-frame ground point `(x, y)`.
+    #[inline]
     pub fn surface_at(&self, x: f64, y: f64) -> (Surface, ObjectId) {
-        let (ax, ay) = (x.abs(), y.abs());
         if self.field.contains(x, y) {
-            if self.on_line(ax, ay) { (Surface::Line, fixed_ids::LINES) } else { (Surface::Carpet, fixed_ids::CARPET) }
+            if self.on_line(x.abs(), y.abs()) {
+                (Surface::Line, fixed_ids::LINES)
+            } else {
+                (Surface::Carpet, fixed_ids::CARPET)
+            }
         } else if self.field.goal_containing(x, y).is_some() {
             (Surface::Carpet, fixed_ids::CARPET)
         } else {
