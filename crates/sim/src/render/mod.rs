@@ -15,10 +15,12 @@ mod row_hits;
 mod scene;
 mod scene_shapes;
 mod screen_bounds;
+mod sensor_noise;
 pub mod shapes;
 mod shipped_table;
 mod surface_shading;
 mod truth;
+mod vignetting;
 
 pub use effects::CameraEffects;
 pub use frame::{LabelImage, YuvFrame};

@@ -10,10 +10,10 @@ use rand::Rng;
 use crate::render::pixel_rays::PixelRays;
 use crate::render::row_hits::RowHits;
 use crate::render::screen_bounds::ScreenRectangles;
+use crate::render::sensor_noise::SensorNoise;
 use crate::render::surface_shading::SurfaceShading;
-use crate::render::{
-    CameraEffects, LabelImage, RenderParameters, RobotAppearance, Scene, SceneObjects, SceneShapes, YuvFrame,
-};
+use crate::render::vignetting::VignettingTable;
+use crate::render::{LabelImage, RenderParameters, RobotAppearance, Scene, SceneObjects, SceneShapes, YuvFrame};
 
 /// One rendered view and what it shows.
 #[derive(Debug, Clone)]
@@ -34,10 +34,11 @@ pub struct RenderedView {
 #[derive(Debug, Clone)]
 pub struct Renderer {
     shading: SurfaceShading,
-    effects: CameraEffects,
+    noise: SensorNoise,
     appearance: RobotAppearance,
     rectangles: ScreenRectangles,
     row: RowHits,
+    vignetting: VignettingTable,
 }
 
 impl Renderer {
@@ -45,10 +46,11 @@ impl Renderer {
     pub fn new(parameters: RenderParameters) -> Self {
         Self {
             shading: SurfaceShading::new(&parameters.palette, &parameters.effects),
-            effects: parameters.effects,
+            noise: SensorNoise::new(&parameters.effects),
             appearance: parameters.robot_appearance,
             rectangles: ScreenRectangles::default(),
             row: RowHits::default(),
+            vignetting: VignettingTable::new(&parameters.effects),
         }
     }
 
@@ -64,27 +66,24 @@ impl Renderer {
         let (width, height) = (intrinsics.width, intrinsics.height);
         let mut frame = YuvFrame::new(width, height);
         let mut labels = LabelImage::new(width, height);
-        let (centre_u, centre_v) = (intrinsics.centre_u(), intrinsics.centre_v());
+        self.vignetting.fit(width, height);
+        let mut noise = self.noise.frame(rng);
         for y in 0..height {
             let row_rays = rays.row(y);
             self.row.start_with_ground(width, &row_rays, &built.ground, &self.shading);
             for (index, columns) in self.rectangles.in_row(y) {
                 self.row.add_shape(&built.shapes[index], columns, &row_rays, &self.shading);
             }
-            let vertical_position = ((f64::from(y) + 0.5 - centre_v) / centre_v) as f32;
-            for (x, hit) in (0..width).zip(self.row.hits()) {
-                let mut colour = hit.colour;
-                let horizontal_position = ((f64::from(x) + 0.5 - centre_u) / centre_u) as f32;
-                let radius_squared =
-                    (horizontal_position * horizontal_position + vertical_position * vertical_position) / 2.0;
-                colour[0] *= self.effects.vignetting_factor(radius_squared);
-                let [luma, u, v] = self.effects.noisy_pixel(colour, rng);
-                let index = (y * width + x) as usize;
-                frame.y[index] = luma;
-                frame.u[index] = u;
-                frame.v[index] = v;
-                labels.classes[index] = hit.surface.class().index();
-                labels.objects[index] = hit.object;
+            let pixels = (y * width) as usize..((y + 1) * width) as usize;
+            let hits = &self.row.hits()[..pixels.len()];
+            let (luma, u, v) =
+                (&mut frame.y[pixels.clone()], &mut frame.u[pixels.clone()], &mut frame.v[pixels.clone()]);
+            let (classes, objects) = (&mut labels.classes[pixels.clone()], &mut labels.objects[pixels]);
+            for ((x, hit), vignetting) in hits.iter().enumerate().zip(self.vignetting.row(y)) {
+                let [hit_luma, hit_u, hit_v] = hit.colour;
+                [luma[x], u[x], v[x]] = noise.noisy_pixel([hit_luma * vignetting, hit_u, hit_v]);
+                classes[x] = hit.surface.class().index();
+                objects[x] = hit.object;
             }
         }
         RenderedView { frame, labels, objects: built.objects, camera, camera_to_field }

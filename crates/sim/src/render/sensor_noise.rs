@@ -1,0 +1,139 @@
+//! The sensor's noise on every pixel, drawn by table: one byte of a SplitMix64 stream picks one of
+//! 256 equally likely levels of a standard normal (its quantiles at the middles of 256 equal slices
+//! of probability, scaled to exactly unit variance), times the channel's spread. Y, U and V each
+//! take their own byte. The stream is seeded by one draw from the caller's generator per frame, so
+//! the same seed gives the same bytes.
+
+use std::f64::consts::PI;
+
+use rand::Rng;
+
+use crate::random_streams::SplitMix64;
+use crate::render::CameraEffects;
+
+/// How many levels the normal is drawn from: one byte's worth.
+const LEVELS: usize = 256;
+
+/// The noise tables of one set of camera effects.
+#[derive(Debug, Clone)]
+pub struct SensorNoise {
+    luma: [f32; LEVELS],
+    chroma: [f32; LEVELS],
+    silent: bool,
+}
+
+/// One frame's noise: the stream that draws it, pixel after pixel.
+#[derive(Debug)]
+pub struct FrameNoise<'a> {
+    noise: &'a SensorNoise,
+    stream: SplitMix64,
+}
+
+impl SensorNoise {
+    /// The noise of `effects` (Y spread `luma_noise`, U and V spread `chroma_noise`).
+    pub fn new(effects: &CameraEffects) -> Self {
+        let levels = standard_normal_levels();
+        Self {
+            luma: levels.map(|level| level * effects.luma_noise),
+            chroma: levels.map(|level| level * effects.chroma_noise),
+            silent: effects.luma_noise == 0.0 && effects.chroma_noise == 0.0,
+        }
+    }
+
+    /// The noise of a frame, seeded by one draw from `rng` (none when there is no noise).
+    pub fn frame<R: Rng + ?Sized>(&self, rng: &mut R) -> FrameNoise<'_> {
+        let seed = if self.silent { 0 } else { rng.next_u64() };
+        FrameNoise { noise: self, stream: SplitMix64::new(seed) }
+    }
+}
+
+impl FrameNoise<'_> {
+    /// The next pixel: `yuv` with its noise added, quantised to bytes (half rounds up).
+    #[inline(always)]
+    pub fn noisy_pixel(&mut self, yuv: [f32; 3]) -> [u8; 3] {
+        let bits = self.stream.next_u64();
+        let level = |shift: u32| ((bits >> shift) & 0xff) as usize;
+        let noisy = [
+            yuv[0] + self.noise.luma[level(0)],
+            yuv[1] + self.noise.chroma[level(8)],
+            yuv[2] + self.noise.chroma[level(16)],
+        ];
+        // Truncation of a non-negative value rounds; the cast saturates below 0 and above 255.
+        noisy.map(|channel| (channel + 0.5) as u8)
+    }
+}
+
+/// The standard normal's quantiles at the middles of [`LEVELS`] equal slices of probability, in
+/// increasing order, scaled so that the levels, taken as equally likely, have unit variance.
+fn standard_normal_levels() -> [f32; LEVELS] {
+    // The upper half: walk the density up from zero in small steps (midpoint rule), and where the
+    // probability between zero and x passes a slice's middle, place the level by linear
+    // interpolation within the step. The lower half mirrors it.
+    const STEP: f64 = 1e-3;
+    let density = |x: f64| (-x * x / 2.0).exp() / (2.0 * PI).sqrt();
+    let mut upper = [0.0; LEVELS / 2];
+    let (mut x, mut below_x, mut in_step) = (0.0, 0.0, 0.0);
+    for (index, level) in upper.iter_mut().enumerate() {
+        let wanted = (index as f64 + 0.5) / LEVELS as f64;
+        while below_x < wanted {
+            in_step = density(x + STEP / 2.0) * STEP;
+            below_x += in_step;
+            x += STEP;
+        }
+        *level = x - STEP * (below_x - wanted) / in_step;
+    }
+    let variance = upper.iter().map(|level| level * level).sum::<f64>() / upper.len() as f64;
+    let scale = 1.0 / variance.sqrt();
+    std::array::from_fn(|index| {
+        let level = if index < LEVELS / 2 { -upper[LEVELS / 2 - 1 - index] } else { upper[index - LEVELS / 2] };
+        (level * scale) as f32
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+    use rand_pcg::Pcg64Mcg;
+
+    #[test]
+    fn the_levels_are_a_symmetric_unit_normal() {
+        let levels = standard_normal_levels();
+        assert!(levels.windows(2).all(|pair| pair[0] < pair[1]));
+        assert!((0..LEVELS).all(|index| levels[index] == -levels[LEVELS - 1 - index]));
+        let variance = levels.iter().map(|level| f64::from(level * level)).sum::<f64>() / LEVELS as f64;
+        assert!((variance - 1.0).abs() < 1e-6, "{variance}");
+        let share_within = |sigmas: f32| levels.iter().filter(|level| level.abs() < sigmas).count() as f64 / 256.0;
+        assert!((share_within(1.0) - 0.6827).abs() < 0.005, "{}", share_within(1.0));
+        assert!((share_within(2.0) - 0.9545).abs() < 0.005, "{}", share_within(2.0));
+    }
+
+    #[test]
+    fn without_noise_the_colour_is_only_rounded_and_the_generator_is_not_drawn() {
+        let noise = SensorNoise::new(&CameraEffects::clean());
+        let mut rng = Pcg64Mcg::seed_from_u64(1);
+        assert_eq!(noise.frame(&mut rng).noisy_pixel([100.4, 60.5, 300.0]), [100, 61, 255]);
+        assert_eq!(rng, Pcg64Mcg::seed_from_u64(1));
+    }
+
+    #[test]
+    fn the_same_seed_gives_the_same_noise_with_the_asked_spread() {
+        let noise = SensorNoise::new(&CameraEffects::default());
+        let draw = |seed| {
+            let mut frame = noise.frame(&mut Pcg64Mcg::seed_from_u64(seed));
+            (0..20_000).map(|_| frame.noisy_pixel([128.0; 3])).collect::<Vec<_>>()
+        };
+        let pixels = draw(7);
+        assert_eq!(pixels, draw(7));
+        assert_ne!(pixels, draw(8));
+        let effects = CameraEffects::default();
+        for (channel, sigma) in [(0, effects.luma_noise), (1, effects.chroma_noise), (2, effects.chroma_noise)] {
+            let values: Vec<f64> = pixels.iter().map(|pixel| f64::from(pixel[channel]) - 128.0).collect();
+            let mean = values.iter().sum::<f64>() / values.len() as f64;
+            let variance = values.iter().map(|value| (value - mean).powi(2)).sum::<f64>() / values.len() as f64;
+            // Rounding to whole steps adds a twelfth of a step squared to the variance.
+            let expected = f64::from(sigma * sigma) + 1.0 / 12.0;
+            assert!(mean.abs() < 0.05 && (variance / expected - 1.0).abs() < 0.05, "{channel}: {mean} {variance}");
+        }
+    }
+}
