@@ -190,6 +190,12 @@ impl Field {
         inside.then_some(if x > 0.0 { GoalEnd::Attacked } else { GoalEnd::Defended })
     }
 
+    /// True when the field-frame point `(x, y)` is where the ball or a robot can be: on the carpet
+    /// inside the walls or on a goal's floor.
+    pub fn within_walls(&self, x: f64, y: f64) -> bool {
+        self.contains(x, y) || self.goal_containing(x, y).is_some()
+    }
+
     fn validate(&self, path: &Path) -> Result<(), FieldError> {
         let invalid = |key: &str, value: String, reason: &str| FieldError::Invalid {
             path: path.to_owned(),
@@ -294,6 +300,7 @@ mod tests {
         assert_eq!(field.goal_containing(-2.3, -0.29), Some(GoalEnd::Defended));
         assert_eq!(field.goal_containing(2.4, 0.4), None);
         assert_eq!(field.goal_containing(2.1, 0.0), None);
+        assert!(field.within_walls(2.1, 0.0) && field.within_walls(2.4, 0.1) && !field.within_walls(2.4, 0.4));
     }
 
     #[test]

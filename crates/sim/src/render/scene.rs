@@ -50,7 +50,7 @@ pub struct Viewer {
 /// Something placed where it cannot be.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SceneError {
-    /// A position is not on the carpet inside the walls (nor, for the ball, in a goal).
+    /// A position is neither on the carpet inside the walls nor on a goal's floor.
     #[error("{what} at ({x}, {y}) is off the field")]
     OffField {
         /// What was placed (`viewer pose`, `ball`, `robot 2`).
@@ -73,7 +73,7 @@ pub struct Scene {
 }
 
 impl Scene {
-    /// A scene; every position must be on the field, except that the ball may also be in a goal.
+    /// A scene; every position must be within the walls: on the carpet or on a goal's floor.
     pub fn new(
         field: Field,
         head_geometry: HeadGeometry,
@@ -82,12 +82,10 @@ impl Scene {
         robots: Vec<RobotPlacement>,
     ) -> Result<Scene, SceneError> {
         let check = |what: String, x: f64, y: f64| {
-            if field.contains(x, y) { Ok(()) } else { Err(SceneError::OffField { what, x, y }) }
+            if field.within_walls(x, y) { Ok(()) } else { Err(SceneError::OffField { what, x, y }) }
         };
         check("viewer pose".to_owned(), viewer.robot_to_field.x(), viewer.robot_to_field.y())?;
-        if let Some(ball) = ball_in_field
-            && field.goal_containing(ball.x, ball.y).is_none()
-        {
+        if let Some(ball) = ball_in_field {
             check("ball".to_owned(), ball.x, ball.y)?;
         }
         for (index, robot) in robots.iter().enumerate() {
@@ -152,6 +150,7 @@ mod tests {
         let error = scene(viewer_at(0.0, 0.0), Some(Point2::new(0.0, -1.6))).unwrap_err().to_string();
         assert!(error.contains("ball"), "{error}");
         assert!(scene(viewer_at(0.0, 0.0), Some(Point2::new(2.35, 0.1))).is_ok(), "a ball in the goal");
+        assert!(scene(viewer_at(2.25, 0.05), None).is_ok(), "a robot with its head in the goal");
     }
 
     #[test]

@@ -200,13 +200,13 @@ impl MatchPlayer {
             .robots
             .iter()
             .filter(|(_, pose, on_field)| {
-                *on_field && field.contains(pose.x(), pose.y()) && pose.origin().distance(&own_pose.origin()) > 1e-6
+                *on_field && field.within_walls(pose.x(), pose.y()) && pose.origin().distance(&own_pose.origin()) > 1e-6
             })
             .map(|&(side, robot_to_field, _)| RobotPlacement { team: uniform(side).0, robot_to_field })
             .collect();
         let viewer = Viewer { robot_to_field: own_pose, posture: self.robot.posture(), head: self.robot.head() };
         let (x, y) = (truth.ball.x, truth.ball.y);
-        let ball = (field.contains(x, y) || field.goal_containing(x, y).is_some()).then_some(truth.ball);
+        let ball = field.within_walls(x, y).then_some(truth.ball);
         let scene = Scene::new(field.clone(), self.robot.body().head.clone(), viewer, ball, robots)?;
         Ok(match &mut self.camera {
             PlayerCamera::Rendered(renderer) => CameraOutput::Frame(
