@@ -2,14 +2,15 @@
 //! markers and four robots in it. Budget: 1 ms per frame on one core. Measured twice: as wall time,
 //! and as the thread's CPU time, which other processes on the shared cores do not inflate.
 
+#[macro_use]
 mod thread_cpu_time;
 
 use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
 use cmpack_field::Field;
 use cmpack_geometry::{Isometry2, Point2};
 use cmpack_sim::render::{RenderParameters, Renderer, RobotPlacement, Scene, Team, Viewer};
+use criterion::Criterion;
 use criterion::measurement::Measurement;
-use criterion::{Criterion, criterion_group, criterion_main};
 use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 
@@ -38,18 +39,4 @@ fn render_one_frame<M: Measurement + 'static>(criterion: &mut Criterion<M>, cloc
     });
 }
 
-fn in_wall_time(criterion: &mut Criterion) {
-    render_one_frame(criterion, "wall time");
-}
-
-fn in_thread_cpu_time(criterion: &mut Criterion<thread_cpu_time::ThreadCpuTime>) {
-    render_one_frame(criterion, "thread cpu time");
-}
-
-criterion_group!(wall_time, in_wall_time);
-criterion_group! {
-    name = cpu_time;
-    config = Criterion::default().with_measurement(thread_cpu_time::ThreadCpuTime);
-    targets = in_thread_cpu_time
-}
-criterion_main!(wall_time, cpu_time);
+main_on_both_clocks!(render_one_frame);

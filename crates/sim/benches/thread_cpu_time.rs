@@ -77,3 +77,25 @@ impl ValueFormatter for CpuTimeFormatter {
         "ns"
     }
 }
+
+/// The bench's `main`: `$bench(criterion, clock)` timed once in wall time and once in the
+/// thread's CPU time, `clock` naming which for the bench's title.
+macro_rules! main_on_both_clocks {
+    ($bench:ident) => {
+        fn in_wall_time(criterion: &mut criterion::Criterion) {
+            $bench(criterion, "wall time");
+        }
+
+        fn in_thread_cpu_time(criterion: &mut criterion::Criterion<thread_cpu_time::ThreadCpuTime>) {
+            $bench(criterion, "thread cpu time");
+        }
+
+        criterion::criterion_group!(wall_time, in_wall_time);
+        criterion::criterion_group! {
+            name = cpu_time;
+            config = criterion::Criterion::default().with_measurement(thread_cpu_time::ThreadCpuTime);
+            targets = in_thread_cpu_time
+        }
+        criterion::criterion_main!(wall_time, cpu_time);
+    };
+}

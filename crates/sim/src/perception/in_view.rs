@@ -37,12 +37,9 @@ pub fn landmarks_in_view(field: &Field, map: &LandmarkMap, sight: &Sight) -> Vec
             let (low, high) = visible_stretch(field, landmark.kind);
             let seen =
                 sight.sees(&landmark.position.with_z(low), None) && sight.sees(&landmark.position.with_z(high), None);
-            let in_robot = sight.robot_to_field().inverse_transform(landmark.position).coords();
-            seen.then(|| LandmarkInView {
-                landmark: id,
-                kind: landmark.kind,
-                range: in_robot.norm(),
-                bearing: in_robot.angle(),
+            seen.then(|| {
+                let (range, bearing) = sight.range_and_bearing(&landmark.position);
+                LandmarkInView { landmark: id, kind: landmark.kind, range, bearing }
             })
         })
         .collect()

@@ -100,7 +100,7 @@ impl ModelledPerception {
             }
         }
         percepts.ball = scene.ball_in_field().and_then(|ball| self.ball_seen(ball, &sight, rng));
-        percepts.robots = self.robots_seen(scene.robots(), &robots, &sight, rng);
+        percepts.robots = self.robots_seen(scene.robots(), &sight, rng);
         percepts
     }
 
@@ -115,17 +115,16 @@ impl ModelledPerception {
         Some(VisualObject::new(at(range, bearing, radius), bearing + half, bearing - half, 1.0, vec![]))
     }
 
-    /// The robots `placements` (standing at `robots`) as the vision reports them, nearest first.
+    /// The robots `placements` (the bodies of `sight`) as the vision reports them, nearest first.
     fn robots_seen<R: Rng + ?Sized>(
         &self,
         placements: &[RobotPlacement],
-        robots: &[Isometry2<Robot, FieldFrame>],
         sight: &Sight,
         rng: &mut R,
     ) -> Vec<RobotPercept> {
         let noise = &self.objects.robot;
         let half_length = self.appearance.body_size[0] / 2.0;
-        let mut in_view: Vec<RobotInView> = robots_in_view(robots, &self.appearance, sight)
+        let mut in_view: Vec<RobotInView> = robots_in_view(&self.appearance, sight)
             .into_iter()
             .filter(|in_view| in_view.place.range <= noise.max_range)
             .collect();

@@ -58,7 +58,7 @@ pub fn gather_object_reports(
             add_sighting(&mut ball_samples, &ball, percepts.ball.as_ref());
         }
         let mut unmatched: Vec<&RobotPercept> = percepts.robots.iter().collect();
-        let mut in_view = robots_in_view(&robots, &appearance, &sight);
+        let mut in_view = robots_in_view(&appearance, &sight);
         in_view.sort_by(|a, b| a.place.range.total_cmp(&b.place.range));
         for robot in in_view {
             let team = scene.robots()[robot.robot].team.colour_class();

@@ -2,8 +2,8 @@
 //! ball when its centre is in sight, a robot when the middle of its uniform band is (another robot's
 //! body in the way hides it). Both the modelled perception and the fit of its noise use it.
 
-use cmpack_geometry::frames::{Field, Robot};
-use cmpack_geometry::{Isometry2, Point2};
+use cmpack_geometry::Point2;
+use cmpack_geometry::frames::Field;
 
 use crate::perception::Sight;
 use crate::render::RobotAppearance;
@@ -21,8 +21,8 @@ pub struct ObjectInView {
 impl ObjectInView {
     /// The range and bearing of `point` from the robot `sight` looks from.
     fn of(point: Point2<Field>, sight: &Sight) -> Self {
-        let in_robot = sight.robot_to_field().inverse_transform(point).coords();
-        Self { range: in_robot.norm(), bearing: in_robot.angle() }
+        let (range, bearing) = sight.range_and_bearing(&point);
+        Self { range, bearing }
     }
 }
 
@@ -40,22 +40,20 @@ pub fn ball_in_view(ball: Point2<Field>, radius: f64, sight: &Sight) -> Option<O
     sight.sees(&ball.with_z(radius), None).then(|| ObjectInView::of(ball, sight))
 }
 
-/// The robots of `robots`, drawn as `appearance`, whose uniform band's middle `sight` has in view;
-/// `robots` must be listed as the bodies of `sight` are, so that a robot does not hide itself.
-pub fn robots_in_view(
-    robots: &[Isometry2<Robot, Field>],
-    appearance: &RobotAppearance,
-    sight: &Sight,
-) -> Vec<RobotInView> {
+/// The robots standing in `sight`'s way (drawn as `appearance`) whose uniform band's middle it has
+/// in view, each named by its place in the bodies' list.
+pub fn robots_in_view(appearance: &RobotAppearance, sight: &Sight) -> Vec<RobotInView> {
     let band = appearance.uniform_centre();
-    robots
+    sight
+        .bodies()
+        .robots()
         .iter()
         .enumerate()
-        .filter(|(index, robot_to_field)| {
-            let band_in_field = robot_to_field.transform(band.xy()).with_z(band.z);
-            sight.sees(&band_in_field, Some(*index))
+        .filter(|(index, robot_to_field)| sight.sees(&robot_to_field.transform(band), Some(*index)))
+        .map(|(robot, robot_to_field)| RobotInView {
+            robot,
+            place: ObjectInView::of(robot_to_field.origin().xy(), sight),
         })
-        .map(|(robot, robot_to_field)| RobotInView { robot, place: ObjectInView::of(robot_to_field.origin(), sight) })
         .collect()
 }
 
@@ -64,6 +62,7 @@ mod tests {
     use super::*;
     use crate::perception::{BodyShape, RobotBodies};
     use cmpack_aibo::{BodyPosture, CameraModel, HeadAngles, HeadGeometry};
+    use cmpack_geometry::Isometry2;
 
     fn level_camera() -> CameraModel {
         let (head, posture) = (HeadGeometry::default(), BodyPosture::default());
@@ -93,7 +92,7 @@ mod tests {
         let robots = [Isometry2::new(0.6, 0.0, 1.5), Isometry2::new(1.4, 0.0, 0.0), Isometry2::new(1.4, 0.5, 0.0)];
         let sight = Sight::new(&camera, Isometry2::new(0.0, 0.0, 0.0), 1.0, RobotBodies::new(&shape, &robots));
         let seen: Vec<usize> =
-            robots_in_view(&robots, &RobotAppearance::default(), &sight).iter().map(|in_view| in_view.robot).collect();
+            robots_in_view(&RobotAppearance::default(), &sight).iter().map(|in_view| in_view.robot).collect();
         assert_eq!(seen, [0, 2]);
     }
 }

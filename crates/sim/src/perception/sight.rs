@@ -3,15 +3,15 @@
 
 use cmpack_aibo::CameraModel;
 use cmpack_geometry::frames::{Field, Robot};
-use cmpack_geometry::{Isometry2, Point3};
+use cmpack_geometry::{Isometry2, Isometry3, Point2, Point3};
 
 use crate::perception::RobotBodies;
 
 /// A camera on a robot, with the robots that may stand in its way.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct Sight<'a> {
     camera: &'a CameraModel,
-    robot_to_field: Isometry2<Robot, Field>,
+    robot_to_field: Isometry3<Robot, Field>,
     lens_in_field: Point3<Field>,
     margin: f64,
     bodies: RobotBodies<'a>,
@@ -26,18 +26,25 @@ impl<'a> Sight<'a> {
         margin: f64,
         bodies: RobotBodies<'a>,
     ) -> Self {
-        let lens_in_field = robot_to_field.to_3d().transform(camera.position_in_robot());
+        let robot_to_field = robot_to_field.to_3d();
+        let lens_in_field = robot_to_field.transform(camera.position_in_robot());
         Self { camera, robot_to_field, lens_in_field, margin, bodies }
     }
 
-    /// The viewing robot's frame in the field frame.
-    pub fn robot_to_field(&self) -> &Isometry2<Robot, Field> {
-        &self.robot_to_field
+    /// The robots that may stand in the way.
+    pub fn bodies(&self) -> &RobotBodies<'a> {
+        &self.bodies
     }
 
     /// A field-frame point in the viewing robot's frame.
     pub fn in_robot(&self, point: &Point3<Field>) -> Point3<Robot> {
-        self.robot_to_field.inverse_transform(point.xy()).with_z(point.z)
+        self.robot_to_field.inverse_transform(*point)
+    }
+
+    /// The ground range and bearing of a field-frame point from the viewing robot-frame origin.
+    pub fn range_and_bearing(&self, point: &Point2<Field>) -> (f64, f64) {
+        let in_robot = self.in_robot(&point.with_z(0.0)).xy().coords();
+        (in_robot.norm(), in_robot.angle())
     }
 
     /// Whether `point` projects inside the image, at least the margin from its border.

@@ -31,14 +31,16 @@ pub struct RadialModel {
     pub(crate) parameters: RadialParameters,
     pub(crate) bin_count: usize,
     /// Kind-major: the entry of `kind` in `bin` is at `kind.index() * bin_count + bin`.
-    pub(crate) entries: Vec<Option<RadialEntry>>,
+    entries: Vec<Option<RadialEntry>>,
+    /// How many of the entries are there, so that an empty model is known to be so at once.
+    held: usize,
 }
 
 impl RadialModel {
     /// An empty model with checked parameters.
     pub fn new(parameters: RadialParameters) -> Result<Self, RadialParameterError> {
         let bin_count = parameters.validate()?;
-        Ok(Self { parameters, bin_count, entries: vec![None; bin_count * SonarObjectKind::ALL.len()] })
+        Ok(Self { parameters, bin_count, entries: vec![None; bin_count * SonarObjectKind::ALL.len()], held: 0 })
     }
 
     /// The parameters in use.
@@ -75,7 +77,18 @@ impl RadialModel {
     /// Sets the entry of `kind` in `bin` (`None` erases it).
     pub fn set(&mut self, kind: SonarObjectKind, bin: usize, entry: Option<RadialEntry>) {
         let index = kind.index() * self.bin_count + bin % self.bin_count;
+        self.held = self.held + usize::from(entry.is_some()) - usize::from(self.entries[index].is_some());
         self.entries[index] = entry;
+    }
+
+    /// How many entries it holds, of every kind.
+    pub fn len(&self) -> usize {
+        self.held
+    }
+
+    /// True when it holds no entry.
+    pub fn is_empty(&self) -> bool {
+        self.held == 0
     }
 
     /// Forgets every entry last seen more than `max_age` before `now`.
@@ -84,6 +97,7 @@ impl RadialModel {
         for slot in &mut self.entries {
             if slot.is_some_and(|entry| now - entry.seen_at > max_age) {
                 *slot = None;
+                self.held -= 1;
             }
         }
     }
@@ -93,9 +107,13 @@ impl RadialModel {
         &self.entries[start..start + self.bin_count]
     }
 
-    pub(crate) fn kind_entries_mut(&mut self, kind: SonarObjectKind) -> &mut [Option<RadialEntry>] {
+    /// Puts `entries` (one per bin) in place of those of `kind`.
+    pub(crate) fn replace_kind_entries(&mut self, kind: SonarObjectKind, entries: &[Option<RadialEntry>]) {
         let start = kind.index() * self.bin_count;
-        &mut self.entries[start..start + self.bin_count]
+        let slots = &mut self.entries[start..start + self.bin_count];
+        let count = |slots: &[Option<RadialEntry>]| slots.iter().filter(|slot| slot.is_some()).count();
+        self.held = self.held + count(entries) - count(slots);
+        slots.copy_from_slice(entries);
     }
 }
 
@@ -115,10 +133,13 @@ mod tests {
         model.set(SonarObjectKind::Ball, 3, Some(RadialEntry::at(Point2::new(0.3, 0.4), 1.0)));
         model.set(SonarObjectKind::Wall, 3, Some(RadialEntry::at(Point2::new(1.0, 0.2), 4.0)));
         assert_eq!(model.entry(SonarObjectKind::Ball, 3).unwrap().distance, 0.5);
+        model.set(SonarObjectKind::Wall, 3, Some(RadialEntry::at(Point2::new(1.0, 0.3), 4.0)));
+        assert_eq!(model.len(), 2, "a bin's entry replaced is counted once");
         model.age_out(5.0);
         assert!(model.entry(SonarObjectKind::Ball, 3).is_some());
         model.age_out(5.5);
         assert!(model.entry(SonarObjectKind::Ball, 3).is_none());
+        assert_eq!(model.len(), 1);
         assert_eq!(model.entries_of(SonarObjectKind::Wall).map(|(bin, _)| bin).collect::<Vec<_>>(), [3]);
         // A bin past the last is no bin (not the next kind's first).
         model.set(SonarObjectKind::Stripe, 0, Some(RadialEntry::at(Point2::new(0.3, 0.0), 5.0)));

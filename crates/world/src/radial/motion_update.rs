@@ -23,6 +23,9 @@ impl RadialModel {
         if !new_robot_in_old.is_finite() {
             return Err(NonFiniteMotion(*new_robot_in_old));
         }
+        if self.is_empty() {
+            return Ok(());
+        }
         let old_to_new = new_robot_in_old.inverse();
         let bin_count = self.bin_count;
         let max_fill_gap = self.parameters.max_fill_gap;
@@ -52,7 +55,7 @@ impl RadialModel {
                 }
                 self.fill_between(&mut rebinned, (first_bin, &first), (second_bin, &second));
             }
-            self.kind_entries_mut(kind).copy_from_slice(&rebinned);
+            self.replace_kind_entries(kind, &rebinned);
         }
         Ok(())
     }
@@ -206,6 +209,7 @@ mod tests {
                 put(&mut model, Wall, Point2::new(px, py), 1.0);
             }
             model.motion_update(&Isometry2::new(x, y, theta)).unwrap();
+            prop_assert_eq!(model.len(), model.entries_of(Wall).count());
             for (bin, entry) in model.entries_of(Wall) {
                 let point = entry.point_in_robot;
                 prop_assert_eq!(model.bin_of(point.y.atan2(point.x)), bin);
