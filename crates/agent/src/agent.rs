@@ -1,8 +1,14 @@
 //! One robot's software, one motion frame at a time: odometry and the camera's frame in, through
 //! vision, visual sonar, PCBL and the world model, to the behaviour's decision, out as a motion
-//! request, head angles and, twice a second, a team message.
+//! request, head angles and, twice a second, a team packet; the teammates' packets feed the world
+//! model and the behaviour, and the bytes that are not a good packet of the team are counted and
+//! dropped.
 
 use cmpack_aibo::{CameraModel, HeadGeometry};
+use cmpack_behavior::{
+    BallReport, Behaviour, HeardTeammates, PlayerIdentity, PoseUncertainty, RejectionCounts, Role, Situation,
+    TeamPacket, decode, encode,
+};
 use cmpack_field::{ColourClass, Field};
 use cmpack_localization::{LandmarkMap, Localizer, MotionModel, ObservationModel, Pcbl, PcblParameters, Start};
 use cmpack_vision::objects::Percepts;
@@ -10,8 +16,8 @@ use cmpack_world::{RadialModel, SeenRobot, SharedBall, TeammateReport, WorldMode
 
 use crate::script_latch::ScriptLatch;
 use crate::{
-    Actions, AgentParameters, Behaviour, CameraInput, PerceptLandmarks, PlayerIdentity, Sensors, Situation,
-    TeamMessage, VisionPipeline, neck_ahead_of_body_centre, robot_odometry,
+    Actions, AgentParameters, CameraInput, PerceptLandmarks, Sensors, VisionPipeline, neck_ahead_of_body_centre,
+    robot_odometry,
 };
 
 /// What an agent is built from, besides its behaviour and vision.
@@ -44,10 +50,13 @@ pub struct Agent {
     percept_landmarks: PerceptLandmarks,
     localizer: Pcbl,
     world: WorldModel,
+    teammates: HeardTeammates,
+    rejected: RejectionCounts,
     behaviour: Box<dyn Behaviour>,
     kicks: ScriptLatch,
     pitch: Option<f64>,
     next_message: f64,
+    sequence: u16,
 }
 
 impl Agent {
@@ -71,10 +80,13 @@ impl Agent {
             vision,
             localizer,
             world,
+            teammates: HeardTeammates::default(),
+            rejected: RejectionCounts::default(),
             behaviour,
             kicks: ScriptLatch::default(),
             pitch: None,
             next_message: 0.0,
+            sequence: 0,
         }
     }
 
@@ -88,9 +100,24 @@ impl Agent {
         self.behaviour.role()
     }
 
+    /// The team role its behaviour says it plays.
+    pub fn team_role(&self) -> Role {
+        self.behaviour.team_role()
+    }
+
     /// What it believes of the field.
     pub fn world(&self) -> &WorldModel {
         &self.world
+    }
+
+    /// What it heard from its teammates.
+    pub fn teammates(&self) -> &HeardTeammates {
+        &self.teammates
+    }
+
+    /// The bytes it received that were not a good team packet of its team, by reason.
+    pub fn rejected(&self) -> &RejectionCounts {
+        &self.rejected
     }
 
     /// One motion frame.
@@ -115,6 +142,7 @@ impl Agent {
             penalised: sensors.penalised,
             robot: &robot,
             world: &self.world,
+            teammates: &self.teammates,
             field: &self.setup.field,
             motion_state: sensors.motion_state,
         };
@@ -131,7 +159,7 @@ impl Agent {
         Actions {
             motion: self.kicks.request(decision.motion, sensors.motion_state),
             head,
-            message: self.message_due(sensors.time),
+            message: if sensors.penalised { None } else { self.message_due(sensors.time) },
         }
     }
 
@@ -163,31 +191,57 @@ impl Agent {
         self.world.update(time, self.localizer.estimate(), ball, &robots);
     }
 
-    fn hear(&mut self, time: f64, message: &TeamMessage) {
-        let report =
-            TeammateReport { player: message.player, robot_to_field: message.robot_to_field, received_at: time };
-        let ball =
-            message.ball.map(|position| SharedBall { player: message.player, position, sees_ball: message.sees_ball });
+    /// Takes in bytes the radio received: a good packet of a teammate feeds the world model and
+    /// what the behaviour knows of the team; anything else is counted by its reason and dropped.
+    fn hear(&mut self, time: f64, bytes: &[u8]) {
+        let packet = match decode(bytes, self.identity.team) {
+            Ok(packet) if packet.player != self.identity.player => packet,
+            Ok(_) => return,
+            Err(rejection) => {
+                self.rejected.count(&rejection);
+                return;
+            }
+        };
+        let report = TeammateReport { player: packet.player, robot_to_field: packet.robot_to_field, received_at: time };
+        let ball = packet.ball.map(|ball| SharedBall {
+            player: packet.player,
+            position: ball.position,
+            sees_ball: packet.sees_ball,
+        });
         self.world.heard(time, report, ball);
+        self.teammates.heard(packet, time);
     }
 
-    /// The team message, when one is due.
-    fn message_due(&mut self, time: f64) -> Option<TeamMessage> {
+    /// The team packet's bytes, when one is due.
+    fn message_due(&mut self, time: f64) -> Option<Vec<u8>> {
         if time < self.next_message {
             return None;
         }
         self.next_message = time + self.setup.parameters.message_interval;
+        self.sequence = self.sequence.wrapping_add(1);
         let robot = self.localizer.estimate();
-        let ball = self.world.ball.belief().map(|belief| belief.position);
+        let last_seen = self.world.ball.last_seen();
+        let ball = self.world.ball.belief().map(|belief| BallReport {
+            position: belief.position,
+            seen_ago: last_seen.map_or(f64::NAN, |seen| time - seen),
+        });
         let sees_ball = !self.world.ball.is_lost(time, self.world.parameters())
-            && self.world.ball.last_seen().is_some_and(|seen| time - seen <= self.setup.parameters.message_interval);
-        Some(TeamMessage {
+            && last_seen.is_some_and(|seen| time - seen <= self.setup.parameters.message_interval);
+        let packet = TeamPacket {
+            team: self.identity.team,
             player: self.identity.player,
+            sequence: self.sequence,
             sent_at: time,
             robot_to_field: robot.robot_to_field(),
+            pose_uncertainty: PoseUncertainty {
+                position_covariance: robot.position.covariance,
+                heading_variance: robot.heading_variance,
+            },
             ball,
             sees_ball,
             goalie: self.identity.goalie,
-        })
+            role: self.behaviour.team_role(),
+        };
+        Some(encode(&packet).to_vec())
     }
 }

@@ -2,12 +2,13 @@
 //! every few seconds, so localization does not starve), else the landmark scan.
 
 use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
+use cmpack_behavior::Look;
 use cmpack_config::{InvalidField, checks};
 use cmpack_geometry::Point2;
 use cmpack_geometry::frames::Robot;
 use serde::{Deserialize, Serialize};
 
-use crate::{HeadScan, Look};
+use crate::HeadScan;
 
 /// How the head is driven (radians, seconds, metres).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

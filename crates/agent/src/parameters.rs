@@ -1,12 +1,11 @@
-//! The agent's own constants, with defaults; `config/agent/agent.toml` writes them out, and
-//! `config/agent/chasers.toml` the baseline team's.
+//! The agent's own constants, with defaults; `config/agent/agent.toml` writes them out.
 
 use std::path::Path;
 
 use cmpack_config::{InvalidField, TomlFileError, checks, read_validated_toml_file};
 use serde::{Deserialize, Serialize};
 
-use crate::{ChaserParameters, HeadControl};
+use crate::HeadControl;
 
 /// The agent's constants (SI units).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -37,25 +36,14 @@ impl AgentParameters {
     }
 }
 
-impl ChaserParameters {
-    /// Reads a TOML file over the defaults and checks it; a bad value is reported at its line.
-    pub fn from_toml_file(path: &Path) -> Result<Self, TomlFileError> {
-        read_validated_toml_file(path, |parameters: &Self| parameters.validate(""))
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    fn shipped(name: &str) -> std::path::PathBuf {
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../../config/agent").join(name)
-    }
-
     #[test]
-    fn the_shipped_files_hold_the_defaults() {
-        assert_eq!(AgentParameters::from_toml_file(&shipped("agent.toml")).unwrap(), AgentParameters::default());
-        assert_eq!(ChaserParameters::from_toml_file(&shipped("chasers.toml")).unwrap(), ChaserParameters::default());
+    fn the_shipped_file_holds_the_defaults() {
+        let shipped = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../config/agent/agent.toml");
+        assert_eq!(AgentParameters::from_toml_file(&shipped).unwrap(), AgentParameters::default());
         let silent = AgentParameters { message_interval: 0.0, ..AgentParameters::default() };
         assert_eq!(silent.validate().unwrap_err().field, "message_interval");
     }

@@ -3,9 +3,8 @@
 
 use std::sync::Arc;
 
+use cmpack_behavior::MotionIntent;
 use cmpack_motion::{BuiltinScript, MotionRequest, MotionScript, MotionStateKind};
-
-use crate::MotionIntent;
 
 /// The script in progress, if any.
 #[derive(Debug, Clone, Default)]

@@ -3,28 +3,12 @@
 //! messages that arrived, and what the referee says.
 
 use cmpack_aibo::{BodyPosture, HeadAngles};
+use cmpack_behavior::GameState;
 use cmpack_geometry::Isometry2;
 use cmpack_geometry::frames::Body;
 use cmpack_motion::MotionStateKind;
 use cmpack_vision::YuvImage;
 use cmpack_vision::objects::Percepts;
-
-use crate::TeamMessage;
-
-/// The referee's game state (the league's states).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum GameState {
-    /// Before the match or a half: robots stand.
-    Initial,
-    /// Robots go to their kick-off places.
-    Ready,
-    /// Robots wait, placed, for the kick-off.
-    Set,
-    /// The game is on.
-    Playing,
-    /// The half or the match is over.
-    Finished,
-}
 
 /// What the camera gave this frame.
 #[derive(Debug, Clone, Copy)]
@@ -50,8 +34,9 @@ pub struct Sensors<'a> {
     pub body_odometry: Isometry2<Body, Body>,
     /// What the motion system is doing.
     pub motion_state: MotionStateKind,
-    /// Team messages that arrived since the last frame.
-    pub messages: &'a [TeamMessage],
+    /// Team packets' bytes that arrived since the last frame, as the radio took them in (they may
+    /// be damaged, foreign or not team packets at all).
+    pub messages: &'a [Vec<u8>],
     /// The referee's state.
     pub game_state: GameState,
     /// True while this robot is penalised (taken off the field).

@@ -2,7 +2,7 @@
 //! for each of the 8 robots, every robot's whole stack) in wall time on the machine's cores, once
 //! the match is in play. Budget: a 2 x 10 min match in 60 s on 2 cores, so at most 50 ms here.
 
-use cmpack_agent::GameState;
+use cmpack_behavior::GameState;
 use cmpack_sim::simulated_match::{MOTION_FRAME, MatchSetup, SimulatedMatch};
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
 

@@ -1,9 +1,8 @@
-//! The team network: each message a robot sends reaches each of its teammates (never the other
-//! team) after a latency with some jitter, unless it is lost on the way.
+//! The team network: each message a robot sends (a team packet's bytes) reaches each of its
+//! teammates (never the other team) after a latency with some jitter, unless it is lost on the way.
 
 use std::path::Path;
 
-use cmpack_agent::TeamMessage;
 use cmpack_config::{InvalidField, TomlFileError, checks, read_validated_toml_file};
 use rand::{Rng, RngExt};
 use serde::{Deserialize, Serialize};
@@ -52,7 +51,7 @@ struct InFlight {
     sent: u64,
     side: TeamSide,
     receiver: u8,
-    message: TeamMessage,
+    message: Vec<u8>,
 }
 
 /// Messages in flight between teammates.
@@ -69,29 +68,30 @@ impl Network {
         Self { parameters, in_flight: Vec::new(), sent: 0 }
     }
 
-    /// Sends `message` from `sender` of `side` at `now` to each of `teammates` (player numbers; the
-    /// sender is skipped), each delivery with its own delay and chance of loss.
+    /// Sends `message` from player `sender` of `side` at `now` to each of `teammates` (player
+    /// numbers; the sender is skipped), each delivery with its own delay and chance of loss.
     pub fn send<R: Rng + ?Sized>(
         &mut self,
         now: f64,
         side: TeamSide,
+        sender: u8,
         teammates: &[u8],
-        message: &TeamMessage,
+        message: &[u8],
         rng: &mut R,
     ) {
-        for &receiver in teammates.iter().filter(|&&player| player != message.player) {
+        for &receiver in teammates.iter().filter(|&&player| player != sender) {
             self.sent += 1;
             let lost = rng.random_bool(self.parameters.loss);
             let jitter = self.parameters.jitter * rng.random_range(-1.0..=1.0);
             if !lost {
                 let arrives = now + self.parameters.latency + jitter;
-                self.in_flight.push(InFlight { arrives, sent: self.sent, side, receiver, message: message.clone() });
+                self.in_flight.push(InFlight { arrives, sent: self.sent, side, receiver, message: message.to_vec() });
             }
         }
     }
 
     /// The messages that have arrived by `now`, in the order they arrived: `(team, receiver, message)`.
-    pub fn deliver(&mut self, now: f64) -> Vec<(TeamSide, u8, TeamMessage)> {
+    pub fn deliver(&mut self, now: f64) -> Vec<(TeamSide, u8, Vec<u8>)> {
         let (mut arrived, waiting): (Vec<InFlight>, Vec<InFlight>) =
             self.in_flight.drain(..).partition(|message| message.arrives <= now);
         self.in_flight = waiting;
@@ -103,20 +103,8 @@ impl Network {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use cmpack_geometry::Isometry2;
     use rand::SeedableRng;
     use rand_pcg::Pcg64Mcg;
-
-    fn message(player: u8) -> TeamMessage {
-        TeamMessage {
-            player,
-            sent_at: 0.0,
-            robot_to_field: Isometry2::identity(),
-            ball: None,
-            sees_ball: false,
-            goalie: false,
-        }
-    }
 
     #[test]
     fn messages_reach_teammates_only_after_the_latency_and_a_tenth_are_lost() {
@@ -125,10 +113,14 @@ mod tests {
         let mut delivered = 0;
         for round in 0..1000 {
             let now = f64::from(round);
-            network.send(now, TeamSide::Away, &[1, 2, 3, 4], &message(2), &mut rng);
+            network.send(now, TeamSide::Away, 2, &[1, 2, 3, 4], b"CM", &mut rng);
             assert!(network.deliver(now + 0.049).is_empty(), "nothing comes before latency - jitter");
             let arrived = network.deliver(now + 0.151);
-            assert!(arrived.iter().all(|(side, receiver, _)| *side == TeamSide::Away && *receiver != 2));
+            assert!(
+                arrived
+                    .iter()
+                    .all(|(side, receiver, bytes)| *side == TeamSide::Away && *receiver != 2 && bytes == b"CM")
+            );
             delivered += arrived.len();
         }
         let share = delivered as f64 / 3000.0;

@@ -3,7 +3,7 @@
 //! ball is let go. The robot runs the whole stack with rendered camera frames; a scripted
 //! behaviour (the chaser's approach, then the trap) decides.
 
-use cmpack_agent::{Behaviour, Chaser, ChaserParameters, Decision, Look, MotionIntent, Situation};
+use cmpack_behavior::{Behaviour, Chaser, ChaserParameters, Decision, Look, MotionIntent, Role, Situation};
 use cmpack_field::Field;
 use cmpack_geometry::Point2;
 use cmpack_motion::{BodyVelocity, BuiltinScript, MotionStateKind};
@@ -69,6 +69,10 @@ impl Behaviour for Trapper {
             Phase::Kicking { .. } => "kicking",
             Phase::Chasing => "chasing",
         }
+    }
+
+    fn team_role(&self) -> Role {
+        Role::PrimaryAttacker
     }
 }
 

@@ -3,11 +3,9 @@
 //! decision, the motion state machine walking the body (with slip) until the ball is in front of
 //! it, and the kick asked for there.
 
-use cmpack_agent::{
-    Agent, AgentParameters, AgentSetup, CameraInput, Chaser, ChaserParameters, GameState, PlayerIdentity, Sensors,
-    VisionPipeline,
-};
+use cmpack_agent::{Agent, AgentParameters, AgentSetup, CameraInput, Sensors, VisionPipeline};
 use cmpack_aibo::HeadGeometry;
+use cmpack_behavior::{Chaser, ChaserParameters, GameState, PlayerIdentity};
 use cmpack_field::{ColourClass, Field};
 use cmpack_geometry::frames::{Field as FieldFrame, Robot};
 use cmpack_geometry::{Isometry2, Point2, angle_difference};
@@ -37,7 +35,7 @@ fn agent(field: &Field) -> Agent {
     let vision =
         VisionPipeline::new(segmenter, ObjectParameters::default(), SonarParameters::default(), field).unwrap();
     let chaser = Chaser::new(ChaserParameters::default());
-    Agent::new(PlayerIdentity::numbered(2), ColourClass::Red, setup, vision, Box::new(chaser))
+    Agent::new(PlayerIdentity::numbered(1, 2), ColourClass::Red, setup, vision, Box::new(chaser))
 }
 
 #[test]

@@ -3,7 +3,7 @@
 //! line scores, and the other team kicks off after; a seed repeats its match exactly, to the
 //! replay's bytes, whatever the number of threads.
 
-use cmpack_agent::GameState;
+use cmpack_behavior::GameState;
 use cmpack_sim::referee::{EventKind, TeamSide};
 use cmpack_sim::replay::{Replay, ReplayHeader, read_replay, write_replay};
 use cmpack_sim::simulated_match::{MatchSetup, Perception, SimulatedMatch};

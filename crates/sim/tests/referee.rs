@@ -2,7 +2,7 @@
 //! ball over 3 s and a field player in its own penalty area are penalised for 30 s and come back at
 //! the halfway line, a ball that stops moving is put back in play, and the match runs two halves.
 
-use cmpack_agent::GameState;
+use cmpack_behavior::GameState;
 use cmpack_field::Field;
 use cmpack_geometry::frames::{Field as FieldFrame, Robot};
 use cmpack_geometry::{Isometry2, Point2};

@@ -40,6 +40,11 @@ impl TeamSide {
             TeamSide::Away => 1,
         }
     }
+
+    /// The team number its team packets carry: 1 for home, 2 for away.
+    pub fn team_number(self) -> u8 {
+        self.index() as u8 + 1
+    }
 }
 
 /// Why a robot was penalised.

@@ -3,7 +3,7 @@
 //! holding, illegal defender, a stuck ball), with penalised robots out for a while and then back
 //! at the halfway line. Every call is an event with its time.
 
-use cmpack_agent::GameState;
+use cmpack_behavior::GameState;
 use cmpack_field::Field;
 use cmpack_geometry::frames::{Field as FieldFrame, Robot};
 use cmpack_geometry::{Isometry2, Point2};

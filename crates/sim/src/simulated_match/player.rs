@@ -2,9 +2,8 @@
 //! (the renderer of its own view, or the modelled perception), its random stream, and the messages
 //! waiting for it.
 
-use cmpack_agent::{
-    Actions, Agent, AgentSetup, Behaviour, CameraInput, GameState, PlayerIdentity, Sensors, TeamMessage, VisionPipeline,
-};
+use cmpack_agent::{Actions, Agent, AgentSetup, CameraInput, Sensors, VisionPipeline};
+use cmpack_behavior::{Behaviour, GameState, PlayerIdentity};
 use cmpack_field::{ColourClass, Field};
 use cmpack_geometry::frames::{Field as FieldFrame, Robot};
 use cmpack_geometry::{Isometry2, Point2};
@@ -55,8 +54,8 @@ pub struct PlayerStep {
     pub head_tilt: f64,
     /// ... or while a script is under way (a kick from the hold).
     pub motion_state: MotionStateKind,
-    /// A team message, if one is due.
-    pub message: Option<TeamMessage>,
+    /// A team packet's bytes, if one is due.
+    pub message: Option<Vec<u8>>,
 }
 
 /// How a robot's camera frames come to its software.
@@ -95,7 +94,7 @@ pub struct MatchPlayer {
     robot: SimulatedRobot,
     camera: PlayerCamera,
     rng: Pcg64Mcg,
-    inbox: Vec<TeamMessage>,
+    inbox: Vec<Vec<u8>>,
     own_field: Field,
 }
 
@@ -128,7 +127,7 @@ impl MatchPlayer {
             setup.sonar,
             &own_field,
         )?;
-        let identity = PlayerIdentity::numbered(player);
+        let identity = PlayerIdentity::numbered(side.team_number(), player);
         let agent = Agent::new(identity, uniform(side).1, agent_setup, vision, behaviour);
         Ok(Self {
             side,
@@ -172,8 +171,8 @@ impl MatchPlayer {
         self.robot.place(robot_to_field);
     }
 
-    /// Queues a message that arrived for this robot.
-    pub fn receive(&mut self, message: TeamMessage) {
+    /// Queues a message's bytes that arrived for this robot.
+    pub fn receive(&mut self, message: Vec<u8>) {
         self.inbox.push(message);
     }
 

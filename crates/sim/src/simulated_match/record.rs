@@ -4,7 +4,7 @@
 //! referee's calls. Home field frame, metres, radians, seconds of match time; lengths and angles
 //! kept to a ten-thousandth, variances to a ten-billionth (what a replay needs, and it stays small).
 
-use cmpack_agent::TeamMessage;
+use cmpack_behavior::TeamPacket;
 use cmpack_geometry::nalgebra::Matrix2;
 use serde::{Deserialize, Serialize};
 
@@ -128,9 +128,9 @@ pub struct SentMessage {
 
 impl SentMessage {
     /// The record of `message`, sent at `t` by `from`, its contents turned into the home frame.
-    pub fn new(t: f64, from: PlayerId, message: &TeamMessage) -> Self {
+    pub fn new(t: f64, from: PlayerId, message: &TeamPacket) -> Self {
         let pose = team_to_home(from.team) * message.robot_to_field;
-        let ball = message.ball.map(|ball| point_to_home(from.team, ball.mean));
+        let ball = message.ball.map(|ball| point_to_home(from.team, ball.position.mean));
         Self {
             t,
             from,

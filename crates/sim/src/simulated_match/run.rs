@@ -4,7 +4,7 @@
 //! strikes, the traps' catches and the holds let go; the team network; and, 25 times a second,
 //! the record.
 
-use cmpack_agent::{Behaviour, Chaser, GameState};
+use cmpack_behavior::{Behaviour, Chaser, GameState, decode};
 use cmpack_geometry::frames::{Field as FieldFrame, Robot};
 use cmpack_geometry::{Isometry2, Point2, Vector2};
 use cmpack_motion::MotionStateKind;
@@ -275,11 +275,13 @@ impl SimulatedMatch {
     fn talk(&mut self, now: f64, steps: &[PlayerStep]) {
         for (index, step) in steps.iter().enumerate() {
             if let Some(message) = &step.message {
-                let side = self.players[index].side;
-                self.record.messages.push(SentMessage::new(now, self.players[index].id(), message));
-                let teammates: Vec<u8> =
-                    self.players.iter().filter(|player| player.side == side).map(|player| player.player).collect();
-                self.network.send(now, side, &teammates, message, &mut self.network_rng);
+                let id = self.players[index].id();
+                // The record keeps what the sender meant to say (bytes it did not write as a packet
+                // of its team still fly, and its teammates count them).
+                if let Ok(packet) = decode(message, id.team.team_number()) {
+                    self.record.messages.push(SentMessage::new(now, id, &packet));
+                }
+                self.broadcast(now, id.team, id.player, message);
             }
         }
         for (side, receiver, message) in self.network.deliver(now) {
@@ -287,6 +289,19 @@ impl SimulatedMatch {
                 self.players[index].receive(message);
             }
         }
+    }
+
+    /// Sends `message` from player `sender` of `side` to its teammates on the field.
+    fn broadcast(&mut self, now: f64, side: TeamSide, sender: u8, message: &[u8]) {
+        let teammates: Vec<u8> =
+            self.players.iter().filter(|player| player.side == side).map(|player| player.player).collect();
+        self.network.send(now, side, sender, &teammates, message, &mut self.network_rng);
+    }
+
+    /// Puts `bytes` on the air for every robot of `side`, as if from a stranger (for tests of
+    /// damaged and foreign messages); they are delivered like any message.
+    pub fn transmit_stray(&mut self, side: TeamSide, bytes: &[u8]) {
+        self.broadcast(self.time(), side, 0, bytes);
     }
 
     fn record_frame(&mut self, now: f64, penalised: &[bool]) {

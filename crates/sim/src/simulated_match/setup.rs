@@ -1,8 +1,9 @@
 //! What a match is played with: the field, who plays, the seed, how the robots perceive, and every
 //! part's constants (the half's length among the referee's).
 
-use cmpack_agent::{AgentParameters, ChaserParameters};
+use cmpack_agent::AgentParameters;
 use cmpack_aibo::Ers210Body;
+use cmpack_behavior::ChaserParameters;
 use cmpack_field::Field;
 use cmpack_localization::{MotionModel, ObservationModel, PcblParameters};
 use cmpack_vision::objects::ObjectParameters;

@@ -1,17 +1,19 @@
 //! The decision layer's interface: what a behaviour sees of the robot's situation, and what it
 //! decides (a motion and where to look). The agent turns decisions into motion requests and head
-//! angles; every team's play (the baseline chasers, CMPack's roles) is a [`Behaviour`].
+//! angles; every team's play (the baseline chasers, the CMPack team) is a [`Behaviour`].
 
 use cmpack_field::Field;
 use cmpack_localization::PoseEstimate;
 use cmpack_motion::{BodyVelocity, BuiltinScript, MotionStateKind};
 use cmpack_world::WorldModel;
 
-use crate::GameState;
+use crate::{GameState, HeardTeammates, Role};
 
 /// Who a robot is in its team.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub struct PlayerIdentity {
+    /// The team's number (its team packets carry it).
+    pub team: u8,
     /// Player number, 1 to 4; the goalie is player 1.
     pub player: u8,
     /// True for the goalie.
@@ -19,9 +21,9 @@ pub struct PlayerIdentity {
 }
 
 impl PlayerIdentity {
-    /// Player `player` (1 to 4) of a team whose goalie is player 1.
-    pub fn numbered(player: u8) -> Self {
-        Self { player, goalie: player == 1 }
+    /// Player `player` (1 to 4) of team `team`, whose goalie is player 1.
+    pub fn numbered(team: u8, player: u8) -> Self {
+        Self { team, player, goalie: player == 1 }
     }
 }
 
@@ -40,6 +42,8 @@ pub struct Situation<'a> {
     pub robot: &'a PoseEstimate,
     /// What it believes of the field around it.
     pub world: &'a WorldModel,
+    /// What its teammates told it.
+    pub teammates: &'a HeardTeammates,
     /// The field.
     pub field: &'a Field,
     /// What the motion system is doing.
@@ -87,4 +91,7 @@ pub trait Behaviour: Send {
     /// What the robot is doing after its last decision, in a word or two (its role or its
     /// state: "goalie", "chasing"), for the record and the viewer.
     fn role(&self) -> &'static str;
+
+    /// The team role the robot plays after its last decision, as its team packets report it.
+    fn team_role(&self) -> Role;
 }

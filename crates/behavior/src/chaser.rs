@@ -2,14 +2,16 @@
 //! opponents' goal; the goalie keeps to its goal line between the ball and the goal centre, and
 //! clears a ball that comes close. It is what the CMPack team play is measured against.
 
-use cmpack_config::{InvalidField, checks};
+use std::path::Path;
+
+use cmpack_config::{InvalidField, TomlFileError, checks, read_validated_toml_file};
 use cmpack_field::GoalEnd;
 use cmpack_geometry::frames::{Field as FieldFrame, Robot};
 use cmpack_geometry::{Point2, Vector2, angle_difference};
 use cmpack_motion::{BodyVelocity, BuiltinScript};
 use serde::{Deserialize, Serialize};
 
-use crate::{Behaviour, Decision, GameState, Look, MotionIntent, Situation};
+use crate::{Behaviour, Decision, GameState, Look, MotionIntent, Role, Situation};
 
 /// The chasers' constants (SI units).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -55,6 +57,11 @@ impl Default for ChaserParameters {
 }
 
 impl ChaserParameters {
+    /// Reads a TOML file over the defaults and checks it; a bad value is reported at its line.
+    pub fn from_toml_file(path: &Path) -> Result<Self, TomlFileError> {
+        read_validated_toml_file(path, |parameters: &Self| parameters.validate(""))
+    }
+
     /// Lengths, speeds and gains positive, the reach in order.
     pub fn validate(&self, field: &str) -> Result<(), InvalidField> {
         for (name, value) in [
@@ -86,12 +93,13 @@ impl ChaserParameters {
 pub struct Chaser {
     parameters: ChaserParameters,
     role: &'static str,
+    goalie: bool,
 }
 
 impl Chaser {
     /// A chaser with these constants.
     pub fn new(parameters: ChaserParameters) -> Self {
-        Self { parameters, role: "waiting" }
+        Self { parameters, role: "waiting", goalie: false }
     }
 
     /// Walks towards `target` (robot frame), turning to face `facing` (radians, robot frame).
@@ -147,6 +155,7 @@ impl Chaser {
 impl Behaviour for Chaser {
     fn decide(&mut self, situation: &Situation) -> Decision {
         let ball = situation.world.ball.belief().map(|belief| belief.position.mean);
+        self.goalie = situation.identity.goalie;
         if situation.penalised || situation.game_state != GameState::Playing {
             self.role = if situation.penalised { "penalised" } else { "waiting" };
             // Placed for the kick-off, it looks for the ball; before, it looks round to localize.
@@ -169,6 +178,11 @@ impl Behaviour for Chaser {
 
     fn role(&self) -> &'static str {
         self.role
+    }
+
+    /// The goalie is the goalie; every field player chases the ball, as a primary attacker would.
+    fn team_role(&self) -> Role {
+        if self.goalie { Role::Goalie } else { Role::PrimaryAttacker }
     }
 }
 
@@ -209,7 +223,8 @@ mod tests {
         let world = world_with_ball(&field, &robot, ball.map(|(x, y)| Point2::new(x, y)));
         let situation = Situation {
             time: 0.0,
-            identity: crate::PlayerIdentity { player: if goalie { 1 } else { 2 }, goalie },
+            identity: crate::PlayerIdentity { team: 1, player: if goalie { 1 } else { 2 }, goalie },
+            teammates: &crate::HeardTeammates::default(),
             game_state: state,
             penalised: false,
             robot: &robot,
@@ -219,6 +234,12 @@ mod tests {
         };
         let mut chaser = Chaser::new(ChaserParameters::default());
         (chaser.decide(&situation), chaser.role())
+    }
+
+    #[test]
+    fn the_shipped_file_holds_the_defaults() {
+        let shipped = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../config/agent/chasers.toml");
+        assert_eq!(ChaserParameters::from_toml_file(&shipped).unwrap(), ChaserParameters::default());
     }
 
     #[test]
