@@ -11,6 +11,7 @@ use cmpack_geometry::{Point2, Vector2, angle_difference};
 use cmpack_motion::{BodyVelocity, BuiltinScript};
 use serde::{Deserialize, Serialize};
 
+use crate::walking::Steering;
 use crate::{Behaviour, Decision, GameState, Look, MotionIntent, Role, Situation};
 
 /// The chasers' constants (SI units).
@@ -104,11 +105,13 @@ impl Chaser {
 
     /// Walks towards `target` (robot frame), turning to face `facing` (radians, robot frame).
     fn walk_to(&self, target: Point2<Robot>, facing: f64) -> MotionIntent {
-        let offset = target.coords();
-        let distance = offset.norm();
-        let speed = self.parameters.walk_speed * (distance / self.parameters.slow_within).min(1.0);
-        let velocity = offset.try_normalize(1e-9).map_or(Vector2::zeros(), |direction| direction * speed);
-        MotionIntent::Walk(BodyVelocity::new(velocity.x, velocity.y, self.parameters.turn_gain * facing))
+        let parameters = &self.parameters;
+        let steering = Steering {
+            speed: parameters.walk_speed,
+            slow_within: parameters.slow_within,
+            turn_gain: parameters.turn_gain,
+        };
+        steering.walk_to(target, facing)
     }
 
     /// A field player's play: behind the ball, facing the goal, kick when it is in reach.

@@ -18,4 +18,14 @@ impl Role {
     /// Every role: the goalie, then the field roles in the order they are assigned.
     pub const ALL: [Role; 4] =
         [Role::Goalie, Role::PrimaryAttacker, Role::DefensiveSupporter, Role::OffensiveSupporter];
+
+    /// The role's name, as the record and the viewer show it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Role::Goalie => "goalie",
+            Role::PrimaryAttacker => "primary attacker",
+            Role::DefensiveSupporter => "defensive supporter",
+            Role::OffensiveSupporter => "offensive supporter",
+        }
+    }
 }

@@ -61,6 +61,28 @@ impl DefenceZone {
         let outside = beyond_x.max(0.0).hypot(beyond_y.max(0.0));
         outside + beyond_x.max(beyond_y).min(0.0)
     }
+
+    /// The point nearest `point` that lies at least `margin` outside the box: `point` itself when
+    /// it does, else `point` moved straight out of the box's front or out of its nearer side.
+    pub fn keep_out(&self, point: Point2<FieldFrame>, margin: f64) -> Point2<FieldFrame> {
+        if self.distance_outside(point) >= margin {
+            return point;
+        }
+        let front = Point2::new(self.centre.x + self.half_depth + margin, point.y);
+        let side_y = self.centre.y + (point.y - self.centre.y).signum() * (self.half_width + margin);
+        let side = Point2::new(point.x, side_y);
+        if point.distance(&front) <= point.distance(&side) { front } else { side }
+    }
+
+    /// The point nearest `point` that lies at least `margin` inside the box (its centre line when
+    /// the box is narrower than twice the margin).
+    pub fn keep_in(&self, point: Point2<FieldFrame>, margin: f64) -> Point2<FieldFrame> {
+        let clamp = |value: f64, centre: f64, half: f64| {
+            let half = (half - margin).max(0.0);
+            value.clamp(centre - half, centre + half)
+        };
+        Point2::new(clamp(point.x, self.centre.x, self.half_depth), clamp(point.y, self.centre.y, self.half_width))
+    }
 }
 
 #[cfg(test)]
@@ -87,5 +109,16 @@ mod tests {
         assert!((zone.distance_outside(Point2::new(-1.4, 0.9)) - 0.5).abs() < 1e-12);
         assert!((zone.distance_outside(Point2::new(-1.8, 0.0)) + 0.1).abs() < 1e-12);
         assert!(zone.distance_outside(Point2::new(-1.7, 0.2)).abs() < 1e-12);
+    }
+
+    #[test]
+    fn a_point_is_kept_out_of_the_zone_by_the_nearer_way_and_kept_in_it_by_clamping() {
+        let zone = DefenceZone::of(&Field::default());
+        let near = |a: Point2<FieldFrame>, b: Point2<FieldFrame>| a.distance(&b) < 1e-12;
+        assert!(near(zone.keep_out(Point2::new(-1.8, 0.1), 0.1), Point2::new(-1.6, 0.1)), "out of the front");
+        assert!(near(zone.keep_out(Point2::new(-2.1, -0.45), 0.1), Point2::new(-2.1, -0.6)), "out of the side");
+        assert!(near(zone.keep_out(Point2::new(0.0, 0.0), 0.1), Point2::new(0.0, 0.0)), "already out");
+        assert!(near(zone.keep_in(Point2::new(0.0, 1.0), 0.05), Point2::new(-1.75, 0.45)));
+        assert!(near(zone.keep_in(Point2::new(-2.0, 0.2), 0.05), Point2::new(-2.0, 0.2)));
     }
 }

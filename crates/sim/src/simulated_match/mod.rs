@@ -1,6 +1,5 @@
 //! A simulated match: every robot running the real stack (rendered camera frames through the
-//! vision, or modelled percepts, then PCBL, the world model, the chasers' behaviour, the motion
-//! system), their bodies and the ball in the physics, the referee, the team network, and the record.
+//! vision, or modelled percepts, then PCBL, the world model, its team's play, the motion system), their bodies and the ball in the physics, the referee, the team network, and the record.
 
 mod player;
 mod record;
@@ -8,6 +7,7 @@ mod run;
 mod setup;
 mod stats;
 mod team_frame;
+mod team_play;
 
 pub use player::{FieldTruth, MatchPlayer, PlayerStep, uniform};
 pub use record::{
@@ -19,3 +19,4 @@ pub use run::{CAMERA_EVERY, MOTION_FRAME, SimulatedMatch};
 pub use setup::{MatchSetup, Perception};
 pub use stats::{PlayCounts, PlayerStats, player_stats};
 pub use team_frame::{gaussian_to_home, point_to_home, team_to_home};
+pub use team_play::TeamPlay;

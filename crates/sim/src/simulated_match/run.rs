@@ -4,7 +4,7 @@
 //! strikes, the traps' catches and the holds let go; the team network; and, 25 times a second,
 //! the record.
 
-use cmpack_behavior::{Behaviour, Chaser, GameState, decode};
+use cmpack_behavior::{Behaviour, GameState, decode};
 use cmpack_geometry::frames::{Field as FieldFrame, Robot};
 use cmpack_geometry::{Isometry2, Point2, Vector2};
 use cmpack_motion::MotionStateKind;
@@ -43,11 +43,12 @@ pub struct SimulatedMatch {
 }
 
 impl SimulatedMatch {
-    /// The match of `setup` between two teams of chasers, its robots at their kick-off places, the
+    /// The match of `setup` between the two teams' plays, its robots at their kick-off places, the
     /// ball on the centre spot.
     pub fn new(setup: MatchSetup) -> Result<Self, SimError> {
-        let chaser = setup.chaser;
-        Self::with_behaviours(setup, |_, _| Box::new(Chaser::new(chaser)))
+        let plays = setup.teams;
+        let behaviours = setup.clone();
+        Self::with_behaviours(setup, move |side, _| plays[side.index()].behaviour(&behaviours))
     }
 
     /// The match of `setup` with each robot playing the behaviour `behaviour(team, player)` gives.

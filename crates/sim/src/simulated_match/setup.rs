@@ -4,6 +4,8 @@
 use cmpack_agent::AgentParameters;
 use cmpack_aibo::Ers210Body;
 use cmpack_behavior::ChaserParameters;
+use cmpack_behavior::potential_fields::PotentialParameters;
+use cmpack_behavior::team_play::TeamPlayParameters;
 use cmpack_field::Field;
 use cmpack_localization::{MotionModel, ObservationModel, PcblParameters};
 use cmpack_vision::objects::ObjectParameters;
@@ -13,6 +15,7 @@ use cmpack_world::{RadialParameters, WorldParameters};
 use crate::perception::PerceptionNoise;
 use crate::physics::PhysicsParameters;
 use crate::referee::{RefereeParameters, TeamSide};
+use crate::simulated_match::TeamPlay;
 use crate::{NetworkParameters, WalkSlip};
 
 /// How the robots perceive (DESIGN §3a); their software cannot tell which.
@@ -54,6 +57,8 @@ pub struct MatchSetup {
     pub field: Field,
     /// The robots: their team and player number (1 is the goalie).
     pub players: Vec<(TeamSide, u8)>,
+    /// Each side's play, home first.
+    pub teams: [TeamPlay; 2],
     /// The seed of every random stream.
     pub seed: u64,
     /// How the robots perceive.
@@ -72,6 +77,10 @@ pub struct MatchSetup {
     pub agent: AgentParameters,
     /// The chasers' constants.
     pub chaser: ChaserParameters,
+    /// The CMPack team's constants.
+    pub team_play: TeamPlayParameters,
+    /// The CMPack supporters' potential fields.
+    pub potential: PotentialParameters,
     /// The vision's detectors.
     pub objects: ObjectParameters,
     /// The visual sonar.
@@ -89,18 +98,20 @@ pub struct MatchSetup {
 }
 
 impl MatchSetup {
-    /// Four robots a side (player 1 each side's goalie), every constant at its default, perceiving
-    /// through rendered frames.
+    /// Four robots a side (player 1 each side's goalie), chasers against chasers, every constant at
+    /// its default, perceiving through rendered frames.
     pub fn four_a_side(seed: u64) -> Self {
         let players = TeamSide::BOTH.into_iter().flat_map(|side| (1..=4).map(move |player| (side, player))).collect();
         Self::with_players(players, seed)
     }
 
-    /// These robots, every constant at its default, perceiving through rendered frames.
+    /// These robots, chasers against chasers, every constant at its default, perceiving through
+    /// rendered frames.
     pub fn with_players(players: Vec<(TeamSide, u8)>, seed: u64) -> Self {
         Self {
             field: Field::default(),
             players,
+            teams: [TeamPlay::Chasers; 2],
             seed,
             perception: Perception::Rendered,
             physics: PhysicsParameters::default(),
@@ -110,6 +121,8 @@ impl MatchSetup {
             body: Ers210Body::default(),
             agent: AgentParameters::default(),
             chaser: ChaserParameters::default(),
+            team_play: TeamPlayParameters::default(),
+            potential: PotentialParameters::default(),
             objects: ObjectParameters::default(),
             sonar: SonarParameters::default(),
             observation_model: ObservationModel::default(),

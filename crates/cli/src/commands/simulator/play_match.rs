@@ -1,8 +1,8 @@
-//! `cmpack match`: plays a match of the baseline chasers against themselves with every robot
-//! running the whole stack (rendered camera frames through the vision or modelled percepts, PCBL,
-//! the world model, the chasers' behaviour, the motion system) in the simulator, showing its
-//! progress; prints the score and each robot's numbers, and writes the replay and the result when
-//! asked.
+//! `cmpack match`: plays a match (by default the CMPack team against the baseline chasers) with
+//! every robot running the whole stack (rendered camera frames through the vision or modelled
+//! percepts, PCBL, the world model, its team's play, the motion system) in the simulator, showing
+//! its progress; prints the score and each robot's numbers, and writes the replay and the result
+//! when asked.
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -11,7 +11,7 @@ use anyhow::{Context, Result, bail};
 use clap::{Args, ValueEnum};
 use cmpack_sim::referee::{RefereeEvent, TeamSide};
 use cmpack_sim::replay::{Replay, ReplayHeader, write_replay};
-use cmpack_sim::simulated_match::{MatchSetup, Perception, PlayerStats, SimulatedMatch};
+use cmpack_sim::simulated_match::{MatchSetup, Perception, PlayerStats, SimulatedMatch, TeamPlay};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 
@@ -19,18 +19,23 @@ use super::player_table::print_players;
 use crate::commands::eval::localization::PerceptionChoice;
 use crate::output::{check_output_path, write_atomically};
 
-/// A team's play.
+/// A team's play, as the command line names it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-enum TeamPlay {
+pub enum TeamChoice {
+    /// The CMPack team: roles by bids, the primary attacker traps, turns and kicks, the supporters
+    /// walk down their potential fields, the goalie keeps its zone.
+    Cmpack,
     /// The baseline: every field player walks to the ball and kicks it at the goal; the goalie
     /// keeps its line.
     Chasers,
 }
 
-impl TeamPlay {
-    fn name(self) -> &'static str {
+impl TeamChoice {
+    /// The simulator's play.
+    pub fn play(self) -> TeamPlay {
         match self {
-            TeamPlay::Chasers => "chasers",
+            TeamChoice::Cmpack => TeamPlay::Cmpack,
+            TeamChoice::Chasers => TeamPlay::Chasers,
         }
     }
 }
@@ -42,11 +47,11 @@ const MAX_HALF_MINUTES: f64 = 60.0;
 #[derive(Debug, Args)]
 pub struct MatchArgs {
     /// The home team's play (red, kicks off first).
-    #[arg(long, value_enum, default_value_t = TeamPlay::Chasers)]
-    home: TeamPlay,
+    #[arg(long, value_enum, default_value_t = TeamChoice::Cmpack)]
+    home: TeamChoice,
     /// The away team's play (blue).
-    #[arg(long, value_enum, default_value_t = TeamPlay::Chasers)]
-    away: TeamPlay,
+    #[arg(long, value_enum, default_value_t = TeamChoice::Chasers)]
+    away: TeamChoice,
     /// Seed of every random stream (the walks' slip, camera noise, the network).
     #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
     seed: u64,
@@ -100,6 +105,7 @@ impl MatchArgs {
         let players =
             TeamSide::BOTH.into_iter().flat_map(|side| (1..=self.players).map(move |player| (side, player))).collect();
         let mut setup = MatchSetup::with_players(players, self.seed);
+        setup.teams = [self.home.play(), self.away.play()];
         setup.referee.half_duration = self.half_minutes * 60.0;
         setup.perception = match self.perception {
             PerceptionChoice::Rendered => Perception::Rendered,
@@ -133,7 +139,7 @@ impl MatchArgs {
         progress.finish_and_clear();
         let wall = started.elapsed().as_secs_f64();
         let [home, away] = game.score();
-        let (home_name, away_name) = (self.home.name(), self.away.name());
+        let (home_name, away_name) = (self.home.play().name(), self.away.play().name());
         println!("{home_name} (home, red) {home} - {away} {away_name} (away, blue) after {:.0} s", game.time());
         println!("{:.1} s wall clock, {:.1}x real time", wall, game.time() / wall);
         print_players(&game.player_stats());

@@ -1,0 +1,239 @@
+//! One robot of the CMPack team: the goalie keeps its role; a field player takes the role the
+//! auctions give it (held for a while once taken) and plays it: the primary attacker goes for the
+//! ball, the supporters walk down their potential fields. The head looks for landmarks while the
+//! pose is uncertain (PCBL's covariance decides), and otherwise at the ball.
+
+use cmpack_field::GoalEnd;
+use cmpack_geometry::Point2;
+use cmpack_geometry::frames::Field as FieldFrame;
+use cmpack_localization::PoseEstimate;
+use cmpack_motion::{BodyVelocity, MotionStateKind};
+use cmpack_world::BallSource;
+
+use super::{
+    AUCTION_ORDER, Attacker, AttackerView, Bidder, Candidate, Goalie, RoleAssignment, SupportScene, Supporter,
+    TeamPlayParameters, auction,
+};
+use crate::potential_fields::{DefenceZone, PotentialParameters, SupporterRole};
+use crate::{Behaviour, Decision, GameState, Look, MotionIntent, Role, Situation};
+
+/// The CMPack team's play for one robot.
+#[derive(Debug, Clone)]
+pub struct CmpackPlayer {
+    parameters: TeamPlayParameters,
+    potential: PotentialParameters,
+    assignment: RoleAssignment,
+    attacker: Attacker,
+    supporter: Supporter,
+    goalie: Goalie,
+    role: Role,
+    label: &'static str,
+}
+
+impl CmpackPlayer {
+    /// A player with these constants and these potential fields.
+    pub fn new(parameters: TeamPlayParameters, potential: PotentialParameters) -> Self {
+        Self {
+            attacker: Attacker::new(parameters.attacker),
+            supporter: Supporter::new(parameters.supporter),
+            goalie: Goalie::new(parameters.goalie),
+            parameters,
+            potential,
+            assignment: RoleAssignment::default(),
+            role: Role::DefensiveSupporter,
+            label: "waiting",
+        }
+    }
+
+    /// Where the supporter is heading, when the robot plays a supporter.
+    pub fn supporter_target(&self) -> Option<Point2<FieldFrame>> {
+        matches!(self.role, Role::DefensiveSupporter | Role::OffensiveSupporter).then(|| self.supporter.target())?
+    }
+
+    /// The ball as this robot knows it: `(where, known now)`; a ball lost and not shared by a
+    /// teammate is only a last place.
+    fn ball(situation: &Situation) -> Option<(Point2<FieldFrame>, bool)> {
+        let world = situation.world;
+        let belief = world.ball.belief()?;
+        let known = !world.ball.is_lost(situation.time, world.parameters())
+            || matches!(belief.source, BallSource::Shared { .. });
+        Some((belief.position.mean, known))
+    }
+
+    /// True when this robot saw the ball itself just now.
+    fn sees_ball(&self, situation: &Situation) -> bool {
+        let within = self.parameters.head.sees_ball_within;
+        situation.world.ball.last_seen().is_some_and(|seen| situation.time - seen <= within)
+    }
+
+    /// The role the auctions give this field player now, and whether it settles a conflict (a
+    /// teammate with a lower number claims the primary attacker this robot plays: the robot takes
+    /// the role the later auctions give it, among the others, at once).
+    fn auctioned_role(&self, situation: &Situation) -> (Role, bool) {
+        let roles = &self.parameters.roles;
+        let own = Candidate {
+            player: situation.identity.player,
+            bidder: Bidder {
+                position: situation.robot.position.mean,
+                ball: Self::ball(situation).map(|(ball, _)| ball),
+                sees_ball: self.sees_ball(situation),
+            },
+        };
+        let teammates: Vec<Candidate> = situation
+            .teammates
+            .current(situation.time, roles.teammate_timeout)
+            .filter(|heard| !heard.packet.goalie)
+            .map(|heard| Candidate {
+                player: heard.packet.player,
+                bidder: Bidder {
+                    position: heard.packet.robot_to_field.origin(),
+                    ball: heard.packet.ball.map(|ball| ball.position.mean),
+                    sees_ball: heard.packet.sees_ball,
+                },
+            })
+            .collect();
+        let goal = Point2::new(GoalEnd::Attacked.x_sign() * situation.field.half_length(), 0.0);
+        let claimant = situation
+            .teammates
+            .current(situation.time, roles.teammate_timeout)
+            .filter(|heard| heard.packet.role == Role::PrimaryAttacker && heard.packet.player < own.player)
+            .map(|heard| heard.packet.player)
+            .next();
+        match claimant {
+            Some(claimant) if self.role == Role::PrimaryAttacker => {
+                let others: Vec<Candidate> =
+                    teammates.into_iter().filter(|candidate| candidate.player != claimant).collect();
+                (auction(&own, &others, &AUCTION_ORDER[1..], goal, &roles.bids), true)
+            }
+            _ => (auction(&own, &teammates, &AUCTION_ORDER, goal, &roles.bids), false),
+        }
+    }
+
+    /// What the supporter's field is made of: the ball, the attacker (the teammate that says it
+    /// plays it) and the other teammates.
+    fn support_scene(&self, situation: &Situation, ball: Point2<FieldFrame>) -> SupportScene {
+        let mut scene = SupportScene { ball, attacker: None, teammates: Vec::new() };
+        for heard in situation.teammates.current(situation.time, self.parameters.roles.teammate_timeout) {
+            let position = heard.packet.robot_to_field.origin();
+            match heard.packet.role {
+                Role::PrimaryAttacker if scene.attacker.is_none() => scene.attacker = Some(position),
+                _ => scene.teammates.push(position),
+            }
+        }
+        scene
+    }
+
+    /// `look`, or the landmark scan while the pose is uncertain (never while holding the ball).
+    fn head(&self, look: Look, robot: &PoseEstimate) -> Look {
+        let policy = &self.parameters.head;
+        let uncertain = robot.position.covariance.trace().sqrt() > policy.uncertain_position
+            || robot.heading_variance.sqrt() > policy.uncertain_heading;
+        if uncertain && look != Look::Hold { Look::Scan } else { look }
+    }
+
+    /// `decision`, unless the robot believes it is at the own defence zone, where a field player
+    /// may not be: then it walks straight out, keeping its heading.
+    fn keep_out_of_zone(&self, situation: &Situation, decision: Decision) -> Decision {
+        let zone = DefenceZone::of(situation.field);
+        let position = situation.robot.position.mean;
+        let guard = self.parameters.zone_guard;
+        if zone.distance_outside(position) >= guard || situation.motion_state == MotionStateKind::Playing {
+            return decision;
+        }
+        let robot_to_field = situation.robot.robot_to_field();
+        let out = robot_to_field.inverse_transform(zone.keep_out(position, 2.0 * guard)).coords();
+        let velocity =
+            out.try_normalize(1e-9).map_or(out, |direction| direction * self.parameters.supporter.walk_speed);
+        Decision { motion: MotionIntent::Walk(BodyVelocity::new(velocity.x, velocity.y, 0.0)), ..decision }
+    }
+
+    /// A field player's play in `role`.
+    fn play(&mut self, situation: &Situation, role: Role) -> Decision {
+        let robot_to_field = situation.robot.robot_to_field();
+        let ball = Self::ball(situation);
+        match (role, ball) {
+            (Role::PrimaryAttacker, _) | (_, None) => {
+                let view = AttackerView {
+                    time: situation.time,
+                    robot_to_field,
+                    ball: ball.filter(|(_, known)| *known).map(|(ball, _)| ball),
+                    last_known: ball.map(|(ball, _)| ball),
+                    motion_state: situation.motion_state,
+                    goalies_ball: ball.is_some_and(|(ball, _)| self.goalie.clears(situation.field, ball)),
+                    field: situation.field,
+                };
+                self.attacker.decide(&view)
+            }
+            (_, Some((ball, _))) => {
+                let supporter_role =
+                    if role == Role::OffensiveSupporter { SupporterRole::Offensive } else { SupporterRole::Defensive };
+                let scene = self.support_scene(situation, ball);
+                self.supporter.decide(
+                    situation.time,
+                    situation.field,
+                    supporter_role,
+                    &self.potential,
+                    &scene,
+                    robot_to_field,
+                )
+            }
+        }
+    }
+}
+
+impl Behaviour for CmpackPlayer {
+    fn decide(&mut self, situation: &Situation) -> Decision {
+        if situation.penalised || situation.game_state != GameState::Playing {
+            self.label = if situation.penalised { "penalised" } else { "waiting" };
+            if situation.penalised {
+                self.assignment.forget();
+            }
+            self.attacker.reset();
+            self.supporter.reset();
+            let ball_known = Self::ball(situation).is_some();
+            let look = match situation.game_state {
+                GameState::Set if ball_known => Look::Ball,
+                GameState::Set => Look::SearchBall,
+                _ => Look::Scan,
+            };
+            return Decision { motion: MotionIntent::Stand, look };
+        }
+        if situation.identity.goalie {
+            self.role = Role::Goalie;
+            self.label = Role::Goalie.name();
+            let ball = Self::ball(situation).filter(|(_, known)| *known).map(|(ball, _)| ball);
+            let decision =
+                self.goalie.decide(situation.field, situation.robot.robot_to_field(), ball, situation.motion_state);
+            let look = if self.goalie.clearing() { decision.look } else { self.head(decision.look, situation.robot) };
+            return Decision { look, ..decision };
+        }
+        let (won, settled) = self.auctioned_role(situation);
+        let role = if self.role == Role::PrimaryAttacker && self.attacker.busy() && !settled {
+            // With the ball in its play (trapped, held, being kicked) the attacker keeps its role.
+            self.assignment.take(situation.time, Role::PrimaryAttacker);
+            Role::PrimaryAttacker
+        } else if settled {
+            self.assignment.take(situation.time, won);
+            won
+        } else {
+            self.assignment.update(situation.time, won, self.parameters.roles.hold)
+        };
+        if role != self.role {
+            self.attacker.reset();
+            self.supporter.reset();
+            self.role = role;
+        }
+        self.label = role.name();
+        let decision = self.play(situation, role);
+        let decision = self.keep_out_of_zone(situation, decision);
+        Decision { look: self.head(decision.look, situation.robot), ..decision }
+    }
+
+    fn role(&self) -> &'static str {
+        self.label
+    }
+
+    fn team_role(&self) -> Role {
+        self.role
+    }
+}
