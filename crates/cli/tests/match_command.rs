@@ -19,11 +19,14 @@ fn a_short_match_reports_the_score_the_events_and_every_robot() {
     let output = cmpack(&[&arguments[..], &["-o", replay_path]].concat());
     assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
     check_the_replay(&replay, directory.path());
-    assert!(String::from_utf8_lossy(&output.stdout).contains("chasers (home, red)"));
+    assert!(
+        String::from_utf8_lossy(&output.stdout).contains("cmpack (home, red)"),
+        "the CMPack team plays at home by default"
+    );
     let result: serde_json::Value = serde_json::from_slice(&std::fs::read(&json).unwrap()).unwrap();
     assert_eq!(
         (result["home"].as_str(), result["away"].as_str(), result["seed"].as_u64()),
-        (Some("chasers"), Some("chasers"), Some(3))
+        (Some("cmpack"), Some("chasers"), Some(3))
     );
     assert_eq!(result["perception"], "rendered");
     assert_eq!(result["score"].as_array().unwrap().len(), 2);
@@ -55,7 +58,7 @@ fn check_the_replay(replay: &std::path::Path, directory: &std::path::Path) {
     let info = cmpack(&["replay", "info", replay.to_str().unwrap()]);
     assert!(info.status.success(), "{}", String::from_utf8_lossy(&info.stderr));
     let text = String::from_utf8_lossy(&info.stdout);
-    for expected in ["version 1", "chasers (home, red)", "seed 3, rendered perception", "frames at 25 Hz", "1 finished"]
+    for expected in ["version 1", "cmpack (home, red)", "seed 3, rendered perception", "frames at 25 Hz", "1 finished"]
     {
         assert!(text.contains(expected), "{expected:?} in {text}");
     }
@@ -118,7 +121,11 @@ fn bad_arguments_are_refused_with_a_message() {
         (vec!["match", "--perception", "imagined"], "invalid value 'imagined'"),
         (vec!["match", "--json", "/nonexistent/result.json"], "does not exist"),
         (vec!["match", "-o", "/nonexistent/match.replay"], "--output /nonexistent/match.replay"),
-        (vec!["match", "--home", "cmpack"], "invalid value 'cmpack'"),
+        (vec!["match", "--home", "robots"], "invalid value 'robots'"),
+        (vec!["tournament", "-o", "/tmp/results.jsonl"], "--matches is required"),
+        (vec!["tournament", "--matches", "2", "--shard", "3/2", "-o", "r.jsonl"], "expected I/N"),
+        (vec!["tournament", "--matches", "2", "-o", "/nonexistent/r.jsonl"], "does not exist"),
+        (vec!["tournament", "merge", "Cargo.toml"], "Cargo.toml line 1: expected a match's result"),
         (vec!["replay", "info", "/nonexistent.replay"], "/nonexistent.replay: cannot open"),
         (vec!["replay", "info", "Cargo.toml"], "Cargo.toml: not a cmpack replay"),
     ] {

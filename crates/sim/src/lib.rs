@@ -18,6 +18,7 @@ pub mod replay;
 mod sim_error;
 pub mod simulated_match;
 mod simulated_robot;
+pub mod tournament;
 pub mod vision_eval;
 mod walk_slip;
 

@@ -62,15 +62,19 @@ impl DefenceZone {
         outside + beyond_x.max(beyond_y).min(0.0)
     }
 
-    /// The point nearest `point` that lies at least `margin` outside the box: `point` itself when
-    /// it does, else `point` moved straight out of the box's front or out of its nearer side.
+    /// A point at least `margin` outside the box: `point` itself when it is; a point inside the
+    /// box or in front of it moved straight out of the front (towards the field, not along the
+    /// goal line); a point beside the box moved farther out sideways.
     pub fn keep_out(&self, point: Point2<FieldFrame>, margin: f64) -> Point2<FieldFrame> {
         if self.distance_outside(point) >= margin {
             return point;
         }
+        let offset_y = point.y - self.centre.y;
+        if offset_y.abs() <= self.half_width {
+            return Point2::new(self.centre.x + self.half_depth + margin, point.y);
+        }
         let front = Point2::new(self.centre.x + self.half_depth + margin, point.y);
-        let side_y = self.centre.y + (point.y - self.centre.y).signum() * (self.half_width + margin);
-        let side = Point2::new(point.x, side_y);
+        let side = Point2::new(point.x, self.centre.y + offset_y.signum() * (self.half_width + margin));
         if point.distance(&front) <= point.distance(&side) { front } else { side }
     }
 
@@ -116,7 +120,11 @@ mod tests {
         let zone = DefenceZone::of(&Field::default());
         let near = |a: Point2<FieldFrame>, b: Point2<FieldFrame>| a.distance(&b) < 1e-12;
         assert!(near(zone.keep_out(Point2::new(-1.8, 0.1), 0.1), Point2::new(-1.6, 0.1)), "out of the front");
-        assert!(near(zone.keep_out(Point2::new(-2.1, -0.45), 0.1), Point2::new(-2.1, -0.6)), "out of the side");
+        assert!(
+            near(zone.keep_out(Point2::new(-2.1, -0.45), 0.1), Point2::new(-1.6, -0.45)),
+            "inside: out of the front"
+        );
+        assert!(near(zone.keep_out(Point2::new(-2.1, -0.55), 0.1), Point2::new(-2.1, -0.6)), "beside: sideways");
         assert!(near(zone.keep_out(Point2::new(0.0, 0.0), 0.1), Point2::new(0.0, 0.0)), "already out");
         assert!(near(zone.keep_in(Point2::new(0.0, 1.0), 0.05), Point2::new(-1.75, 0.45)));
         assert!(near(zone.keep_in(Point2::new(-2.0, 0.2), 0.05), Point2::new(-2.0, 0.2)));

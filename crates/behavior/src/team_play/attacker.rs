@@ -78,7 +78,7 @@ impl Default for AttackerParameters {
             wall_facing: 1.2,
             missed_trap_distance: 0.3,
             search_period: 4.0,
-            zone_margin: 0.3,
+            zone_margin: 0.4,
         }
     }
 }

@@ -58,7 +58,7 @@ pub struct TeamPlayParameters {
 impl Default for TeamPlayParameters {
     fn default() -> Self {
         Self {
-            zone_guard: 0.15,
+            zone_guard: 0.25,
             roles: RoleParameters::default(),
             attacker: AttackerParameters::default(),
             supporter: SupporterParameters::default(),

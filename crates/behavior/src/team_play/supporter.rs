@@ -41,7 +41,7 @@ impl Default for SupporterParameters {
             turn_gain: 2.0,
             replan_interval: 0.25,
             arrived_within: 0.08,
-            zone_margin: 0.3,
+            zone_margin: 0.4,
         }
     }
 }
@@ -185,8 +185,8 @@ mod tests {
         let decision = supporter.decide(0.0, &field, role, &potential, &scene, robot);
         let minimum = Supporter::plan(&field, role, &potential, &scene, robot.origin());
         let zone = DefenceZone::of(&field);
-        assert!(zone.distance_outside(minimum) < 0.3, "this minimum is near the own goal: {minimum:?}");
-        let minimum = zone.keep_out(minimum, 0.3);
+        assert!(zone.distance_outside(minimum) < 0.4, "this minimum is near the own goal: {minimum:?}");
+        let minimum = zone.keep_out(minimum, 0.4);
         assert_eq!(supporter.target(), Some(minimum), "moved out of the zone");
         let MotionIntent::Walk(step) = decision.motion else { panic!("it walks") };
         let towards = robot.inverse_transform(minimum).coords();

@@ -1,5 +1,5 @@
 //! The subcommands, one folder per family: `vision` (segment, learn, sonar, see), `motion` (ik, fk,
-//! walk, motion), `localization` (localize) and `simulator` (render, match, replay), and a folder for each
+//! walk, motion), `localization` (localize) and `simulator` (render, match, replay, tournament), and a folder for each
 //! group of subcommands (`plot`, `bench`, `eval`, `fit`).
 
 mod bench;
@@ -56,8 +56,11 @@ pub enum Command {
     /// Fits models to what the system measures.
     #[command(subcommand)]
     Fit(fit::FitTarget),
-    /// Plays a match of the baseline chasers in the simulator, every robot running the whole stack.
+    /// Plays a match in the simulator (the CMPack team against the chasers unless told), every
+    /// robot running the whole stack.
     Match(simulator::play_match::MatchArgs),
+    /// Plays many matches of one pairing in parallel and sums them up (or merges shards).
+    Tournament(simulator::tournament::TournamentArgs),
     /// Reads a match's replay: a summary, or JSON lines for other tools.
     #[command(subcommand)]
     Replay(simulator::replay::ReplayCommand),
@@ -82,6 +85,7 @@ impl Command {
             Command::Eval(target) => target.run(),
             Command::Fit(target) => target.run(),
             Command::Match(arguments) => arguments.run(),
+            Command::Tournament(arguments) => arguments.run(),
             Command::Replay(command) => command.run(),
         }
     }

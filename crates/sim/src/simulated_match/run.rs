@@ -340,6 +340,11 @@ impl SimulatedMatch {
         });
     }
 
+    /// What the match is played with.
+    pub fn setup(&self) -> &MatchSetup {
+        &self.setup
+    }
+
     /// The goals so far: home, away.
     pub fn score(&self) -> [u32; 2] {
         self.referee.score()

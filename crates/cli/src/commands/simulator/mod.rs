@@ -1,7 +1,8 @@
-//! The simulator's commands: `render` (one camera view), `match` (a whole game) and `replay`
-//! (reading a game's replay).
+//! The simulator's commands: `render` (one camera view), `match` (a whole game), `replay`
+//! (reading a game's replay) and `tournament` (many games, summed up).
 
 pub mod play_match;
 mod player_table;
 pub mod render;
 pub mod replay;
+pub mod tournament;
