@@ -8,7 +8,7 @@ use std::ops::RangeInclusive;
 use cmpack_geometry::Vector3;
 
 use crate::render::pixel_rays::RowRays;
-use crate::render::shapes::{Ground, Shape};
+use crate::render::shapes::{Ground, Hit, PixelRay, Shape};
 use crate::render::surface_shading::SurfaceShading;
 use crate::render::{ObjectId, Surface, fixed_ids};
 
@@ -56,9 +56,29 @@ impl RowHits {
 
     /// Lets `shape` take the pixels of `columns` where it is nearer than what they show.
     pub fn add_shape(&mut self, shape: &Shape, columns: RangeInclusive<u32>, rays: &RowRays, shading: &SurfaceShading) {
+        // One loop per kind of shape, so that each kind's intersection is inlined into its loop.
+        match shape {
+            Shape::Quad(quad) => self.add_hits(columns, rays, shading, |ray, nearest| quad.intersect(ray, nearest)),
+            Shape::Cylinder(cylinder) => {
+                self.add_hits(columns, rays, shading, |ray, nearest| cylinder.intersect(ray, nearest))
+            }
+            Shape::Sphere(sphere) => {
+                self.add_hits(columns, rays, shading, |ray, nearest| sphere.intersect(ray, nearest))
+            }
+            Shape::Box(part) => self.add_hits(columns, rays, shading, |ray, nearest| part.intersect(ray, nearest)),
+        }
+    }
+
+    fn add_hits(
+        &mut self,
+        columns: RangeInclusive<u32>,
+        rays: &RowRays,
+        shading: &SurfaceShading,
+        intersect: impl Fn(&PixelRay, f64) -> Option<Hit>,
+    ) {
         for x in columns {
             let best = &mut self.hits[x as usize];
-            if let Some(hit) = shape.intersect(&rays.ray(x), best.distance) {
+            if let Some(hit) = intersect(&rays.ray(x), best.distance) {
                 let colour = shading.colour(hit.surface, &hit.normal);
                 *best = PixelHit { distance: hit.distance, colour, surface: hit.surface, object: hit.object };
             }

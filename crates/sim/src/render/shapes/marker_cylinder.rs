@@ -38,6 +38,7 @@ impl MarkerCylinder {
     }
 
     /// The first hit along `ray` nearer than `max_distance`, from outside.
+    #[inline]
     pub fn intersect(&self, ray: &PixelRay, max_distance: f64) -> Option<Hit> {
         let (dx, dy) = (ray.direction.x, ray.direction.y);
         let (ox, oy) = (ray.origin.x - self.axis.x, ray.origin.y - self.axis.y);

@@ -48,37 +48,37 @@ impl OrientedBox {
     }
 
     /// Where `ray` enters the box, if it does nearer than `max_distance`: the distance and the
-    /// box-frame axis of the face it enters through, with that face's outward sign (slab test).
+    /// box-frame axis of the face it enters through, with that face's outward sign. Slab test: the
+    /// ray is inside the box from the last of its entries into the three slabs between opposite
+    /// faces to the first of its exits; a ray parallel to a slab has infinite entry and exit
+    /// distances, on the side that says whether it runs inside.
+    #[inline]
     fn entry(&self, ray: &PixelRay, max_distance: f64) -> Option<(f64, usize, f64)> {
         let origin = self.to_local(&(ray.origin - self.centre));
         let direction = self.to_local(&ray.direction);
-        let mut entry = f64::NEG_INFINITY;
-        let mut exit = max_distance;
-        let mut entry_axis = 0;
-        for axis in 0..3 {
-            let (o, d, half) = (origin[axis], direction[axis], self.half_size[axis]);
-            if d.abs() < 1e-15 {
-                if o.abs() > half {
-                    return None;
-                }
-                continue;
-            }
-            let inverse = 1.0 / d;
+        let slab = |axis: usize| {
+            let (o, half, inverse) = (origin[axis], self.half_size[axis], 1.0 / direction[axis]);
             let (first, second) = ((-half - o) * inverse, (half - o) * inverse);
-            let (near, far) = if first < second { (first, second) } else { (second, first) };
-            if near > entry {
-                entry = near;
-                entry_axis = axis;
-            }
-            exit = exit.min(far);
-            if entry > exit {
-                return None;
-            }
+            if first < second { (first, second) } else { (second, first) }
+        };
+        let ((near_x, far_x), (near_y, far_y), (near_z, far_z)) = (slab(0), slab(1), slab(2));
+        let entry = near_x.max(near_y).max(near_z);
+        let exit = far_x.min(far_y).min(far_z);
+        if !(entry <= exit && entry > MIN_HIT_DISTANCE && entry < max_distance) {
+            return None;
         }
-        (entry > MIN_HIT_DISTANCE && entry < max_distance).then(|| (entry, entry_axis, -direction[entry_axis].signum()))
+        let axis = if entry == near_x {
+            0
+        } else if entry == near_y {
+            1
+        } else {
+            2
+        };
+        Some((entry, axis, -direction[axis].signum()))
     }
 
     /// The first hit along `ray` nearer than `max_distance`, from outside.
+    #[inline]
     pub fn intersect(&self, ray: &PixelRay, max_distance: f64) -> Option<Hit> {
         let (distance, axis, sign) = self.entry(ray, max_distance)?;
         let mut normal_local = nalgebra::Vector3::zeros();

@@ -22,6 +22,7 @@ impl Sphere {
     }
 
     /// The first hit along `ray` nearer than `max_distance`, from outside.
+    #[inline]
     pub fn intersect(&self, ray: &PixelRay, max_distance: f64) -> Option<Hit> {
         let to_origin = ray.origin - self.centre;
         let a = ray.direction.norm_squared();

@@ -36,6 +36,7 @@ impl VerticalQuad {
     }
 
     /// The first hit along `ray` nearer than `max_distance`.
+    #[inline]
     pub fn intersect(&self, ray: &PixelRay, max_distance: f64) -> Option<Hit> {
         let denominator = self.normal.x * ray.direction.x + self.normal.y * ray.direction.y;
         if denominator.abs() < 1e-15 {
