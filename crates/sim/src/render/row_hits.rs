@@ -1,7 +1,7 @@
 //! The nearest hit so far at each pixel of one image row: first the ground (or the sky, where the
-//! ray rises), then each shape over the columns where it may be seen; a shape takes a pixel only
-//! where it is strictly nearer, so shapes added in shape order give the same picture as testing
-//! them all at every pixel.
+//! ray rises), then each shape over the columns where it may be seen; a shape takes a pixel from
+//! the ground wherever it is hit, and from another shape only where it is strictly nearer, so
+//! shapes added in shape order give the same picture as testing them all at every pixel.
 
 use std::ops::RangeInclusive;
 
@@ -15,7 +15,8 @@ use crate::render::{ObjectId, Surface, fixed_ids};
 /// What one pixel shows.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PixelHit {
-    /// Ray parameter of the hit (infinite for the sky).
+    /// Ray parameter of the nearest shape's hit; infinite for the ground and the sky (every shape
+    /// stands on or above the ground, so a ray that meets one meets it before the ground).
     pub distance: f64,
     /// The surface's colour there, before the lens and the sensor.
     pub colour: [f32; 3],
@@ -32,7 +33,9 @@ pub struct RowHits {
 }
 
 impl RowHits {
-    /// Starts a row of `width` pixels with what its rays meet on the ground, or the sky.
+    /// Starts a row of `width` pixels with what its rays meet on the ground, or the sky. The row's
+    /// ground points lie on one line of the field: one point's surface serves the run of pixels
+    /// up to where that line meets a border between surfaces.
     pub fn start_with_ground(&mut self, width: u32, rays: &RowRays, ground: &Ground, shading: &SurfaceShading) {
         let sky = PixelHit {
             distance: f64::INFINITY,
@@ -40,18 +43,23 @@ impl RowHits {
             surface: Surface::Sky,
             object: fixed_ids::SKY,
         };
-        let origin = rays.origin;
-        self.hits.clear();
-        self.hits.extend((0..width).map(|x| {
+        let (origin, ground_direction) = (rays.origin, rays.ground_direction());
+        let falling = rays.falling_columns(width);
+        self.hits.resize(width as usize, sky);
+        self.hits[..falling.start as usize].fill(sky);
+        self.hits[falling.end as usize..].fill(sky);
+        let mut x = falling.start;
+        while x < falling.end {
             let direction = rays.direction(x);
-            if direction.z >= 0.0 {
-                return sky;
-            }
-            let distance = -origin.z / direction.z;
-            let (surface, object) =
-                ground.surface_at(origin.x + direction.x * distance, origin.y + direction.y * distance);
-            PixelHit { distance, colour: shading.colour_facing_up(surface), surface, object }
-        }));
+            let to_ground = -origin.z / direction.z;
+            let (ground_x, ground_y) = (origin.x + direction.x * to_ground, origin.y + direction.y * to_ground);
+            let (surface, object) = ground.surface_at(ground_x, ground_y);
+            let reach = ground.reach_along(ground_x, ground_y, ground_direction);
+            let run = if reach > 0.0 { rays.ground_run(x, reach, falling.end) } else { 1 };
+            let hit = PixelHit { distance: f64::INFINITY, colour: shading.colour_facing_up(surface), surface, object };
+            self.hits[x as usize..(x + run) as usize].fill(hit);
+            x += run;
+        }
     }
 
     /// Lets `shape` take the pixels of `columns` where it is nearer than what they show.

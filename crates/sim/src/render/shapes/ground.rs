@@ -1,8 +1,11 @@
 //! The ground plane `z = 0`: carpet with its painted lines inside the walls (and on the goals' floors),
-//! the floor of the room outside.
+//! the floor of the room outside; and how far along a path on it the surface is sure to stay.
 
 use cmpack_field::Field;
+use cmpack_geometry::Vector2;
+use cmpack_geometry::frames::Field as FieldFrame;
 
+use super::ground_borders::GroundBorders;
 use crate::render::{ObjectId, Surface, fixed_ids};
 
 /// What is painted where on the ground, from the field's numbers.
@@ -15,6 +18,7 @@ pub struct Ground {
     circle_reach: f64,
     penalty_line_x: f64,
     half_area_width: f64,
+    borders: GroundBorders,
 }
 
 impl Ground {
@@ -29,11 +33,12 @@ impl Ground {
             circle_reach: centre_circle_radius + half_line_width,
             penalty_line_x: field.half_length() - field.lines.penalty_area_depth,
             half_area_width: field.lines.penalty_area_width / 2.0,
+            borders: GroundBorders::new(field),
         }
     }
 
     /// On a painted line, at `(ax, ay) = (|x|, |y|)`: the cheap tests that rule out most of the
-    /// carpet come first, since this runs for nearly every pixel.
+    /// carpet come first.
     fn on_line(&self, ax: f64, ay: f64) -> bool {
         let half = self.half_line_width;
         let halfway = ax <= half;
@@ -67,6 +72,12 @@ impl Ground {
         } else {
             (Surface::OuterFloor, fixed_ids::OUTER_FLOOR)
         }
+    }
+
+    /// How far from field-frame ground point `(x, y)` along the unit `direction` the ground is sure
+    /// to show what it shows at the point, metres (see [`GroundBorders::distance_along`]).
+    pub fn reach_along(&self, x: f64, y: f64, direction: Vector2<FieldFrame>) -> f64 {
+        self.borders.distance_along(x, y, direction)
     }
 }
 

@@ -1,6 +1,7 @@
 //! The shapes a scene is made of, each intersected analytically with a pixel's ray, and their bounds.
 
 mod ground;
+mod ground_borders;
 mod marker_cylinder;
 mod oriented_box;
 mod sphere;
