@@ -108,7 +108,7 @@ mod tests {
     fn the_robot_stands_on_the_ground_with_its_uniform_band_in_the_middle() {
         let boxes = RobotAppearance::default().boxes(&Isometry2::new(1.0, 0.0, 0.0), Surface::Red, 10, 11);
         assert_eq!(boxes.len(), 12);
-        let lowest = boxes.iter().map(|part| part.bounds().min.z).fold(f64::INFINITY, f64::min);
+        let lowest = boxes.iter().flat_map(|part| part.corners()).map(|corner| corner.z).fold(f64::INFINITY, f64::min);
         assert!(lowest.abs() < 1e-12);
         let nearest = |ray: &PixelRay| {
             boxes

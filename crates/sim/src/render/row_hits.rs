@@ -6,6 +6,7 @@
 use std::ops::RangeInclusive;
 
 use cmpack_geometry::Vector3;
+use cmpack_geometry::frames::Field;
 
 use crate::render::pixel_rays::RowRays;
 use crate::render::shapes::{Ground, Hit, PixelRay, Shape};
@@ -84,10 +85,19 @@ impl RowHits {
         shading: &SurfaceShading,
         intersect: impl Fn(&PixelRay, f64) -> Option<Hit>,
     ) {
+        // Neighbouring hits are mostly on one face: its colour is worked out once.
+        let mut last_shaded: Option<(Surface, Vector3<Field>, [f32; 3])> = None;
         for x in columns {
             let best = &mut self.hits[x as usize];
             if let Some(hit) = intersect(&rays.ray(x), best.distance) {
-                let colour = shading.colour(hit.surface, &hit.normal);
+                let colour = match last_shaded {
+                    Some((surface, normal, colour)) if surface == hit.surface && normal == hit.normal => colour,
+                    _ => {
+                        let colour = shading.colour(hit.surface, &hit.normal);
+                        last_shaded = Some((hit.surface, hit.normal, colour));
+                        colour
+                    }
+                };
                 *best = PixelHit { distance: hit.distance, colour, surface: hit.surface, object: hit.object };
             }
         }

@@ -7,12 +7,12 @@ use cmpack_aibo::CameraIntrinsics;
 use cmpack_geometry::frames::{Camera, Field};
 use cmpack_geometry::{Isometry3, Point3};
 
-use crate::render::shapes::{Bounds, Shape};
+use crate::render::shapes::Shape;
 
 /// Camera-frame depth below which a box corner counts as behind the lens, metres.
 const NEAR_PLANE: f64 = 1e-4;
 
-/// The box's 12 edges, as corner index pairs of [`Bounds::corners`].
+/// A box's 12 edges, as index pairs of its corners in [`crate::render::shapes::Bounds::corners`]' order.
 const EDGES: [(usize, usize); 12] =
     [(0, 1), (2, 3), (4, 5), (6, 7), (0, 2), (1, 3), (4, 6), (5, 7), (0, 4), (1, 5), (2, 6), (3, 7)];
 
@@ -32,7 +32,7 @@ impl ScreenRectangles {
     ) {
         self.rectangles.clear();
         self.rectangles.extend(shapes.iter().enumerate().filter_map(|(index, shape)| {
-            pixel_rectangle(&shape.bounds(), camera_to_field, intrinsics).map(|rectangle| (index, rectangle))
+            pixel_rectangle(&shape.corners(), camera_to_field, intrinsics).map(|rectangle| (index, rectangle))
         }));
     }
 
@@ -45,14 +45,15 @@ impl ScreenRectangles {
     }
 }
 
-/// The inclusive pixel rectangle `[x0, y0, x1, y1]` that holds the projection of the part of `bounds`
-/// in front of the lens, or `None` when none of it is in front or it falls outside the image.
+/// The inclusive pixel rectangle `[x0, y0, x1, y1]` that holds the projection of the part of the
+/// box with these `corners` in front of the lens, or `None` when none of it is in front or it
+/// falls outside the image.
 fn pixel_rectangle(
-    bounds: &Bounds,
+    corners: &[Point3<Field>; 8],
     camera_to_field: &Isometry3<Camera, Field>,
     intrinsics: &CameraIntrinsics,
 ) -> Option<[u32; 4]> {
-    let corners = bounds.corners().map(|corner| camera_to_field.inverse_transform(corner));
+    let corners = corners.map(|corner| camera_to_field.inverse_transform(corner));
     let mut extent = [f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY];
     let mut include = |point: &Point3<Camera>| {
         if let Some(image) = intrinsics.project(point) {
@@ -86,6 +87,7 @@ fn pixel_rectangle(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::render::shapes::Bounds;
     use cmpack_aibo::HeadGeometry;
 
     #[test]
@@ -93,11 +95,11 @@ mod tests {
         let intrinsics = CameraIntrinsics::from_head(&HeadGeometry::default());
         let camera = Isometry3::identity();
         let ahead = Bounds { min: Point3::new(1.0, -0.1, -0.1), max: Point3::new(1.2, 0.1, 0.1) };
-        let [x0, y0, x1, y1] = pixel_rectangle(&ahead, &camera, &intrinsics).unwrap();
+        let [x0, y0, x1, y1] = pixel_rectangle(&ahead.corners(), &camera, &intrinsics).unwrap();
         assert!(x0 < 88 && x1 > 88 && y0 < 72 && y1 > 72 && x0 > 50 && x1 < 126);
         let behind = Bounds { min: Point3::new(-1.2, -0.1, -0.1), max: Point3::new(-1.0, 0.1, 0.1) };
-        assert!(pixel_rectangle(&behind, &camera, &intrinsics).is_none());
+        assert!(pixel_rectangle(&behind.corners(), &camera, &intrinsics).is_none());
         let around = Bounds { min: Point3::new(-1.0, -1.0, -1.0), max: Point3::new(1.0, 1.0, 1.0) };
-        assert_eq!(pixel_rectangle(&around, &camera, &intrinsics), Some([0, 0, 175, 143]));
+        assert_eq!(pixel_rectangle(&around.corners(), &camera, &intrinsics), Some([0, 0, 175, 143]));
     }
 }

@@ -100,13 +100,14 @@ impl Shape {
         }
     }
 
-    /// A box in the field frame that holds the shape.
-    pub fn bounds(&self) -> Bounds {
+    /// The eight corners of a box that holds the shape, in [`Bounds::corners`]' order: the
+    /// shape's own corners for boxes and walls, the axis-aligned box around it otherwise.
+    pub fn corners(&self) -> [Point3<Field>; 8] {
         match self {
-            Shape::Quad(quad) => quad.bounds(),
-            Shape::Cylinder(cylinder) => cylinder.bounds(),
-            Shape::Sphere(sphere) => sphere.bounds(),
-            Shape::Box(oriented_box) => oriented_box.bounds(),
+            Shape::Quad(quad) => quad.corners(),
+            Shape::Cylinder(cylinder) => cylinder.bounds().corners(),
+            Shape::Sphere(sphere) => sphere.bounds().corners(),
+            Shape::Box(oriented_box) => oriented_box.corners(),
         }
     }
 }

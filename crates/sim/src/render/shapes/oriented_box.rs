@@ -3,7 +3,7 @@
 use cmpack_geometry::frames::Field;
 use cmpack_geometry::{Point3, Vector3};
 
-use super::{Bounds, Hit, MIN_HIT_DISTANCE, PixelRay};
+use super::{Hit, MIN_HIT_DISTANCE, PixelRay};
 use crate::render::{ObjectId, Surface};
 
 /// A box with its centre in the field frame, turned by `heading` about z, with half-sizes along its own axes.
@@ -47,13 +47,13 @@ impl OrientedBox {
         )
     }
 
-    /// Where `ray` enters the box, if it does nearer than `max_distance`: the distance and the
-    /// box-frame axis of the face it enters through, with that face's outward sign. Slab test: the
-    /// ray is inside the box from the last of its entries into the three slabs between opposite
-    /// faces to the first of its exits; a ray parallel to a slab has infinite entry and exit
-    /// distances, on the side that says whether it runs inside.
+    /// The first hit along `ray` nearer than `max_distance`, from outside. Slab test: the ray is
+    /// inside the box from the last of its entries into the three slabs between opposite faces to
+    /// the first of its exits, and it enters through a face of the slab it entered last; a ray
+    /// parallel to a slab has infinite entry and exit distances, on the side that says whether it
+    /// runs inside.
     #[inline]
-    fn entry(&self, ray: &PixelRay, max_distance: f64) -> Option<(f64, usize, f64)> {
+    pub fn intersect(&self, ray: &PixelRay, max_distance: f64) -> Option<Hit> {
         let origin = self.to_local(&(ray.origin - self.centre));
         let direction = self.to_local(&ray.direction);
         let slab = |axis: usize| {
@@ -67,31 +67,24 @@ impl OrientedBox {
         if !(entry <= exit && entry > MIN_HIT_DISTANCE && entry < max_distance) {
             return None;
         }
-        let axis = if entry == near_x {
-            0
+        let facing = |component: f64| -component.signum();
+        let normal_local = if entry == near_x {
+            nalgebra::Vector3::new(facing(direction.x), 0.0, 0.0)
         } else if entry == near_y {
-            1
+            nalgebra::Vector3::new(0.0, facing(direction.y), 0.0)
         } else {
-            2
+            nalgebra::Vector3::new(0.0, 0.0, facing(direction.z))
         };
-        Some((entry, axis, -direction[axis].signum()))
+        Some(Hit { distance: entry, normal: self.to_field(&normal_local), surface: self.surface, object: self.object })
     }
 
-    /// The first hit along `ray` nearer than `max_distance`, from outside.
-    #[inline]
-    pub fn intersect(&self, ray: &PixelRay, max_distance: f64) -> Option<Hit> {
-        let (distance, axis, sign) = self.entry(ray, max_distance)?;
-        let mut normal_local = nalgebra::Vector3::zeros();
-        normal_local[axis] = sign;
-        Some(Hit { distance, normal: self.to_field(&normal_local), surface: self.surface, object: self.object })
-    }
-
-    /// The axis-aligned box around it.
-    pub fn bounds(&self) -> Bounds {
-        let reach_x = self.cos_heading.abs() * self.half_size.x + self.sin_heading.abs() * self.half_size.y;
-        let reach_y = self.sin_heading.abs() * self.half_size.x + self.cos_heading.abs() * self.half_size.y;
-        let reach = Vector3::new(reach_x, reach_y, self.half_size.z);
-        Bounds { min: self.centre - reach, max: self.centre + reach }
+    /// Its eight corners, in [`super::Bounds::corners`]' order along its own axes.
+    pub fn corners(&self) -> [Point3<Field>; 8] {
+        std::array::from_fn(|index| {
+            let side = |bit: usize| if index & (1 << bit) == 0 { -1.0 } else { 1.0 };
+            let offset = self.half_size.component_mul(&nalgebra::Vector3::new(side(0), side(1), side(2)));
+            self.centre + self.to_field(&offset)
+        })
     }
 }
 
@@ -101,15 +94,15 @@ mod tests {
     use std::f64::consts::FRAC_PI_4;
 
     #[test]
-    fn a_turned_box_is_hit_on_its_corner_side_and_its_bounds_hold_it() {
+    fn a_turned_box_is_hit_on_its_corner_side_and_its_corners_are_turned_too() {
         let cube =
             OrientedBox::new(Point3::new(2.0, 0.0, 0.5), FRAC_PI_4, nalgebra::Vector3::repeat(0.5), Surface::Red, 9);
         let ray = PixelRay { origin: Point3::new(0.0, 0.0, 0.5), direction: Vector3::x_axis() };
         let hit = cube.intersect(&ray, f64::INFINITY).unwrap();
         assert!((hit.distance - (2.0 - 0.5 * 2f64.sqrt())).abs() < 1e-9);
         assert!(hit.normal.x < 0.0 && hit.normal.z == 0.0);
-        let bounds = cube.bounds();
-        assert!((bounds.max.x - (2.0 + 0.5 * 2f64.sqrt())).abs() < 1e-9);
+        let farthest = cube.corners().iter().map(|corner| corner.x).fold(f64::NEG_INFINITY, f64::max);
+        assert!((farthest - (2.0 + 0.5 * 2f64.sqrt())).abs() < 1e-9);
         let above = PixelRay { origin: Point3::new(0.0, 0.0, 1.1), direction: Vector3::x_axis() };
         assert!(cube.intersect(&above, f64::INFINITY).is_none());
         let down = PixelRay { origin: Point3::new(2.0, 0.0, 3.0), direction: -Vector3::z_axis() };

@@ -3,7 +3,7 @@
 use cmpack_geometry::frames::Field;
 use cmpack_geometry::{Point2, Point3, Vector2, Vector3};
 
-use super::{Bounds, Hit, MIN_HIT_DISTANCE, PixelRay, facing};
+use super::{Hit, MIN_HIT_DISTANCE, PixelRay, facing};
 use crate::render::{ObjectId, Surface};
 
 /// The rectangle over the segment `start..end` (field frame) from height `bottom` to `top`.
@@ -55,13 +55,14 @@ impl VerticalQuad {
         Some(Hit { distance, normal: facing(self.normal, &ray.direction), surface: self.surface, object: self.object })
     }
 
-    /// The box around the quad.
-    pub fn bounds(&self) -> Bounds {
+    /// Its four corners as the corners of a flat box, in [`super::Bounds::corners`]' order (the
+    /// start, then the end, twice at the bottom, then twice at the top).
+    pub fn corners(&self) -> [Point3<Field>; 8] {
         let end = self.start + self.along * self.length;
-        Bounds {
-            min: Point3::new(self.start.x.min(end.x), self.start.y.min(end.y), self.bottom),
-            max: Point3::new(self.start.x.max(end.x), self.start.y.max(end.y), self.top),
-        }
+        std::array::from_fn(|index| {
+            let foot = if index & 1 == 0 { self.start } else { end };
+            foot.with_z(if index & 4 == 0 { self.bottom } else { self.top })
+        })
     }
 }
 
