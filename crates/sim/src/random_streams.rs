@@ -1,18 +1,27 @@
 //! Independent random streams from one seed: each robot, the network and the world draw from their
 //! own, so that what one of them draws never shifts another's, and a match repeats exactly. And
-//! SplitMix64, the cheap generator behind the mixing, for streams drawn per pixel.
+//! wyrand, a generator cheap enough to draw per pixel.
 
 use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 
-/// SplitMix64: a 64-bit counter stepped by an odd constant, each step's value spread over the whole
-/// word; fast, and good enough for noise (not for anything that must be hard to predict).
+/// The SplitMix64 finaliser: spreads a number's bits over the whole word.
+fn mix(value: u64) -> u64 {
+    let mut z = value.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^ (z >> 31)
+}
+
+/// wyrand: a 64-bit counter stepped by an odd constant, each step multiplied (128 bits wide) with a
+/// scrambled copy of itself and the two halves of the product folded together. One multiply a
+/// draw; good enough for sensor noise, not for anything that must be hard to predict.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct SplitMix64 {
+pub struct WyRand {
     state: u64,
 }
 
-impl SplitMix64 {
+impl WyRand {
     /// The stream that starts from `seed`.
     pub fn new(seed: u64) -> Self {
         Self { state: seed }
@@ -21,17 +30,10 @@ impl SplitMix64 {
     /// The next 64 random bits.
     #[inline(always)]
     pub fn next_u64(&mut self) -> u64 {
-        self.state = self.state.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.state;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
+        self.state = self.state.wrapping_add(0xA076_1D64_78BD_642F);
+        let product = u128::from(self.state) * u128::from(self.state ^ 0xE703_7ED1_A0B4_28DB);
+        (product >> 64) as u64 ^ product as u64
     }
-}
-
-/// The SplitMix64 finaliser: spreads a number's bits over the whole word.
-fn mix(value: u64) -> u64 {
-    SplitMix64::new(value).next_u64()
 }
 
 /// Stream `stream` of `seed`.
@@ -54,9 +56,17 @@ mod tests {
     }
 
     #[test]
-    fn split_mix_gives_the_published_first_outputs_of_seed_zero() {
-        let mut stream = SplitMix64::new(0);
-        assert_eq!(stream.next_u64(), 0xE220_A839_7B1D_CDAF);
-        assert_eq!(stream.next_u64(), 0x6E78_9E6A_A1B9_65F4);
+    fn wyrand_repeats_for_a_seed_and_its_bits_are_even() {
+        let draws = |seed| {
+            let mut stream = WyRand::new(seed);
+            (0..4096).map(|_| stream.next_u64()).collect::<Vec<_>>()
+        };
+        assert_eq!(draws(3), draws(3));
+        assert_ne!(draws(3), draws(4));
+        // Each of the 64 bits is set in about half of the draws (binomial spread 32 of 4096).
+        for bit in 0..64 {
+            let set = draws(5).iter().filter(|draw| *draw >> bit & 1 == 1).count();
+            assert!(set.abs_diff(2048) < 160, "bit {bit}: {set}");
+        }
     }
 }

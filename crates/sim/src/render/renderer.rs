@@ -75,14 +75,17 @@ impl Renderer {
                 self.row.add_shape(&built.shapes[index], columns, &row_rays, &self.shading);
             }
             let pixels = (y * width) as usize..((y + 1) * width) as usize;
-            let hits = &self.row.hits()[..pixels.len()];
+            // Every slice cut to the row's length, so that indexing them needs no bounds checks.
+            let n = pixels.len();
+            let (hits, vignetting) = (&self.row.hits()[..n], &self.vignetting.row(y)[..n]);
             let (luma, u, v) =
                 (&mut frame.y[pixels.clone()], &mut frame.u[pixels.clone()], &mut frame.v[pixels.clone()]);
             let (classes, objects) = (&mut labels.classes[pixels.clone()], &mut labels.objects[pixels]);
-            for ((x, hit), vignetting) in hits.iter().enumerate().zip(self.vignetting.row(y)) {
+            for x in 0..n {
+                let hit = &hits[x];
                 let [hit_luma, hit_u, hit_v] = hit.colour;
-                [luma[x], u[x], v[x]] = noise.noisy_pixel([hit_luma * vignetting, hit_u, hit_v]);
-                classes[x] = hit.surface.class().index();
+                [luma[x], u[x], v[x]] = noise.noisy_pixel([hit_luma * vignetting[x], hit_u, hit_v]);
+                classes[x] = hit.class;
                 objects[x] = hit.object;
             }
         }

@@ -21,8 +21,8 @@ pub struct PixelHit {
     pub distance: f64,
     /// The surface's colour there, before the lens and the sensor.
     pub colour: [f32; 3],
-    /// The surface.
-    pub surface: Surface,
+    /// The surface's colour class index.
+    pub class: u8,
     /// The object.
     pub object: ObjectId,
 }
@@ -41,7 +41,7 @@ impl RowHits {
         let sky = PixelHit {
             distance: f64::INFINITY,
             colour: shading.colour(Surface::Sky, &Vector3::z_axis()),
-            surface: Surface::Sky,
+            class: Surface::Sky.class().index(),
             object: fixed_ids::SKY,
         };
         let (origin, ground_direction) = (rays.origin, rays.ground_direction());
@@ -57,7 +57,8 @@ impl RowHits {
             let (surface, object) = ground.surface_at(ground_x, ground_y);
             let reach = ground.reach_along(ground_x, ground_y, ground_direction);
             let run = if reach > 0.0 { rays.ground_run(x, reach, falling.end) } else { 1 };
-            let hit = PixelHit { distance: f64::INFINITY, colour: shading.colour_facing_up(surface), surface, object };
+            let colour = shading.colour_facing_up(surface);
+            let hit = PixelHit { distance: f64::INFINITY, colour, class: surface.class().index(), object };
             self.hits[x as usize..(x + run) as usize].fill(hit);
             x += run;
         }
@@ -98,7 +99,8 @@ impl RowHits {
                         colour
                     }
                 };
-                *best = PixelHit { distance: hit.distance, colour, surface: hit.surface, object: hit.object };
+                let class = hit.surface.class().index();
+                *best = PixelHit { distance: hit.distance, colour, class, object: hit.object };
             }
         }
     }

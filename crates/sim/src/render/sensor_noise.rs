@@ -1,4 +1,4 @@
-//! The sensor's noise on every pixel, drawn by table: one byte of a SplitMix64 stream picks one of
+//! The sensor's noise on every pixel, drawn by table: one byte of a wyrand stream picks one of
 //! 256 equally likely levels of a standard normal (its quantiles at the middles of 256 equal slices
 //! of probability, scaled to exactly unit variance), times the channel's spread. Y, U and V each
 //! take their own byte. The stream is seeded by one draw from the caller's generator per frame, so
@@ -8,7 +8,7 @@ use std::f64::consts::PI;
 
 use rand::Rng;
 
-use crate::random_streams::SplitMix64;
+use crate::random_streams::WyRand;
 use crate::render::CameraEffects;
 
 /// How many levels the normal is drawn from: one byte's worth.
@@ -17,7 +17,9 @@ const LEVELS: usize = 256;
 /// The noise tables of one set of camera effects.
 #[derive(Debug, Clone)]
 pub struct SensorNoise {
+    /// The levels of Y's noise, each plus the half that makes truncation round.
     luma: [f32; LEVELS],
+    /// The same for U and V.
     chroma: [f32; LEVELS],
     silent: bool,
 }
@@ -26,7 +28,7 @@ pub struct SensorNoise {
 #[derive(Debug)]
 pub struct FrameNoise<'a> {
     noise: &'a SensorNoise,
-    stream: SplitMix64,
+    stream: WyRand,
 }
 
 impl SensorNoise {
@@ -34,8 +36,8 @@ impl SensorNoise {
     pub fn new(effects: &CameraEffects) -> Self {
         let levels = standard_normal_levels();
         Self {
-            luma: levels.map(|level| level * effects.luma_noise),
-            chroma: levels.map(|level| level * effects.chroma_noise),
+            luma: levels.map(|level| level * effects.luma_noise + 0.5),
+            chroma: levels.map(|level| level * effects.chroma_noise + 0.5),
             silent: effects.luma_noise == 0.0 && effects.chroma_noise == 0.0,
         }
     }
@@ -43,7 +45,7 @@ impl SensorNoise {
     /// The noise of a frame, seeded by one draw from `rng` (none when there is no noise).
     pub fn frame<R: Rng + ?Sized>(&self, rng: &mut R) -> FrameNoise<'_> {
         let seed = if self.silent { 0 } else { rng.next_u64() };
-        FrameNoise { noise: self, stream: SplitMix64::new(seed) }
+        FrameNoise { noise: self, stream: WyRand::new(seed) }
     }
 }
 
@@ -58,8 +60,8 @@ impl FrameNoise<'_> {
             yuv[1] + self.noise.chroma[level(8)],
             yuv[2] + self.noise.chroma[level(16)],
         ];
-        // Truncation of a non-negative value rounds; the cast saturates below 0 and above 255.
-        noisy.map(|channel| (channel + 0.5) as u8)
+        // With the half added, truncation rounds; the cast saturates below 0 and above 255.
+        noisy.map(|channel| channel as u8)
     }
 }
 
