@@ -75,19 +75,10 @@ impl Renderer {
                 self.row.add_shape(&built.shapes[index], columns, &row_rays, &self.shading);
             }
             let pixels = (y * width) as usize..((y + 1) * width) as usize;
-            // Every slice cut to the row's length, so that indexing them needs no bounds checks.
-            let n = pixels.len();
-            let (hits, vignetting) = (&self.row.hits()[..n], &self.vignetting.row(y)[..n]);
-            let (luma, u, v) =
-                (&mut frame.y[pixels.clone()], &mut frame.u[pixels.clone()], &mut frame.v[pixels.clone()]);
-            let (classes, objects) = (&mut labels.classes[pixels.clone()], &mut labels.objects[pixels]);
-            for x in 0..n {
-                let hit = &hits[x];
-                let [hit_luma, hit_u, hit_v] = hit.colour;
-                [luma[x], u[x], v[x]] = noise.noisy_pixel([hit_luma * vignetting[x], hit_u, hit_v]);
-                classes[x] = hit.class;
-                objects[x] = hit.object;
-            }
+            let bytes = [&mut frame.y, &mut frame.u, &mut frame.v].map(|plane| &mut plane[pixels.clone()]);
+            noise.noisy_row(self.row.colours(), self.vignetting.row(y), bytes);
+            labels.classes[pixels.clone()].copy_from_slice(self.row.classes());
+            labels.objects[pixels].copy_from_slice(self.row.objects());
         }
         RenderedView { frame, labels, objects: built.objects, camera, camera_to_field }
     }
@@ -134,8 +125,8 @@ mod tests {
                 for shape in &built.shapes {
                     every_shape_everywhere.add_shape(shape, 0..=intrinsics.width - 1, &rays.row(y), &renderer.shading);
                 }
-                for (x, hit) in (0..intrinsics.width).zip(every_shape_everywhere.hits()) {
-                    assert_eq!(view.labels.object_at(x, y), hit.object, "pose {pose:?}, pixel ({x}, {y})");
+                for (x, &object) in (0..intrinsics.width).zip(every_shape_everywhere.objects()) {
+                    assert_eq!(view.labels.object_at(x, y), object, "pose {pose:?}, pixel ({x}, {y})");
                 }
             }
         }

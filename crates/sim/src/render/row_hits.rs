@@ -3,7 +3,7 @@
 //! the ground wherever it is hit, and from another shape only where it is strictly nearer, so
 //! shapes added in shape order give the same picture as testing them all at every pixel.
 
-use std::ops::RangeInclusive;
+use std::ops::{Range, RangeInclusive};
 
 use cmpack_geometry::Vector3;
 use cmpack_geometry::frames::Field;
@@ -13,24 +13,27 @@ use crate::render::shapes::{Ground, Hit, PixelRay, Shape};
 use crate::render::surface_shading::SurfaceShading;
 use crate::render::{ObjectId, Surface, fixed_ids};
 
-/// What one pixel shows.
+/// What a run of ground or sky pixels shows (their distance is infinite: every shape stands on or
+/// above the ground, so a ray that meets one meets it before the ground).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct PixelHit {
-    /// Ray parameter of the nearest shape's hit; infinite for the ground and the sky (every shape
-    /// stands on or above the ground, so a ray that meets one meets it before the ground).
-    pub distance: f64,
-    /// The surface's colour there, before the lens and the sensor.
-    pub colour: [f32; 3],
+struct FarHit {
+    /// The surface's colour there (Y, U, V), before the lens and the sensor.
+    colour: [f32; 3],
     /// The surface's colour class index.
-    pub class: u8,
+    class: u8,
     /// The object.
-    pub object: ObjectId,
+    object: ObjectId,
 }
 
-/// One row's hits; reused from row to row.
+/// One row's hits, each of their parts in a list of its own, column by column (so that the camera
+/// effects pass reads each channel's colours as one run, in vectors); reused from row to row.
 #[derive(Debug, Clone, Default)]
 pub struct RowHits {
-    hits: Vec<PixelHit>,
+    /// Ray parameter of the nearest shape's hit; infinite for the ground and the sky.
+    distances: Vec<f64>,
+    colours: [Vec<f32>; 3],
+    classes: Vec<u8>,
+    objects: Vec<ObjectId>,
 }
 
 impl RowHits {
@@ -38,17 +41,17 @@ impl RowHits {
     /// ground points lie on one line of the field: one point's surface serves the run of pixels
     /// up to where that line meets a border between surfaces.
     pub fn start_with_ground(&mut self, width: u32, rays: &RowRays, ground: &Ground, shading: &SurfaceShading) {
-        let sky = PixelHit {
-            distance: f64::INFINITY,
+        let sky = FarHit {
             colour: shading.colour(Surface::Sky, &Vector3::z_axis()),
             class: Surface::Sky.class().index(),
             object: fixed_ids::SKY,
         };
         let (origin, ground_direction) = (rays.origin, rays.ground_direction());
         let falling = rays.falling_columns(width);
-        self.hits.resize(width as usize, sky);
-        self.hits[..falling.start as usize].fill(sky);
-        self.hits[falling.end as usize..].fill(sky);
+        self.resize(width as usize);
+        self.distances.fill(f64::INFINITY);
+        self.fill(0..falling.start as usize, &sky);
+        self.fill(falling.end as usize..width as usize, &sky);
         let mut x = falling.start;
         while x < falling.end {
             let direction = rays.direction(x);
@@ -58,10 +61,30 @@ impl RowHits {
             let reach = ground.reach_along(ground_x, ground_y, ground_direction);
             let run = if reach > 0.0 { rays.ground_run(x, reach, falling.end) } else { 1 };
             let colour = shading.colour_facing_up(surface);
-            let hit = PixelHit { distance: f64::INFINITY, colour, class: surface.class().index(), object };
-            self.hits[x as usize..(x + run) as usize].fill(hit);
+            let hit = FarHit { colour, class: surface.class().index(), object };
+            self.fill(x as usize..(x + run) as usize, &hit);
             x += run;
         }
+    }
+
+    fn resize(&mut self, width: usize) {
+        if self.distances.len() == width {
+            return;
+        }
+        self.distances.resize(width, f64::INFINITY);
+        self.colours.iter_mut().for_each(|channel| channel.resize(width, 0.0));
+        self.classes.resize(width, 0);
+        self.objects.resize(width, 0);
+    }
+
+    /// Puts `hit` in every column of `columns`.
+    #[inline(always)]
+    fn fill(&mut self, columns: Range<usize>, hit: &FarHit) {
+        for (channel, value) in self.colours.iter_mut().zip(hit.colour) {
+            channel[columns.clone()].fill(value);
+        }
+        self.classes[columns.clone()].fill(hit.class);
+        self.objects[columns].fill(hit.object);
     }
 
     /// Lets `shape` take the pixels of `columns` where it is nearer than what they show.
@@ -89,8 +112,8 @@ impl RowHits {
         // Neighbouring hits are mostly on one face: its colour is worked out once.
         let mut last_shaded: Option<(Surface, Vector3<Field>, [f32; 3])> = None;
         for x in columns {
-            let best = &mut self.hits[x as usize];
-            if let Some(hit) = intersect(&rays.ray(x), best.distance) {
+            let column = x as usize;
+            if let Some(hit) = intersect(&rays.ray(x), self.distances[column]) {
                 let colour = match last_shaded {
                     Some((surface, normal, colour)) if surface == hit.surface && normal == hit.normal => colour,
                     _ => {
@@ -99,14 +122,28 @@ impl RowHits {
                         colour
                     }
                 };
-                let class = hit.surface.class().index();
-                *best = PixelHit { distance: hit.distance, colour, class, object: hit.object };
+                self.distances[column] = hit.distance;
+                for (channel, value) in self.colours.iter_mut().zip(colour) {
+                    channel[column] = value;
+                }
+                self.classes[column] = hit.surface.class().index();
+                self.objects[column] = hit.object;
             }
         }
     }
 
-    /// The row's hits, column by column.
-    pub fn hits(&self) -> &[PixelHit] {
-        &self.hits
+    /// The colours the row shows, before the lens and the sensor: Y, U and V, column by column.
+    pub fn colours(&self) -> [&[f32]; 3] {
+        [&self.colours[0], &self.colours[1], &self.colours[2]]
+    }
+
+    /// The colour class index of each column.
+    pub fn classes(&self) -> &[u8] {
+        &self.classes
+    }
+
+    /// The object each column shows.
+    pub fn objects(&self) -> &[ObjectId] {
+        &self.objects
     }
 }

@@ -49,20 +49,72 @@ impl SensorNoise {
     }
 }
 
+/// How many pixels the row pass draws noise for at a time: its lists of levels stay on the stack.
+const CHUNK: usize = 32;
+
 impl FrameNoise<'_> {
-    /// The next pixel: `yuv` with its noise added, quantised to bytes (half rounds up).
-    #[inline(always)]
-    pub fn noisy_pixel(&mut self, yuv: [f32; 3]) -> [u8; 3] {
-        let bits = self.stream.next_u64();
-        let level = |shift: u32| ((bits >> shift) & 0xff) as usize;
-        let noisy = [
-            yuv[0] + self.noise.luma[level(0)],
-            yuv[1] + self.noise.chroma[level(8)],
-            yuv[2] + self.noise.chroma[level(16)],
-        ];
-        // With the half added, truncation rounds; the cast saturates below 0 and above 255.
-        noisy.map(|channel| channel as u8)
+    /// The next pixels, as many as `luma_factors` has: `colours` (Y, U, V, as many each) with Y
+    /// times its factor (the vignetting) and each channel's noise added, quantised into `bytes`
+    /// (half rounds up). A chunk's levels are drawn first, pixel by pixel; the sums and the
+    /// quantisation then run over whole lists, which the compiler does in vectors.
+    pub fn noisy_row(&mut self, colours: [&[f32]; 3], luma_factors: &[f32], bytes: [&mut [u8]; 3]) {
+        let width = luma_factors.len();
+        let [luma, u, v] = colours;
+        let [luma_bytes, u_bytes, v_bytes] = bytes;
+        let (mut levels, mut shaded) = ([[0.0; CHUNK]; 3], [0.0; CHUNK]);
+        for start in (0..width).step_by(CHUNK) {
+            let pixels = start..(start + CHUNK).min(width);
+            self.draw_levels(&mut levels, pixels.len());
+            let [luma_noise, u_noise, v_noise] = &levels;
+            let shaded = &mut shaded[..pixels.len()];
+            for ((shaded, colour), factor) in
+                shaded.iter_mut().zip(&luma[pixels.clone()]).zip(&luma_factors[pixels.clone()])
+            {
+                *shaded = colour * factor;
+            }
+            quantise_sum(shaded, &luma_noise[..pixels.len()], &mut luma_bytes[pixels.clone()]);
+            quantise_sum(&u[pixels.clone()], &u_noise[..pixels.len()], &mut u_bytes[pixels.clone()]);
+            quantise_sum(&v[pixels.clone()], &v_noise[..pixels.len()], &mut v_bytes[pixels]);
+        }
     }
+
+    /// The noise levels of the next `count` pixels (at most [`CHUNK`]) into `levels`: Y's, U's and V's.
+    #[inline(always)]
+    fn draw_levels(&mut self, levels: &mut [[f32; CHUNK]; 3], count: usize) {
+        // A copy of the stream, so that its state stays in a register rather than going back to
+        // memory at every draw.
+        let mut stream = self.stream;
+        let [luma, u, v] = levels;
+        for ((luma, u), v) in luma.iter_mut().zip(u.iter_mut()).zip(v.iter_mut()).take(count) {
+            let bits = stream.next_u64();
+            let level = |shift: u32| ((bits >> shift) & 0xff) as usize;
+            (*luma, *u, *v) = (self.noise.luma[level(0)], self.noise.chroma[level(8)], self.noise.chroma[level(16)]);
+        }
+        self.stream = stream;
+    }
+}
+
+/// `colours` plus `levels`, pixel by pixel, as bytes: the levels hold the half that makes
+/// truncation round.
+#[inline(always)]
+fn quantise_sum(colours: &[f32], levels: &[f32], bytes: &mut [u8]) {
+    for ((byte, colour), level) in bytes.iter_mut().zip(colours).zip(levels) {
+        *byte = truncated_byte(colour + level);
+    }
+}
+
+/// `value as u8` (truncation, saturating below 0 and above 255, NaN to 0) in steps the compiler
+/// can do in vectors, which it cannot with the cast: clamped to 0..=255, the value plus 2^23 is
+/// rounded to the nearest whole number, whose low bits the float then holds as they are; one
+/// less where that rounded up.
+#[inline(always)]
+fn truncated_byte(value: f32) -> u8 {
+    const WHOLE: f32 = 8_388_608.0;
+    // Written as comparisons, not `clamp`, so that NaN goes to 0.
+    let value = if value > 0.0 { value } else { 0.0 };
+    let value = if value < 255.0 { value } else { 255.0 };
+    let rounded = value + WHOLE;
+    (rounded.to_bits() - u32::from(rounded - WHOLE > value)) as u8
 }
 
 /// The standard normal's quantiles at the middles of [`LEVELS`] equal slices of probability, in
@@ -111,10 +163,23 @@ mod tests {
     }
 
     #[test]
-    fn without_noise_the_colour_is_only_rounded_and_the_generator_is_not_drawn() {
+    fn the_vector_friendly_quantisation_is_the_cast() {
+        let values = (-2000..300_000).map(|step| step as f32 / 1024.0);
+        let specials =
+            [f32::NAN, f32::INFINITY, f32::NEG_INFINITY, -0.0, 255.5, 256.0, 1e9, f32::MAX, f32::MIN_POSITIVE];
+        for value in values.chain(specials) {
+            assert_eq!(truncated_byte(value), value as u8, "{value}");
+        }
+    }
+
+    #[test]
+    fn without_noise_the_colour_is_only_shaded_rounded_and_clamped_and_the_generator_is_not_drawn() {
         let noise = SensorNoise::new(&CameraEffects::clean());
         let mut rng = Pcg64Mcg::seed_from_u64(1);
-        assert_eq!(noise.frame(&mut rng).noisy_pixel([100.4, 60.5, 300.0]), [100, 61, 255]);
+        let mut bytes = [[0; 2]; 3];
+        let [luma, u, v] = bytes.each_mut().map(|channel| channel.as_mut_slice());
+        noise.frame(&mut rng).noisy_row([&[100.4, -3.0], &[60.5, 254.6], &[300.0, 0.2]], &[1.0, 0.5], [luma, u, v]);
+        assert_eq!(bytes, [[100, 0], [61, 255], [255, 0]]);
         assert_eq!(rng, Pcg64Mcg::seed_from_u64(1));
     }
 
@@ -123,7 +188,16 @@ mod tests {
         let noise = SensorNoise::new(&CameraEffects::default());
         let draw = |seed| {
             let mut frame = noise.frame(&mut Pcg64Mcg::seed_from_u64(seed));
-            (0..20_000).map(|_| frame.noisy_pixel([128.0; 3])).collect::<Vec<_>>()
+            // Rows of 100 pixels (three chunks and a part), so that the stream runs on across them.
+            let (colour, factors) = ([128.0; 100], [1.0; 100]);
+            let mut pixels = Vec::new();
+            for _ in 0..200 {
+                let mut bytes = [[0; 100]; 3];
+                let [luma, u, v] = bytes.each_mut().map(|channel| channel.as_mut_slice());
+                frame.noisy_row([&colour, &colour, &colour], &factors, [luma, u, v]);
+                pixels.extend((0..100).map(|x| bytes.map(|channel| channel[x])));
+            }
+            pixels
         };
         let pixels = draw(7);
         assert_eq!(pixels, draw(7));
