@@ -51,19 +51,22 @@ impl OrientedBox {
     /// inside the box from the last of its entries into the three slabs between opposite faces to
     /// the first of its exits, and it enters through a face of the slab it entered last; a ray
     /// parallel to a slab has infinite entry and exit distances, on the side that says whether it
-    /// runs inside.
+    /// runs inside. Which face of a slab comes first is picked by the direction's sign, and the
+    /// largest and least by plain comparisons, so that none of it branches.
     #[inline]
     pub fn intersect(&self, ray: &PixelRay, max_distance: f64) -> Option<Hit> {
         let origin = self.to_local(&(ray.origin - self.centre));
         let direction = self.to_local(&ray.direction);
         let slab = |axis: usize| {
             let (o, half, inverse) = (origin[axis], self.half_size[axis], 1.0 / direction[axis]);
-            let (first, second) = ((-half - o) * inverse, (half - o) * inverse);
-            if first < second { (first, second) } else { (second, first) }
+            let (low, high) = ((-half - o) * inverse, (half - o) * inverse);
+            if inverse < 0.0 { (high, low) } else { (low, high) }
         };
+        let larger = |a: f64, b: f64| if a > b { a } else { b };
+        let smaller = |a: f64, b: f64| if a < b { a } else { b };
         let ((near_x, far_x), (near_y, far_y), (near_z, far_z)) = (slab(0), slab(1), slab(2));
-        let entry = near_x.max(near_y).max(near_z);
-        let exit = far_x.min(far_y).min(far_z);
+        let entry = larger(larger(near_x, near_y), near_z);
+        let exit = smaller(smaller(far_x, far_y), far_z);
         if !(entry <= exit && entry > MIN_HIT_DISTANCE && entry < max_distance) {
             return None;
         }
