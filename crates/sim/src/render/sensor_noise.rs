@@ -56,8 +56,26 @@ impl FrameNoise<'_> {
     /// The next pixels, as many as `luma_factors` has: `colours` (Y, U, V, as many each) with Y
     /// times its factor (the vignetting) and each channel's noise added, quantised into `bytes`
     /// (half rounds up). A chunk's levels are drawn first, pixel by pixel; the sums and the
-    /// quantisation then run over whole lists, which the compiler does in vectors.
+    /// quantisation then run over whole lists, which the compiler does in vectors (of eight with AVX2).
     pub fn noisy_row(&mut self, colours: [&[f32]; 3], luma_factors: &[f32], bytes: [&mut [u8]; 3]) {
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: the processor has AVX2.
+            return unsafe { self.noisy_row_with_avx2(colours, luma_factors, bytes) };
+        }
+        self.noisy_row_here(colours, luma_factors, bytes);
+    }
+
+    /// [`Self::noisy_row`] compiled for AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn noisy_row_with_avx2(&mut self, colours: [&[f32]; 3], luma_factors: &[f32], bytes: [&mut [u8]; 3]) {
+        self.noisy_row_here(colours, luma_factors, bytes);
+    }
+
+    /// [`Self::noisy_row`], compiled for whatever the function it is inlined into may use.
+    #[inline(always)]
+    fn noisy_row_here(&mut self, colours: [&[f32]; 3], luma_factors: &[f32], bytes: [&mut [u8]; 3]) {
         let width = luma_factors.len();
         let [luma, u, v] = colours;
         let [luma_bytes, u_bytes, v_bytes] = bytes;
