@@ -1,5 +1,5 @@
 //! Speed of one 176x144 frame with camera effects on: a view down the field with the ball, a goal,
-//! markers and four robots in it. Budget: 1 ms per frame on one core. Measured twice: as wall time,
+//! markers and four robots in it. Budget: 250 us per frame on one core. Measured twice: as wall time,
 //! and as the thread's CPU time, which other processes on the shared cores do not inflate.
 
 mod thread_cpu_time;
