@@ -57,6 +57,7 @@ pub struct Agent {
     pitch: Option<f64>,
     next_message: f64,
     sequence: u16,
+    last_sent: Option<TeamPacket>,
 }
 
 impl Agent {
@@ -87,6 +88,7 @@ impl Agent {
             pitch: None,
             next_message: 0.0,
             sequence: 0,
+            last_sent: None,
         }
     }
 
@@ -143,6 +145,7 @@ impl Agent {
             robot: &robot,
             world: &self.world,
             teammates: &self.teammates,
+            own_packet: self.last_sent.as_ref(),
             field: &self.setup.field,
             motion_state: sensors.motion_state,
         };
@@ -159,7 +162,7 @@ impl Agent {
         Actions {
             motion: self.kicks.request(decision.motion, sensors.motion_state),
             head,
-            message: if sensors.penalised { None } else { self.message_due(sensors.time) },
+            message: self.message_due(sensors.time, sensors.penalised),
         }
     }
 
@@ -202,6 +205,12 @@ impl Agent {
                 return;
             }
         };
+        if packet.penalised {
+            // Off the field: not an obstacle, and its ball is no evidence.
+            self.world.teammates.forget(packet.player);
+            self.teammates.heard(packet, time);
+            return;
+        }
         let report = TeammateReport { player: packet.player, robot_to_field: packet.robot_to_field, received_at: time };
         let ball = packet.ball.map(|ball| SharedBall {
             player: packet.player,
@@ -213,7 +222,7 @@ impl Agent {
     }
 
     /// The team packet's bytes, when one is due.
-    fn message_due(&mut self, time: f64) -> Option<Vec<u8>> {
+    fn message_due(&mut self, time: f64, penalised: bool) -> Option<Vec<u8>> {
         if time < self.next_message {
             return None;
         }
@@ -240,8 +249,11 @@ impl Agent {
             ball,
             sees_ball,
             goalie: self.identity.goalie,
+            penalised,
             role: self.behaviour.team_role(),
         };
-        Some(encode(&packet).to_vec())
+        let bytes = encode(&packet).to_vec();
+        self.last_sent = Some(packet);
+        Some(bytes)
     }
 }

@@ -26,6 +26,7 @@ fn attacker() -> TeamPacket {
         }),
         sees_ball: true,
         goalie: false,
+        penalised: false,
         role: Role::PrimaryAttacker,
     }
 }

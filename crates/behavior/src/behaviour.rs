@@ -7,7 +7,7 @@ use cmpack_localization::PoseEstimate;
 use cmpack_motion::{BodyVelocity, BuiltinScript, MotionStateKind};
 use cmpack_world::WorldModel;
 
-use crate::{GameState, HeardTeammates, Role};
+use crate::{GameState, HeardTeammates, Role, TeamPacket};
 
 /// Who a robot is in its team.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -44,6 +44,8 @@ pub struct Situation<'a> {
     pub world: &'a WorldModel,
     /// What its teammates told it.
     pub teammates: &'a HeardTeammates,
+    /// What it last told them, if it has sent a packet yet.
+    pub own_packet: Option<&'a TeamPacket>,
     /// The field.
     pub field: &'a Field,
     /// What the motion system is doing.

@@ -228,6 +228,7 @@ mod tests {
             time: 0.0,
             identity: crate::PlayerIdentity { team: 1, player: if goalie { 1 } else { 2 }, goalie },
             teammates: &crate::HeardTeammates::default(),
+            own_packet: None,
             game_state: state,
             penalised: false,
             robot: &robot,

@@ -57,6 +57,7 @@ mod tests {
             ball: None,
             sees_ball: false,
             goalie: player == 1,
+            penalised: false,
             role: Role::DefensiveSupporter,
         }
     }

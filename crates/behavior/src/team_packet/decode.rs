@@ -10,8 +10,8 @@ use super::checksum::fletcher16;
 use super::fixed_point::Spread;
 use super::layout::{
     BALL_AGE_SECONDS_PER_STEP, BALL_FLAG, CHECKED_SIZE, CORRELATION_PER_STEP, CORRELATION_STEPS, GOALIE_FLAG,
-    HEADER_SIZE, HEADING_STEPS, KNOWN_FLAGS, MAGIC, MAX_PLAYER, METRES_PER_STEP, PACKET_SIZE, RADIANS_PER_STEP,
-    SEES_BALL_FLAG, SENT_AT_SECONDS_PER_STEP, VERSION, role_of_code,
+    HEADER_SIZE, HEADING_STEPS, KNOWN_FLAGS, MAGIC, MAX_PLAYER, METRES_PER_STEP, PACKET_SIZE, PENALISED_FLAG,
+    RADIANS_PER_STEP, SEES_BALL_FLAG, SENT_AT_SECONDS_PER_STEP, VERSION, role_of_code,
 };
 use super::packet::{BallReport, PoseUncertainty, TeamPacket};
 
@@ -85,7 +85,7 @@ impl fmt::Display for PacketField {
     }
 }
 
-/// The packet in `bytes`, if they are a whole, undamaged version-1 packet of team `expected_team`
+/// The packet in `bytes`, if they are a whole, undamaged version-2 packet of team `expected_team`
 /// whose every field is in range; else why not. Any bytes at all can be given.
 pub fn decode(bytes: &[u8], expected_team: u8) -> Result<TeamPacket, PacketRejection> {
     let length = bytes.len();
@@ -144,6 +144,7 @@ fn read_fields(reader: &mut PacketReader, expected_team: u8) -> Result<TeamPacke
         ball: (flags & BALL_FLAG != 0)
             .then(|| BallReport { position: Gaussian2::new(ball_mean, ball_covariance), seen_ago }),
         sees_ball: flags & SEES_BALL_FLAG != 0,
+        penalised: flags & PENALISED_FLAG != 0,
         goalie: flags & GOALIE_FLAG != 0,
         role,
     })

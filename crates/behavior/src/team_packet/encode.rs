@@ -8,11 +8,12 @@ use super::checksum::fletcher16;
 use super::fixed_point::{Spread, long_steps, signed_steps, unsigned_steps};
 use super::layout::{
     BALL_AGE_SECONDS_PER_STEP, BALL_FLAG, BALL_SIZE, CHECKED_SIZE, CORRELATION_PER_STEP, GOALIE_FLAG, MAGIC,
-    METRES_PER_STEP, PACKET_SIZE, RADIANS_PER_STEP, SEES_BALL_FLAG, SENT_AT_SECONDS_PER_STEP, VERSION, role_code,
+    METRES_PER_STEP, PACKET_SIZE, PENALISED_FLAG, RADIANS_PER_STEP, SEES_BALL_FLAG, SENT_AT_SECONDS_PER_STEP, VERSION,
+    role_code,
 };
 use super::packet::TeamPacket;
 
-/// The bytes of `packet` in the version-1 layout (see the module's table). Every packet can be
+/// The bytes of `packet` in the version-2 layout (see the module's table). Every packet can be
 /// written: values beyond a field's range are sent as its nearest limit, and a player number
 /// outside 1 to 4 as it is, which [`decode`](super::decode) then refuses.
 pub fn encode(packet: &TeamPacket) -> [u8; PACKET_SIZE] {
@@ -41,7 +42,10 @@ pub fn encode(packet: &TeamPacket) -> [u8; PACKET_SIZE] {
 /// The flag byte of `packet`.
 fn flags(packet: &TeamPacket) -> u8 {
     let flag = |set: bool, bit: u8| if set { bit } else { 0 };
-    flag(packet.goalie, GOALIE_FLAG) | flag(packet.sees_ball, SEES_BALL_FLAG) | flag(packet.ball.is_some(), BALL_FLAG)
+    flag(packet.goalie, GOALIE_FLAG)
+        | flag(packet.sees_ball, SEES_BALL_FLAG)
+        | flag(packet.ball.is_some(), BALL_FLAG)
+        | flag(packet.penalised, PENALISED_FLAG)
 }
 
 /// Lays fields down one after the other.

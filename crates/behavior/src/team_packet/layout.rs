@@ -6,8 +6,8 @@ use crate::Role;
 /// The first two bytes of every team packet.
 pub const MAGIC: [u8; 2] = *b"CM";
 /// The version of the layout this build writes and reads.
-pub const VERSION: u8 = 1;
-/// The bytes of a version-1 packet, checksum included.
+pub const VERSION: u8 = 2;
+/// The bytes of a version-2 packet, checksum included.
 pub const PACKET_SIZE: usize = 41;
 /// The most a team packet may take: the RoboCup Standard Platform League's limit today.
 pub const MAX_PACKET_SIZE: usize = 128;
@@ -43,8 +43,10 @@ pub(super) const GOALIE_FLAG: u8 = 1 << 0;
 pub(super) const SEES_BALL_FLAG: u8 = 1 << 1;
 /// Flag bit: the packet carries a ball estimate.
 pub(super) const BALL_FLAG: u8 = 1 << 2;
-/// Every flag bit version 1 knows; the others are 0.
-pub(super) const KNOWN_FLAGS: u8 = GOALIE_FLAG | SEES_BALL_FLAG | BALL_FLAG;
+/// Flag bit: the sender is penalised (off the field), so it plays no role for now.
+pub(super) const PENALISED_FLAG: u8 = 1 << 3;
+/// Every flag bit version 2 knows; the others are 0.
+pub(super) const KNOWN_FLAGS: u8 = GOALIE_FLAG | SEES_BALL_FLAG | BALL_FLAG | PENALISED_FLAG;
 
 /// A role's code on the wire.
 pub(super) fn role_code(role: Role) -> u8 {

@@ -6,7 +6,7 @@
 //! teammate can hold to the roles already taken. Everything is in the field frame of the sender's
 //! team, which its teammates share.
 //!
-//! # Layout, version 1
+//! # Layout, version 2
 //!
 //! 41 bytes; numbers are little-endian; a quantity "in steps" is the nearest whole number of the
 //! step [`layout`] names, and beyond its type's range it saturates.
@@ -18,7 +18,7 @@
 //! | 3 | 1 | u8 | team number | the receiver's own, or the packet is foreign |
 //! | 4 | 1 | u8 | player number | 1 to 4 |
 //! | 5 | 1 | u8 | role | 0 goalie, 1 primary attacker, 2 defensive supporter, 3 offensive supporter |
-//! | 6 | 1 | u8 | flags | bit 0 goalie, bit 1 sees the ball, bit 2 has a ball estimate; the others 0 |
+//! | 6 | 1 | u8 | flags | bit 0 goalie, bit 1 sees the ball, bit 2 has a ball estimate, bit 3 penalised (off the field); the others 0 |
 //! | 7 | 2 | u16 | sequence number | counts the sender's packets, wrapping |
 //! | 9 | 4 | u32 | sent at | match time, ms |
 //! | 13 | 2 | i16 | x | mm |

@@ -27,6 +27,8 @@ pub struct TeamPacket {
     pub sees_ball: bool,
     /// True when the sender is the goalie.
     pub goalie: bool,
+    /// True while the sender is penalised (off the field): it plays no role for now.
+    pub penalised: bool,
     /// The role the sender is playing.
     pub role: Role,
 }

@@ -15,16 +15,18 @@
 //! - Offensive supporter: the mirror: 1 when the robot is upfield of the ball (between the ball and
 //!   the attacked goal, where it waits for a missed shot), the same capped distance part.
 //!
-//! A robot that does not see the ball itself bids [`BidParameters::unseen_ball_penalty`] less for
-//! every role: it should not take a role on a teammate's word about the ball, and with the default
-//! penalty of 2 (each bid lies in 0 to 2) every robot that sees the ball outbids every one that does not.
+//! A robot that has not seen the ball itself within [`BidParameters::seen_within`] bids
+//! [`BidParameters::unseen_ball_penalty`] less for every role: it should not take a role on a
+//! teammate's word about the ball, and with the default penalty of 2 (each bid lies in 0 to 2)
+//! every robot that sees the ball outbids every one that does not. The window is longer than a
+//! camera's blink: a robot with the ball under its chin may not see it for a second or two.
 
 use cmpack_config::{InvalidField, checks};
 use cmpack_geometry::Point2;
 use cmpack_geometry::frames::Field as FieldFrame;
 use serde::{Deserialize, Serialize};
 
-use crate::Role;
+use crate::{Role, TeamPacket};
 
 /// The bids' constants.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -32,13 +34,15 @@ use crate::Role;
 pub struct BidParameters {
     /// The supporters' distance part is `1 - min(1, d_ball / supporter_range)`, metres.
     pub supporter_range: f64,
-    /// Subtracted from every bid of a robot that does not see the ball itself.
+    /// Subtracted from every bid of a robot that does not see the ball itself ...
     pub unseen_ball_penalty: f64,
+    /// ... that is, has not seen it within this time, seconds.
+    pub seen_within: f64,
 }
 
 impl Default for BidParameters {
     fn default() -> Self {
-        Self { supporter_range: 2.0, unseen_ball_penalty: 2.0 }
+        Self { supporter_range: 2.0, unseen_ball_penalty: 2.0, seen_within: 2.0 }
     }
 }
 
@@ -46,7 +50,8 @@ impl BidParameters {
     /// The range positive, the penalty zero or more.
     pub fn validate(&self, field: &str) -> Result<(), InvalidField> {
         checks::positive(&format!("{field}.supporter_range"), self.supporter_range)?;
-        checks::non_negative(&format!("{field}.unseen_ball_penalty"), self.unseen_ball_penalty)
+        checks::non_negative(&format!("{field}.unseen_ball_penalty"), self.unseen_ball_penalty)?;
+        checks::non_negative(&format!("{field}.seen_within"), self.seen_within)
     }
 }
 
@@ -57,8 +62,19 @@ pub struct Bidder {
     pub position: Point2<FieldFrame>,
     /// Where it believes the ball is, if it has a belief.
     pub ball: Option<Point2<FieldFrame>>,
-    /// True when it sees the ball itself.
+    /// True when it saw the ball itself within [`BidParameters::seen_within`].
     pub sees_ball: bool,
+}
+
+impl Bidder {
+    /// What a packet tells of its sender's bids, with `parameters`' window for seeing the ball.
+    pub fn of_packet(packet: &TeamPacket, parameters: &BidParameters) -> Self {
+        Self {
+            position: packet.robot_to_field.origin(),
+            ball: packet.ball.map(|ball| ball.position.mean),
+            sees_ball: packet.ball.is_some_and(|ball| ball.seen_ago <= parameters.seen_within),
+        }
+    }
 }
 
 /// The angle at `ball` between `robot` and `goal`, radians in 0 to pi (`pi/2` when the robot

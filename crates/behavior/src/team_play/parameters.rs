@@ -17,13 +17,11 @@ pub struct HeadPolicy {
     pub uncertain_position: f64,
     /// ... or the heading's deviation passes this, radians.
     pub uncertain_heading: f64,
-    /// A robot sees the ball when it saw it within this time, seconds (as its packets say).
-    pub sees_ball_within: f64,
 }
 
 impl Default for HeadPolicy {
     fn default() -> Self {
-        Self { uncertain_position: 0.35, uncertain_heading: 0.5, sees_ball_within: 0.5 }
+        Self { uncertain_position: 0.35, uncertain_heading: 0.5 }
     }
 }
 
@@ -31,8 +29,7 @@ impl HeadPolicy {
     /// Every value positive.
     pub fn validate(&self, field: &str) -> Result<(), InvalidField> {
         checks::positive(&format!("{field}.uncertain_position"), self.uncertain_position)?;
-        checks::positive(&format!("{field}.uncertain_heading"), self.uncertain_heading)?;
-        checks::positive(&format!("{field}.sees_ball_within"), self.sees_ball_within)
+        checks::positive(&format!("{field}.uncertain_heading"), self.uncertain_heading)
     }
 }
 

@@ -60,52 +60,67 @@ impl CmpackPlayer {
         Some((belief.position.mean, known))
     }
 
-    /// True when this robot saw the ball itself just now.
-    fn sees_ball(&self, situation: &Situation) -> bool {
-        let within = self.parameters.head.sees_ball_within;
-        situation.world.ball.last_seen().is_some_and(|seen| situation.time - seen <= within)
-    }
-
-    /// The role the auctions give this field player now, and whether it settles a conflict (a
-    /// teammate with a lower number claims the primary attacker this robot plays: the robot takes
-    /// the role the later auctions give it, among the others, at once).
+    /// The role the auctions give this field player now, and whether it is taken at once, whatever
+    /// the hold. A primary attacker a teammate claims is not contested: the robot takes the role
+    /// the later auctions give it among the others; a robot that plays the primary attacker itself
+    /// hands it over at once to a claimant with a lower number (a conflict settled) and keeps it
+    /// against a higher one. A robot that wins the primary attacker's auction while no teammate
+    /// claims that role takes it at once.
     fn auctioned_role(&self, situation: &Situation) -> (Role, bool) {
         let roles = &self.parameters.roles;
+        // Its own bid from what it last told its teammates, as they compute it, so that all of
+        // them bid on the same information; before its first packet, from its world model.
         let own = Candidate {
             player: situation.identity.player,
-            bidder: Bidder {
-                position: situation.robot.position.mean,
-                ball: Self::ball(situation).map(|(ball, _)| ball),
-                sees_ball: self.sees_ball(situation),
-            },
+            bidder: situation.own_packet.map_or_else(
+                || Bidder {
+                    position: situation.robot.position.mean,
+                    ball: Self::ball(situation).map(|(ball, _)| ball),
+                    sees_ball: situation
+                        .world
+                        .ball
+                        .last_seen()
+                        .is_some_and(|seen| situation.time - seen <= roles.bids.seen_within),
+                },
+                |packet| Bidder::of_packet(packet, &roles.bids),
+            ),
         };
         let teammates: Vec<Candidate> = situation
             .teammates
             .current(situation.time, roles.teammate_timeout)
-            .filter(|heard| !heard.packet.goalie)
+            .filter(|heard| !heard.packet.goalie && !heard.packet.penalised)
             .map(|heard| Candidate {
                 player: heard.packet.player,
-                bidder: Bidder {
-                    position: heard.packet.robot_to_field.origin(),
-                    ball: heard.packet.ball.map(|ball| ball.position.mean),
-                    sees_ball: heard.packet.sees_ball,
-                },
+                bidder: Bidder::of_packet(&heard.packet, &roles.bids),
             })
             .collect();
         let goal = Point2::new(GoalEnd::Attacked.x_sign() * situation.field.half_length(), 0.0);
+        // The teammate that claims the primary attacker, if one does (the lowest number if several);
+        // a robot playing it itself only yields to a lower number.
         let claimant = situation
             .teammates
             .current(situation.time, roles.teammate_timeout)
-            .filter(|heard| heard.packet.role == Role::PrimaryAttacker && heard.packet.player < own.player)
+            .filter(|heard| heard.packet.role == Role::PrimaryAttacker && !heard.packet.penalised)
             .map(|heard| heard.packet.player)
-            .next();
+            .min()
+            .filter(|&claimant| self.role != Role::PrimaryAttacker || claimant < own.player);
         match claimant {
-            Some(claimant) if self.role == Role::PrimaryAttacker => {
+            Some(claimant) => {
                 let others: Vec<Candidate> =
                     teammates.into_iter().filter(|candidate| candidate.player != claimant).collect();
-                (auction(&own, &others, &AUCTION_ORDER[1..], goal, &roles.bids), true)
+                let role = auction(&own, &others, &AUCTION_ORDER[1..], goal, &roles.bids);
+                (role, self.role == Role::PrimaryAttacker)
             }
-            _ => (auction(&own, &teammates, &AUCTION_ORDER, goal, &roles.bids), false),
+            None => {
+                let won = auction(&own, &teammates, &AUCTION_ORDER, goal, &roles.bids);
+                // The primary attacker's role is never left empty for the hold's sake: a robot that
+                // wins it while no teammate claims it takes it at once.
+                let unclaimed = !situation
+                    .teammates
+                    .current(situation.time, roles.teammate_timeout)
+                    .any(|heard| heard.packet.role == Role::PrimaryAttacker && !heard.packet.penalised);
+                (won, won == Role::PrimaryAttacker && unclaimed)
+            }
         }
     }
 
@@ -113,7 +128,8 @@ impl CmpackPlayer {
     /// plays it) and the other teammates.
     fn support_scene(&self, situation: &Situation, ball: Point2<FieldFrame>) -> SupportScene {
         let mut scene = SupportScene { ball, attacker: None, teammates: Vec::new() };
-        for heard in situation.teammates.current(situation.time, self.parameters.roles.teammate_timeout) {
+        let current = situation.teammates.current(situation.time, self.parameters.roles.teammate_timeout);
+        for heard in current.filter(|heard| !heard.packet.penalised) {
             let position = heard.packet.robot_to_field.origin();
             match heard.packet.role {
                 Role::PrimaryAttacker if scene.attacker.is_none() => scene.attacker = Some(position),

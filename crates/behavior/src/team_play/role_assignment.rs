@@ -3,9 +3,12 @@
 //! bid and every teammate's, the highest bid wins, and winners leave the later auctions. Each robot
 //! runs the auctions itself on what it knows, so the robots may disagree for a moment (late or lost
 //! packets); hysteresis covers that: a role once taken is kept for [`RoleParameters::hold`] seconds.
-//! One conflict is settled at once rather than waited out: a primary attacker that hears a teammate
-//! with a lower player number say it plays the primary attacker leaves the role to it (both hear
-//! the same claims, so both settle it the same way).
+//! Beyond the report, two rules about the primary attacker's claims (each packet says its sender's
+//! role), since a doubled attacker is the costliest disagreement: a primary attacker a teammate
+//! claims is not contested (the claimant gives it up itself when its own auctions say so; two
+//! claimants settle it for the lower player number), and a robot that wins the primary attacker's
+//! auction while no teammate claims that role takes it at once, so the role is never left empty
+//! for the hold's sake.
 
 use cmpack_config::{InvalidField, checks};
 use cmpack_geometry::Point2;
@@ -24,8 +27,9 @@ pub const AUCTION_ORDER: [Role; 3] = [Role::PrimaryAttacker, Role::DefensiveSupp
 pub struct RoleParameters {
     /// A role once taken is kept at least this long, seconds (0: no hysteresis).
     pub hold: f64,
-    /// A teammate not heard from for this long is taken to be off the field (penalised or
-    /// removed) and bids no more, seconds.
+    /// A teammate not heard from for this long is taken to be off the field and bids no more,
+    /// seconds (a penalised teammate says so in its packets and is left out at once; this is for
+    /// one that stopped talking).
     pub teammate_timeout: f64,
     /// The bids.
     pub bids: BidParameters,
@@ -33,7 +37,7 @@ pub struct RoleParameters {
 
 impl Default for RoleParameters {
     fn default() -> Self {
-        Self { hold: 2.0, teammate_timeout: 1.5, bids: BidParameters::default() }
+        Self { hold: 2.0, teammate_timeout: 4.0, bids: BidParameters::default() }
     }
 }
 

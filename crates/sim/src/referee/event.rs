@@ -55,6 +55,8 @@ pub enum PenaltyReason {
     BallHolding,
     /// A field player inside its own penalty area.
     IllegalDefender,
+    /// Picked up by hand (a robot that broke down, or one a test takes off).
+    PickedUp,
 }
 
 /// What happened.

@@ -238,6 +238,17 @@ impl Referee {
         }
     }
 
+    /// Takes robot `player` of `side` off the field at `now` for a penalty's time (picked up by
+    /// hand); the commands that carry it out. A robot already penalised stays as it is.
+    pub fn pick_up(&mut self, now: f64, side: TeamSide, player: u8) -> Vec<RefereeCommand> {
+        let mut commands = Vec::new();
+        if !self.is_penalised(side, player) {
+            let robot = RobotOnField { side, player, robot_to_field: Isometry2::identity(), holding_ball: false };
+            self.penalise(now, &robot, PenaltyReason::PickedUp, &mut commands);
+        }
+        commands
+    }
+
     fn penalise(&mut self, now: f64, robot: &RobotOnField, reason: PenaltyReason, commands: &mut Vec<RefereeCommand>) {
         self.penalised.push((robot.side, robot.player, now + self.parameters.penalty_duration));
         self.holding.retain(|&(side, player, _)| side != robot.side || player != robot.player);

@@ -340,6 +340,21 @@ impl SimulatedMatch {
         });
     }
 
+    /// Puts the ball at `at` (home frame), rolling at `velocity` (m/s), out of any hold: a scenario
+    /// sets up its situation this way.
+    pub fn place_ball(&mut self, at: Point2<FieldFrame>, velocity: Vector2<FieldFrame>) {
+        self.physics.set_ball(at, velocity);
+        self.last_touch = None;
+    }
+
+    /// Picks robot `player` of `side` up by hand: the referee takes it off for a penalty's time.
+    pub fn pick_up(&mut self, side: TeamSide, player: u8) {
+        for command in self.referee.pick_up(self.time(), side, player) {
+            self.carry_out(command);
+        }
+        self.record.events = self.referee.events().to_vec();
+    }
+
     /// What the match is played with.
     pub fn setup(&self) -> &MatchSetup {
         &self.setup

@@ -87,6 +87,7 @@ fn penalties(game: &SimulatedMatch, side: TeamSide) -> BTreeMap<String, u32> {
             let name = match reason {
                 PenaltyReason::BallHolding => "ball_holding",
                 PenaltyReason::IllegalDefender => "illegal_defender",
+                PenaltyReason::PickedUp => "picked_up",
             };
             *counts.entry(name.to_owned()).or_insert(0) += 1;
         }

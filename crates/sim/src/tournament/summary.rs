@@ -44,7 +44,7 @@ impl TournamentSummary {
             0.0
         } else {
             let variance = differences.iter().map(|value| (value - mean).powi(2)).sum::<f64>() / (n - 1.0);
-            student_t_975(n - 1.0) * (variance / n).sqrt()
+            student_t_975(differences.len() as u64 - 1) * (variance / n).sqrt()
         };
         let count = |keep: fn(i64) -> bool| ordered.iter().filter(|outcome| keep(outcome.goal_difference())).count();
         Some(Self {
@@ -62,17 +62,22 @@ impl TournamentSummary {
     }
 }
 
+/// The 97.5% quantiles of Student's t for 1 to 30 degrees of freedom (the published table).
+const T_975: [f64; 30] = [
+    12.706205, 4.302653, 3.182446, 2.776445, 2.570582, 2.446912, 2.364624, 2.306004, 2.262157, 2.228139, 2.200985,
+    2.178813, 2.160369, 2.144787, 2.131450, 2.119905, 2.109816, 2.100922, 2.093024, 2.085963, 2.079614, 2.073873,
+    2.068658, 2.063899, 2.059539, 2.055529, 2.051831, 2.048407, 2.045230, 2.042272,
+];
+
 /// The 97.5% quantile of Student's t with `degrees` degrees of freedom (the half-width factor of a
-/// 95% interval): exact for 1 and 2, else the Cornish-Fisher expansion about the normal's 1.96,
-/// within 0.002 from 3 degrees on.
-pub fn student_t_975(degrees: f64) -> f64 {
+/// 95% interval): the table up to 30, beyond it the Cornish-Fisher expansion about the normal's
+/// 1.96 (within 0.0005 there).
+pub fn student_t_975(degrees: u64) -> f64 {
     const Z: f64 = 1.959_963_984_540_054;
-    if degrees <= 1.0 {
-        return 12.706_204_736_174_7;
+    if let Some(&quantile) = T_975.get(degrees.max(1) as usize - 1) {
+        return quantile;
     }
-    if degrees <= 2.0 {
-        return 4.302_652_729_749_464;
-    }
+    let degrees = degrees as f64;
     let (z3, z5, z7) = (Z.powi(3), Z.powi(5), Z.powi(7));
     Z + (z3 + Z) / (4.0 * degrees)
         + (5.0 * z5 + 16.0 * z3 + 3.0 * Z) / (96.0 * degrees.powi(2))
@@ -103,10 +108,12 @@ mod tests {
 
     #[test]
     fn the_t_quantiles_match_the_tables() {
-        // Published 97.5% quantiles: 3 -> 3.182, 5 -> 2.571, 10 -> 2.228, 30 -> 2.042, 99 -> 1.984.
-        for (degrees, table) in [(3.0, 3.182), (5.0, 2.571), (10.0, 2.228), (30.0, 2.042), (99.0, 1.984)] {
-            assert!((student_t_975(degrees) - table).abs() < 0.002, "{degrees}: {}", student_t_975(degrees));
+        // Published 97.5% quantiles beyond the table: 31, 40, 60, 99, 120 degrees of freedom.
+        for (degrees, table) in [(31, 2.039513), (40, 2.021075), (60, 2.000298), (99, 1.984217), (120, 1.979930)] {
+            assert!((student_t_975(degrees) - table).abs() < 0.0005, "{degrees}: {}", student_t_975(degrees));
         }
+        assert_eq!(student_t_975(3), 3.182446);
+        assert!((2..=30).all(|degrees| student_t_975(degrees) < student_t_975(degrees - 1)), "falling");
     }
 
     #[test]
@@ -117,7 +124,7 @@ mod tests {
         assert_eq!((summary.goals_for, summary.goals_against), (4, 2));
         assert!((summary.goal_difference_mean - 2.0 / 3.0).abs() < 1e-12);
         // Differences 3, -1, 0: sample variance 13/3, so the standard error is the root of 13/9; t(2) = 4.3027.
-        let half = 4.302_652_729_749_464 * (13.0_f64 / 9.0).sqrt();
+        let half = 4.302_653 * (13.0_f64 / 9.0).sqrt();
         assert!((summary.ci95[1] - summary.goal_difference_mean - half).abs() < 1e-9, "{summary:?}");
         let reversed: Vec<MatchOutcome> = outcomes.iter().rev().cloned().collect();
         assert_eq!(TournamentSummary::of(&reversed), Some(summary));

@@ -32,7 +32,7 @@ fn the_limits_in_steps_are_pi_and_a_correlation_of_one() {
 #[test]
 fn every_field_is_at_the_offset_the_table_gives() {
     let bytes = sample_bytes();
-    assert_eq!(&bytes[..7], &[b'C', b'M', 1, 7, 3, 3, 0b110]);
+    assert_eq!(&bytes[..7], &[b'C', b'M', 2, 7, 3, 3, 0b110]);
     assert_eq!(u16_at(&bytes, 7), 0x1234);
     assert_eq!(u32::from_le_bytes([bytes[9], bytes[10], bytes[11], bytes[12]]), 65_536);
     assert_eq!([i16_at(&bytes, 13), i16_at(&bytes, 15), i16_at(&bytes, 17)], [-1500, 750, 10_000]);

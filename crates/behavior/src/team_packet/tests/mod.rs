@@ -34,6 +34,7 @@ fn sample_packet() -> TeamPacket {
         }),
         sees_ball: true,
         goalie: false,
+        penalised: false,
         role: Role::OffensiveSupporter,
     }
 }
@@ -67,8 +68,13 @@ fn valid_packet() -> impl Strategy<Value = TeamPacket> {
         (any::<u8>(), 1..=MAX_PLAYER, any::<u16>(), 0.0f64..=4.0e6, prop::sample::select(Role::ALL.to_vec()));
     let pose = (gaussian(), -4.0f64..4.0, 0.0f64..=6.5535);
     let ball = prop::option::of((gaussian(), 0.0f64..=655.35));
-    (identity, pose, ball, any::<bool>(), any::<bool>()).prop_map(
-        |((team, player, sequence, sent_at, role), (position, theta, heading_deviation), ball, sees_ball, goalie)| {
+    (identity, pose, ball, (any::<bool>(), any::<bool>(), any::<bool>())).prop_map(
+        |(
+            (team, player, sequence, sent_at, role),
+            (position, theta, heading_deviation),
+            ball,
+            (sees_ball, goalie, penalised),
+        )| {
             TeamPacket {
                 team,
                 player,
@@ -82,6 +88,7 @@ fn valid_packet() -> impl Strategy<Value = TeamPacket> {
                 ball: ball.map(|(position, seen_ago)| BallReport { position, seen_ago }),
                 sees_ball,
                 goalie,
+                penalised,
                 role,
             }
         },

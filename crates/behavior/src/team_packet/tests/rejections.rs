@@ -35,9 +35,12 @@ fn another_format_another_version_and_damage_are_told_apart() {
     let mut standard_platform = sample_bytes();
     standard_platform[..4].copy_from_slice(b"SPL ");
     assert_eq!(decode_sample_team(&standard_platform), Err(PacketRejection::NotATeamPacket));
-    let mut version_2 = sample_bytes();
-    version_2[2] = 2;
-    assert_eq!(decode_sample_team(&version_2[..20]), Err(PacketRejection::WrongVersion { version: 2 }));
+    let mut version_3 = sample_bytes();
+    version_3[2] = 3;
+    assert_eq!(decode_sample_team(&version_3[..20]), Err(PacketRejection::WrongVersion { version: 3 }));
+    let mut version_1 = sample_bytes();
+    version_1[2] = 1;
+    assert_eq!(decode_sample_team(&version_1), Err(PacketRejection::WrongVersion { version: 1 }));
     let mut damaged = sample_bytes();
     damaged[14] ^= 0x10;
     assert_eq!(decode_sample_team(&damaged), Err(PacketRejection::ChecksumMismatch));
@@ -54,7 +57,7 @@ fn out_of_range_packets() -> Vec<([u8; PACKET_SIZE], PacketField)> {
         (resealed(|bytes| bytes[4] = 0), PacketField::Player),
         (resealed(|bytes| bytes[4] = 5), PacketField::Player),
         (resealed(|bytes| bytes[5] = 4), PacketField::Role),
-        (resealed(|bytes| bytes[6] = 0b1000), PacketField::Flags),
+        (resealed(|bytes| bytes[6] = 0b1_0000), PacketField::Flags),
         (resealed(|bytes| bytes[17..19].copy_from_slice(&31_417i16.to_le_bytes())), PacketField::Heading),
         (resealed(|bytes| bytes[17..19].copy_from_slice(&i16::MIN.to_le_bytes())), PacketField::Heading),
         (resealed(|bytes| bytes[23..25].copy_from_slice(&10_001i16.to_le_bytes())), PacketField::PositionCorrelation),
@@ -76,8 +79,8 @@ fn each_field_out_of_range_is_named() {
 #[test]
 fn the_counts_count_each_reason() {
     let bytes = sample_bytes();
-    let mut version_2 = bytes;
-    version_2[2] = 2;
+    let mut version_3 = bytes;
+    version_3[2] = 3;
     let mut damaged = bytes;
     damaged[40] ^= 1;
     let mut counts = RejectionCounts::default();
@@ -85,7 +88,7 @@ fn the_counts_count_each_reason() {
         decode_sample_team(&bytes[..9]),
         decode_sample_team(&[&bytes[..], &bytes[..]].concat()),
         decode_sample_team(b"SPL packet"),
-        decode_sample_team(&version_2),
+        decode_sample_team(&version_3),
         decode_sample_team(&damaged),
         decode(&bytes, 0),
         decode(&bytes, 0),

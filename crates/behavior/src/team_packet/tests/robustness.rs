@@ -30,7 +30,7 @@ proptest! {
         fields in prop::array::uniform::<_, PACKET_SIZE>(any::<u8>()),
     ) {
         let mut bytes = fields;
-        bytes[..3].copy_from_slice(b"CM\x01");
+        bytes[..3].copy_from_slice(b"CM\x02");
         seal(&mut bytes);
         match decode(&bytes, bytes[3]) {
             Ok(packet) => prop_assert!(in_range(&packet), "{packet:?}"),
