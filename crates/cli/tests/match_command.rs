@@ -126,6 +126,8 @@ fn bad_arguments_are_refused_with_a_message() {
         (vec!["tournament", "--matches", "2", "--shard", "3/2", "-o", "r.jsonl"], "expected I/N"),
         (vec!["tournament", "--matches", "2", "-o", "/nonexistent/r.jsonl"], "does not exist"),
         (vec!["tournament", "merge", "Cargo.toml"], "Cargo.toml line 1: expected a match's result"),
+        (vec!["match", "--team-play", "/nonexistent/team_play.toml"], "/nonexistent/team_play.toml"),
+        (vec!["tournament", "--matches", "1", "-o", "r.jsonl", "--potential-fields", "Cargo.toml"], "Cargo.toml"),
         (vec!["replay", "info", "/nonexistent.replay"], "/nonexistent.replay: cannot open"),
         (vec!["replay", "info", "Cargo.toml"], "Cargo.toml: not a cmpack replay"),
     ] {

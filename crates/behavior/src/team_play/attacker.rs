@@ -37,6 +37,8 @@ pub struct AttackerParameters {
     /// A robot this close in angle (seen from the ball) to the line from the goal through the
     /// ball lines up behind the ball to kick it straight away; others trap it, radians.
     pub line_up_within: f64,
+    /// Lining up, it first walks to this far behind the ball, metres.
+    pub approach_behind: f64,
     /// Turn rate while holding the ball, rad/s.
     pub hold_turn_rate: f64,
     /// The ball is held at most this long before the kick's strike, seconds (the rules allow 3 s).
@@ -68,8 +70,9 @@ impl Default for AttackerParameters {
             turn_gain: 2.0,
             reach: [0.08, 0.125],
             reach_width: 0.05,
-            kick_alignment: 0.2,
-            line_up_within: 0.8,
+            kick_alignment: 0.35,
+            line_up_within: 1.6,
+            approach_behind: 0.18,
             hold_turn_rate: 1.5,
             hold_budget: 2.5,
             dribble_time: 0.8,
@@ -93,6 +96,7 @@ impl AttackerParameters {
             ("reach_width", self.reach_width),
             ("kick_alignment", self.kick_alignment),
             ("line_up_within", self.line_up_within),
+            ("approach_behind", self.approach_behind),
             ("hold_turn_rate", self.hold_turn_rate),
             ("hold_budget", self.hold_budget),
             ("dribble_time", self.dribble_time),
@@ -264,8 +268,14 @@ impl Attacker {
         let from_ball = robot.origin() - ball;
         let behind = from_ball.norm() > 1e-9 && from_ball.angle_between(&(-towards_goal)) <= parameters.line_up_within;
         let (target, facing) = if behind {
+            // First to a point behind the ball, then, lined up, in to it (so as not to push it
+            // aside on the way round).
             let facing = angle_difference(towards_goal.angle(), robot.theta());
-            (robot.inverse_transform(ball - towards_goal * middle), facing)
+            let approach = ball - towards_goal * parameters.approach_behind;
+            let lined_up = from_ball.angle_between(&(-towards_goal)) <= parameters.kick_alignment
+                || robot.origin().distance(&approach) <= parameters.reach_width;
+            let target = if lined_up { ball - towards_goal * middle } else { approach };
+            (robot.inverse_transform(target), facing)
         } else {
             let offset = ball_in_robot.coords();
             let target =

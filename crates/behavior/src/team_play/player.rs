@@ -148,7 +148,7 @@ impl CmpackPlayer {
     }
 
     /// `decision`, unless the robot believes it is at the own defence zone, where a field player
-    /// may not be: then it walks straight out, keeping its heading.
+    /// may not be: then it walks straight out, keeping its heading (and letting a held ball go).
     fn keep_out_of_zone(&self, situation: &Situation, decision: Decision) -> Decision {
         let zone = DefenceZone::of(situation.field);
         let position = situation.robot.position.mean;
@@ -160,26 +160,37 @@ impl CmpackPlayer {
         let out = robot_to_field.inverse_transform(zone.keep_out(position, 2.0 * guard)).coords();
         let velocity =
             out.try_normalize(1e-9).map_or(out, |direction| direction * self.parameters.supporter.walk_speed);
-        Decision { motion: MotionIntent::Walk(BodyVelocity::new(velocity.x, velocity.y, 0.0)), ..decision }
+        // A ball held under the chin is let go (the head comes up): the zone comes first.
+        let look = if decision.look == Look::Hold { Look::Ball } else { decision.look };
+        Decision { motion: MotionIntent::Walk(BodyVelocity::new(velocity.x, velocity.y, 0.0)), look }
     }
 
-    /// A field player's play in `role`.
+    /// The primary attacker's play (or a supporter's recovery) with the ball as this robot knows it.
+    fn attack(&mut self, situation: &Situation, ball: Option<(Point2<FieldFrame>, bool)>) -> Decision {
+        let view = AttackerView {
+            time: situation.time,
+            robot_to_field: situation.robot.robot_to_field(),
+            ball: ball.filter(|(_, known)| *known).map(|(ball, _)| ball),
+            last_known: ball.map(|(ball, _)| ball),
+            motion_state: situation.motion_state,
+            goalies_ball: ball.is_some_and(|(ball, _)| self.goalie.clears(situation.field, ball)),
+            field: situation.field,
+        };
+        self.attacker.decide(&view)
+    }
+
+    /// A field player's play in `role`. A supporter with the ball this close recovers it as the
+    /// attacker would (the report's reason for placing supporters), without taking the role.
     fn play(&mut self, situation: &Situation, role: Role) -> Decision {
         let robot_to_field = situation.robot.robot_to_field();
         let ball = Self::ball(situation);
+        let recovering = self.attacker.busy()
+            || ball.is_some_and(|(ball, known)| {
+                known && ball.distance(&robot_to_field.origin()) <= self.parameters.supporter.recover_within
+            });
         match (role, ball) {
-            (Role::PrimaryAttacker, _) | (_, None) => {
-                let view = AttackerView {
-                    time: situation.time,
-                    robot_to_field,
-                    ball: ball.filter(|(_, known)| *known).map(|(ball, _)| ball),
-                    last_known: ball.map(|(ball, _)| ball),
-                    motion_state: situation.motion_state,
-                    goalies_ball: ball.is_some_and(|(ball, _)| self.goalie.clears(situation.field, ball)),
-                    field: situation.field,
-                };
-                self.attacker.decide(&view)
-            }
+            (Role::PrimaryAttacker, _) | (_, None) => self.attack(situation, ball),
+            _ if recovering => self.attack(situation, ball),
             (_, Some((ball, _))) => {
                 let supporter_role =
                     if role == Role::OffensiveSupporter { SupporterRole::Offensive } else { SupporterRole::Defensive };

@@ -37,7 +37,7 @@ pub struct RoleParameters {
 
 impl Default for RoleParameters {
     fn default() -> Self {
-        Self { hold: 2.0, teammate_timeout: 4.0, bids: BidParameters::default() }
+        Self { hold: 1.0, teammate_timeout: 4.0, bids: BidParameters::default() }
     }
 }
 

@@ -31,6 +31,9 @@ pub struct SupporterParameters {
     /// A minimum closer than this to the own defence zone (or in it) is moved out to this
     /// distance, so that the robot's body, and its pose's error, stay out of the zone, metres.
     pub zone_margin: f64,
+    /// A supporter with the ball this close plays it as the attacker would, keeping its role
+    /// (0: never), metres.
+    pub recover_within: f64,
 }
 
 impl Default for SupporterParameters {
@@ -42,6 +45,7 @@ impl Default for SupporterParameters {
             replan_interval: 0.25,
             arrived_within: 0.08,
             zone_margin: 0.4,
+            recover_within: 0.4,
         }
     }
 }
@@ -58,7 +62,8 @@ impl SupporterParameters {
         ] {
             checks::positive(&format!("{field}.{name}"), value)?;
         }
-        checks::non_negative(&format!("{field}.zone_margin"), self.zone_margin)
+        checks::non_negative(&format!("{field}.zone_margin"), self.zone_margin)?;
+        checks::non_negative(&format!("{field}.recover_within"), self.recover_within)
     }
 }
 

@@ -9,6 +9,8 @@ use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
 use clap::{Args, ValueEnum};
+use cmpack_behavior::potential_fields::PotentialParameters;
+use cmpack_behavior::team_play::TeamPlayParameters;
 use cmpack_sim::referee::{RefereeEvent, TeamSide};
 use cmpack_sim::replay::{Replay, ReplayHeader, write_replay};
 use cmpack_sim::simulated_match::{MatchSetup, Perception, PlayerStats, SimulatedMatch, TeamPlay};
@@ -40,6 +42,30 @@ impl TeamChoice {
     }
 }
 
+/// The CMPack team's parameter files, instead of the built-in constants.
+#[derive(Debug, Args)]
+pub struct TeamPlayFiles {
+    /// The CMPack team's constants (TOML; see config/behavior/team_play.toml).
+    #[arg(long, value_name = "TEAM_PLAY.toml")]
+    team_play: Option<PathBuf>,
+    /// The CMPack supporters' potential fields (TOML; see config/behavior/potential_fields.toml).
+    #[arg(long, value_name = "FIELDS.toml")]
+    potential_fields: Option<PathBuf>,
+}
+
+impl TeamPlayFiles {
+    /// Reads the files given into `setup`.
+    pub fn apply(&self, setup: &mut MatchSetup) -> Result<()> {
+        if let Some(path) = &self.team_play {
+            setup.team_play = TeamPlayParameters::from_toml_file(path)?;
+        }
+        if let Some(path) = &self.potential_fields {
+            setup.potential = PotentialParameters::from_toml_file(path)?;
+        }
+        Ok(())
+    }
+}
+
 /// The longest half the command takes, minutes.
 const MAX_HALF_MINUTES: f64 = 60.0;
 
@@ -65,6 +91,8 @@ pub struct MatchArgs {
     /// vision's reports drawn from the truth with the fitted noise.
     #[arg(long, value_enum, default_value = "rendered")]
     perception: PerceptionChoice,
+    #[command(flatten)]
+    files: TeamPlayFiles,
     /// Threads the robots run on [default: one per core].
     #[arg(long, allow_hyphen_values = true, value_parser = clap::value_parser!(u16).range(1..=256))]
     threads: Option<u16>,
@@ -106,6 +134,7 @@ impl MatchArgs {
             TeamSide::BOTH.into_iter().flat_map(|side| (1..=self.players).map(move |player| (side, player))).collect();
         let mut setup = MatchSetup::with_players(players, self.seed);
         setup.teams = [self.home.play(), self.away.play()];
+        self.files.apply(&mut setup)?;
         setup.referee.half_duration = self.half_minutes * 60.0;
         setup.perception = match self.perception {
             PerceptionChoice::Rendered => Perception::Rendered,

@@ -13,7 +13,7 @@ use cmpack_sim::simulated_match::{MatchSetup, Perception};
 use cmpack_sim::tournament::{MatchOutcome, TournamentPlan, TournamentSummary, play_tournament};
 use indicatif::{ProgressBar, ProgressStyle};
 
-use super::play_match::TeamChoice;
+use super::play_match::{TeamChoice, TeamPlayFiles};
 use crate::commands::eval::localization::PerceptionChoice;
 use crate::output::{check_output_path, write_atomically};
 
@@ -67,6 +67,8 @@ struct PlayArgs {
     /// How the robots perceive (see `cmpack match --help`).
     #[arg(long, value_enum, default_value = "modelled")]
     perception: PerceptionChoice,
+    #[command(flatten)]
+    files: TeamPlayFiles,
     /// Match `i` (from 0) is played with seed `SEED + i`.
     #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
     seed: u64,
@@ -129,6 +131,7 @@ impl PlayArgs {
             TeamSide::BOTH.into_iter().flat_map(|side| (1..=self.players).map(move |player| (side, player))).collect();
         let mut setup = MatchSetup::with_players(players, self.seed);
         setup.teams = [self.home.play(), self.away.play()];
+        self.files.apply(&mut setup)?;
         setup.referee.half_duration = self.half_minutes * 60.0;
         setup.perception = match self.perception {
             PerceptionChoice::Rendered => Perception::Rendered,
