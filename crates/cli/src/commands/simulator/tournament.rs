@@ -55,7 +55,7 @@ struct MergeArgs {
 /// The tournament to play.
 #[derive(Debug, Args)]
 struct PlayArgs {
-    /// How many matches the whole tournament has (this shard plays its share).
+    /// How many matches the whole tournament has (required; a shard plays its share).
     #[arg(long, allow_hyphen_values = true)]
     matches: Option<u64>,
     /// The home team's play (red).
