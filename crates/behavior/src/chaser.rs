@@ -78,14 +78,7 @@ impl ChaserParameters {
         }
         checks::non_negative(&format!("{field}.search_turn"), self.search_turn)?;
         checks::non_negative(&format!("{field}.goalie_line"), self.goalie_line)?;
-        let [near, far] = self.kick_reach;
-        if !(near.is_finite() && far.is_finite() && near < far) {
-            return Err(InvalidField::new(
-                format!("{field}.kick_reach"),
-                format!("[{near}, {far}] must be two distances in order"),
-            ));
-        }
-        Ok(())
+        checks::ordered_pair(&format!("{field}.kick_reach"), self.kick_reach)
     }
 }
 

@@ -34,6 +34,16 @@ pub fn fraction(field: &str, value: f64) -> Result<(), InvalidField> {
     }
 }
 
+/// `range` must be two finite distances, the first less than the second.
+pub fn ordered_pair(field: &str, range: [f64; 2]) -> Result<(), InvalidField> {
+    let [near, far] = range;
+    if near.is_finite() && far.is_finite() && near < far {
+        Ok(())
+    } else {
+        Err(InvalidField::new(field, format!("[{near}, {far}] must be two distances in order")))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -43,6 +53,8 @@ mod tests {
         assert!(positive("a", 1.0).is_ok() && positive("a", 0.0).is_err() && positive("a", f64::INFINITY).is_err());
         assert!(non_negative("b", 0.0).is_ok() && non_negative("b", -1e-9).is_err());
         assert!(fraction("c", 1.0).is_ok() && fraction("c", f64::NAN).is_err());
+        assert!(ordered_pair("d", [0.1, 0.2]).is_ok() && ordered_pair("d", [0.2, 0.2]).is_err());
+        assert_eq!(ordered_pair("d", [0.3, f64::NAN]).unwrap_err().field, "d");
         assert!(finite("d", -3.0).is_ok() && finite("d", f64::NAN).unwrap_err().field == "d");
         let error = positive("motion.forward", -2.0).unwrap_err();
         assert_eq!(error.field, "motion.forward");

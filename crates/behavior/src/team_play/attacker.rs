@@ -109,14 +109,7 @@ impl AttackerParameters {
             checks::positive(&format!("{field}.{name}"), value)?;
         }
         checks::non_negative(&format!("{field}.zone_margin"), self.zone_margin)?;
-        let [near, far] = self.reach;
-        if !(near.is_finite() && far.is_finite() && near < far) {
-            return Err(InvalidField::new(
-                format!("{field}.reach"),
-                format!("[{near}, {far}] must be two distances in order"),
-            ));
-        }
-        Ok(())
+        checks::ordered_pair(&format!("{field}.reach"), self.reach)
     }
 
     fn steering(&self) -> Steering {

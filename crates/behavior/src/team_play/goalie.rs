@@ -72,14 +72,7 @@ impl GoalieParameters {
         }
         checks::non_negative(&format!("{field}.clear_beyond_zone"), self.clear_beyond_zone)?;
         checks::non_negative(&format!("{field}.zone_margin"), self.zone_margin)?;
-        let [near, far] = self.reach;
-        if !(near.is_finite() && far.is_finite() && near < far) {
-            return Err(InvalidField::new(
-                format!("{field}.reach"),
-                format!("[{near}, {far}] must be two distances in order"),
-            ));
-        }
-        Ok(())
+        checks::ordered_pair(&format!("{field}.reach"), self.reach)
     }
 }
 

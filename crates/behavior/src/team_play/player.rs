@@ -45,11 +45,6 @@ impl CmpackPlayer {
         }
     }
 
-    /// Where the supporter is heading, when the robot plays a supporter.
-    pub fn supporter_target(&self) -> Option<Point2<FieldFrame>> {
-        matches!(self.role, Role::DefensiveSupporter | Role::OffensiveSupporter).then(|| self.supporter.target())?
-    }
-
     /// The ball as this robot knows it: `(where, known now)`; a ball lost and not shared by a
     /// teammate is only a last place.
     fn ball(situation: &Situation) -> Option<(Point2<FieldFrame>, bool)> {

@@ -17,20 +17,12 @@ pub enum TeamPlay {
 }
 
 impl TeamPlay {
-    /// Both plays.
-    pub const ALL: [TeamPlay; 2] = [TeamPlay::Cmpack, TeamPlay::Chasers];
-
     /// `cmpack` or `chasers`.
     pub fn name(self) -> &'static str {
         match self {
             TeamPlay::Cmpack => "cmpack",
             TeamPlay::Chasers => "chasers",
         }
-    }
-
-    /// The play of that name.
-    pub fn from_name(name: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|play| play.name() == name)
     }
 
     /// One robot's behaviour in this play, with `setup`'s constants.

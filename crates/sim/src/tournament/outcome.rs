@@ -2,6 +2,7 @@
 
 use std::collections::BTreeMap;
 
+use cmpack_behavior::Role;
 use serde::{Deserialize, Serialize};
 
 use crate::referee::{EventKind, PenaltyReason, TeamSide};
@@ -112,7 +113,7 @@ fn role_shares(game: &SimulatedMatch, side: TeamSide) -> RoleShares {
         }
         frames += 1;
         robot_frames += on_field.len() as u64;
-        if on_field.iter().filter(|role| **role == "primary attacker").count() >= 2 {
+        if on_field.iter().filter(|role| **role == Role::PrimaryAttacker.name()).count() >= 2 {
             two_attackers += 1;
         }
         for role in on_field {

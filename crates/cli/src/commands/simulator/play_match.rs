@@ -66,33 +66,62 @@ impl TeamPlayFiles {
     }
 }
 
-/// The longest half the command takes, minutes.
+/// The longest half the commands take, minutes.
 const MAX_HALF_MINUTES: f64 = 60.0;
 
-/// Plays a match in the simulator.
+/// The teams, the half and the team play's files, as `match` and `tournament` both take them.
 #[derive(Debug, Args)]
-pub struct MatchArgs {
+pub struct MatchChoices {
     /// The home team's play (red, kicks off first).
     #[arg(long, value_enum, default_value_t = TeamChoice::Cmpack)]
     home: TeamChoice,
     /// The away team's play (blue).
     #[arg(long, value_enum, default_value_t = TeamChoice::Chasers)]
     away: TeamChoice,
-    /// Seed of every random stream (the walks' slip, camera noise, the network).
-    #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
-    seed: u64,
     /// Length of a half, minutes (two halves are played).
     #[arg(long, default_value_t = 10.0, allow_hyphen_values = true)]
     half_minutes: f64,
     /// Robots a side, 1 to 4 (player 1, the goalie, always plays).
     #[arg(long, default_value_t = 4, allow_hyphen_values = true, value_parser = clap::value_parser!(u8).range(1..=4))]
     players: u8,
+    #[command(flatten)]
+    files: TeamPlayFiles,
+}
+
+impl MatchChoices {
+    /// The setup of a match with `seed` and `perception`; a half's length out of range, or a
+    /// parameter file that cannot be read, is an error naming it.
+    pub fn setup(&self, seed: u64, perception: PerceptionChoice) -> Result<MatchSetup> {
+        let half = self.half_minutes;
+        if !(half.is_finite() && half > 0.0 && half <= MAX_HALF_MINUTES) {
+            bail!("--half-minutes {half}: must be more than 0 and at most {MAX_HALF_MINUTES}");
+        }
+        let players =
+            TeamSide::BOTH.into_iter().flat_map(|side| (1..=self.players).map(move |player| (side, player))).collect();
+        let mut setup = MatchSetup::with_players(players, seed);
+        setup.teams = [self.home.play(), self.away.play()];
+        self.files.apply(&mut setup)?;
+        setup.referee.half_duration = half * 60.0;
+        setup.perception = match perception {
+            PerceptionChoice::Rendered => Perception::Rendered,
+            PerceptionChoice::Modelled => Perception::modelled(),
+        };
+        Ok(setup)
+    }
+}
+
+/// Plays a match in the simulator.
+#[derive(Debug, Args)]
+pub struct MatchArgs {
+    #[command(flatten)]
+    choices: MatchChoices,
+    /// Seed of every random stream (the walks' slip, camera noise, the network).
+    #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
+    seed: u64,
     /// How the robots perceive: each camera frame rendered and run through the whole vision, or the
     /// vision's reports drawn from the truth with the fitted noise.
     #[arg(long, value_enum, default_value = "rendered")]
     perception: PerceptionChoice,
-    #[command(flatten)]
-    files: TeamPlayFiles,
     /// Threads the robots run on [default: one per core].
     #[arg(long, allow_hyphen_values = true, value_parser = clap::value_parser!(u16).range(1..=256))]
     threads: Option<u16>,
@@ -121,25 +150,13 @@ struct MatchResult<'a> {
 impl MatchArgs {
     /// Plays the match, showing its progress, then prints and writes the result.
     pub fn run(self) -> Result<()> {
-        if !(self.half_minutes.is_finite() && self.half_minutes > 0.0 && self.half_minutes <= MAX_HALF_MINUTES) {
-            bail!("--half-minutes {}: must be more than 0 and at most {MAX_HALF_MINUTES}", self.half_minutes);
-        }
+        let setup = self.choices.setup(self.seed, self.perception)?;
         if let Some(path) = &self.json {
             check_output_path(path, "--json")?;
         }
         if let Some(path) = &self.output {
             check_output_path(path, "--output")?;
         }
-        let players =
-            TeamSide::BOTH.into_iter().flat_map(|side| (1..=self.players).map(move |player| (side, player))).collect();
-        let mut setup = MatchSetup::with_players(players, self.seed);
-        setup.teams = [self.home.play(), self.away.play()];
-        self.files.apply(&mut setup)?;
-        setup.referee.half_duration = self.half_minutes * 60.0;
-        setup.perception = match self.perception {
-            PerceptionChoice::Rendered => Perception::Rendered,
-            PerceptionChoice::Modelled => Perception::modelled(),
-        };
         let perception = setup.perception.name();
         let threads = self.threads.map_or(0, usize::from);
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build()?;
@@ -168,13 +185,14 @@ impl MatchArgs {
         progress.finish_and_clear();
         let wall = started.elapsed().as_secs_f64();
         let [home, away] = game.score();
-        let (home_name, away_name) = (self.home.play().name(), self.away.play().name());
+        let (home_name, away_name) = (self.choices.home.play().name(), self.choices.away.play().name());
         println!("{home_name} (home, red) {home} - {away} {away_name} (away, blue) after {:.0} s", game.time());
         println!("{:.1} s wall clock, {:.1}x real time", wall, game.time() / wall);
         print_players(&game.player_stats());
         if let Some(path) = &self.output {
             let players = game.players().iter().map(|player| player.id()).collect();
-            let header = ReplayHeader::current(home_name, away_name, self.seed, perception, self.half_minutes, players);
+            let header =
+                ReplayHeader::current(home_name, away_name, self.seed, perception, self.choices.half_minutes, players);
             let replay = Replay { header, record: game.record().clone(), players: game.player_stats() };
             let mut bytes = Vec::new();
             write_replay(&mut bytes, &replay)?;
@@ -186,7 +204,7 @@ impl MatchArgs {
                 away: away_name,
                 seed: self.seed,
                 perception,
-                half_minutes: self.half_minutes,
+                half_minutes: self.choices.half_minutes,
                 score: game.score(),
                 events: &game.record().events,
                 players: game.player_stats(),

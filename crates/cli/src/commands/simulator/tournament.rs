@@ -9,18 +9,15 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, bail};
 use clap::{Args, Subcommand};
 use cmpack_sim::referee::TeamSide;
-use cmpack_sim::simulated_match::{MatchSetup, Perception};
 use cmpack_sim::tournament::{MatchOutcome, TournamentPlan, TournamentSummary, play_tournament};
 use indicatif::{ProgressBar, ProgressStyle};
 
-use super::play_match::{TeamChoice, TeamPlayFiles};
+use super::play_match::MatchChoices;
 use crate::commands::eval::localization::PerceptionChoice;
 use crate::output::{check_output_path, write_atomically};
 
 /// The most matches one tournament plays.
 const MAX_MATCHES: u64 = 100_000;
-/// The longest half the command takes, minutes.
-const MAX_HALF_MINUTES: f64 = 60.0;
 
 /// Plays a tournament (or one shard of it), or merges shards.
 #[derive(Debug, Args)]
@@ -58,29 +55,17 @@ struct PlayArgs {
     /// How many matches the whole tournament has (required; a shard plays its share).
     #[arg(long, allow_hyphen_values = true)]
     matches: Option<u64>,
-    /// The home team's play (red).
-    #[arg(long, value_enum, default_value_t = TeamChoice::Cmpack)]
-    home: TeamChoice,
-    /// The away team's play (blue).
-    #[arg(long, value_enum, default_value_t = TeamChoice::Chasers)]
-    away: TeamChoice,
+    #[command(flatten)]
+    choices: MatchChoices,
     /// How the robots perceive (see `cmpack match --help`).
     #[arg(long, value_enum, default_value = "modelled")]
     perception: PerceptionChoice,
-    #[command(flatten)]
-    files: TeamPlayFiles,
     /// Match `i` (from 0) is played with seed `SEED + i`.
     #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
     seed: u64,
     /// Plays only shard I of N: the matches whose index leaves I - 1 when divided by N.
     #[arg(long, value_name = "I/N", value_parser = parse_shard, default_value = "1/1")]
     shard: (u64, u64),
-    /// Length of a half, minutes.
-    #[arg(long, default_value_t = 10.0, allow_hyphen_values = true)]
-    half_minutes: f64,
-    /// Robots a side, 1 to 4 (player 1, the goalie, always plays).
-    #[arg(long, default_value_t = 4, allow_hyphen_values = true, value_parser = clap::value_parser!(u8).range(1..=4))]
-    players: u8,
     /// Threads the matches run on [default: one per core].
     #[arg(long, allow_hyphen_values = true, value_parser = clap::value_parser!(u16).range(1..=256))]
     threads: Option<u16>,
@@ -119,24 +104,12 @@ impl PlayArgs {
         if !(1..=MAX_MATCHES).contains(&matches) {
             bail!("--matches {matches}: must be 1 to {MAX_MATCHES}");
         }
-        if !(self.half_minutes.is_finite() && self.half_minutes > 0.0 && self.half_minutes <= MAX_HALF_MINUTES) {
-            bail!("--half-minutes {}: must be more than 0 and at most {MAX_HALF_MINUTES}", self.half_minutes);
-        }
+        let setup = self.choices.setup(self.seed, self.perception)?;
         let Some(output) = &self.output else { bail!("--output is required (the results, one JSON line per match)") };
         check_output_path(output, "--output")?;
         if let Some(path) = &self.summary {
             check_output_path(path, "--summary")?;
         }
-        let players =
-            TeamSide::BOTH.into_iter().flat_map(|side| (1..=self.players).map(move |player| (side, player))).collect();
-        let mut setup = MatchSetup::with_players(players, self.seed);
-        setup.teams = [self.home.play(), self.away.play()];
-        self.files.apply(&mut setup)?;
-        setup.referee.half_duration = self.half_minutes * 60.0;
-        setup.perception = match self.perception {
-            PerceptionChoice::Rendered => Perception::Rendered,
-            PerceptionChoice::Modelled => Perception::modelled(),
-        };
         let plan = TournamentPlan { setup, matches, first_seed: self.seed, shard: self.shard };
         let progress = ProgressBar::new(plan.indices().len() as u64).with_style(
             ProgressStyle::with_template("{bar:30} {pos}/{len} matches  {elapsed} elapsed, {eta} left")
