@@ -2,7 +2,7 @@
 //! the messages and the referee's events as tagged lines in the order of match time, then each
 //! robot's numbers.
 
-use std::io::{BufRead, BufReader, Read, Write};
+use std::io::{BufRead, BufReader, BufWriter, Read, Write};
 
 use flate2::Compression;
 use flate2::read::GzDecoder;
@@ -87,11 +87,12 @@ pub(crate) fn write_line(out: &mut impl Write, value: &impl Serialize) -> Result
 pub fn write_replay(writer: impl Write, replay: &Replay) -> Result<(), ReplayError> {
     type Borrowed<'a> = ReplayLine<&'a MatchFrame, &'a SentMessage, &'a RefereeEvent, &'a [PlayerStats]>;
     let (header, record) = (&replay.header, &replay.record);
-    let mut out = GzEncoder::new(writer, Compression::default());
+    // serde_json writes a value in many small pieces: buffer them before the compressor sees them.
+    let mut out = BufWriter::new(GzEncoder::new(writer, Compression::default()));
     write_line(&mut out, header)?;
     let (mut messages, mut events) = (record.messages.iter().peekable(), record.events.iter().peekable());
     // The events and messages up to `until`, the earlier first (an event before a message at the same time).
-    let mut write_until = |out: &mut GzEncoder<_>, until: f64| -> Result<(), ReplayError> {
+    let mut write_until = |out: &mut BufWriter<GzEncoder<_>>, until: f64| -> Result<(), ReplayError> {
         loop {
             let event_at = events.peek().map(|event| event.t).filter(|&t| t <= until);
             let message_at = messages.peek().map(|message| message.t).filter(|&t| t <= until);
@@ -113,7 +114,7 @@ pub fn write_replay(writer: impl Write, replay: &Replay) -> Result<(), ReplayErr
     }
     write_until(&mut out, f64::INFINITY)?;
     write_line(&mut out, &Borrowed::Players(&replay.players))?;
-    out.finish()?.flush()?;
+    out.into_inner().map_err(|error| error.into_error())?.finish()?.flush()?;
     Ok(())
 }
 
