@@ -8,7 +8,7 @@ use cmpack_field::Field;
 use cmpack_geometry::Point2;
 use cmpack_motion::{BodyVelocity, BuiltinScript, MotionStateKind};
 use cmpack_sim::referee::{EventKind, PenaltyReason, TeamSide};
-use cmpack_sim::simulated_match::{MatchSetup, SimulatedMatch};
+use cmpack_sim::simulated_match::{MOTION_FRAME, MatchSetup, SimulatedMatch};
 
 /// Where a [`Trapper`] is in its play.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -102,10 +102,17 @@ fn under_chin(game: &SimulatedMatch) -> Point2<cmpack_geometry::frames::Field> {
 fn a_held_ball_turns_with_the_robot_until_its_kick_sends_it_off() {
     let (mut game, caught_at) = match_until_caught(Trapper::new(1.5, Some(2.2)));
     let heading_at_catch = game.players()[0].robot().robot_to_field().theta();
+    let frames_per_step = MatchSetup::with_players(vec![], 0).physics.motion_frames_per_step;
     let mut turned = 0.0_f64;
     while game.ball_holder().is_some() {
         assert!(game.time() - caught_at < 3.0, "the kick never came");
-        assert!(game.ball().distance(&under_chin(&game)) < 1e-6, "the held ball is under the chin");
+        // The physics steps once every few motion frames: in between, the body has walked on and
+        // the ball follows at the next step, so it is checked on the frames the physics stepped.
+        let tick = (game.time() / MOTION_FRAME).round() as u64;
+        if tick.is_multiple_of(u64::from(frames_per_step)) {
+            let off_chin = game.ball().distance(&under_chin(&game));
+            assert!(off_chin < 1e-6, "the held ball is under the chin: {off_chin} m off");
+        }
         let heading = game.players()[0].robot().robot_to_field().theta();
         turned = turned.max(cmpack_geometry::angle_difference(heading, heading_at_catch).abs());
         game.step().unwrap();

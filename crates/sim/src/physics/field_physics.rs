@@ -52,6 +52,7 @@ impl FieldPhysics {
     ) -> Self {
         let mut world = PhysicsWorld { gravity: RapierVector::ZERO, ..PhysicsWorld::default() };
         world.integration_parameters.dt = step_time as f32;
+        world.integration_parameters.num_solver_iterations = parameters.solver_iterations as usize;
         let outline: Vec<RapierVector> = wall_outline(field).iter().map(|point| to_rapier(point.x, point.y)).collect();
         let walls = ColliderBuilder::polyline(outline, None)
             .restitution(parameters.ball_restitution as f32)
@@ -235,10 +236,13 @@ impl FieldPhysics {
 mod tests {
     use super::*;
 
-    const STEP: f64 = 0.008;
+    /// The match's step: two 8 ms motion frames.
+    const STEP: f64 = 0.016;
 
     fn physics(ball: (f64, f64), robots: &[Isometry2<Robot, FieldFrame>]) -> FieldPhysics {
-        FieldPhysics::new(&Field::default(), PhysicsParameters::default(), Point2::new(ball.0, ball.1), robots, STEP)
+        let parameters = PhysicsParameters::default();
+        assert_eq!(parameters.step_time(0.008), STEP);
+        FieldPhysics::new(&Field::default(), parameters, Point2::new(ball.0, ball.1), robots, STEP)
     }
 
     fn run(physics: &mut FieldPhysics, seconds: f64) {

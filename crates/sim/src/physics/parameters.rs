@@ -37,6 +37,13 @@ pub struct PhysicsParameters {
     /// A held ball stays held while the head's tilt is at most this, radians (the head pressed down
     /// on it); a head raised higher lets it go.
     pub hold_max_tilt: f64,
+    /// The physics steps once every this many motion frames (8 ms each): robots and ball move
+    /// together at this period (2: 16 ms, 62.5 Hz; a ball at 2.5 m/s moves 4 cm a step, less
+    /// than its radius, so it cannot pass through a wall).
+    pub motion_frames_per_step: u32,
+    /// The contact solver's iterations a step (the engine's velocity iterations; more make a
+    /// scrum of robots stiffer, at a cost in time).
+    pub solver_iterations: u32,
 }
 
 impl Default for PhysicsParameters {
@@ -54,6 +61,8 @@ impl Default for PhysicsParameters {
             strike_reach: 0.1,
             trap_reach: 0.06,
             hold_max_tilt: -1.0,
+            motion_frames_per_step: 2,
+            solver_iterations: 2,
         }
     }
 }
@@ -81,7 +90,20 @@ impl PhysicsParameters {
         checks::non_negative("friction", self.friction)?;
         checks::fraction("ball_restitution", self.ball_restitution)?;
         checks::fraction("robot_restitution", self.robot_restitution)?;
-        checks::finite("hold_max_tilt", self.hold_max_tilt)
+        checks::finite("hold_max_tilt", self.hold_max_tilt)?;
+        for (field, value) in
+            [("motion_frames_per_step", self.motion_frames_per_step), ("solver_iterations", self.solver_iterations)]
+        {
+            if value == 0 {
+                return Err(InvalidField::new(field, "must be at least 1"));
+            }
+        }
+        Ok(())
+    }
+
+    /// The physics step, seconds, for motion frames of `motion_frame` seconds.
+    pub fn step_time(&self, motion_frame: f64) -> f64 {
+        motion_frame * f64::from(self.motion_frames_per_step)
     }
 
     /// How far a ball rolling at `speed` goes before it stops, metres.
@@ -105,5 +127,8 @@ mod tests {
         assert_eq!(PhysicsParameters::from_toml_file(&path).unwrap(), PhysicsParameters::default());
         let bouncy = PhysicsParameters { ball_restitution: 1.5, ..PhysicsParameters::default() };
         assert_eq!(bouncy.validate().unwrap_err().field, "ball_restitution");
+        let never = PhysicsParameters { motion_frames_per_step: 0, ..PhysicsParameters::default() };
+        assert_eq!(never.validate().unwrap_err().field, "motion_frames_per_step");
+        assert_eq!(PhysicsParameters::default().step_time(0.008), 0.016);
     }
 }

@@ -72,7 +72,8 @@ impl SimulatedMatch {
             .zip(&poses)
             .map(|(&(side, player), pose)| MatchPlayer::new(&setup, side, player, *pose, behaviour(side, player)))
             .collect::<Result<Vec<_>, _>>()?;
-        let physics = FieldPhysics::new(&setup.field, setup.physics, Point2::origin(), &poses, MOTION_FRAME);
+        let step_time = setup.physics.step_time(MOTION_FRAME);
+        let physics = FieldPhysics::new(&setup.field, setup.physics, Point2::origin(), &poses, step_time);
         Ok(Self {
             referee: Referee::new(&setup.field, setup.referee),
             network: Network::new(setup.network),
@@ -179,7 +180,9 @@ impl SimulatedMatch {
             .enumerate()
             .map(|(index, player)| player.step(now, camera_frame, &truth, state, penalised[index], field))
             .collect::<Result<_, _>>()?;
-        self.move_bodies(&steps, &penalised);
+        if self.tick.is_multiple_of(u64::from(self.setup.physics.motion_frames_per_step)) {
+            self.move_bodies(&steps, &penalised);
+        }
         self.strike(&steps);
         self.catch(&steps);
         self.talk(now, &steps);
