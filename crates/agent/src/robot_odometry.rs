@@ -3,14 +3,16 @@
 //! ground under the base of the neck), which sits ahead of it by the neck's offset at the body's pitch.
 
 use cmpack_aibo::HeadGeometry;
+use cmpack_geometry::Isometry2;
 use cmpack_geometry::frames::{Body, Robot};
-use cmpack_geometry::{Isometry2, rotation_y};
-use nalgebra::Vector3;
 
 /// How far ahead of the body centre the base of the neck is on the ground, metres, for a body
 /// pitched by `pitch` (positive nose down): `(R_y(pitch) * body_centre_to_neck).x`.
 pub fn neck_ahead_of_body_centre(head: &HeadGeometry, pitch: f64) -> f64 {
-    (rotation_y(pitch) * Vector3::from(head.body_centre_to_neck)).x
+    // The first row of R_y(pitch) is (cos, 0, sin).
+    let [x, _, z] = head.body_centre_to_neck;
+    let (sin, cos) = pitch.sin_cos();
+    cos * x + sin * z
 }
 
 /// The robot frame at the end of a motion frame in the robot frame at its start, from the body's

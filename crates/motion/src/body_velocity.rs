@@ -62,6 +62,15 @@ impl BodyVelocity {
         )
     }
 
+    /// How long it takes to reach `target` as fast as the acceleration bounds allow, seconds.
+    pub fn reaches(self, target: BodyVelocity, settings: &WalkSettings) -> f64 {
+        let time =
+            |from: f64, to: f64, acceleration: f64| if from == to { 0.0 } else { (to - from).abs() / acceleration };
+        time(self.forward, target.forward, settings.forward_acceleration)
+            .max(time(self.sideways, target.sideways, settings.sideways_acceleration))
+            .max(time(self.turn, target.turn, settings.turn_acceleration))
+    }
+
     /// Where the body ends up after moving at this constant velocity for `duration` seconds:
     /// its (level) frame at the end as a pose in its frame at the start.
     pub fn displacement(self, duration: f64) -> Isometry2<Body, Body> {
@@ -88,6 +97,11 @@ impl BodyVelocity {
         start: f64,
         end: f64,
     ) -> Isometry2<Body, Body> {
+        // Once the velocity has reached the target it stays there: the motion from then on is
+        // one constant twist.
+        if self.reaches(target, settings) <= start {
+            return target.displacement(end - start);
+        }
         let steps = settings.prediction_steps.max(1);
         let step = (end - start) / f64::from(steps);
         (0..steps).fold(Isometry2::identity(), |end_so_far_to_start, index| {
@@ -136,6 +150,29 @@ mod tests {
         let predicted = velocity.predicted_displacement(velocity, &settings, 0.2, 0.5);
         let exact = velocity.displacement(0.3);
         assert!((predicted.x() - exact.x()).abs() < 1e-12 && (predicted.y() - exact.y()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn the_time_to_reach_a_target_is_set_by_the_slowest_component() {
+        let settings = WalkSettings::default();
+        let target = BodyVelocity::new(0.1, -0.05, 0.6);
+        assert!((BodyVelocity::ZERO.reaches(target, &settings) - 0.2).abs() < 1e-12);
+        assert_eq!(target.reaches(target, &settings), 0.0);
+    }
+
+    #[test]
+    fn prediction_while_accelerating_matches_a_fine_integration() {
+        let settings = WalkSettings::default();
+        let fine = WalkSettings { prediction_steps: 4000, ..settings };
+        let (velocity, target) = (BodyVelocity::new(0.0, 0.02, 0.0), BodyVelocity::new(0.15, -0.05, 1.2));
+        for (start, end) in [(0.0, 0.3), (0.1, 0.4), (0.25, 0.6)] {
+            let predicted = velocity.predicted_displacement(target, &settings, start, end);
+            let exact = velocity.predicted_displacement(target, &fine, start, end);
+            let error = (predicted.origin() - exact.origin()).norm();
+            let turned = (predicted.theta() - exact.theta()).abs();
+            // The default four steps are within half a millimetre and a quarter of a degree of it.
+            assert!(error < 5e-4 && turned < 4e-3, "{start}..{end}: {error} m, {turned} rad");
+        }
     }
 
     #[test]

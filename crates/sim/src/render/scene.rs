@@ -81,15 +81,16 @@ impl Scene {
         ball_in_field: Option<Point2<frames::Field>>,
         robots: Vec<RobotPlacement>,
     ) -> Result<Scene, SceneError> {
-        let check = |what: String, x: f64, y: f64| {
-            if field.within_walls(x, y) { Ok(()) } else { Err(SceneError::OffField { what, x, y }) }
+        // The name is only made for an error.
+        let check = |what: &dyn Fn() -> String, x: f64, y: f64| {
+            if field.within_walls(x, y) { Ok(()) } else { Err(SceneError::OffField { what: what(), x, y }) }
         };
-        check("viewer pose".to_owned(), viewer.robot_to_field.x(), viewer.robot_to_field.y())?;
+        check(&|| "viewer pose".to_owned(), viewer.robot_to_field.x(), viewer.robot_to_field.y())?;
         if let Some(ball) = ball_in_field {
-            check("ball".to_owned(), ball.x, ball.y)?;
+            check(&|| "ball".to_owned(), ball.x, ball.y)?;
         }
         for (index, robot) in robots.iter().enumerate() {
-            check(format!("robot {index}"), robot.robot_to_field.x(), robot.robot_to_field.y())?;
+            check(&|| format!("robot {index}"), robot.robot_to_field.x(), robot.robot_to_field.y())?;
         }
         Ok(Scene { field, head_geometry, viewer, ball_in_field, robots })
     }
