@@ -20,7 +20,7 @@ use crate::referee::{EventKind, Referee, RefereeCommand, RobotOnField, TeamSide,
 use crate::simulated_match::player::{FieldTruth, MatchPlayer, PlayerStep};
 use crate::simulated_match::stats::{PlayCounts, PlayerStats, player_stats};
 use crate::simulated_match::{
-    MatchFrame, MatchRecord, MatchSetup, RobotFrame, RobotTruth, SentMessage, recorded_length,
+    MatchFrame, MatchRecord, MatchSetup, Perception, RobotFrame, RobotTruth, SentMessage, recorded_length,
 };
 
 /// The motion frame's period, seconds.
@@ -174,12 +174,16 @@ impl SimulatedMatch {
         let camera_frame = self.tick.is_multiple_of(CAMERA_EVERY);
         let state = self.referee.state();
         let field = &self.setup.field;
-        let steps: Vec<PlayerStep> = self
-            .players
-            .par_iter_mut()
-            .enumerate()
-            .map(|(index, player)| player.step(now, camera_frame, &truth, state, penalised[index], field))
-            .collect::<Result<_, _>>()?;
+        let step = |(index, player): (usize, &mut MatchPlayer)| {
+            player.step(now, camera_frame, &truth, state, penalised[index], field)
+        };
+        // A rendered camera frame is worth spreading over threads; any other frame is a few
+        // microseconds a robot, less than waking the threads would cost.
+        let steps: Vec<PlayerStep> = if camera_frame && matches!(self.setup.perception, Perception::Rendered) {
+            self.players.par_iter_mut().enumerate().map(step).collect::<Result<_, _>>()?
+        } else {
+            self.players.iter_mut().enumerate().map(step).collect::<Result<_, _>>()?
+        };
         if self.tick.is_multiple_of(u64::from(self.setup.physics.motion_frames_per_step)) {
             self.move_bodies(&steps, &penalised);
         }
