@@ -1,5 +1,5 @@
 //! The subcommands, one folder per family: `vision` (segment, learn, sonar, see), `motion` (ik, fk,
-//! walk, motion), `localization` (localize) and `simulator` (render, match, replay, tournament), and a folder for each
+//! walk, motion), `localization` (localize) and `simulator` (render, match, replay, view, tournament), and a folder for each
 //! group of subcommands (`plot`, `bench`, `eval`, `fit`).
 
 mod bench;
@@ -64,6 +64,8 @@ pub enum Command {
     /// Reads a match's replay: a summary, or JSON lines for other tools.
     #[command(subcommand)]
     Replay(simulator::replay::ReplayCommand),
+    /// Writes a match's replay as one self-contained HTML page that plays it in a browser, offline.
+    View(simulator::view::ViewArgs),
 }
 
 impl Command {
@@ -87,6 +89,7 @@ impl Command {
             Command::Match(arguments) => arguments.run(),
             Command::Tournament(arguments) => arguments.run(),
             Command::Replay(command) => command.run(),
+            Command::View(arguments) => arguments.run(),
         }
     }
 }

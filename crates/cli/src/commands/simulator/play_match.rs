@@ -1,8 +1,8 @@
 //! `cmpack match`: plays a match (by default the CMPack team against the baseline chasers) with
 //! every robot running the whole stack (rendered camera frames through the vision or modelled
 //! percepts, PCBL, the world model, its team's play, the motion system) in the simulator, showing
-//! its progress; prints the score and each robot's numbers, and writes the replay and the result
-//! when asked.
+//! its progress; prints the score and each robot's numbers, and writes the replay, its page and
+//! the result when asked.
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -18,6 +18,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 
 use super::player_table::print_players;
+use super::view::write_page;
 use crate::commands::eval::localization::PerceptionChoice;
 use crate::output::{check_output_path, write_atomically};
 
@@ -129,6 +130,9 @@ pub struct MatchArgs {
     /// calls (see `cmpack replay`).
     #[arg(short, long, value_name = "MATCH.replay")]
     output: Option<PathBuf>,
+    /// Writes the match's page to watch in a browser (as `cmpack view` writes it from the replay).
+    #[arg(long, value_name = "MATCH.html")]
+    html: Option<PathBuf>,
     /// Writes the result as JSON: teams, seed, score, the referee's events and each robot's numbers.
     #[arg(long, value_name = "RESULT.json")]
     json: Option<PathBuf>,
@@ -156,6 +160,9 @@ impl MatchArgs {
         }
         if let Some(path) = &self.output {
             check_output_path(path, "--output")?;
+        }
+        if let Some(path) = &self.html {
+            check_output_path(path, "--html")?;
         }
         let perception = setup.perception.name();
         let threads = self.threads.map_or(0, usize::from);
@@ -189,14 +196,19 @@ impl MatchArgs {
         println!("{home_name} (home, red) {home} - {away} {away_name} (away, blue) after {:.0} s", game.time());
         println!("{:.1} s wall clock, {:.1}x real time", wall, game.time() / wall);
         print_players(&game.player_stats());
-        if let Some(path) = &self.output {
+        if self.output.is_some() || self.html.is_some() {
             let players = game.players().iter().map(|player| player.id()).collect();
             let header =
                 ReplayHeader::current(home_name, away_name, self.seed, perception, self.choices.half_minutes, players);
             let replay = Replay { header, record: game.record().clone(), players: game.player_stats() };
-            let mut bytes = Vec::new();
-            write_replay(&mut bytes, &replay)?;
-            write_atomically(path, &bytes)?;
+            if let Some(path) = &self.output {
+                let mut bytes = Vec::new();
+                write_replay(&mut bytes, &replay)?;
+                write_atomically(path, &bytes)?;
+            }
+            if let Some(path) = &self.html {
+                write_page(&replay, path)?;
+            }
         }
         if let Some(path) = &self.json {
             let result = MatchResult {

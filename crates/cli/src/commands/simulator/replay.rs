@@ -54,13 +54,13 @@ impl ReplayCommand {
 }
 
 /// Reads the replay at `path`; errors name the file.
-fn open(path: &Path) -> Result<Replay> {
+pub fn open_replay(path: &Path) -> Result<Replay> {
     let file = File::open(path).with_context(|| format!("{}: cannot open", path.display()))?;
     read_replay(file).with_context(|| format!("{}", path.display()))
 }
 
 fn info(args: &InfoArgs) -> Result<()> {
-    let replay = open(&args.replay)?;
+    let replay = open_replay(&args.replay)?;
     let header = &replay.header;
     let summary = ReplaySummary::of(&replay);
     println!("{}: cmpack replay, version {}", args.replay.display(), header.version);
@@ -84,7 +84,7 @@ fn info(args: &InfoArgs) -> Result<()> {
 
 fn export(args: &ExportArgs) -> Result<()> {
     check_output_path(&args.output, "--output")?;
-    let replay = open(&args.replay)?;
+    let replay = open_replay(&args.replay)?;
     let mut lines = Vec::new();
     let written = export_frames(&replay, &mut lines)?;
     write_atomically(&args.output, &lines)?;

@@ -1,0 +1,193 @@
+// The replay as the page carries it: the JSON document (header, field, calls, messages) and the
+// tracks, quantised numbers in typed arrays (see crates/view/src/tracks.rs), and what a moment
+// of the match looks like, interpolated between the two frames around it.
+
+const PAGE_LAYOUT = 1;
+const TEAM_COLOURS = { home: "#d7263d", away: "#1f5fd6" };
+const TEAM_LIGHT = { home: "#ff8a8a", away: "#8fb4ff" };
+
+const BASE64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+
+// The bytes of base64 `text` (with its padding), without building a string of them on the way.
+function decodeBase64(text) {
+  const values = new Uint8Array(128);
+  for (let i = 0; i < BASE64.length; i++) values[BASE64.charCodeAt(i)] = i;
+  const padding = text.endsWith("==") ? 2 : text.endsWith("=") ? 1 : 0;
+  const bytes = new Uint8Array((text.length / 4) * 3 - padding);
+  let out = 0;
+  for (let i = 0; i < text.length; i += 4) {
+    const group = (values[text.charCodeAt(i)] << 18) | (values[text.charCodeAt(i + 1)] << 12) |
+      (values[text.charCodeAt(i + 2)] << 6) | values[text.charCodeAt(i + 3)];
+    if (out < bytes.length) bytes[out++] = group >> 16;
+    if (out < bytes.length) bytes[out++] = (group >> 8) & 255;
+    if (out < bytes.length) bytes[out++] = group & 255;
+  }
+  return bytes;
+}
+
+function loadReplay() {
+  const meta = JSON.parse(document.getElementById("cmpack-meta").textContent);
+  if (meta.layout !== PAGE_LAYOUT) {
+    throw new Error("page data of layout " + meta.layout + ", this viewer reads " + PAGE_LAYOUT);
+  }
+  const element = document.getElementById("cmpack-tracks");
+  const bytes = decodeBase64(element.textContent.trim());
+  element.textContent = "";
+  const frames = meta.frames;
+  const robots = meta.header.players.length;
+  const channels = {};
+  meta.channels.forEach(function (name, index) { channels[name] = index; });
+  const flags = {};
+  meta.flags.forEach(function (pair) { flags[pair[0]] = pair[1]; });
+  const replay = {
+    meta: meta,
+    frames: frames,
+    robots: robots,
+    stride: meta.robot_channels,
+    channels: channels,
+    flags: flags,
+    times: new Int32Array(bytes.buffer, 0, frames),
+    ball: new Int16Array(bytes.buffer, 4 * frames, 2 * frames),
+    tracks: new Int16Array(bytes.buffer, 8 * frames, frames * robots * meta.robot_channels),
+    players: meta.header.players.map(function (id, index) {
+      return { index: index, team: id.team, player: id.player, name: id.team + " " + id.player };
+    }),
+    duration: 0,
+    goals: meta.events.filter(function (event) { return event.kind === "goal"; }),
+  };
+  replay.duration = replay.times[frames - 1] / 1000;
+  return replay;
+}
+
+// The index of the last frame at or before `t` seconds (the first frame for earlier times).
+function frameIndexAt(replay, t) {
+  const target = t * 1000;
+  let low = 0;
+  let high = replay.frames - 1;
+  if (target <= replay.times[0]) {
+    return 0;
+  }
+  while (low < high) {
+    const middle = (low + high + 1) >> 1;
+    if (replay.times[middle] <= target) {
+      low = middle;
+    } else {
+      high = middle - 1;
+    }
+  }
+  return low;
+}
+
+function lerp(a, b, f) {
+  return a + (b - a) * f;
+}
+
+function lerpAngle(a, b, f) {
+  let d = b - a;
+  while (d > Math.PI) d -= 2 * Math.PI;
+  while (d < -Math.PI) d += 2 * Math.PI;
+  return a + d * f;
+}
+
+// Everything drawn at `t`: the ball and each robot's truth and beliefs, in metres and radians.
+function momentAt(replay, t) {
+  const i = frameIndexAt(replay, t);
+  const j = Math.min(i + 1, replay.frames - 1);
+  const span = replay.times[j] - replay.times[i];
+  const f = span > 0 ? Math.min(Math.max((t * 1000 - replay.times[i]) / span, 0), 1) : 0;
+  const c = replay.channels;
+  const flags = replay.flags;
+  const robots = [];
+  for (let r = 0; r < replay.robots; r++) {
+    const a = (i * replay.robots + r) * replay.stride;
+    const b = (j * replay.robots + r) * replay.stride;
+    const tr = replay.tracks;
+    const mm = function (channel) { return lerp(tr[a + channel], tr[b + channel], f) / 1000; };
+    const rad = function (channel) { return lerpAngle(tr[a + channel] / 1e4, tr[b + channel] / 1e4, f); };
+    const bits = tr[a + c.flags];
+    const robot = {
+      id: replay.players[r],
+      x: mm(c.x),
+      y: mm(c.y),
+      theta: rad(c.theta),
+      role: replay.meta.roles[tr[a + c.role]],
+      penalised: (bits & flags.penalised) !== 0,
+      seesBall: (bits & flags.sees_ball) !== 0,
+      holdsBall: (bits & flags.holds_ball) !== 0,
+      belief: null,
+      ballBelief: null,
+    };
+    if (bits & flags.has_belief) {
+      robot.belief = {
+        x: mm(c.belief_x),
+        y: mm(c.belief_y),
+        theta: rad(c.belief_theta),
+        sx: mm(c.belief_deviation_x),
+        sy: mm(c.belief_deviation_y),
+        rho: lerp(tr[a + c.belief_correlation], tr[b + c.belief_correlation], f) / 1e4,
+        stheta: lerp(tr[a + c.belief_deviation_theta], tr[b + c.belief_deviation_theta], f) / 1e4,
+      };
+    }
+    if (bits & flags.has_ball_belief) {
+      robot.ballBelief = {
+        x: mm(c.ball_x),
+        y: mm(c.ball_y),
+        sx: mm(c.ball_deviation_x),
+        sy: mm(c.ball_deviation_y),
+        rho: lerp(tr[a + c.ball_correlation], tr[b + c.ball_correlation], f) / 1e4,
+      };
+    }
+    robots.push(robot);
+  }
+  const ball = replay.ball;
+  return {
+    t: t,
+    frame: i,
+    frameTime: replay.times[i] / 1000,
+    ball: { x: lerp(ball[2 * i], ball[2 * j], f) / 1000, y: lerp(ball[2 * i + 1], ball[2 * j + 1], f) / 1000 },
+    robots: robots,
+  };
+}
+
+// The referee's state at `t`: the score, the half and when it began, the calls made so far.
+function refereeAt(replay, t) {
+  const state = { score: [0, 0], half: 1, halfStart: 0, halfOver: false, finished: false, last: null };
+  for (const event of replay.meta.events) {
+    if (event.t > t + 1e-9) {
+      break;
+    }
+    if (event.kind === "goal") {
+      state.score[event.team === "home" ? 0 : 1] += 1;
+    } else if (event.kind === "half_started") {
+      state.half = event.half;
+      state.halfStart = event.t;
+      state.halfOver = false;
+    } else if (event.kind === "half_ended") {
+      state.halfOver = true;
+    } else if (event.kind === "finished") {
+      state.finished = true;
+    }
+    state.last = event;
+  }
+  return state;
+}
+
+// A call as a line of text: "goal: home 2", "penalty (ball holding): away 3".
+function describeEvent(event) {
+  let what = event.kind.replace(/_/g, " ");
+  if (event.reason) {
+    what += " (" + event.reason.replace(/_/g, " ") + ")";
+  }
+  if (event.half) {
+    what += " " + event.half;
+  }
+  const who = event.team ? event.team + (event.player ? " " + event.player : "") : "";
+  return who ? what + ": " + who : what;
+}
+
+function clockText(seconds) {
+  const whole = Math.max(0, Math.floor(seconds));
+  const minutes = Math.floor(whole / 60);
+  const rest = whole % 60;
+  return (minutes < 10 ? "0" : "") + minutes + ":" + (rest < 10 ? "0" : "") + rest;
+}

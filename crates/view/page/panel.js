@@ -1,0 +1,147 @@
+// The text around the field: the scoreboard (teams, score, half, clock, the latest call), the
+// followed robot's numbers, the legend and the list of the referee's calls.
+
+const ORDINAL = ["", "1st", "2nd"];
+
+function setupPanel(replay, seek, follow) {
+  const header = replay.meta.header;
+  document.getElementById("home-name").textContent = header.home;
+  document.getElementById("away-name").textContent = header.away;
+  const select = document.getElementById("follow");
+  const none = document.createElement("option");
+  none.value = "-1";
+  none.textContent = "nobody";
+  select.appendChild(none);
+  replay.players.forEach(function (player) {
+    const option = document.createElement("option");
+    option.value = String(player.index);
+    option.textContent = (player.index + 1) + ": " + player.team + " " + player.player + (player.player === 1 ? " (goalie)" : "");
+    select.appendChild(option);
+  });
+  select.addEventListener("change", function () { follow(Number(select.value)); });
+  const list = document.getElementById("events");
+  const items = [];
+  for (const event of replay.meta.events) {
+    const item = document.createElement("li");
+    item.textContent = clockText(event.t) + "  " + describeEvent(event);
+    if (event.kind === "goal") item.className = "goal";
+    item.addEventListener("click", function () { seek(event.t); });
+    list.appendChild(item);
+    items.push({ item: item, t: event.t, goal: event.kind === "goal" });
+  }
+  fillLegend();
+  return { select: select, items: items, followed: document.getElementById("followed"), shown: "", latest: null };
+}
+
+function legendEntry(list, label, paint) {
+  const item = document.createElement("li");
+  const canvas = document.createElement("canvas");
+  canvas.width = 28;
+  canvas.height = 16;
+  paint(canvas.getContext("2d"));
+  item.appendChild(canvas);
+  const text = document.createElement("span");
+  text.textContent = label;
+  item.appendChild(text);
+  list.appendChild(item);
+}
+
+function fillLegend() {
+  const list = document.getElementById("legend");
+  const box = function (colour) {
+    return function (ctx) { ctx.fillStyle = colour; ctx.fillRect(3, 3, 22, 10); ctx.strokeStyle = "#000"; ctx.strokeRect(3.5, 3.5, 21, 9); };
+  };
+  legendEntry(list, "home robot: number, white heading", box(TEAM_COLOURS.home));
+  legendEntry(list, "away robot", box(TEAM_COLOURS.away));
+  legendEntry(list, "the true ball", function (ctx) {
+    ctx.beginPath(); ctx.arc(14, 8, 5, 0, 2 * Math.PI); ctx.fillStyle = CLASS_COLOURS.orange; ctx.fill();
+  });
+  legendEntry(list, "followed robot's believed pose, 2-sigma ellipse and heading", function (ctx) {
+    ctx.beginPath(); ctx.ellipse(14, 8, 12, 6, 0, 0, 2 * Math.PI); ctx.fillStyle = "rgba(255,236,120,0.25)"; ctx.fill();
+    ctx.strokeStyle = "#ffec78"; ctx.lineWidth = 2; ctx.stroke();
+  });
+  legendEntry(list, "its believed ball, 2-sigma ellipse", function (ctx) {
+    ctx.beginPath(); ctx.ellipse(14, 8, 11, 6, 0, 0, 2 * Math.PI); ctx.setLineDash([3, 2]); ctx.strokeStyle = CLASS_COLOURS.orange; ctx.lineWidth = 1.5; ctx.stroke();
+  });
+  legendEntry(list, "team message in flight (drawn over " + MESSAGE_FLIGHT + " s)", function (ctx) {
+    ctx.beginPath(); ctx.moveTo(14, 3); ctx.lineTo(19, 8); ctx.lineTo(14, 13); ctx.lineTo(9, 8); ctx.closePath();
+    ctx.fillStyle = TEAM_LIGHT.home; ctx.fill(); ctx.strokeStyle = "#fff"; ctx.stroke();
+  });
+  legendEntry(list, "marker: outer ring is the upper band", function (ctx) {
+    ctx.beginPath(); ctx.arc(14, 8, 7, 0, 2 * Math.PI); ctx.fillStyle = CLASS_COLOURS.pink; ctx.fill();
+    ctx.beginPath(); ctx.arc(14, 8, 3.5, 0, 2 * Math.PI); ctx.fillStyle = CLASS_COLOURS.yellow; ctx.fill();
+  });
+  legendEntry(list, "timeline: goal, penalty, half", function (ctx) {
+    ctx.beginPath(); ctx.moveTo(7, 12); ctx.lineTo(3, 4); ctx.lineTo(11, 4); ctx.closePath(); ctx.fillStyle = TEAM_COLOURS.home; ctx.fill();
+    ctx.fillStyle = TEAM_LIGHT.away; ctx.fillRect(15, 5, 2, 9);
+    ctx.fillStyle = "#d0d0d0"; ctx.fillRect(23, 1, 1, 14);
+  });
+}
+
+function formatPose(x, y, theta) {
+  return x.toFixed(2) + ", " + y.toFixed(2) + " m, " + Math.round((theta * 180) / Math.PI) + "\u00b0";
+}
+
+// Sets the text of the element `id` when it changed (setting it unchanged still costs a layout).
+function setText(id, text) {
+  const element = document.getElementById(id);
+  if (element.textContent !== text) element.textContent = text;
+}
+
+// The scoreboard and the followed robot's numbers at `moment`.
+function updatePanel(panel, replay, moment, follow) {
+  const referee = refereeAt(replay, moment.t);
+  const header = replay.meta.header;
+  setText("score", referee.score[0] + " - " + referee.score[1]);
+  setText("half", referee.finished ? "full time" : (ORDINAL[referee.half] || referee.half) + " half");
+  const inHalf = Math.min(moment.t - referee.halfStart, header.half_minutes * 60);
+  setText("half-clock", clockText(inHalf) + " / " + clockText(header.half_minutes * 60));
+  setText("match-time", "match time " + moment.t.toFixed(1) + " s");
+  const banner = document.getElementById("banner");
+  const last = referee.last;
+  const recent = last && moment.t - last.t < 4 && (last.kind === "goal" || last.kind === "penalty");
+  setText("banner", recent ? describeEvent(last) : "");
+  const kind = recent ? last.kind : "";
+  if (banner.className !== kind) banner.className = kind;
+  let latest = null;
+  for (const entry of panel.items) {
+    const future = entry.t > moment.t + 1e-9;
+    const name = (entry.goal ? "goal" : "") + (future ? " future" : "");
+    if (entry.item.className !== name) entry.item.className = name;
+    if (!future) latest = entry;
+  }
+  if (latest !== panel.latest) {
+    panel.latest = latest;
+    if (latest) latest.item.scrollIntoView({ block: "nearest" });
+  }
+  const robot = moment.robots[follow];
+  const rows = [];
+  if (robot) {
+    rows.push(["role", robot.penalised ? "penalised" : robot.role]);
+    rows.push(["true pose", formatPose(robot.x, robot.y, robot.theta)]);
+    const belief = robot.belief;
+    if (belief) {
+      rows.push(["believed", formatPose(belief.x, belief.y, belief.theta)]);
+      const error = Math.hypot(belief.x - robot.x, belief.y - robot.y);
+      rows.push(["error", error.toFixed(2) + " m, " + Math.round((Math.abs(lerpAngle(0, belief.theta - robot.theta, 1)) * 180) / Math.PI) + "\u00b0"]);
+      rows.push(["deviation", belief.sx.toFixed(2) + " x " + belief.sy.toFixed(2) + " m, " + Math.round((belief.stheta * 180) / Math.PI) + "\u00b0"]);
+    } else {
+      rows.push(["believed", "no belief yet"]);
+    }
+    rows.push(["sees ball", robot.seesBall ? "yes" : "no"]);
+    const ball = robot.ballBelief;
+    rows.push(["ball error", ball ? Math.hypot(ball.x - moment.ball.x, ball.y - moment.ball.y).toFixed(2) + " m" : "no ball belief"]);
+  }
+  const shown = JSON.stringify(rows);
+  if (shown !== panel.shown) {
+    panel.followed.replaceChildren();
+    for (const row of rows) {
+      const term = document.createElement("dt");
+      term.textContent = row[0];
+      const value = document.createElement("dd");
+      value.textContent = row[1];
+      panel.followed.append(term, value);
+    }
+    panel.shown = shown;
+  }
+}

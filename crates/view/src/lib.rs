@@ -1,0 +1,37 @@
+//! The match viewer: `page_html` turns a replay into one self-contained HTML page (style, scripts
+//! and data inside it) that plays the match on a canvas: the field, the robots and the ball, a
+//! chosen robot's beliefs, the team messages, the score, the clock and the referee's calls, with
+//! play, speed, a timeline and keyboard controls.
+
+mod base64;
+mod meta;
+mod page;
+mod tracks;
+
+pub use meta::{Footprint, MessageRow, PAGE_LAYOUT_VERSION, PageMeta};
+pub use page::page_html;
+pub use tracks::{ROBOT_CHANNELS, RobotChannel, RobotFlag, Tracks, encode_tracks};
+
+use thiserror::Error;
+
+/// Why a page could not be made.
+#[derive(Debug, Error)]
+pub enum ViewError {
+    /// The replay holds no frame to show.
+    #[error("the replay holds no frames: there is nothing to show")]
+    NoFrames,
+    /// A team message's sender is not among the header's robots.
+    #[error("the team message sent at {t} s comes from player {player}, whom the header does not list")]
+    UnknownSender {
+        /// When it was sent.
+        t: f64,
+        /// Its player number.
+        player: u8,
+    },
+    /// The page's template is malformed (a fault of this build, never of the replay).
+    #[error("the page template: {0}")]
+    Template(String),
+    /// The document could not be written as JSON.
+    #[error("the page's data: {0}")]
+    Json(#[from] serde_json::Error),
+}

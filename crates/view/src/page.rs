@@ -1,0 +1,75 @@
+//! The page: the HTML template with the style, the scripts, the document and the tracks put in,
+//! so that one file holds everything (no server, no network, nothing beside it).
+
+use cmpack_field::Field;
+use cmpack_sim::replay::{Replay, ReplaySummary};
+
+use crate::ViewError;
+use crate::base64::base64;
+use crate::meta::PageMeta;
+use crate::tracks::encode_tracks;
+
+const TEMPLATE: &str = include_str!("../page/viewer.html");
+const STYLE: &str = include_str!("../page/viewer.css");
+/// The scripts, in the order they run (each file one part of the viewer).
+const SCRIPTS: [&str; 6] = [
+    include_str!("../page/data.js"),
+    include_str!("../page/field.js"),
+    include_str!("../page/scene.js"),
+    include_str!("../page/timeline.js"),
+    include_str!("../page/panel.js"),
+    include_str!("../page/player.js"),
+];
+
+/// The self-contained HTML page that plays `replay` on `field`.
+pub fn page_html(replay: &Replay, field: &Field) -> Result<String, ViewError> {
+    if replay.record.frames.is_empty() {
+        return Err(ViewError::NoFrames);
+    }
+    let tracks = encode_tracks(&replay.record.frames, &replay.header.players);
+    let meta = PageMeta::new(replay, field, &tracks.roles)?;
+    // `<` written as an escape, so that no text in the document can end its script element.
+    let meta = serde_json::to_string(&meta)?.replace('<', "\\u003c");
+    let header = &replay.header;
+    let [home, away] = ReplaySummary::of(replay).score;
+    let title = escaped(&format!("cmpack: {} {home} - {away} {} (seed {})", header.home, header.away, header.seed));
+    let script = SCRIPTS.join("\n");
+    let tracks = base64(&tracks.bytes);
+    filled(TEMPLATE, &[("title", &title), ("style", STYLE), ("script", &script), ("meta", &meta), ("tracks", &tracks)])
+}
+
+/// `text` with `&`, `<`, `>` and `"` as HTML character references.
+fn escaped(text: &str) -> String {
+    text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+/// `template` with each `{{name}}` replaced by its value, in one pass (so that no value is
+/// searched for names); a name without a value is an error.
+fn filled(template: &str, values: &[(&str, &str)]) -> Result<String, ViewError> {
+    let mut page = String::with_capacity(template.len() + values.iter().map(|(_, value)| value.len()).sum::<usize>());
+    let mut rest = template;
+    while let Some(start) = rest.find("{{") {
+        page.push_str(&rest[..start]);
+        let after = &rest[start + 2..];
+        let end = after.find("}}").ok_or_else(|| ViewError::Template("an unclosed {{".to_owned()))?;
+        let name = &after[..end];
+        let value = values.iter().find(|(known, _)| *known == name).map(|(_, value)| *value);
+        page.push_str(value.ok_or_else(|| ViewError::Template(format!("no value for {{{{{name}}}}}")))?);
+        rest = &after[end + 2..];
+    }
+    page.push_str(rest);
+    Ok(page)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_template_is_filled_in_one_pass() {
+        let page = filled("<{{a}}|{{b}}>", &[("a", "{{b}}"), ("b", "2")]).unwrap();
+        assert_eq!(page, "<{{b}}|2>");
+        assert!(matches!(filled("{{c}}", &[]), Err(ViewError::Template(_))));
+        assert_eq!(escaped(r#"a<b>&"c""#), "a&lt;b&gt;&amp;&quot;c&quot;");
+    }
+}
