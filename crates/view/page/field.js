@@ -19,7 +19,7 @@ const SURROUND = "#2a2e33";
 // Penalised robots wait off the field beside its right-hand wall (the simulator puts them
 // 0.8 m beyond it); the view keeps a strip for them there.
 const BENCH_BEYOND_WALL = 0.8;
-const BENCH_HALF_DEPTH = 0.2;
+const BENCH_HALF_DEPTH = 0.25;
 
 // The view of `field` in a canvas of `width` x `height` pixels, `ratio` pixels a CSS pixel:
 // room around the carpet for the goals, the markers and the penalised robots' bench.

@@ -7,6 +7,8 @@ function setupPanel(replay, seek, follow) {
   const header = replay.meta.header;
   document.getElementById("home-name").textContent = header.home;
   document.getElementById("away-name").textContent = header.away;
+  document.getElementById("subtitle").textContent = "seed " + header.seed + ", " + header.perception +
+    " perception, " + header.players.length + " robots, 2 x " + header.half_minutes + " min";
   const select = document.getElementById("follow");
   const none = document.createElement("option");
   none.value = "-1";
@@ -51,12 +53,18 @@ function fillLegend() {
   const box = function (colour) {
     return function (ctx) { ctx.fillStyle = colour; ctx.fillRect(3, 3, 22, 10); ctx.strokeStyle = "#000"; ctx.strokeRect(3.5, 3.5, 21, 9); };
   };
-  legendEntry(list, "home robot: number, white heading", box(TEAM_COLOURS.home));
+  legendEntry(list, "home robot: player number, role below, white line its heading", box(TEAM_COLOURS.home));
   legendEntry(list, "away robot", box(TEAM_COLOURS.away));
+  legendEntry(list, "penalised robot, faded, on the bench", function (ctx) {
+    ctx.globalAlpha = 0.45; box(TEAM_COLOURS.away)(ctx);
+  });
+  legendEntry(list, "the followed robot (yellow ring)", function (ctx) {
+    ctx.beginPath(); ctx.arc(14, 8, 7, 0, 2 * Math.PI); ctx.lineWidth = 2; ctx.strokeStyle = "#ffec78"; ctx.stroke();
+  });
   legendEntry(list, "the true ball", function (ctx) {
     ctx.beginPath(); ctx.arc(14, 8, 5, 0, 2 * Math.PI); ctx.fillStyle = CLASS_COLOURS.orange; ctx.fill();
   });
-  legendEntry(list, "followed robot's believed pose, 2-sigma ellipse and heading", function (ctx) {
+  legendEntry(list, "its believed pose (dashed), 2-sigma ellipse and heading wedge", function (ctx) {
     ctx.beginPath(); ctx.ellipse(14, 8, 12, 6, 0, 0, 2 * Math.PI); ctx.fillStyle = "rgba(255,236,120,0.25)"; ctx.fill();
     ctx.strokeStyle = "#ffec78"; ctx.lineWidth = 2; ctx.stroke();
   });
@@ -76,6 +84,16 @@ function fillLegend() {
     ctx.fillStyle = TEAM_LIGHT.away; ctx.fillRect(15, 5, 2, 9);
     ctx.fillStyle = "#d0d0d0"; ctx.fillRect(23, 1, 1, 14);
   });
+}
+
+// Scrolls the list of calls (and nothing around it) so that `item` is in sight.
+function scrollListTo(item) {
+  const list = item.parentElement;
+  if (item.offsetTop < list.scrollTop) {
+    list.scrollTop = item.offsetTop;
+  } else if (item.offsetTop + item.offsetHeight > list.scrollTop + list.clientHeight) {
+    list.scrollTop = item.offsetTop + item.offsetHeight - list.clientHeight;
+  }
 }
 
 function formatPose(x, y, theta) {
@@ -112,7 +130,7 @@ function updatePanel(panel, replay, moment, follow) {
   }
   if (latest !== panel.latest) {
     panel.latest = latest;
-    if (latest) latest.item.scrollIntoView({ block: "nearest" });
+    if (latest) scrollListTo(latest.item);
   }
   const robot = moment.robots[follow];
   const rows = [];

@@ -1,9 +1,11 @@
 // The player: the clock of the page (play, pause, speed, seek), the controls and keys, the URL's
 // fragment (#t=SECONDS&goal=N&follow=I&speed=S&play=0|1&probe&bench=FRAMES), and the hook for
 // tests and scripts, window.cmpackViewer. `probe` writes what the page shows into the element
-// #cmpack-probe as JSON after each drawing; `bench` first draws FRAMES frames as 16x playback at
-// 60 frames a second would, timing each, and reports the times in the probe. Drawing is on a canvas, redrawn on each animation frame while
-// playing and only on changes otherwise.
+// #cmpack-probe as JSON after each drawing, with when the script began, when the data was read
+// and when the first frame was drawn (performance.now(), ms since navigation); `bench` first
+// draws FRAMES frames as 16x playback at 60 frames a second would, timing each, and reports the
+// times in the probe. Drawing is on a canvas, redrawn on each animation frame while playing and
+// only on changes otherwise.
 
 const SPEEDS = [0.25, 0.5, 1, 2, 4, 8, 16];
 const STEP_SECONDS = 5;
@@ -23,7 +25,9 @@ function parseFragment() {
 }
 
 function startViewer() {
+  const scriptStartMs = performance.now();
   const replay = loadReplay();
+  const loadedMs = performance.now();
   const fragment = parseFragment();
   const canvas = document.getElementById("field");
   const ctx = canvas.getContext("2d");
@@ -149,6 +153,8 @@ function startViewer() {
       canvas: { left: rect.left, top: rect.top, width: rect.width, height: rect.height },
       origin: [view.cx / view.ratio, view.cy / view.ratio],
       pixels_per_metre: view.scale / view.ratio,
+      script_start_ms: scriptStartMs,
+      loaded_ms: loadedMs,
       first_frame_ms: state.firstFrameMs,
       draw_ms_mean: state.drawMs / Math.max(state.drawn, 1),
       bench: state.bench,
@@ -163,7 +169,9 @@ function startViewer() {
     drawScene(ctx, state.view, replay, state.picture, state.moment, state);
     drawTimeline(timeline, state.t);
     updatePanel(panel, replay, state.moment, state.follow);
-    setText("time", clockText(state.t) + "." + Math.floor((state.t % 1) * 10) + " / " + clockText(replay.duration));
+    // Tenths counted whole first: 8.2 s is 82 tenths, where (8.2 % 1) * 10 falls short of 2.
+    const tenths = Math.floor(state.t * 10 + 1e-6);
+    setText("time", clockText(tenths / 10) + "." + (tenths % 10) + " / " + clockText(replay.duration));
     const took = performance.now() - began;
     state.drawn += 1;
     state.drawMs += took;
@@ -173,7 +181,8 @@ function startViewer() {
     state.dirty = false;
   }
 
-  // Draws `frames` frames 16/60 s of match apart from where the page is, and puts it back.
+  // Draws `frames` frames 16/60 s of match apart from where the page is, each carried out on the
+// canvas, timing each, and puts it back.
   function bench(frames) {
     const from = state.t;
     const times = [];
@@ -181,6 +190,9 @@ function startViewer() {
       seek(from + (k * 16) / 60);
       const began = performance.now();
       draw();
+      // Reading a pixel makes the canvas carry out what was drawn, as showing it would; without
+      // it the drawing piles up and every hundred or so frames one pays for all of them.
+      ctx.getImageData(0, 0, 1, 1);
       times.push(performance.now() - began);
     }
     const slowest = times.indexOf(Math.max.apply(null, times));
