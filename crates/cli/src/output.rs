@@ -23,6 +23,16 @@ pub fn check_output_path(path: &Path, what: &str) -> Result<()> {
     Ok(())
 }
 
+/// Checks that `output` (given by the option `what`) is not the file `other` (given by `other_what`),
+/// however the two are spelled: writing the one would overwrite the other.
+pub fn check_distinct(output: &Path, what: &str, other: &Path, other_what: &str) -> Result<()> {
+    let resolved = |path: &Path| path.canonicalize().or_else(|_| std::path::absolute(path)).ok();
+    if resolved(output).is_some_and(|output| resolved(other) == Some(output)) {
+        anyhow::bail!("{what} {}: is the same file as {other_what} {}", output.display(), other.display());
+    }
+    Ok(())
+}
+
 /// True when `path` names a PNG file (`.png`, in any case).
 pub fn is_png_path(path: &Path) -> bool {
     path.extension()
@@ -77,6 +87,13 @@ mod tests {
         let message = check_output_path(&directory.path().join("missing/out.json"), "--plot").unwrap_err().to_string();
         assert!(message.starts_with("--plot ") && message.contains("does not exist"), "{message}");
         assert!(check_output_path(directory.path(), "-o").unwrap_err().to_string().contains("folder"));
+        let replay = directory.path().join("match.replay");
+        std::fs::write(&replay, b"").unwrap();
+        let spelled_otherwise = directory.path().join(".").join("match.replay");
+        let message = check_distinct(&spelled_otherwise, "-o", &replay, "the replay").unwrap_err().to_string();
+        assert!(message.starts_with("-o ") && message.contains("same file as the replay"), "{message}");
+        assert!(check_distinct(Path::new("page.html"), "--html", Path::new("./match.replay"), "-o").is_ok());
+        assert!(check_distinct(Path::new("page.html"), "--html", Path::new("./page.html"), "-o").is_err());
         assert!(is_png_path(Path::new("a.PNG")) && !is_png_path(Path::new("a.svg")) && !is_png_path(Path::new("png")));
     }
 

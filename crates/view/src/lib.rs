@@ -20,6 +20,22 @@ pub enum ViewError {
     /// The replay holds no frame to show.
     #[error("the replay holds no frames: there is nothing to show")]
     NoFrames,
+    /// A frame's robots are not the header's, in its order.
+    #[error("the frame at {t} s holds {found} robots other than the header's {expected} in their order")]
+    FrameRobots {
+        /// The frame's match time.
+        t: f64,
+        /// Robots in the frame.
+        found: usize,
+        /// Robots the header lists.
+        expected: usize,
+    },
+    /// A frame's time is not after the frame before it.
+    #[error("the frame at {t} s does not come after the frame before it")]
+    FrameOrder {
+        /// The frame's match time.
+        t: f64,
+    },
     /// A team message's sender is not among the header's robots.
     #[error("the team message sent at {t} s comes from player {player}, whom the header does not list")]
     UnknownSender {

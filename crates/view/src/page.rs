@@ -26,7 +26,7 @@ pub fn page_html(replay: &Replay, field: &Field) -> Result<String, ViewError> {
     if replay.record.frames.is_empty() {
         return Err(ViewError::NoFrames);
     }
-    let tracks = encode_tracks(&replay.record.frames, &replay.header.players);
+    let tracks = encode_tracks(&replay.record.frames, &replay.header.players)?;
     let meta = PageMeta::new(replay, field, &tracks.roles)?;
     // `<` written as an escape, so that no text in the document can end its script element.
     let meta = serde_json::to_string(&meta)?.replace('<', "\\u003c");
@@ -71,5 +71,14 @@ mod tests {
         assert_eq!(page, "<{{b}}|2>");
         assert!(matches!(filled("{{c}}", &[]), Err(ViewError::Template(_))));
         assert_eq!(escaped(r#"a<b>&"c""#), "a&lt;b&gt;&amp;&quot;c&quot;");
+    }
+
+    #[test]
+    fn a_replay_without_frames_has_no_page() {
+        use cmpack_sim::replay::ReplayHeader;
+        use cmpack_sim::simulated_match::MatchRecord;
+        let header = ReplayHeader::current("cmpack", "chasers", 1, "modelled", 10.0, Vec::new());
+        let replay = Replay { header, record: MatchRecord::default(), players: Vec::new() };
+        assert!(matches!(page_html(&replay, &Field::default()), Err(ViewError::NoFrames)));
     }
 }

@@ -12,6 +12,8 @@
 
 use cmpack_sim::simulated_match::{MatchFrame, PlayerId, RobotFrame};
 
+use crate::ViewError;
+
 /// One robot's numbers in a frame, in the order the tracks store them.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum RobotChannel {
@@ -211,14 +213,32 @@ fn robot_channels(robot: &RobotFrame, holds: bool, role: usize) -> [i16; ROBOT_C
     channels
 }
 
-/// The tracks of `frames`, whose robots are `players` in order.
-pub fn encode_tracks(frames: &[MatchFrame], players: &[PlayerId]) -> Tracks {
+/// Checks that `frame` holds the robots `players` in their order, and that it comes after the
+/// frame at `previous_t` seconds: the page reads the tracks by those two facts.
+fn check_frame(frame: &MatchFrame, players: &[PlayerId], previous_t: Option<f64>) -> Result<(), ViewError> {
+    let robots: Vec<PlayerId> =
+        frame.robots.iter().map(|robot| PlayerId { team: robot.truth.team, player: robot.truth.player }).collect();
+    if robots != players {
+        return Err(ViewError::FrameRobots { t: frame.t, found: robots.len(), expected: players.len() });
+    }
+    if !frame.t.is_finite() || previous_t.is_some_and(|previous| frame.t <= previous) {
+        return Err(ViewError::FrameOrder { t: frame.t });
+    }
+    Ok(())
+}
+
+/// The tracks of `frames`, whose robots are `players` in order; a frame with other robots, or
+/// out of time order, is an error.
+pub fn encode_tracks(frames: &[MatchFrame], players: &[PlayerId]) -> Result<Tracks, ViewError> {
     let robots = players.len();
     let mut roles: Vec<String> = Vec::new();
     let mut times = Vec::with_capacity(frames.len() * 4);
     let mut ball = Vec::with_capacity(frames.len() * 4);
     let mut channels = Vec::with_capacity(frames.len() * robots * ROBOT_CHANNELS * 2);
+    let mut previous_t = None;
     for frame in frames {
+        check_frame(frame, players, previous_t)?;
+        previous_t = Some(frame.t);
         let milliseconds = (frame.t * 1e3).round().clamp(0.0, i32::MAX as f64) as i32;
         times.extend_from_slice(&milliseconds.to_le_bytes());
         for coordinate in frame.ball {
@@ -241,7 +261,7 @@ pub fn encode_tracks(frames: &[MatchFrame], players: &[PlayerId]) -> Tracks {
     let mut bytes = times;
     bytes.append(&mut ball);
     bytes.append(&mut channels);
-    Tracks { bytes, roles }
+    Ok(Tracks { bytes, roles })
 }
 
 #[cfg(test)]
@@ -278,7 +298,7 @@ mod tests {
             ball_held_by: Some(players[1]),
             robots: vec![robot(1, "goalie", false), robot(2, role, true)],
         };
-        let tracks = encode_tracks(&[frame(0.04, "chasing"), frame(0.08, "goalie")], &players);
+        let tracks = encode_tracks(&[frame(0.04, "chasing"), frame(0.08, "goalie")], &players).unwrap();
         assert_eq!(tracks.roles, ["goalie", "chasing"]);
         let bytes = &tracks.bytes;
         assert_eq!(bytes.len(), 2 * 4 + 2 * 4 + 2 * 2 * ROBOT_CHANNELS * 2);
@@ -305,5 +325,19 @@ mod tests {
         assert_eq!(channel(0, 1, RobotChannel::Flags), 1 | 2 | 4 | 8 | 16);
         assert!(RobotChannel::ALL.iter().enumerate().all(|(index, channel)| *channel as usize == index));
         assert_eq!(RobotFlag::ALL.iter().map(|flag| *flag as i16).sum::<i16>(), 31, "one bit each");
+    }
+
+    #[test]
+    fn frames_with_other_robots_or_out_of_order_are_refused() {
+        let players = [PlayerId { team: TeamSide::Home, player: 1 }, PlayerId { team: TeamSide::Home, player: 2 }];
+        let frame = |t: f64, robots: Vec<RobotFrame>| MatchFrame { t, ball: [0.0, 0.0], ball_held_by: None, robots };
+        let both = || vec![robot(1, "goalie", false), robot(2, "chasing", false)];
+        let swapped = vec![robot(2, "chasing", false), robot(1, "goalie", false)];
+        for robots in [vec![robot(1, "goalie", false)], swapped] {
+            let refused = encode_tracks(&[frame(0.04, both()), frame(0.08, robots)], &players);
+            assert!(matches!(refused, Err(ViewError::FrameRobots { t: 0.08, expected: 2, .. })), "{refused:?}");
+        }
+        let backwards = encode_tracks(&[frame(0.08, both()), frame(0.04, both())], &players);
+        assert!(matches!(backwards, Err(ViewError::FrameOrder { t: 0.04 })), "{backwards:?}");
     }
 }

@@ -20,7 +20,7 @@ use serde::Serialize;
 use super::player_table::print_players;
 use super::view::write_page;
 use crate::commands::eval::localization::PerceptionChoice;
-use crate::output::{check_output_path, write_atomically};
+use crate::output::{check_distinct, check_output_path, write_atomically};
 
 /// A team's play, as the command line names it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -163,6 +163,11 @@ impl MatchArgs {
         }
         if let Some(path) = &self.html {
             check_output_path(path, "--html")?;
+            for (other, other_what) in [(&self.output, "--output"), (&self.json, "--json")] {
+                if let Some(other) = other {
+                    check_distinct(path, "--html", other, other_what)?;
+                }
+            }
         }
         let perception = setup.perception.name();
         let threads = self.threads.map_or(0, usize::from);
@@ -207,7 +212,7 @@ impl MatchArgs {
                 write_atomically(path, &bytes)?;
             }
             if let Some(path) = &self.html {
-                write_page(&replay, path)?;
+                write_page(&replay, &game.setup().field, path)?;
             }
         }
         if let Some(path) = &self.json {

@@ -10,7 +10,7 @@ use cmpack_sim::replay::Replay;
 use cmpack_view::page_html;
 
 use super::replay::open_replay;
-use crate::output::{check_output_path, write_atomically};
+use crate::output::{check_distinct, check_output_path, write_atomically};
 
 /// The replay to watch, and the page to write.
 #[derive(Debug, Args)]
@@ -27,15 +27,17 @@ impl ViewArgs {
     /// Reads the replay and writes its page.
     pub fn run(self) -> Result<()> {
         check_output_path(&self.output, "--output")?;
+        check_distinct(&self.output, "--output", &self.replay, "the replay")?;
         let replay = open_replay(&self.replay)?;
-        write_page(&replay, &self.output).with_context(|| format!("{}", self.replay.display()))?;
+        // The replay does not name its field: every match is played on the built-in one.
+        write_page(&replay, &Field::default(), &self.output).with_context(|| format!("{}", self.replay.display()))?;
         eprintln!("{}: the match's page", self.output.display());
         Ok(())
     }
 }
 
-/// Writes the page of `replay` (played on the built-in field, as `cmpack match` plays) to `path`.
-pub fn write_page(replay: &Replay, path: &Path) -> Result<()> {
-    let page = page_html(replay, &Field::default())?;
+/// Writes the page of `replay`, played on `field`, to `path`.
+pub fn write_page(replay: &Replay, field: &Field, path: &Path) -> Result<()> {
+    let page = page_html(replay, field)?;
     write_atomically(path, page.as_bytes())
 }
