@@ -75,6 +75,16 @@ fn is_blue([r, g, b]: [u8; 3]) -> bool {
     b > 170 && r < 90 && g < 140
 }
 
+/// A penalised robot's red, drawn faded over the dark surround of its bench.
+fn is_faded_red([r, g, b]: [u8; 3]) -> bool {
+    r > 95 && r > g.saturating_add(50) && r > b.saturating_add(40)
+}
+
+/// A penalised robot's blue, faded.
+fn is_faded_blue([r, g, b]: [u8; 3]) -> bool {
+    b > 100 && b > r.saturating_add(60) && b > g.saturating_add(35)
+}
+
 fn is_orange([r, g, b]: [u8; 3]) -> bool {
     r > 200 && (100..190).contains(&g) && b < 90
 }
@@ -114,7 +124,12 @@ fn check_the_drawing(screenshot: &Path, frame: &MatchFrame) {
     for robot in &frame.robots {
         let truth = &robot.truth;
         let body = on_page(truth.x + behind * truth.theta.cos(), truth.y + behind * truth.theta.sin());
-        let colour = if truth.team == TeamSide::Home { is_red } else { is_blue };
+        let colour = match (truth.team, truth.penalised) {
+            (TeamSide::Home, false) => is_red,
+            (TeamSide::Away, false) => is_blue,
+            (TeamSide::Home, true) => is_faded_red,
+            (TeamSide::Away, true) => is_faded_blue,
+        };
         let found = count_pixels(&screenshot, body, 0.06 * scale, colour);
         assert!(found >= 40, "{:?} {} at {body:?}: {found} pixels of its colour", truth.team, truth.player);
     }
@@ -174,7 +189,11 @@ fn the_page_draws_the_match_seeks_to_the_goal_and_logs_nothing() {
     let goal_shot = shots.join("view_page_goal.png");
     let at_goal_drawn =
         run(&browser, &page, "goal=1&play=0&follow=0", &format!("--screenshot={}", goal_shot.display()));
-    assert!(image::open(&goal_shot).is_ok());
+    // The goal falls on a frame, so the page draws that frame as it is, not blended with the next.
+    assert_eq!(shown["frame_time"], shown["t"], "{shown}");
+    let goal_frame = &replay.record.frames[shown["frame"].as_u64().unwrap() as usize];
+    assert!(goal_frame.robots.iter().any(|robot| robot.truth.penalised), "the away robots are on the bench");
+    check_the_drawing(&goal_shot, goal_frame);
     for console in [drawn.console, at_goal.console, at_goal_drawn.console] {
         assert!(console.is_empty(), "the page's console: {console:?}");
     }
