@@ -1,8 +1,11 @@
 //! `cmpack view` in a real headless Chromium: a short simulated match (two a side, until the
-//! first goal and a little after) is written as a replay, then as a page; the page, opened from a file:// URL with no network, draws the field and the robots
-//! (pixels of each team's colour where the replay puts each robot, the ball's orange where the
-//! ball is, the carpet's green where nothing is), seeks to the goal and shows the score, and logs
-//! nothing to its console. The screenshots are kept in the target's temporary folder.
+//! first goal and a little after) is written as a replay, then as a page; the page, opened from a
+//! file:// URL with no network, draws the field and the robots (pixels of each team's colour where
+//! the replay puts each robot, faded on the bench when penalised, the ball's orange where the ball
+//! is, the carpet's green where nothing is), seeks to the goal and shows the score, rings the
+//! followed robot, and logs nothing to its console (while a page with broken data logs why it
+//! cannot show the match). The screenshots are kept in the target's temporary folder
+//! (`target/tmp/view_page_*.png`).
 
 mod headless_chromium;
 
@@ -13,7 +16,7 @@ use cmpack_field::Field;
 use cmpack_sim::physics::PhysicsParameters;
 use cmpack_sim::referee::{EventKind, TeamSide};
 use cmpack_sim::replay::{Replay, ReplayHeader, write_replay};
-use cmpack_sim::simulated_match::{MatchFrame, MatchSetup, Perception, SimulatedMatch};
+use cmpack_sim::simulated_match::{MatchFrame, MatchSetup, Perception, RobotFrame, SimulatedMatch};
 use headless_chromium::{WINDOW, chromium, run};
 use serde_json::Value;
 
@@ -151,6 +154,16 @@ fn check_the_drawing(screenshot: &Path, frame: &MatchFrame) {
     assert!(carpet >= 60, "the carpet at {empty:?}: {carpet} green pixels");
 }
 
+/// The followed robot's yellow ring, around its body in `screenshot`.
+fn check_the_followed_ring(screenshot: &Path, robot: &RobotFrame) {
+    let screenshot = image::open(screenshot).unwrap().to_rgba8();
+    let (centre, scale) = find_the_carpet(&screenshot, &Field::default());
+    let truth = &robot.truth;
+    let body = [centre[0] + truth.x * scale, centre[1] - truth.y * scale];
+    let ring = count_pixels(&screenshot, body, 0.2 * scale, |[r, g, b]| r > 230 && g > 210 && (90..170).contains(&b));
+    assert!(ring >= 20, "the followed robot's ring at {body:?}: {ring} pixels");
+}
+
 #[test]
 fn the_page_draws_the_match_seeks_to_the_goal_and_logs_nothing() {
     let Some(browser) = chromium("the_page_draws_the_match_seeks_to_the_goal_and_logs_nothing") else { return };
@@ -174,28 +187,45 @@ fn the_page_draws_the_match_seeks_to_the_goal_and_logs_nothing() {
     let shots = Path::new(env!("CARGO_TARGET_TMPDIR"));
     let frame = &replay.record.frames[40];
     let fragment = format!("t={}&play=0&probe", frame.t);
-    let shown = probe(&run(&browser, &page, &fragment, "--dump-dom").stdout);
+    let first = run(&browser, &page, &fragment, "--dump-dom");
+    let shown = probe(&first.stdout);
     assert_eq!(shown["frame"], 40, "{shown}");
     assert_eq!(shown["errors"].as_array().map(Vec::len), Some(0), "{shown}");
     let screenshot = shots.join("view_page_frame.png");
     let drawn = run(&browser, &page, &fragment, &format!("--screenshot={}", screenshot.display()));
     check_the_drawing(&screenshot, frame);
 
-    let at_goal = run(&browser, &page, "goal=1&play=0&probe&follow=0", "--dump-dom");
+    let at_goal = run(&browser, &page, "goal=1&play=0&probe&follow=1", "--dump-dom");
     let shown = probe(&at_goal.stdout);
     assert!((shown["t"].as_f64().unwrap() - goal.t).abs() < 1e-6, "seeks to the goal at {}: {shown}", goal.t);
     let score = if goal.team == Some(TeamSide::Home) { "1 - 0" } else { "0 - 1" };
     assert_eq!(shown["score_text"], score, "{shown}");
     let goal_shot = shots.join("view_page_goal.png");
     let at_goal_drawn =
-        run(&browser, &page, "goal=1&play=0&follow=0", &format!("--screenshot={}", goal_shot.display()));
+        run(&browser, &page, "goal=1&play=0&follow=1", &format!("--screenshot={}", goal_shot.display()));
     // The goal falls on a frame, so the page draws that frame as it is, not blended with the next.
     assert_eq!(shown["frame_time"], shown["t"], "{shown}");
     let goal_frame = &replay.record.frames[shown["frame"].as_u64().unwrap() as usize];
     assert!(goal_frame.robots.iter().any(|robot| robot.truth.penalised), "the away robots are on the bench");
     check_the_drawing(&goal_shot, goal_frame);
-    for console in [drawn.console, at_goal.console, at_goal_drawn.console] {
+    assert_eq!(shown["follow"], 0, "follow=1 is the header's first robot: {shown}");
+    check_the_followed_ring(&goal_shot, &goal_frame.robots[0]);
+    for console in [first.console, drawn.console, at_goal.console, at_goal_drawn.console] {
         assert!(console.is_empty(), "the page's console: {console:?}");
     }
+
+    // A page whose tracks inflate to nothing (zlib of no bytes) says why on its console: the
+    // console is where the checks above would see any fault.
+    let opening = "id=\"cmpack-tracks\">";
+    let start = html.find(opening).unwrap() + opening.len();
+    let end = start + html[start..].find("</script>").unwrap();
+    let broken = directory.path().join("broken.html");
+    std::fs::write(&broken, format!("{}eJwDAAAAAAE={}", &html[..start], &html[end..])).unwrap();
+    let failed = run(&browser, &broken, "play=0", "--dump-dom");
+    assert!(
+        failed.console.iter().any(|line| line.contains("cmpack viewer: the page's tracks hold 0 bytes")),
+        "{:?}",
+        failed.console
+    );
     eprintln!("screenshots: {} and {}", screenshot.display(), goal_shot.display());
 }

@@ -1,8 +1,9 @@
 // The replay as the page carries it: the JSON document (header, field, calls, messages) and the
-// tracks, quantised numbers in typed arrays (see crates/view/src/tracks.rs), and what a moment
-// of the match looks like, interpolated between the two frames around it.
+// tracks, quantised numbers packed and compressed (crates/view/src/pack.rs), inflated here into
+// typed arrays (crates/view/src/tracks.rs); and what a moment of the match looks like,
+// interpolated between the two frames around it.
 
-const PAGE_LAYOUT = 1;
+const PAGE_LAYOUT = 2;
 const TEAM_COLOURS = { home: "#d7263d", away: "#1f5fd6" };
 const TEAM_LIGHT = { home: "#ff8a8a", away: "#8fb4ff" };
 
@@ -25,6 +26,49 @@ function decodeBase64(text) {
   return bytes;
 }
 
+// The browser inflates zlib `bytes` (DecompressionStream), to an ArrayBuffer.
+function inflate(bytes) {
+  if (typeof DecompressionStream === "undefined") {
+    return Promise.reject(new Error("this browser cannot inflate the page's data (it lacks DecompressionStream: " +
+      "Chrome 80, Firefox 113 and Safari 16.4 have it)"));
+  }
+  const stream = new Blob([bytes]).stream().pipeThrough(new DecompressionStream("deflate"));
+  return new Response(stream).arrayBuffer();
+}
+
+// The tracks in the layout the drawing reads (crates/view/src/tracks.rs) from their packed form
+// (crates/view/src/pack.rs): the times' differences, then each series' differences, summed.
+function unpackTracks(packed, frames, series) {
+  const expected = 4 * frames + 2 * frames * series;
+  if (packed.byteLength !== expected) {
+    throw new Error("the page's tracks hold " + packed.byteLength + " bytes, not " + expected);
+  }
+  const timeSteps = new Int32Array(packed, 0, frames);
+  const times = new Int32Array(frames);
+  let time = 0;
+  for (let f = 0; f < frames; f++) {
+    time = (time + timeSteps[f]) | 0;
+    times[f] = time;
+  }
+  const steps = new Int16Array(packed, 4 * frames, frames * series);
+  const ball = new Int16Array(2 * frames);
+  const perFrame = series - 2;
+  const tracks = new Int16Array(frames * perFrame);
+  for (let s = 0; s < series; s++) {
+    const into = s < 2 ? ball : tracks;
+    const stride = s < 2 ? 2 : perFrame;
+    const offset = s < 2 ? s : s - 2;
+    const base = s * frames;
+    let value = 0;
+    for (let f = 0; f < frames; f++) {
+      value = ((value + steps[base + f]) << 16) >> 16;
+      into[f * stride + offset] = value;
+    }
+  }
+  return { times: times, ball: ball, tracks: tracks };
+}
+
+// The replay, once its tracks are inflated: a promise.
 function loadReplay() {
   const meta = JSON.parse(document.getElementById("cmpack-meta").textContent);
   if (meta.layout !== PAGE_LAYOUT) {
@@ -35,28 +79,29 @@ function loadReplay() {
   element.textContent = "";
   const frames = meta.frames;
   const robots = meta.header.players.length;
-  const channels = {};
-  meta.channels.forEach(function (name, index) { channels[name] = index; });
-  const flags = {};
-  meta.flags.forEach(function (pair) { flags[pair[0]] = pair[1]; });
-  const replay = {
-    meta: meta,
-    frames: frames,
-    robots: robots,
-    stride: meta.robot_channels,
-    channels: channels,
-    flags: flags,
-    times: new Int32Array(bytes.buffer, 0, frames),
-    ball: new Int16Array(bytes.buffer, 4 * frames, 2 * frames),
-    tracks: new Int16Array(bytes.buffer, 8 * frames, frames * robots * meta.robot_channels),
-    players: meta.header.players.map(function (id, index) {
-      return { index: index, team: id.team, player: id.player, name: id.team + " " + id.player };
-    }),
-    duration: 0,
-    goals: meta.events.filter(function (event) { return event.kind === "goal"; }),
-  };
-  replay.duration = replay.times[frames - 1] / 1000;
-  return replay;
+  return inflate(bytes).then(function (packed) {
+    const unpacked = unpackTracks(packed, frames, 2 + robots * meta.robot_channels);
+    const channels = {};
+    meta.channels.forEach(function (name, index) { channels[name] = index; });
+    const flags = {};
+    meta.flags.forEach(function (pair) { flags[pair[0]] = pair[1]; });
+    return {
+      meta: meta,
+      frames: frames,
+      robots: robots,
+      stride: meta.robot_channels,
+      channels: channels,
+      flags: flags,
+      times: unpacked.times,
+      ball: unpacked.ball,
+      tracks: unpacked.tracks,
+      players: meta.header.players.map(function (id, index) {
+        return { index: index, team: id.team, player: id.player, name: id.team + " " + id.player };
+      }),
+      duration: unpacked.times[frames - 1] / 1000,
+      goals: meta.events.filter(function (event) { return event.kind === "goal"; }),
+    };
+  });
 }
 
 // The index of the last frame at or before `t` seconds (the first frame for earlier times).

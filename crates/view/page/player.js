@@ -1,5 +1,6 @@
 // The player: the clock of the page (play, pause, speed, seek), the controls and keys, the URL's
-// fragment (#t=SECONDS&goal=N&follow=I&speed=S&play=0|1&probe&bench=FRAMES), and the hook for
+// fragment (#t=SECONDS&goal=N&follow=N&speed=S&play=0|1&probe&bench=FRAMES; goals and robots
+// counted from 1, as the keys and the list count them, follow=0 for nobody), and the hook for
 // tests and scripts, window.cmpackViewer. `probe` writes what the page shows into the element
 // #cmpack-probe as JSON after each drawing, with when the script began, when the data was read
 // and when the first frame was drawn (performance.now(), ms since navigation); `bench` first
@@ -24,10 +25,8 @@ function parseFragment() {
   return options;
 }
 
-function startViewer() {
-  const scriptStartMs = performance.now();
-  const replay = loadReplay();
-  const loadedMs = performance.now();
+// The viewer of `replay`, read from the page at `scriptStartMs` and ready at `loadedMs`.
+function startViewer(replay, scriptStartMs, loadedMs) {
   const fragment = parseFragment();
   const canvas = document.getElementById("field");
   const ctx = canvas.getContext("2d");
@@ -156,6 +155,8 @@ function startViewer() {
       script_start_ms: scriptStartMs,
       loaded_ms: loadedMs,
       first_frame_ms: state.firstFrameMs,
+      follow: state.follow,
+      frames_drawn: state.drawn,
       draw_ms_mean: state.drawMs / Math.max(state.drawn, 1),
       bench: state.bench,
       errors: pageErrors,
@@ -222,7 +223,7 @@ function startViewer() {
   }
 
   if (fragment.speed) setSpeed(Number(fragment.speed)); else setSpeed(1);
-  if (fragment.follow !== undefined) follow(Number(fragment.follow)); else follow(-1);
+  if (fragment.follow !== undefined) follow(Number(fragment.follow) - 1); else follow(-1);
   if (fragment.t !== undefined) seek(Number(fragment.t));
   if (fragment.goal !== undefined) {
     const goal = replay.goals[Number(fragment.goal) - 1];
@@ -263,4 +264,21 @@ function startViewer() {
   };
 }
 
-startViewer();
+// Says on the page, and on the console, why the match cannot be shown.
+function showFailure(error) {
+  const banner = document.getElementById("banner");
+  banner.textContent = "cannot show the match: " + error.message;
+  banner.className = "penalty";
+  console.error("cmpack viewer: " + error.message);
+}
+
+(function () {
+  const scriptStartMs = performance.now();
+  let loading;
+  try {
+    loading = loadReplay();
+  } catch (error) {
+    loading = Promise.reject(error);
+  }
+  loading.then(function (replay) { startViewer(replay, scriptStartMs, performance.now()); }).catch(showFailure);
+})();

@@ -5,10 +5,12 @@
 
 mod base64;
 mod meta;
+mod pack;
 mod page;
 mod tracks;
 
 pub use meta::{Footprint, MessageRow, PAGE_LAYOUT_VERSION, PageMeta};
+pub use pack::pack_tracks;
 pub use page::page_html;
 pub use tracks::{ROBOT_CHANNELS, RobotChannel, RobotFlag, Tracks, encode_tracks};
 
@@ -47,6 +49,9 @@ pub enum ViewError {
     /// The page's template is malformed (a fault of this build, never of the replay).
     #[error("the page template: {0}")]
     Template(String),
+    /// The tracks could not be packed (a fault of this build, never of the replay).
+    #[error("packing the page's tracks: {0}")]
+    Packing(String),
     /// The document could not be written as JSON.
     #[error("the page's data: {0}")]
     Json(#[from] serde_json::Error),

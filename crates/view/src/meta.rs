@@ -13,7 +13,7 @@ use crate::ViewError;
 use crate::tracks::{ROBOT_CHANNELS, RobotChannel, RobotFlag};
 
 /// The version of the page's data layout (this document and the tracks), read by its script.
-pub const PAGE_LAYOUT_VERSION: u32 = 1;
+pub const PAGE_LAYOUT_VERSION: u32 = 2;
 
 /// A robot's footprint around its robot frame's origin (the neck), metres, as the physics has it.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]

@@ -7,7 +7,8 @@ use cmpack_sim::replay::{Replay, ReplaySummary};
 use crate::ViewError;
 use crate::base64::base64;
 use crate::meta::PageMeta;
-use crate::tracks::encode_tracks;
+use crate::pack::pack_tracks;
+use crate::tracks::{ROBOT_CHANNELS, encode_tracks};
 
 const TEMPLATE: &str = include_str!("../page/viewer.html");
 const STYLE: &str = include_str!("../page/viewer.css");
@@ -34,7 +35,8 @@ pub fn page_html(replay: &Replay, field: &Field) -> Result<String, ViewError> {
     let [home, away] = ReplaySummary::of(replay).score;
     let title = escaped(&format!("cmpack: {} {home} - {away} {} (seed {})", header.home, header.away, header.seed));
     let script = SCRIPTS.join("\n");
-    let tracks = base64(&tracks.bytes);
+    let series = 2 + replay.header.players.len() * ROBOT_CHANNELS;
+    let tracks = base64(&pack_tracks(&tracks.bytes, replay.record.frames.len(), series)?);
     filled(TEMPLATE, &[("title", &title), ("style", STYLE), ("script", &script), ("meta", &meta), ("tracks", &tracks)])
 }
 

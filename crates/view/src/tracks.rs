@@ -1,5 +1,6 @@
 //! The frames as the page reads them: quantised numbers in little-endian typed arrays, about 280
-//! bytes a frame for eight robots (a 2 x 10 min match in about 8.4 MB before base64).
+//! bytes a frame for eight robots (a 2 x 10 min match in about 8.5 MB; the page carries them
+//! packed, see [`crate::pack`]).
 //!
 //! Layout, for `F` frames and `R` robots:
 //! - `F` x i32: each frame's match time, milliseconds;
