@@ -194,9 +194,10 @@ function momentAt(replay, t) {
   };
 }
 
-// The referee's state at `t`: the score, the half and when it began, the calls made so far.
+// The referee's state at `t`: the score, the half and when it began, and the latest goal or
+// penalty (the calls the banner announces).
 function refereeAt(replay, t) {
-  const state = { score: [0, 0], half: 1, halfStart: 0, halfOver: false, finished: false, last: null };
+  const state = { score: [0, 0], half: 1, halfStart: 0, halfOver: false, finished: false, lastCall: null };
   for (const event of replay.meta.events) {
     if (event.t > t + 1e-9) {
       break;
@@ -212,7 +213,9 @@ function refereeAt(replay, t) {
     } else if (event.kind === "finished") {
       state.finished = true;
     }
-    state.last = event;
+    if (event.kind === "goal" || event.kind === "penalty") {
+      state.lastCall = event;
+    }
   }
   return state;
 }

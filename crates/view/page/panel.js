@@ -116,8 +116,8 @@ function updatePanel(panel, replay, moment, follow) {
   setText("half-clock", clockText(inHalf) + " / " + clockText(header.half_minutes * 60));
   setText("match-time", "match time " + moment.t.toFixed(1) + " s");
   const banner = document.getElementById("banner");
-  const last = referee.last;
-  const recent = last && moment.t - last.t < 4 && (last.kind === "goal" || last.kind === "penalty");
+  const last = referee.lastCall;
+  const recent = last && moment.t - last.t < 4;
   setText("banner", recent ? describeEvent(last) : "");
   const kind = recent ? last.kind : "";
   if (banner.className !== kind) banner.className = kind;
