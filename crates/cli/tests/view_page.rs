@@ -17,7 +17,7 @@ use cmpack_sim::physics::PhysicsParameters;
 use cmpack_sim::referee::{EventKind, TeamSide};
 use cmpack_sim::replay::{Replay, ReplayHeader, write_replay};
 use cmpack_sim::simulated_match::{MatchFrame, MatchSetup, Perception, RobotFrame, SimulatedMatch};
-use headless_chromium::{WINDOW, chromium, run};
+use headless_chromium::{Run, WINDOW, chromium, run};
 use serde_json::Value;
 
 /// The match: two a side; after 2.5 s the away robots are picked up (penalised, off the field),
@@ -40,12 +40,19 @@ fn short_match() -> Replay {
     Replay { header, record: game.record().clone(), players: game.player_stats() }
 }
 
-/// The JSON the page writes into its probe element, from a `--dump-dom`.
-fn probe(dom: &str) -> Value {
+/// The JSON the page writes into its probe element, from a `--dump-dom` run; a page that wrote
+/// none (it never drew) fails with its console.
+fn probe(run: &Run) -> Value {
+    let dom = &run.stdout;
     let start = dom.find("<pre id=\"cmpack-probe\"").expect("the probe element");
     let text = &dom[start..];
     let (open, close) = (text.find('>').unwrap() + 1, text.find("</pre>").unwrap());
-    serde_json::from_str(&text[open..close].replace("&quot;", "\"").replace("&amp;", "&")).unwrap()
+    let json = ["&lt;", "&gt;", "&quot;", "&amp;"]
+        .into_iter()
+        .zip(["<", ">", "\"", "&"])
+        .fold(text[open..close].to_owned(), |json, (reference, character)| json.replace(reference, character));
+    assert!(!json.is_empty(), "the page wrote no probe: it never drew; its console: {:?}", run.console);
+    serde_json::from_str(&json).unwrap()
 }
 
 /// Pixels of `screenshot` within `radius` CSS pixels of `centre` that `matches`.
@@ -188,7 +195,7 @@ fn the_page_draws_the_match_seeks_to_the_goal_and_logs_nothing() {
     let frame = &replay.record.frames[40];
     let fragment = format!("t={}&play=0&probe", frame.t);
     let first = run(&browser, &page, &fragment, "--dump-dom");
-    let shown = probe(&first.stdout);
+    let shown = probe(&first);
     assert_eq!(shown["frame"], 40, "{shown}");
     assert_eq!(shown["errors"].as_array().map(Vec::len), Some(0), "{shown}");
     let screenshot = shots.join("view_page_frame.png");
@@ -196,7 +203,7 @@ fn the_page_draws_the_match_seeks_to_the_goal_and_logs_nothing() {
     check_the_drawing(&screenshot, frame);
 
     let at_goal = run(&browser, &page, "goal=1&play=0&probe&follow=1", "--dump-dom");
-    let shown = probe(&at_goal.stdout);
+    let shown = probe(&at_goal);
     assert!((shown["t"].as_f64().unwrap() - goal.t).abs() < 1e-6, "seeks to the goal at {}: {shown}", goal.t);
     let score = if goal.team == Some(TeamSide::Home) { "1 - 0" } else { "0 - 1" };
     assert_eq!(shown["score_text"], score, "{shown}");
