@@ -3,7 +3,7 @@
 // typed arrays (crates/view/src/tracks.rs); and what a moment of the match looks like,
 // interpolated between the two frames around it.
 
-const PAGE_LAYOUT = 2;
+const PAGE_LAYOUT = 3;
 const TEAM_COLOURS = { home: "#d7263d", away: "#1f5fd6" };
 const TEAM_LIGHT = { home: "#ff8a8a", away: "#8fb4ff" };
 
@@ -155,6 +155,7 @@ function momentAt(replay, t) {
       x: mm(c.x),
       y: mm(c.y),
       theta: rad(c.theta),
+      headPan: rad(c.head_pan),
       role: replay.meta.roles[tr[a + c.role]],
       penalised: (bits & flags.penalised) !== 0,
       seesBall: (bits & flags.sees_ball) !== 0,

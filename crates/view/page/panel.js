@@ -64,6 +64,10 @@ function fillLegend() {
   legendEntry(list, "the true ball", function (ctx) {
     ctx.beginPath(); ctx.arc(14, 8, 5, 0, 2 * Math.PI); ctx.fillStyle = CLASS_COLOURS.orange; ctx.fill();
   });
+  legendEntry(list, "where its camera points (head pan, field of view)", function (ctx) {
+    ctx.beginPath(); ctx.moveTo(3, 8); ctx.arc(3, 8, 24, -0.5, 0.5); ctx.closePath();
+    ctx.fillStyle = "rgba(255,255,255,0.12)"; ctx.fill(); ctx.strokeStyle = "rgba(255,255,255,0.45)"; ctx.stroke();
+  });
   legendEntry(list, "its believed pose (dashed), 2-sigma ellipse and heading wedge", function (ctx) {
     ctx.beginPath(); ctx.ellipse(14, 8, 12, 6, 0, 0, 2 * Math.PI); ctx.fillStyle = "rgba(255,236,120,0.25)"; ctx.fill();
     ctx.strokeStyle = "#ffec78"; ctx.lineWidth = 2; ctx.stroke();
@@ -146,6 +150,7 @@ function updatePanel(panel, replay, moment, follow) {
     } else {
       rows.push(["believed", "no belief yet"]);
     }
+    rows.push(["head pan", Math.round((robot.headPan * 180) / Math.PI) + "\u00b0"]);
     rows.push(["sees ball", robot.seesBall ? "yes" : "no"]);
     const ball = robot.ballBelief;
     rows.push(["ball error", ball ? Math.hypot(ball.x - moment.ball.x, ball.y - moment.ball.y).toFixed(2) + " m" : "no ball belief"]);

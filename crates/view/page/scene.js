@@ -1,9 +1,11 @@
 // One moment drawn over the field: the team messages in flight, every robot (body in its team's
-// colour, number, heading, role), the true ball, and the followed robot's beliefs: its believed
-// pose with the position's 2-sigma ellipse and the heading's 2-sigma wedge, and its believed ball
-// with its ellipse.
+// colour, number, heading, role), the true ball, and for the followed robot where its camera
+// points and its beliefs: its believed pose with the position's 2-sigma ellipse and the heading's
+// 2-sigma wedge, and its believed ball with its ellipse.
 
 const MESSAGE_FLIGHT = 0.5;
+// How far the camera's wedge reaches on the drawing, metres (the camera sees further).
+const GAZE_REACH = 1.2;
 const SIGMAS = 2;
 
 // Draws the covariance ellipse of deviations `sx`, `sy` and correlation `rho` around (x, y).
@@ -124,6 +126,25 @@ function drawBall(ctx, view, field, ball) {
   ctx.lineWidth = 1.5 * view.ratio;
   ctx.strokeStyle = "#3a1a00";
   ctx.stroke();
+}
+
+// Where the followed robot's camera points: its field of view across, from its neck along its
+// heading turned by the head's pan (the tilt and roll are left out), drawn under the robots.
+function drawGaze(ctx, view, replay, robot) {
+  const neck = view.toCanvas(robot.x, robot.y);
+  const bearing = robot.theta + robot.headPan;
+  const half = replay.meta.camera_horizontal_fov / 2;
+  ctx.save();
+  ctx.beginPath();
+  ctx.moveTo(neck[0], neck[1]);
+  ctx.arc(neck[0], neck[1], GAZE_REACH * view.scale, -bearing - half, -bearing + half);
+  ctx.closePath();
+  ctx.fillStyle = "rgba(255, 255, 255, 0.12)";
+  ctx.fill();
+  ctx.lineWidth = 1 * view.ratio;
+  ctx.strokeStyle = "rgba(255, 255, 255, 0.45)";
+  ctx.stroke();
+  ctx.restore();
 }
 
 // The followed robot's uncertainty, drawn under the robots: the heading's wedge and the
@@ -251,6 +272,7 @@ function drawScene(ctx, view, replay, picture, moment, options) {
   ctx.drawImage(picture, 0, 0);
   const followed = moment.robots[options.follow];
   if (followed) {
+    drawGaze(ctx, view, replay, followed);
     drawBeliefSpread(ctx, view, replay, followed);
     drawBallBelief(ctx, view, followed);
   }

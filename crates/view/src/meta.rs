@@ -1,7 +1,8 @@
 //! What the page knows besides the tracks, as one JSON document: the replay's header, the field,
-//! the robots' footprint, the role names, the referee's calls, the team messages and each robot's
+//! the robots' footprint and camera's field of view, the role names, the referee's calls, the team messages and each robot's
 //! numbers at the end.
 
+use cmpack_aibo::HeadGeometry;
 use cmpack_field::Field;
 use cmpack_sim::physics::PhysicsParameters;
 use cmpack_sim::referee::RefereeEvent;
@@ -13,7 +14,7 @@ use crate::ViewError;
 use crate::tracks::{ROBOT_CHANNELS, RobotChannel, RobotFlag};
 
 /// The version of the page's data layout (this document and the tracks), read by its script.
-pub const PAGE_LAYOUT_VERSION: u32 = 2;
+pub const PAGE_LAYOUT_VERSION: u32 = 3;
 
 /// A robot's footprint around its robot frame's origin (the neck), metres, as the physics has it.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -41,6 +42,8 @@ pub struct PageMeta<'a> {
     pub field: &'a Field,
     /// Every robot's footprint.
     pub footprint: Footprint,
+    /// The camera's horizontal field of view, radians (the ERS-210's).
+    pub camera_horizontal_fov: f64,
     /// Frames in the tracks.
     pub frames: usize,
     /// Channels per robot per frame in the tracks.
@@ -86,6 +89,7 @@ impl<'a> PageMeta<'a> {
                 back: physics.robot_back,
                 half_width: physics.robot_half_width,
             },
+            camera_horizontal_fov: HeadGeometry::default().horizontal_fov,
             frames: replay.record.frames.len(),
             robot_channels: ROBOT_CHANNELS,
             channels: RobotChannel::ALL.map(RobotChannel::name).to_vec(),

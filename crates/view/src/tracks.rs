@@ -1,5 +1,5 @@
-//! The frames as the page reads them: quantised numbers in little-endian typed arrays, about 280
-//! bytes a frame for eight robots (a 2 x 10 min match in about 8.5 MB; the page carries them
+//! The frames as the page reads them: quantised numbers in little-endian typed arrays, about 300
+//! bytes a frame for eight robots (a 2 x 10 min match in about 9 MB; the page carries them
 //! packed, see [`crate::pack`]).
 //!
 //! Layout, for `F` frames and `R` robots:
@@ -48,6 +48,8 @@ pub enum RobotChannel {
     BallDeviationY,
     /// Correlation of the believed ball's x and y, 1e-4.
     BallCorrelation,
+    /// The head's pan, 1e-4 rad (positive looks left).
+    HeadPan,
     /// Index of the robot's role in the page's list of role names.
     Role,
     /// The bits of [`RobotFlag`].
@@ -75,6 +77,7 @@ impl RobotChannel {
         RobotChannel::BallDeviationX,
         RobotChannel::BallDeviationY,
         RobotChannel::BallCorrelation,
+        RobotChannel::HeadPan,
         RobotChannel::Role,
         RobotChannel::Flags,
     ];
@@ -97,6 +100,7 @@ impl RobotChannel {
             RobotChannel::BallDeviationX => "ball_deviation_x",
             RobotChannel::BallDeviationY => "ball_deviation_y",
             RobotChannel::BallCorrelation => "ball_correlation",
+            RobotChannel::HeadPan => "head_pan",
             RobotChannel::Role => "role",
             RobotChannel::Flags => "flags",
         }
@@ -180,6 +184,7 @@ fn robot_channels(robot: &RobotFrame, holds: bool, role: usize) -> [i16; ROBOT_C
     set(RobotChannel::X, millimetres(truth.x));
     set(RobotChannel::Y, millimetres(truth.y));
     set(RobotChannel::Theta, ten_thousandths(truth.theta));
+    set(RobotChannel::HeadPan, ten_thousandths(robot.posture.head_pan));
     let mut flags = 0;
     if let Some(belief) = &robot.belief {
         let [x, y, theta] = belief.pose;
@@ -274,7 +279,13 @@ mod tests {
     fn robot(player: u8, role: &str, belief: bool) -> RobotFrame {
         RobotFrame {
             truth: RobotTruth { team: TeamSide::Home, player, x: 1.2345, y: -40.0, theta: -3.1, penalised: true },
-            posture: PostureFrame { body_height: 0.1, body_pitch: 0.0, head_tilt: 0.0, head_pan: 0.0, head_roll: 0.0 },
+            posture: PostureFrame {
+                body_height: 0.1,
+                body_pitch: 0.0,
+                head_tilt: 0.0,
+                head_pan: -0.75,
+                head_roll: 0.0,
+            },
             belief: belief.then_some(PoseBelief {
                 pose: [1.0, 0.5, 0.25],
                 position_covariance: [0.04, -0.005, 0.01],
@@ -321,6 +332,7 @@ mod tests {
         assert_eq!(channel(0, 1, RobotChannel::BeliefDeviationTheta), 300);
         assert_eq!(channel(0, 1, RobotChannel::BallY), 750);
         assert_eq!(channel(0, 1, RobotChannel::BallDeviationY), 20);
+        assert_eq!(channel(0, 1, RobotChannel::HeadPan), -7500);
         assert_eq!(channel(0, 1, RobotChannel::Role), 1);
         assert_eq!(channel(1, 1, RobotChannel::Role), 0);
         assert_eq!(channel(0, 1, RobotChannel::Flags), 1 | 2 | 4 | 8 | 16);
