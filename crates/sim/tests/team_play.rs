@@ -84,7 +84,7 @@ fn with_a_third_of_the_messages_lost_two_attackers_are_rare() {
         with_hysteresis * 100.0,
         without * 100.0
     );
-    // The aim is under 2% with hysteresis; this sample of the defaults gives 2.8% (and 0.4%
+    // The aim is under 2% with hysteresis; this sample of the defaults gives 2.2% (and 2.1%
     // without the hold), so the bound here is the one the team meets today.
     assert!(with_hysteresis < 0.04, "{with_hysteresis}");
     assert!(without < 0.04, "{without}");

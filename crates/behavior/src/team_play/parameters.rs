@@ -55,7 +55,7 @@ pub struct TeamPlayParameters {
 impl Default for TeamPlayParameters {
     fn default() -> Self {
         Self {
-            zone_guard: 0.25,
+            zone_guard: 0.4,
             roles: RoleParameters::default(),
             attacker: AttackerParameters::default(),
             supporter: SupporterParameters::default(),
