@@ -145,3 +145,41 @@ fn bench_ik_prints_the_rate() {
     let report = stdout(&cmpack(&["bench", "ik", "--seconds", "0.2"]));
     assert!(figure(&report, "solutions_per_second") > 0.0, "{report}");
 }
+
+#[test]
+fn walk_durations_out_of_range_are_refused_at_once_negative_ones_included() {
+    for seconds in ["-1", "0", "1e12", "nan"] {
+        let started = std::time::Instant::now();
+        let output = cmpack(&["walk", "--velocity", "0.2,0,0", "--seconds", seconds]);
+        assert_eq!(output.status.code(), Some(2), "--seconds {seconds}");
+        let message = String::from_utf8_lossy(&output.stderr);
+        assert!(message.contains("must be more than 0 and at most 3600"), "--seconds {seconds}: {message}");
+        assert!(started.elapsed().as_secs() < 10, "--seconds {seconds} ran before it was refused");
+    }
+}
+
+#[test]
+fn a_pace_reaches_its_velocity_over_whole_gait_cycles_and_no_figure_reads_minus_zero() {
+    let report = stdout(&cmpack(&["walk", "--params", "pace", "--velocity", "0.2,0,0", "--seconds", "3"]));
+    let reached = figure(&report, "time_to_velocity_s");
+    assert!(reached > 0.0 && reached < 2.0, "{report}");
+    assert!(!report.contains("-0.0000"), "{report}");
+}
+
+#[test]
+fn a_long_turn_reports_its_whole_turn_beside_the_wrapped_heading() {
+    let report = stdout(&cmpack(&["walk", "--velocity", "0,0,2", "--seconds", "5"]));
+    let turned = figure(&report, "total_turn_rad");
+    let line = report.lines().find_map(|line| line.strip_prefix("final_body_pose: ")).expect("a final pose");
+    let heading: f64 = line.rsplit(',').next().unwrap().parse().unwrap();
+    assert!(turned > 2.0 * std::f64::consts::PI, "{report}");
+    assert!(heading.abs() <= std::f64::consts::PI, "{report}");
+    let wrapped = wrapped_to_half_turn(turned);
+    assert!((wrapped - heading).abs() < 1e-3, "the heading is the turn wrapped: {turned} -> {heading}");
+}
+
+/// `angle` wrapped to -pi..pi.
+fn wrapped_to_half_turn(angle: f64) -> f64 {
+    let turn = std::f64::consts::TAU;
+    angle - turn * (angle / turn).round()
+}

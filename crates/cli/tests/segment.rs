@@ -145,6 +145,11 @@ fn bad_input_is_one_clear_message_exit_code_2_and_no_output() {
     let raw_without_size = fixture.run(&["segment", "scene.yuv", "--thresholds", "t.tm", "--colors", "c.col"]);
     assert_eq!(raw_without_size.status.code(), Some(2));
     assert!(stderr(&raw_without_size).contains("needs its size"));
+    // A negative size is a bad size, not an unknown flag.
+    let negative =
+        fixture.run(&["segment", "scene.yuv", "--size", "-10x6", "--thresholds", "t.tm", "--colors", "c.col"]);
+    assert_eq!(negative.status.code(), Some(2));
+    assert!(stderr(&negative).contains("expected a size like 176x144, found `-10x6`"), "{}", stderr(&negative));
 }
 
 #[test]

@@ -13,6 +13,8 @@ use super::walk_setup::WalkSetupArgs;
 /// How close (m/s or rad/s per component) the body's velocity must come to the request to count
 /// as reached.
 const VELOCITY_TOLERANCE: f64 = 0.005;
+/// The longest walk, seconds (an hour is 450,000 frames; the trace is kept in memory).
+const MAX_SECONDS: f64 = 3600.0;
 
 /// Arguments of `cmpack walk`.
 #[derive(Debug, Args)]
@@ -20,8 +22,8 @@ pub struct WalkArgs {
     /// Requested velocity VX,VY,W: forward and left (m/s), turn (rad/s).
     #[arg(long, value_parser = parse_triple, allow_hyphen_values = true)]
     velocity: [f64; 3],
-    /// Simulated time to walk, seconds.
-    #[arg(long)]
+    /// Simulated time to walk, seconds (more than 0, at most 3600).
+    #[arg(long, allow_hyphen_values = true)]
     seconds: f64,
     /// Write a CSV row per 8 ms frame here.
     #[arg(long)]
@@ -32,8 +34,8 @@ pub struct WalkArgs {
 
 /// Walks, prints the figures and writes the trace.
 pub fn run(args: WalkArgs) -> Result<()> {
-    if !(args.seconds.is_finite() && args.seconds > 0.0) {
-        bail!("--seconds must be a positive number, not {}", args.seconds);
+    if !(args.seconds.is_finite() && args.seconds > 0.0 && args.seconds <= MAX_SECONDS) {
+        bail!("--seconds {}: must be more than 0 and at most {MAX_SECONDS}", args.seconds);
     }
     let mut engine = args.setup.engine()?;
     let [forward, sideways, turn] = args.velocity;
@@ -58,5 +60,7 @@ pub fn run(args: WalkArgs) -> Result<()> {
     println!("unreachable_leg_frames: {unreachable}");
     let reached = engine.velocity();
     println!("final_velocity: {:.4},{:.4},{:.4}", reached.forward, reached.sideways, reached.turn);
-    report(&recorder, RunKind::Walk { requested, tolerance: VELOCITY_TOLERANCE }, args.trace.as_deref())
+    // The body sways and bounces within a gait cycle: its velocity is measured over whole cycles.
+    let cycle = (engine.parameters().period / engine.settings().frame_period).round().max(1.0) as usize;
+    report(&recorder, RunKind::Walk { requested, tolerance: VELOCITY_TOLERANCE, window: cycle }, args.trace.as_deref())
 }

@@ -85,7 +85,7 @@ pub struct ImageInputArgs {
     #[arg(long, value_enum, value_name = "F")]
     pub input_format: Option<InputFormatArg>,
     /// Image size, required for raw formats, checked for PNG/JPEG.
-    #[arg(long, value_name = "WxH", value_parser = parse_size)]
+    #[arg(long, value_name = "WxH", value_parser = parse_size, allow_hyphen_values = true)]
     pub size: Option<(usize, usize)>,
     /// Which chroma band of the image the table calls U.
     #[arg(long, value_enum, default_value = "uv")]
