@@ -142,6 +142,11 @@ fn bad_input_is_one_clear_message_exit_code_2_and_no_output() {
         assert_eq!(message.lines().count(), 1, "{message}");
         assert!(!fixture.path("out.json").exists() && !fixture.path("out.png").exists());
     }
+    // The cause is said once (it was printed twice, once in the message and once as its source).
+    let missing_table = fixture.run(&["segment", "scene.png", "--thresholds", "absent.tm", "--colors", "c.col"]);
+    let message = stderr(&missing_table);
+    assert!(message.contains("absent.tm: cannot read: "), "{message}");
+    assert_eq!(message.matches("os error 2").count(), 1, "{message}");
     let raw_without_size = fixture.run(&["segment", "scene.yuv", "--thresholds", "t.tm", "--colors", "c.col"]);
     assert_eq!(raw_without_size.status.code(), Some(2));
     assert!(stderr(&raw_without_size).contains("needs its size"));
