@@ -88,15 +88,6 @@ impl RenderArgs {
             Some(path) => Field::from_toml_file(path)?,
             None => Field::default(),
         };
-        let head_geometry = HeadGeometry::default();
-        let posture = BodyPosture::new(self.body_height, self.body_angle)?;
-        let head = match self.head {
-            Some([tilt, pan, roll]) => HeadAngles::new(tilt, pan, roll, &head_geometry),
-            None => HeadAngles::level(&posture, &head_geometry),
-        }
-        .context("--head")?;
-        let viewer = Viewer { robot_to_field: self.robot_to_field, posture, head };
-        let scene = Scene::new(field, head_geometry, viewer, self.ball_in_field, self.robots.clone())?;
         let mut parameters = match &self.render_parameters {
             Some(path) => RenderParameters::from_toml_file(path)?,
             None => RenderParameters::default(),
@@ -104,8 +95,16 @@ impl RenderArgs {
         if self.clean {
             parameters.effects = CameraEffects::clean();
         }
-        let mut renderer = Renderer::new(parameters);
-        let view = renderer.render(&scene, &mut Pcg64Mcg::seed_from_u64(self.seed));
+        let request = ViewRequest {
+            robot_to_field: self.robot_to_field,
+            head: self.head,
+            body_height: self.body_height,
+            body_angle: self.body_angle,
+            ball_in_field: self.ball_in_field,
+            robots: self.robots.clone(),
+            seed: self.seed,
+        };
+        let (view, scene) = request.render(field, parameters)?;
         self.write_outputs(&view, &scene)
     }
 
@@ -125,6 +124,44 @@ impl RenderArgs {
             write_atomically(path, json.as_bytes())?;
         }
         Ok(())
+    }
+}
+
+/// What a rendered view shows: the viewer's pose, posture and head, the ball, the other robots and
+/// the noise's seed (field frame, metres, radians).
+#[derive(Debug, Clone)]
+pub struct ViewRequest {
+    /// The viewing robot's pose.
+    pub robot_to_field: Isometry2<Robot, frames::Field>,
+    /// Head angles tilt, pan, roll; `None` looks level.
+    pub head: Option<[f64; 3]>,
+    /// Body-centre height, metres.
+    pub body_height: f64,
+    /// Body pitch, positive nose down.
+    pub body_angle: f64,
+    /// The ball, if there is one.
+    pub ball_in_field: Option<Point2<frames::Field>>,
+    /// The other robots.
+    pub robots: Vec<RobotPlacement>,
+    /// Seed of the sensor noise.
+    pub seed: u64,
+}
+
+impl ViewRequest {
+    /// Renders the view on `field` with `parameters`; the scene is returned with it for its truth.
+    pub fn render(&self, field: Field, parameters: RenderParameters) -> Result<(RenderedView, Scene)> {
+        let head_geometry = HeadGeometry::default();
+        let posture = BodyPosture::new(self.body_height, self.body_angle)?;
+        let head = match self.head {
+            Some([tilt, pan, roll]) => HeadAngles::new(tilt, pan, roll, &head_geometry),
+            None => HeadAngles::level(&posture, &head_geometry),
+        }
+        .context("--head")?;
+        let viewer = Viewer { robot_to_field: self.robot_to_field, posture, head };
+        let scene = Scene::new(field, head_geometry, viewer, self.ball_in_field, self.robots.clone())?;
+        let mut renderer = Renderer::new(parameters);
+        let view = renderer.render(&scene, &mut Pcg64Mcg::seed_from_u64(self.seed));
+        Ok((view, scene))
     }
 }
 

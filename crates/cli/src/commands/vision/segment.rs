@@ -130,9 +130,19 @@ fn regions_document(segmenter: &ColorSegmenter, segmentation: &Segmentation) -> 
     }
 }
 
+/// The source image and its colour map in the classes' display colours, as RGB: the two halves of
+/// the report's Figure 1.
+pub fn source_and_classified(
+    image: &YuvImage,
+    segmenter: &ColorSegmenter,
+    segmentation: &Segmentation,
+) -> [Vec<u8>; 2] {
+    [image.to_rgb(), color_map_to_rgb(segmentation.color_map(), segmenter.classes())]
+}
+
 fn cmap_picture(image: &YuvImage, segmenter: &ColorSegmenter, segmentation: &Segmentation) -> Result<Vec<u8>> {
-    let classified = color_map_to_rgb(segmentation.color_map(), segmenter.classes());
-    let picture = side_by_side(image.width(), &image.to_rgb(), &classified);
+    let [source, classified] = source_and_classified(image, segmenter, segmentation);
+    let picture = side_by_side(image.width(), &source, &classified);
     png_from_rgb(2 * image.width(), image.height(), &picture)
 }
 

@@ -5,8 +5,9 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use clap::Args;
+use cmpack_aibo::CameraModel;
 use cmpack_vision::sonar::{SonarLine, SonarObject, SonarParameters, VisualSonar};
-use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions};
+use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions, YuvImage};
 use serde::Serialize;
 
 use super::camera_pose_args::CameraPoseArgs;
@@ -96,10 +97,7 @@ impl SonarArgs {
         pose.check_frame_size(&image, &self.image)?;
         let options = SegmenterOptions { uv_order: self.input.uv_order.into(), merge_regions: false };
         let segmenter = ColorSegmenter::new(table, classes, options);
-        let mut segmentation = Segmentation::new();
-        segmenter.segment(&image, &mut segmentation);
-        let mut sonar = VisualSonar::new(parameters, segmenter.classes()).context("the visual sonar")?;
-        let lines = sonar.observe(camera, &segmentation);
+        let lines = &scan_lines(&image, camera, &segmenter, parameters)?;
 
         let mut outputs: Vec<(PathBuf, Vec<u8>)> = Vec::new();
         if let Some(path) = &self.output {
@@ -125,6 +123,20 @@ impl SonarArgs {
         print_summary(lines);
         Ok(())
     }
+}
+
+/// Segments `image` with `segmenter` and runs the visual sonar over it as `camera` saw it: the
+/// visible scan lines with the objects found on each.
+pub fn scan_lines(
+    image: &YuvImage,
+    camera: &CameraModel,
+    segmenter: &ColorSegmenter,
+    parameters: SonarParameters,
+) -> Result<Vec<SonarLine>> {
+    let mut segmentation = Segmentation::new();
+    segmenter.segment(image, &mut segmentation);
+    let mut sonar = VisualSonar::new(parameters, segmenter.classes()).context("the visual sonar")?;
+    Ok(sonar.observe(camera, &segmentation).to_vec())
 }
 
 fn print_summary(lines: &[SonarLine]) {
