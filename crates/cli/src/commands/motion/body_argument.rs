@@ -7,7 +7,7 @@ use clap::Args;
 use cmpack_aibo::Ers210Body;
 
 /// Where the body numbers come from.
-#[derive(Debug, Args)]
+#[derive(Debug, Default, Args)]
 pub struct BodyArgs {
     /// ERS-210 body TOML file (leg vectors, joint limits, head); unset keys keep the built-in numbers.
     #[arg(long)]

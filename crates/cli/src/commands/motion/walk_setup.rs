@@ -10,11 +10,14 @@ use cmpack_motion::{BuiltinGait, GaitSet, WalkEngine, WalkParameters, WalkSettin
 
 use super::body_argument::BodyArgs;
 
+/// The gait walked unless told.
+const DEFAULT_GAIT: &str = "trot";
+
 /// The options that choose the gait and the engine's settings.
 #[derive(Debug, Args)]
 pub struct WalkSetupArgs {
     /// Walk parameter set: a shipped name (crawl, trot, pace, large_rotation) or a TOML file.
-    #[arg(long, default_value = "trot")]
+    #[arg(long, default_value = DEFAULT_GAIT)]
     params: String,
     /// Parameter set for large turn rates: a shipped name or a TOML file [default: large_rotation
     /// with the shipped trot, else the --params set].
@@ -25,6 +28,13 @@ pub struct WalkSetupArgs {
     settings: Option<PathBuf>,
     #[command(flatten)]
     body: BodyArgs,
+}
+
+impl Default for WalkSetupArgs {
+    /// The shipped trot with the built-in settings and body, as with no options given.
+    fn default() -> Self {
+        Self { params: DEFAULT_GAIT.to_owned(), rotation_params: None, settings: None, body: BodyArgs::default() }
+    }
 }
 
 impl WalkSetupArgs {

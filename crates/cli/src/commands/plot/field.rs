@@ -7,13 +7,13 @@ use std::path::PathBuf;
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use cmpack_behavior::potential_fields::{
-    DescentEnd, PotentialParameters, PotentialScene, SceneObject, SupporterPotential, SupporterRole,
+    Descent, DescentEnd, PotentialParameters, PotentialScene, SceneObject, SupporterPotential, SupporterRole,
 };
 use cmpack_field::Field;
 use cmpack_geometry::Point2;
 use cmpack_geometry::frames::Field as FieldFrame;
 
-use crate::figure::png_or_svg_figure;
+use crate::figure::{Figure, png_figure, png_or_svg_figure};
 use crate::output::{check_output_path, write_atomically};
 use crate::potential_grid::PotentialGrid;
 use crate::potential_picture::{PotentialPicture, SIZE};
@@ -68,32 +68,20 @@ impl FieldPlotArgs {
             Some(path) => PotentialParameters::from_toml_file(path).context("--params")?,
             None => PotentialParameters::default(),
         };
-        let scene = PotentialScene::new(&field, self.ball, self.attacker, self.teammates.clone())
-            .map_err(|error| anyhow::anyhow!("{}: {error}", self.option_naming(error.object)))?;
-        if let Some(start) = self.start
-            && !field.contains(start.x, start.y)
-        {
-            bail!("--from {},{}: the start is not on the carpet", start.x, start.y);
-        }
-        let potential = SupporterPotential { role: self.role, parameters: &parameters, scene: &scene };
-        let grid = PotentialGrid::sample(&field, GRID_SPACING, |point| potential.at(point));
-        let descent = self.start.map(|start| potential.descend_from(start));
-        let picture = PotentialPicture {
-            title: self.title(),
-            caption: "darker is lower; field frame: the attacked goal at +x (right), the own goal at -x".to_owned(),
-            field: &field,
-            grid: &grid,
-            ball: (self.ball.x, self.ball.y),
-            attacker: self.attacker.map(|attacker| (attacker.x, attacker.y)),
-            teammates: self.teammates.iter().map(|teammate| (teammate.x, teammate.y)).collect(),
-            descent: descent.as_ref().map(|descent| descent.path().iter().map(|point| (point.x, point.y)).collect()),
+        let scene = SupporterScene {
+            role: self.role,
+            ball: self.ball,
+            attacker: self.attacker,
+            teammates: self.teammates,
+            start: self.start,
         };
-        let bytes = png_or_svg_figure(&picture, SIZE, &self.output, "-o")?;
+        let sampled = scene.sample(&field, &parameters)?;
+        let bytes = png_or_svg_figure(&scene.picture(&field, &sampled), SIZE, &self.output, "-o")?;
         write_atomically(&self.output, &bytes)?;
-        if let Some(((x, y), value)) = grid.lowest() {
+        if let Some(((x, y), value)) = sampled.grid.lowest() {
             println!("lowest on the {GRID_SPACING} m grid: {value:.4} at ({x:.3}, {y:.3}) m");
         }
-        if let Some(descent) = descent {
+        if let Some(descent) = sampled.descent {
             let (start, end) = (descent.path()[0], descent.end_point());
             let ending = match descent.end() {
                 DescentEnd::LocalMinimum { step } => {
@@ -113,6 +101,86 @@ impl FieldPlotArgs {
         }
         println!("figure: {}", self.output.display());
         Ok(())
+    }
+}
+
+/// A scene a supporter's potential is drawn over, field frame of its team, metres.
+#[derive(Debug, Clone)]
+pub struct SupporterScene {
+    /// Whose potential.
+    pub role: SupporterRole,
+    /// The ball.
+    pub ball: Point2<FieldFrame>,
+    /// The primary attacker.
+    pub attacker: Option<Point2<FieldFrame>>,
+    /// The other teammates.
+    pub teammates: Vec<Point2<FieldFrame>>,
+    /// Where a descent starts, if one is drawn.
+    pub start: Option<Point2<FieldFrame>>,
+}
+
+/// The potential sampled over the carpet, and the descent down it if the scene has a start.
+pub struct SampledPotential {
+    grid: PotentialGrid,
+    descent: Option<Descent>,
+}
+
+impl SupporterScene {
+    /// The scene of the README's pictures of Figures 10 and 11: the attacker just behind the ball
+    /// left of centre, the goalie in its goal, and the supporter coming from the far side of the
+    /// field (the offensive one from behind on the left, the defensive one from ahead on the right).
+    pub fn report_example(role: SupporterRole) -> Self {
+        let start = match role {
+            SupporterRole::Offensive => Point2::new(-1.5, 1.0),
+            SupporterRole::Defensive => Point2::new(1.5, -1.0),
+        };
+        Self {
+            role,
+            ball: Point2::new(0.5, 0.6),
+            attacker: Some(Point2::new(0.35, 0.6)),
+            teammates: vec![Point2::new(-2.05, 0.1)],
+            start: Some(start),
+        }
+    }
+
+    /// The report's figure of this scene's potential with its descent, as PNG bytes.
+    pub fn png(&self) -> Result<Vec<u8>> {
+        let field = Field::default();
+        let sampled = self.sample(&field, &PotentialParameters::default())?;
+        png_figure(SIZE.0, SIZE.1, |root| self.picture(&field, &sampled).draw(root))
+    }
+
+    /// Samples the potential over `field` and descends it from the start; an object off the carpet
+    /// is an error naming the option that placed it.
+    pub fn sample(&self, field: &Field, parameters: &PotentialParameters) -> Result<SampledPotential> {
+        let scene = PotentialScene::new(field, self.ball, self.attacker, self.teammates.clone())
+            .map_err(|error| anyhow::anyhow!("{}: {error}", self.option_naming(error.object)))?;
+        if let Some(start) = self.start
+            && !field.contains(start.x, start.y)
+        {
+            bail!("--from {},{}: the start is not on the carpet", start.x, start.y);
+        }
+        let potential = SupporterPotential { role: self.role, parameters, scene: &scene };
+        let grid = PotentialGrid::sample(field, GRID_SPACING, |point| potential.at(point));
+        let descent = self.start.map(|start| potential.descend_from(start));
+        Ok(SampledPotential { grid, descent })
+    }
+
+    /// The picture of `sampled` over `field`.
+    pub fn picture<'a>(&self, field: &'a Field, sampled: &'a SampledPotential) -> PotentialPicture<'a> {
+        PotentialPicture {
+            title: self.title(),
+            caption: "darker is lower; field frame: the attacked goal at +x (right), the own goal at -x".to_owned(),
+            field,
+            grid: &sampled.grid,
+            ball: (self.ball.x, self.ball.y),
+            attacker: self.attacker.map(|attacker| (attacker.x, attacker.y)),
+            teammates: self.teammates.iter().map(|teammate| (teammate.x, teammate.y)).collect(),
+            descent: sampled
+                .descent
+                .as_ref()
+                .map(|descent| descent.path().iter().map(|point| (point.x, point.y)).collect()),
+        }
     }
 
     /// The figure's title: whose potential, and which of the report's figures it is.

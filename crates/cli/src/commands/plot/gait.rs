@@ -9,8 +9,9 @@ use cmpack_motion::{BodyVelocity, WalkParameters};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use crate::commands::motion::leg_arguments::parse_triple;
 use crate::commands::motion::walk_setup::WalkSetupArgs;
-use crate::figure::{Figure, png_or_svg_figure};
+use crate::figure::{Figure, png_figure, png_or_svg_figure};
 use crate::output::write_atomically;
 
 /// Figure size, pixels.
@@ -27,6 +28,16 @@ struct GaitFigure {
     parameters: WalkParameters,
     /// Per leg, the paw's (x, z) in the level frame, metres.
     paths: [Vec<(f64, f64)>; 4],
+}
+
+/// The velocity the paw paths are drawn at unless told: forward, left (m/s), turn (rad/s).
+pub const DEFAULT_VELOCITY: &str = "0.2,0,0";
+
+/// The figure with the default gait and velocity, as PNG bytes.
+pub fn default_png() -> Result<Vec<u8>> {
+    let velocity = parse_triple(DEFAULT_VELOCITY).map_err(|error| anyhow!("the default velocity: {error}"))?;
+    let figure = record(velocity, &WalkSetupArgs::default())?;
+    png_figure(SIZE.0, SIZE.1, |root| figure.draw(root))
 }
 
 /// Runs the engine, draws the figure and writes it.
@@ -73,7 +84,9 @@ where
 {
     let failed = |error: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("cannot draw the figure: {error:?}");
     root.fill(&WHITE).map_err(failed)?;
-    let (timing_area, paths_area) = root.split_vertically(SIZE.1 / 3);
+    let title = "Gait timing and paw paths (CMPack'02 report, Figure 12), from the live code";
+    let below_title = root.titled(title, ("sans-serif", 22)).map_err(failed)?;
+    let (timing_area, paths_area) = below_title.split_vertically(SIZE.1 / 3);
     let label_size = 40;
 
     let mut timing = ChartBuilder::on(&timing_area);
@@ -118,12 +131,28 @@ where
     let (x_start, x_end) = (x_range_start, x_range_end);
     paths.draw_series(std::iter::once(PathElement::new(vec![(x_start, 0.0), (x_end, 0.0)], BLACK))).map_err(failed)?;
     for (index, leg) in Leg::ALL.into_iter().enumerate() {
-        let series =
-            paths.draw_series(std::iter::once(PathElement::new(figure.paths[index].clone(), LEG_COLOURS[index])));
-        let series = series.map_err(failed)?;
-        series.label(leg.name()).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], LEG_COLOURS[index]));
+        // A left paw walks the path of the right one beside it: the left paws' paths are drawn as a
+        // wide track of dots (one a frame) underneath, the right paws' as lines over them, so that both show.
+        let colour = LEG_COLOURS[index];
+        if leg.is_right() {
+            let path = PathElement::new(figure.paths[index].clone(), colour.stroke_width(1));
+            let series = paths.draw_series(std::iter::once(path)).map_err(failed)?;
+            series
+                .label(leg.name())
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(1)));
+        } else {
+            let dots = figure.paths[index].iter().map(|&point| Circle::new(point, 4, colour.filled()));
+            let series = paths.draw_series(dots).map_err(failed)?;
+            series.label(leg.name()).legend(move |(x, y)| Circle::new((x + 10, y), 4, colour.filled()));
+        }
     }
-    paths.configure_series_labels().border_style(BLACK).background_style(WHITE).draw().map_err(failed)?;
+    paths
+        .configure_series_labels()
+        .position(SeriesLabelPosition::UpperMiddle)
+        .border_style(BLACK)
+        .background_style(WHITE)
+        .draw()
+        .map_err(failed)?;
     root.present().map_err(failed)?;
     Ok(())
 }

@@ -125,9 +125,31 @@ impl LocalizationPlotArgs {
             bail!("-o {}: the figure is written as PNG; give a .png name", self.output.display());
         }
         check_output_path(&self.output, "-o")?;
+        let figure = ConstraintsFigure::new()?;
+        write_atomically(&self.output, &figure.png()?)?;
+        println!("{}", figure.summary());
+        Ok(())
+    }
+}
+
+/// The report's Figure 8: the situation, and what PCBL makes of it.
+pub struct ConstraintsFigure {
+    situation: Situation,
+    shown: Constraints,
+}
+
+impl ConstraintsFigure {
+    /// Runs PCBL's code on the figure's situation.
+    pub fn new() -> Result<Self> {
         let situation = Situation::new()?;
         let shown = constraints(&situation)?;
-        let picture = png_figure(1200, 1240, |root| {
+        Ok(Self { situation, shown })
+    }
+
+    /// The four panels as PNG bytes.
+    pub fn png(&self) -> Result<Vec<u8>> {
+        let (situation, shown) = (&self.situation, &self.shown);
+        png_figure(1200, 1240, |root| {
             let title = "PCBL's constraints (the CMPack'02 report's Figure 8), from the live code";
             let root = drawing(root.titled(title, ("sans-serif", 22)), "the title")?;
             let panels = root.split_evenly((2, 2));
@@ -140,13 +162,17 @@ impl LocalizationPlotArgs {
             for (index, (panel, title)) in panels.iter().zip(titles).enumerate() {
                 let mut chart = field_chart(panel, title, &VIEW)?;
                 draw_field(&mut chart, &situation.field)?;
-                draw_panel(&mut chart, index, &situation, &shown)?;
+                draw_panel(&mut chart, index, situation, shown)?;
             }
             Ok(())
-        })?;
-        write_atomically(&self.output, &picture)?;
+        })
+    }
+
+    /// One line: the prior's spread, the estimate and the truth.
+    pub fn summary(&self) -> String {
+        let (situation, shown) = (&self.situation, &self.shown);
         let axes = shown.combined.ellipse_axes();
-        println!(
+        format!(
             "prior deviation {:.3} m; combined estimate ({:.3}, {:.3}) m, deviations {:.3} x {:.3} m; truth ({:.3}, {:.3}) m",
             shown.prior.ellipse_axes().major_deviation,
             shown.combined.mean.x,
@@ -155,8 +181,7 @@ impl LocalizationPlotArgs {
             axes.minor_deviation,
             situation.truth.x(),
             situation.truth.y()
-        );
-        Ok(())
+        )
     }
 }
 
