@@ -10,6 +10,7 @@ mod picture;
 mod potential_grid;
 mod potential_picture;
 mod radial_picture;
+mod raster_figure;
 mod sonar_picture;
 mod values;
 

@@ -11,6 +11,7 @@ use cmpack_world::RadialModel;
 use plotters::prelude::*;
 
 use crate::picture::png_from_rgb;
+use crate::raster_figure::{KeyEntry, KeyMark, Raster};
 
 /// Colour of the field the last frame saw.
 const SEEN_FIELD_COLOUR: RGBColor = RGBColor(205, 240, 205);
@@ -61,6 +62,33 @@ pub fn draw_radial_model(
     size: u32,
     extent: f64,
 ) -> Result<Vec<u8>> {
+    let raster = radial_model_raster(model, last_lines, robot, size, extent)?;
+    png_from_rgb(raster.width, raster.height, &raster.rgb)
+}
+
+/// The key of the picture: the field seen, the circles, the robot's body and each kind's colour.
+pub fn radial_key() -> Vec<KeyEntry> {
+    let mut key = vec![
+        KeyEntry::new(KeyMark::Swatch, SEEN_FIELD_COLOUR, "field the last frame saw"),
+        KeyEntry::new(KeyMark::Line, CIRCLE_COLOUR, "0.5 m and 1 m circles"),
+        KeyEntry::new(KeyMark::Outline, ROBOT_COLOUR, "the robot's body, facing up"),
+    ];
+    for kind in SonarObjectKind::ALL {
+        let mark = if kind == SonarObjectKind::Wall { KeyMark::Line } else { KeyMark::Dot };
+        key.push(KeyEntry::new(mark, kind_colour(kind), kind.name().replace('_', " ")));
+    }
+    key
+}
+
+/// The model (and what `last_lines` saw) as a `size` x `size` picture covering `extent` metres each
+/// side of the robot, forward up.
+pub fn radial_model_raster(
+    model: &RadialModel,
+    last_lines: &[SonarLine],
+    robot: &RobotAppearance,
+    size: u32,
+    extent: f64,
+) -> Result<Raster> {
     let view = TopView { centre: f64::from(size) / 2.0, pixels_per_metre: f64::from(size) / (2.0 * extent) };
     let mut buffer = vec![255u8; (size * size * 3) as usize];
     {
@@ -100,7 +128,7 @@ pub fn draw_radial_model(
         }
         root.present().map_err(drawing_error)?;
     }
-    png_from_rgb(size as usize, size as usize, &buffer)
+    Ok(Raster { width: size as usize, height: size as usize, rgb: buffer })
 }
 
 /// The points of each two entries of `kind` in neighbouring bins that are close enough to be one thing

@@ -8,6 +8,7 @@ use cmpack_vision::{ColorClasses, YuvImage};
 use plotters::prelude::*;
 
 use crate::picture::png_from_rgb;
+use crate::raster_figure::{KeyEntry, KeyMark, Raster};
 
 /// Colour of the scan lines.
 const LINE_COLOUR: RGBColor = RGBColor(190, 190, 190);
@@ -31,6 +32,37 @@ fn class_name_of(kind: SonarObjectKind) -> &'static str {
 
 /// `image` scaled up `scale` times with `lines` drawn on it, as PNG bytes.
 pub fn draw_sonar_lines(image: &YuvImage, lines: &[SonarLine], classes: &ColorClasses, scale: u32) -> Result<Vec<u8>> {
+    let raster = sonar_lines_raster(image, lines, classes, scale)?;
+    png_from_rgb(raster.width, raster.height, &raster.rgb)
+}
+
+/// The display colour of the class that marks objects of `kind` (magenta if `classes` has none).
+fn object_colour(kind: SonarObjectKind, classes: &ColorClasses) -> RGBColor {
+    let [r, g, b] = classes
+        .index_of(class_name_of(kind))
+        .and_then(|index| classes.get(index))
+        .map_or([255, 0, 255], |class| class.display_rgb);
+    RGBColor(r, g, b)
+}
+
+/// The key of the drawing: the lines, the clear stretches, and a dot per kind of object.
+pub fn sonar_key(classes: &ColorClasses) -> Vec<KeyEntry> {
+    let mut key = vec![
+        KeyEntry::new(KeyMark::Line, LINE_COLOUR, "scan line on the image"),
+        KeyEntry::new(KeyMark::Line, CLEAR_COLOUR, "clear field along it"),
+    ];
+    for kind in SonarObjectKind::ALL {
+        key.push(KeyEntry::new(
+            KeyMark::Dot,
+            object_colour(kind, classes),
+            format!("object: {}", kind.name().replace('_', " ")),
+        ));
+    }
+    key
+}
+
+/// `image` scaled up `scale` times with `lines` drawn on it.
+pub fn sonar_lines_raster(image: &YuvImage, lines: &[SonarLine], classes: &ColorClasses, scale: u32) -> Result<Raster> {
     let (width, height) = (image.width() * scale as usize, image.height() * scale as usize);
     let source = image.to_rgb();
     let mut buffer = vec![0u8; width * height * 3];
@@ -52,17 +84,13 @@ pub fn draw_sonar_lines(image: &YuvImage, lines: &[SonarLine], classes: &ColorCl
                 root.draw(&PathElement::new(clear.to_vec(), CLEAR_COLOUR.stroke_width(2))).map_err(drawing_error)?;
             }
             for object in &objects.objects {
-                let [r, g, b] = classes
-                    .index_of(class_name_of(object.kind))
-                    .and_then(|index| classes.get(index))
-                    .map_or([255, 0, 255], |class| class.display_rgb);
                 let centre = to_drawing(object.image_point);
-                root.draw(&Circle::new(centre, OBJECT_DOT_RADIUS, RGBColor(r, g, b).filled()))
+                root.draw(&Circle::new(centre, OBJECT_DOT_RADIUS, object_colour(object.kind, classes).filled()))
                     .map_err(drawing_error)?;
                 root.draw(&Circle::new(centre, OBJECT_DOT_RADIUS, BLACK.stroke_width(1))).map_err(drawing_error)?;
             }
         }
         root.present().map_err(drawing_error)?;
     }
-    png_from_rgb(width, height, &buffer)
+    Ok(Raster { width, height, rgb: buffer })
 }

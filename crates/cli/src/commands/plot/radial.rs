@@ -12,16 +12,21 @@ use cmpack_vision::sonar::{SonarObjectKind, SonarParameters};
 use cmpack_world::{RadialModel, RadialParameters};
 
 use crate::output::write_atomically;
-use crate::radial_picture::draw_radial_model;
+use crate::radial_picture::{draw_radial_model, radial_key, radial_model_raster};
+use crate::raster_figure::{PanelAxes, RasterFigure, RasterPanel};
 
 /// Longest walk the command takes, seconds.
 const MAX_SECONDS: f64 = 600.0;
+/// How long the robot walks unless told, seconds.
+const DEFAULT_SECONDS: f64 = 6.0;
+/// Metres shown each side of the robot unless told.
+const DEFAULT_EXTENT: f64 = 1.5;
 
 /// Plots the radial model built walking between two walls.
 #[derive(Debug, Args)]
 pub struct RadialPlotArgs {
     /// How long the robot walks, seconds of simulation time.
-    #[arg(long, value_name = "T", default_value_t = 6.0)]
+    #[arg(long, value_name = "T", default_value_t = DEFAULT_SECONDS)]
     seconds: f64,
     /// Distance between the two walls, metres.
     #[arg(long, value_name = "W", default_value_t = CorridorWalk::default().corridor_width)]
@@ -33,7 +38,7 @@ pub struct RadialPlotArgs {
     #[arg(long, value_name = "PIXELS", default_value_t = 600, value_parser = clap::value_parser!(u32).range(100..=4000))]
     size: u32,
     /// Metres shown each side of the robot.
-    #[arg(long, value_name = "M", default_value_t = 1.5)]
+    #[arg(long, value_name = "M", default_value_t = DEFAULT_EXTENT)]
     extent: f64,
     /// A sonar parameter file (TOML; see config/vision/sonar.toml) instead of the built-in defaults.
     #[arg(long, value_name = "SONAR.toml")]
@@ -79,6 +84,35 @@ impl RadialPlotArgs {
         print_model(&result.model);
         Ok(())
     }
+}
+
+/// The report's Figure 7 from the default walk, with its title, axes in metres and key, as PNG bytes.
+pub fn default_figure_png() -> Result<Vec<u8>> {
+    let walk = CorridorWalk::default();
+    let result = walk.run(DEFAULT_SECONDS, SonarParameters::default(), RadialParameters::default())?;
+    let raster =
+        radial_model_raster(&result.model, &result.last_lines, &RobotAppearance::default(), 760, DEFAULT_EXTENT)?;
+    let extent = -DEFAULT_EXTENT..DEFAULT_EXTENT;
+    let figure = RasterFigure {
+        title: "The radial model of a robot walking between two white walls (CMPack'02 report, Figure 7), from the live code".to_owned(),
+        panels: vec![RasterPanel {
+            caption: format!(
+                "after {DEFAULT_SECONDS} s walking forward between walls {} m apart, head scanning; robot frame",
+                walk.corridor_width
+            ),
+            raster,
+            axes: PanelAxes {
+                x: extent.clone(),
+                y: extent,
+                x_desc: "to the robot's right (m)".to_owned(),
+                y_desc: "ahead of the robot (m)".to_owned(),
+                rows_down: false,
+            },
+        }],
+        key: radial_key(),
+        key_columns: 3,
+    };
+    figure.png()
 }
 
 /// Per kind, how many bins hold an entry and the runs of consecutive bins (as angles in degrees).
