@@ -5,11 +5,13 @@ use std::path::PathBuf;
 use anyhow::Result;
 use clap::Subcommand;
 
+mod all;
 mod field;
 mod gait;
 mod localization;
 mod radial;
 
+use all::AllPlotArgs;
 use field::FieldPlotArgs;
 use localization::LocalizationPlotArgs;
 use radial::RadialPlotArgs;
@@ -27,7 +29,7 @@ pub enum PlotKind {
         #[arg(short, long)]
         output: PathBuf,
         /// Velocity VX,VY,W at which the paw paths are drawn: forward and left (m/s), turn (rad/s).
-        #[arg(long, value_parser = parse_triple, allow_hyphen_values = true, default_value = "0.2,0,0")]
+        #[arg(long, value_parser = parse_triple, allow_hyphen_values = true, default_value = gait::DEFAULT_VELOCITY)]
         velocity: [f64; 3],
         #[command(flatten)]
         setup: WalkSetupArgs,
@@ -41,6 +43,9 @@ pub enum PlotKind {
     /// A supporter's potential field as a contour plot (the report's Figures 10 and 11) from the live
     /// code, over a scene given here, with the descent from a start if one is given.
     Field(FieldPlotArgs),
+    /// The gallery: every figure of the CMPack'02 report the code draws (Figures 1, 6, 7, 8, 10, 11
+    /// and 12), one PNG each with its title, axes and key, and an index.html showing them.
+    All(AllPlotArgs),
 }
 
 impl PlotKind {
@@ -51,6 +56,7 @@ impl PlotKind {
             PlotKind::Radial(arguments) => arguments.run(),
             PlotKind::Localization(arguments) => arguments.run(),
             PlotKind::Field(arguments) => arguments.run(),
+            PlotKind::All(arguments) => arguments.run(),
         }
     }
 }
