@@ -37,6 +37,8 @@ pub struct GalleryFigure {
     pub shows: &'static str,
     /// The commands that draw it alone.
     pub alone: &'static str,
+    /// How what they draw differs from the gallery's figure, if it does.
+    pub alone_differs: Option<&'static str>,
     /// Draws it, as PNG bytes.
     pub make: fn() -> Result<Vec<u8>>,
 }
@@ -52,8 +54,10 @@ pub const FIGURES: [GalleryFigure; 7] = [
         alone: "cmpack render --pose -1.95,0.1,0 --ball 0.4,-0.2 --robot red:-0.6,0.5,-20deg \
                 --robot red:0.9,-0.3,160deg --robot blue:0.2,0.2,10deg --robot blue:1.6,0.6,200deg --seed 1 \
                 -o view.png --yuv view.yuv && cmpack segment view.yuv --size 176x144 \
-                --thresholds config/vision/rendered.tm --colors config/vision/rendered.col --cmap fig1.png \
-                (the two pictures alone, without the title, axes and key)",
+                --thresholds config/vision/rendered.tm --colors config/vision/rendered.col --cmap fig1.png",
+        alone_differs: Some(
+            "run in the repository, whose config/vision/ holds the table files; the two pictures alone, without the title, axes and key",
+        ),
         make: camera_figures::segmentation_png,
     },
     GalleryFigure {
@@ -65,7 +69,10 @@ pub const FIGURES: [GalleryFigure; 7] = [
         alone: "cmpack render --pose 0,0,0 --head -0.3,0,0 --ball 0.5,0.12 --robot red:0.95,-0.3,90deg \
                 --robot blue:1.4,0.45,3.0 --seed 5 -o view.png --yuv view.yuv && cmpack sonar view.yuv \
                 --size 176x144 --head -0.3,0,0 --thresholds config/vision/rendered.tm \
-                --colors config/vision/rendered.col --draw fig6.png (the drawing alone, without the title, axes and key)",
+                --colors config/vision/rendered.col --draw fig6.png",
+        alone_differs: Some(
+            "run in the repository, whose config/vision/ holds the table files; the drawing alone, without the title, axes and key",
+        ),
         make: camera_figures::sonar_png,
     },
     GalleryFigure {
@@ -74,7 +81,8 @@ pub const FIGURES: [GalleryFigure; 7] = [
         title: "A radial model built walking between two white walls",
         shows: "the radial model of a robot that walked 6 s between two walls with its head scanning, every frame \
                 rendered and run through the visual sonar, seen from above with the robot facing up",
-        alone: "cmpack plot radial -o fig7.png (the model alone, without the title, axes and key)",
+        alone: "cmpack plot radial -o fig7.png",
+        alone_differs: Some("the model alone, without the title, axes and key"),
         make: radial::default_figure_png,
     },
     GalleryFigure {
@@ -85,6 +93,7 @@ pub const FIGURES: [GalleryFigure; 7] = [
                 the circle and the line they put the robot on, the Gaussians PCBL fits where they come nearest \
                 its prior, and the prior and both combined into the estimate",
         alone: "cmpack plot localization -o fig8.png",
+        alone_differs: None,
         make: || ConstraintsFigure::new()?.png(),
     },
     GalleryFigure {
@@ -96,6 +105,7 @@ pub const FIGURES: [GalleryFigure; 7] = [
                 the attacked goal is on the right here, where the report's figure has it on the left",
         alone: "cmpack plot field --role offensive --ball 0.5,0.6 --attacker 0.35,0.6 --teammate -2.05,0.1 \
                 --from -1.5,1.0 -o fig10.png",
+        alone_differs: None,
         make: || SupporterScene::report_example(SupporterRole::Offensive).png(),
     },
     GalleryFigure {
@@ -106,6 +116,7 @@ pub const FIGURES: [GalleryFigure; 7] = [
                 on the right here, where the report's figure has it on the left",
         alone: "cmpack plot field --role defensive --ball 0.5,0.6 --attacker 0.35,0.6 --teammate -2.05,0.1 \
                 --from 1.5,-1.0 -o fig11.png",
+        alone_differs: None,
         make: || SupporterScene::report_example(SupporterRole::Defensive).png(),
     },
     GalleryFigure {
@@ -116,6 +127,7 @@ pub const FIGURES: [GalleryFigure; 7] = [
                 the side walking at 0.2 m/s; the report's figure compares several gaits, which --params crawl, \
                 pace or large_rotation draws one at a time",
         alone: "cmpack plot gait -o fig12.png",
+        alone_differs: None,
         make: gait::default_png,
     },
 ];

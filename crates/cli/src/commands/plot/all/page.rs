@@ -23,13 +23,14 @@ pub fn index_html(figures: &[GalleryFigure]) -> String {
     for figure in figures {
         page.push_str(&format!(
             "<figure id=\"{id}\">\n<h2>{number}: {title}</h2>\n<img src=\"{file}\" alt=\"{number}: {title}\">\n\
-             <figcaption>\n<p>{shows}.</p>\n<p>Alone: <code>{alone}</code></p>\n</figcaption>\n</figure>\n",
+             <figcaption>\n<p>{shows}.</p>\n<p>Alone: <code>{alone}</code>{differs}</p>\n</figcaption>\n</figure>\n",
             id = escaped(figure.file.trim_end_matches(".png")),
             number = escaped(figure.report_figure),
             title = escaped(figure.title),
             file = escaped(figure.file),
             shows = escaped(&capitalised(figure.shows)),
             alone = escaped(figure.alone),
+            differs = figure.alone_differs.map(|differs| format!(" ({})", escaped(differs))).unwrap_or_default(),
         ));
     }
     page.push_str(&format!("<p>{}</p>\n</body>\n</html>\n", escaped(NOT_DRAWN)));
