@@ -101,8 +101,9 @@ pub const FIGURES: [GalleryFigure; 7] = [
         report_figure: "Figure 10",
         title: "The offensive supporter's potential field",
         shows: "the contour plot of the offensive supporter's potential (darker is lower) with the ball, the \
-                primary attacker, the goalie, and the descent from a start to the local minimum it reaches; \
-                the attacked goal is on the right here, where the report's figure has it on the left",
+                primary attacker, the goalie, and the descent from a start to the local minimum it reaches (the \
+                report gives no positions for its scene; this is the README's); the attacked goal is on the \
+                right here, where the report's figure has it on the left",
         alone: "cmpack plot field --role offensive --ball 0.5,0.6 --attacker 0.35,0.6 --teammate -2.05,0.1 \
                 --from -1.5,1.0 -o fig10.png",
         alone_differs: None,
