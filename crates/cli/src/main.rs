@@ -30,7 +30,8 @@ fn main() -> ExitCode {
     #[cfg(unix)]
     end_quietly_on_closed_pipe();
     let cli = Cli::parse();
-    match cli.command.run() {
+    // What is still buffered for standard output is written before the command counts as done.
+    match cli.command.run().and_then(|()| output::flush_stdout()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(error) => {
             eprintln!("error: {error:#}");

@@ -1,11 +1,47 @@
-//! Writing output files so that an error never leaves a half-written file behind:
+//! Writing output so that an error never panics nor leaves a half-written file behind:
 //! each file is written to a temporary sibling, then renamed over the target. A target that
 //! exists and is not a regular file (`/dev/null`, a pipe, a terminal) is written to directly:
 //! renaming over it would replace the device with a file.
 
+use std::fmt::Arguments;
+use std::io::Write;
 use std::path::Path;
 
 use anyhow::{Context, Result};
+
+/// `println!` that returns an error when standard output cannot be written (a full disk, a
+/// closed terminal) instead of panicking; for functions returning `anyhow::Result`.
+macro_rules! say {
+    () => {
+        $crate::output::write_stdout(format_args!(""), true)?
+    };
+    ($($argument:tt)*) => {
+        $crate::output::write_stdout(format_args!($($argument)*), true)?
+    };
+}
+pub(crate) use say;
+
+/// `print!` (no line end) that returns an error as [`say!`] does.
+macro_rules! say_part {
+    ($($argument:tt)*) => {
+        $crate::output::write_stdout(format_args!($($argument)*), false)?
+    };
+}
+pub(crate) use say_part;
+
+/// Writes `text` to standard output, with a line end when `line`; an error names standard output.
+pub fn write_stdout(text: Arguments, line: bool) -> Result<()> {
+    let mut stdout = std::io::stdout().lock();
+    stdout
+        .write_fmt(text)
+        .and_then(|()| if line { stdout.write_all(b"\n") } else { Ok(()) })
+        .context("cannot write to standard output")
+}
+
+/// Flushes standard output (at the end of a command), naming it in the error.
+pub fn flush_stdout() -> Result<()> {
+    std::io::stdout().flush().context("cannot write to standard output")
+}
 
 /// Checks before any work that `path` can be written: its folder exists, and it is not a folder
 /// itself; `what` names the option in the message.

@@ -3,6 +3,7 @@
 use std::hint::black_box;
 use std::time::Instant;
 
+use crate::output::say;
 use anyhow::{Result, bail};
 use clap::Args;
 use cmpack_aibo::LegGeometry;
@@ -33,7 +34,7 @@ impl BenchIkArgs {
             black_box(workload.solve_pass());
             solutions += workload.solutions_per_pass() as u64;
         }
-        println!("solutions_per_second: {:.0}", solutions as f64 / started.elapsed().as_secs_f64());
+        say!("solutions_per_second: {:.0}", solutions as f64 / started.elapsed().as_secs_f64());
         Ok(())
     }
 }

@@ -10,6 +10,7 @@ use clap::Args;
 use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions, Stage};
 
 use crate::commands::vision::image_input::{ImageInputArgs, TableArgs};
+use crate::output::say;
 
 /// Times the low-level vision per frame.
 #[derive(Debug, Args)]
@@ -57,18 +58,18 @@ impl BenchVisionArgs {
 
         let frame_count = f64::from(self.iterations) * frames.len() as f64;
         let microseconds_per_frame = |total: Duration| total.as_secs_f64() * 1e6 / frame_count;
-        println!("{} frames x {} iterations", frames.len(), self.iterations);
+        say!("{} frames x {} iterations", frames.len(), self.iterations);
         for (stage, total) in Stage::ALL.iter().zip(stage_totals) {
-            println!("{:<20} {:>9.2} us/frame", stage.name(), microseconds_per_frame(total));
+            say!("{:<20} {:>9.2} us/frame", stage.name(), microseconds_per_frame(total));
         }
         let whole: Duration = stage_totals.iter().sum();
-        println!("{:<20} {:>9.2} us/frame", "total", microseconds_per_frame(whole));
+        say!("{:<20} {:>9.2} us/frame", "total", microseconds_per_frame(whole));
         for (path, least) in self.images.iter().zip(least_of_frame) {
             let name =
                 path.file_name().map_or_else(|| path.display().to_string(), |name| name.to_string_lossy().into());
-            println!("least {name:<20} {:>9.2} us", least.as_secs_f64() * 1e6);
+            say!("least {name:<20} {:>9.2} us", least.as_secs_f64() * 1e6);
         }
-        println!("frames_per_second: {:.0}", frame_count / whole.as_secs_f64());
+        say!("frames_per_second: {:.0}", frame_count / whole.as_secs_f64());
         Ok(())
     }
 }

@@ -134,7 +134,7 @@ impl EvalLocalizationArgs {
         let started = Instant::now();
         let records = self.run_all(&setup, &parameters, &kinds, perception, started)?;
         let pooled = pooled_scores(&records, &parameters);
-        print_table(&records, &pooled, perception_name(perception), &parameters);
+        print_table(&records, &pooled, perception_name(perception), &parameters)?;
         let pooled: std::collections::BTreeMap<String, FilterScores> = pooled.into_iter().collect();
         if let Some(path) = &self.plot {
             write_atomically(path, &draw_run(&records[0], &setup.field)?)?;

@@ -1,5 +1,6 @@
 //! The side-by-side table `cmpack eval localization` prints of the filters' scores over all runs.
 
+use crate::output::{say, say_part};
 use cmpack_sim::localization_eval::{FilterScores, LocalizationEvalParameters, RunRecord, mean};
 
 fn seconds(value: Option<f64>) -> String {
@@ -17,22 +18,22 @@ pub fn print_table(
     pooled: &[(String, FilterScores)],
     perception: &str,
     parameters: &LocalizationEvalParameters,
-) {
+) -> anyhow::Result<()> {
     let seeds: Vec<u64> = records.iter().map(|record| record.setup.seed).collect();
     let frames: usize = records.iter().map(|record| record.frames.0).sum();
     let with_landmarks: usize = records.iter().map(|record| record.frames.1).sum();
-    println!(
+    say!(
         "{} run(s) of {} s, seeds {:?}, {perception} perception; {frames} camera frames, {:.0}% with a landmark",
         records.len(),
         records.first().map_or(0.0, |record| record.setup.seconds),
         seeds,
         100.0 * with_landmarks as f64 / frames.max(1) as f64
     );
-    print!("{:<40}", "");
+    say_part!("{:<40}", "");
     for (name, _) in pooled {
-        print!("{name:>14}");
+        say_part!("{name:>14}");
     }
-    println!();
+    say!();
     type Row = (&'static str, fn(&FilterScores) -> String);
     let rows: [Row; 9] = [
         ("position error while walking, mean (m)", |s| number(s.position_error_mean_m, 3)),
@@ -56,18 +57,18 @@ pub fn print_table(
         ("odometry update, in the run (us)", |s| number(s.motion_update_us, 2)),
     ];
     for (label, value) in rows {
-        print!("{label:<40}");
+        say_part!("{label:<40}");
         for (_, scores) in pooled {
-            print!("{:>14}", value(scores));
+            say_part!("{:>14}", value(scores));
         }
-        println!();
+        say!();
     }
     let kidnaps: usize = records.iter().map(|record| record.kidnaps.len()).sum();
     let never: Vec<String> = pooled
         .iter()
         .map(|(name, s)| format!("{name} {}", s.kidnap_recovery_s.iter().filter(|time| time.is_none()).count()))
         .collect();
-    println!(
+    say!(
         "({kidnaps} kidnaps; not recovered before the next: {}; converged: within {} m and {} deg for {} s; errors while walking leave out {} s after the start and each kidnap)",
         never.join(", "),
         parameters.converged_position,
@@ -75,4 +76,5 @@ pub fn print_table(
         parameters.converged_hold,
         parameters.settle_time
     );
+    Ok(())
 }

@@ -9,6 +9,7 @@ use clap::Args;
 use cmpack_sim::vision_eval::{VisionReport, run_vision_eval};
 use cmpack_vision::objects::ObjectParameters;
 
+use crate::output::say;
 use crate::output::write_atomically;
 
 /// Scores the high-level vision over random rendered views.
@@ -42,7 +43,7 @@ impl EvalVisionArgs {
                 eprintln!("{done} / {} frames", self.frames);
             }
         })?;
-        print_table(&report);
+        print_table(&report)?;
         if let Some(path) = &self.output {
             let mut json = serde_json::to_vec_pretty(&report)?;
             json.push(b'\n');
@@ -52,13 +53,22 @@ impl EvalVisionArgs {
     }
 }
 
-fn print_table(report: &VisionReport) {
+fn print_table(report: &VisionReport) -> anyhow::Result<()> {
     let percent = |value: Option<f64>| value.map_or("-".to_owned(), |v| format!("{:.1}%", 100.0 * v));
     let degrees = |value: Option<f64>| value.map_or("-".to_owned(), |v| format!("{v:.2}"));
-    println!("{} frames, seed {}", report.frames, report.seed);
-    println!(
+    say!("{} frames, seed {}", report.frames, report.seed);
+    say!(
         "{:<12} {:>9} {:>9} {:>9} {:>11} {:>10} {:>9} {:>10} {:>9} {:>9}",
-        "object", "eligible", "found", "rate", "false", "false rate", "dist med", "dist p90", "bear med", "bear p90"
+        "object",
+        "eligible",
+        "found",
+        "rate",
+        "false",
+        "false rate",
+        "dist med",
+        "dist p90",
+        "bear med",
+        "bear p90"
     );
     let rows = [
         ("ball", &report.ball),
@@ -68,7 +78,7 @@ fn print_table(report: &VisionReport) {
         ("robots", &report.robots),
     ];
     for (name, tally) in rows {
-        println!(
+        say!(
             "{:<12} {:>9} {:>9} {:>9} {:>5} / {:<5} {:>10} {:>9} {:>10} {:>9} {:>9}",
             name,
             tally.eligible,
@@ -83,6 +93,7 @@ fn print_table(report: &VisionReport) {
             degrees(tally.bearing_error_p90_deg),
         );
     }
-    println!("marker identity accuracy: {}", percent(report.markers.identity_accuracy));
-    println!("(bearing errors in degrees; ball errors within 1.5 m; false rate of the ball over frames without one)");
+    say!("marker identity accuracy: {}", percent(report.markers.identity_accuracy));
+    say!("(bearing errors in degrees; ball errors within 1.5 m; false rate of the ball over frames without one)");
+    Ok(())
 }

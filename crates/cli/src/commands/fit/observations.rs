@@ -12,6 +12,7 @@ use cmpack_sim::perception::{
 };
 
 use super::{MAX_FIT_FRAMES, check_fit_bins, check_fit_output, deviation_summary, view_progress};
+use crate::output::say;
 use crate::output::write_atomically;
 
 /// Fits the landmarks' range and bearing deviations and detection rates.
@@ -44,7 +45,7 @@ impl FitObservationsArgs {
         let text = fitted_model_file(self.frames, self.seed, &fits);
         write_atomically(&self.output, text.as_bytes())?;
         for (name, fit) in [("markers", &fits[0]), ("goal edges", &fits[1])] {
-            println!(
+            say!(
                 "{name}: reported {:.1}% of the times fully in view; deviation at 1 / 2 / 3.5 m: range {} m, bearing {} deg ({} bins)",
                 100.0 * fit.noise.detection_rate,
                 deviation_summary(&fit.noise.range, 1.0),
@@ -52,7 +53,7 @@ impl FitObservationsArgs {
                 fit.bins.len()
             );
         }
-        println!("wrote {}", self.output.display());
+        say!("wrote {}", self.output.display());
         Ok(())
     }
 }

@@ -12,6 +12,7 @@ use cmpack_sim::perception::{
 };
 
 use super::{MAX_FIT_FRAMES, check_fit_bins, check_fit_output, deviation_summary, view_progress};
+use crate::output::say;
 use crate::output::write_atomically;
 
 /// Fits the ball's and the robots' ranges, detection rates and range and bearing deviations.
@@ -42,7 +43,7 @@ impl FitPerceptionArgs {
         let text = fitted_perception_file(self.frames, self.seed, &fits);
         write_atomically(&self.output, text.as_bytes())?;
         for (name, fit) in [("ball", &fits[0]), ("robots", &fits[1])] {
-            println!(
+            say!(
                 "{name}: reported {:.1}% of the times in view within {:.2} m; deviation at 1 / 2 / 3.5 m: range {} m, bearing {} deg ({} bins)",
                 100.0 * fit.noise.detection_rate,
                 fit.noise.max_range,
@@ -51,7 +52,7 @@ impl FitPerceptionArgs {
                 fit.within_range.bins.len()
             );
         }
-        println!("wrote {}", self.output.display());
+        say!("wrote {}", self.output.display());
         Ok(())
     }
 }

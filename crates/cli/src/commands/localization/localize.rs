@@ -11,6 +11,7 @@ use serde::Serialize;
 
 use super::filter_setup::{FilterKind, LocalizationSetupArgs};
 use super::observation_log::{LogEvent, parse_observation_log};
+use crate::output::say;
 use crate::output::{check_output_path, write_atomically};
 use crate::values::{parse_angle, parse_metres, parse_tuple};
 
@@ -113,7 +114,7 @@ impl LocalizeArgs {
         write_atomically(&self.output, &output)?;
         if let Some(last) = log.last() {
             let estimate = filter.estimate();
-            println!(
+            say!(
                 "{} line{}, {} filter; at t = {} s: x {:.3} m, y {:.3} m, theta {:.1} deg (deviations {:.3} m, {:.1} deg)",
                 log.len(),
                 if log.len() == 1 { "" } else { "s" },
@@ -126,7 +127,7 @@ impl LocalizeArgs {
                 estimate.heading_variance.sqrt().to_degrees()
             );
         } else {
-            println!("the log holds no lines; wrote an empty estimate file");
+            say!("the log holds no lines; wrote an empty estimate file");
         }
         Ok(())
     }

@@ -7,6 +7,7 @@ use cmpack_motion::{LegAngles, LegKinematics};
 
 use super::body_argument::BodyArgs;
 use super::leg_arguments::{parse_leg, parse_triple};
+use crate::output::say;
 
 /// Arguments of `cmpack fk`.
 #[derive(Debug, Args)]
@@ -31,8 +32,8 @@ pub fn run(args: FkArgs) -> Result<()> {
         }
     }
     let paw = kinematics.paw_in_body(angles);
-    println!("x: {:.6}", paw.x);
-    println!("y: {:.6}", paw.y);
-    println!("z: {:.6}", paw.z);
+    say!("x: {:.6}", paw.x);
+    say!("y: {:.6}", paw.y);
+    say!("z: {:.6}", paw.z);
     Ok(())
 }

@@ -8,6 +8,7 @@ use nalgebra::Vector3;
 
 use super::body_argument::BodyArgs;
 use super::leg_arguments::{parse_leg, parse_triple};
+use crate::output::say;
 
 /// Arguments of `cmpack ik`.
 #[derive(Debug, Args)]
@@ -29,8 +30,8 @@ pub struct IkArgs {
 pub fn run(args: IkArgs) -> Result<()> {
     let kinematics = LegKinematics::new(args.leg, &args.body.load()?.legs);
     let angles = kinematics.inverse(Vector3::from(args.target), LegAngles::from_array(args.near))?;
-    println!("rotator: {:.6}", angles.rotator);
-    println!("shoulder: {:.6}", angles.shoulder);
-    println!("knee: {:.6}", angles.knee);
+    say!("rotator: {:.6}", angles.rotator);
+    say!("shoulder: {:.6}", angles.shoulder);
+    say!("knee: {:.6}", angles.knee);
     Ok(())
 }

@@ -11,6 +11,7 @@ use cmpack_motion::{
 
 use super::trace_output::{RunKind, report};
 use super::walk_setup::WalkSetupArgs;
+use crate::output::say;
 
 /// Standing time allowed around the script (transitions in and out), seconds.
 const SETTLING_ALLOWANCE: f64 = 5.0;
@@ -57,7 +58,7 @@ pub fn run(args: MotionArgs) -> Result<()> {
         recorder.record(&machine.step());
         played |= machine.state() == MotionStateKind::Playing;
         if played && machine.state() == MotionStateKind::Standing {
-            println!("script: {} ({duration:.3} s)", args.script);
+            say!("script: {} ({duration:.3} s)", args.script);
             return report(&recorder, RunKind::Script, args.trace.as_deref());
         }
     }

@@ -6,6 +6,7 @@ use anyhow::Result;
 use cmpack_geometry::angle_difference;
 use cmpack_motion::{BodyVelocity, TraceRecorder, TraceSummary};
 
+use crate::output::say;
 use crate::output::write_atomically;
 
 /// Which figures a run is judged by.
@@ -33,29 +34,29 @@ pub fn report(recorder: &TraceRecorder, kind: RunKind, trace: Option<&Path>) -> 
         RunKind::Script => (BodyVelocity::ZERO, 0.0, 1),
     };
     let summary = TraceSummary::of(rows, requested, window, tolerance);
-    println!("frames: {}", rows.len());
+    say!("frames: {}", rows.len());
     if let Some(last) = rows.last() {
         let pose = last.body_to_ground;
-        println!("final_body_pose: {:.4},{:.4},{:.4}", pose.x(), pose.y(), pose.theta());
+        say!("final_body_pose: {:.4},{:.4},{:.4}", pose.x(), pose.y(), pose.theta());
         // The pose's heading is wrapped to -pi..pi; the turn is summed frame by frame.
         let turned: f64 = rows
             .windows(2)
             .map(|pair| angle_difference(pair[1].body_to_ground.theta(), pair[0].body_to_ground.theta()))
             .sum();
-        println!("total_turn_rad: {}", fixed(turned, 4));
+        say!("total_turn_rad: {}", fixed(turned, 4));
     }
     if let RunKind::Walk { .. } = kind {
-        println!("max_stance_slip_m: {:.6}", summary.max_stance_slip);
+        say!("max_stance_slip_m: {:.6}", summary.max_stance_slip);
         match summary.time_to_velocity {
-            Some(time) => println!("time_to_velocity_s: {time:.3}"),
-            None => println!("time_to_velocity_s: never"),
+            Some(time) => say!("time_to_velocity_s: {time:.3}"),
+            None => say!("time_to_velocity_s: never"),
         }
     }
-    println!("max_joint_change_per_frame_rad: {:.4}", summary.max_joint_change_per_frame);
-    println!("min_paw_height_m: {}", fixed(summary.min_paw_height, 6));
+    say!("max_joint_change_per_frame_rad: {:.4}", summary.max_joint_change_per_frame);
+    say!("min_paw_height_m: {}", fixed(summary.min_paw_height, 6));
     if let Some(path) = trace {
         write_atomically(path, recorder.to_csv().as_bytes())?;
-        println!("trace: {}", path.display());
+        say!("trace: {}", path.display());
     }
     Ok(())
 }

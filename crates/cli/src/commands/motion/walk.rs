@@ -9,6 +9,7 @@ use cmpack_motion::{BodyVelocity, TraceRecorder};
 use super::leg_arguments::parse_triple;
 use super::trace_output::{RunKind, report};
 use super::walk_setup::WalkSetupArgs;
+use crate::output::say;
 
 /// How close (m/s or rad/s per component) the body's velocity must come to the request to count
 /// as reached.
@@ -42,7 +43,7 @@ pub fn run(args: WalkArgs) -> Result<()> {
     engine.request(BodyVelocity::new(forward, sideways, turn));
     let requested = engine.requested_velocity();
     if requested != BodyVelocity::new(forward, sideways, turn) {
-        println!("velocity_limited_to: {:.4},{:.4},{:.4}", requested.forward, requested.sideways, requested.turn);
+        say!("velocity_limited_to: {:.4},{:.4},{:.4}", requested.forward, requested.sideways, requested.turn);
     }
     let mut recorder = TraceRecorder::new(engine.kinematics().clone());
     let frames = (args.seconds / engine.settings().frame_period).round() as usize;
@@ -57,9 +58,9 @@ pub fn run(args: WalkArgs) -> Result<()> {
         }
         recorder.record(&frame);
     }
-    println!("unreachable_leg_frames: {unreachable}");
+    say!("unreachable_leg_frames: {unreachable}");
     let reached = engine.velocity();
-    println!("final_velocity: {:.4},{:.4},{:.4}", reached.forward, reached.sideways, reached.turn);
+    say!("final_velocity: {:.4},{:.4},{:.4}", reached.forward, reached.sideways, reached.turn);
     // The body sways and bounces within a gait cycle: its velocity is measured over whole cycles.
     let cycle = (engine.parameters().period / engine.settings().frame_period).round().max(1.0) as usize;
     report(&recorder, RunKind::Walk { requested, tolerance: VELOCITY_TOLERANCE, window: cycle }, args.trace.as_deref())

@@ -14,6 +14,7 @@ use cmpack_geometry::Point2;
 use cmpack_geometry::frames::Field as FieldFrame;
 
 use crate::figure::{Figure, png_figure, png_or_svg_figure};
+use crate::output::say;
 use crate::output::{check_output_path, write_atomically};
 use crate::potential_grid::PotentialGrid;
 use crate::potential_picture::{PotentialPicture, SIZE};
@@ -79,7 +80,7 @@ impl FieldPlotArgs {
         let bytes = png_or_svg_figure(&scene.picture(&field, &sampled), SIZE, &self.output, "-o")?;
         write_atomically(&self.output, &bytes)?;
         if let Some(((x, y), value)) = sampled.grid.lowest() {
-            println!("lowest on the {GRID_SPACING} m grid: {value:.4} at ({x:.3}, {y:.3}) m");
+            say!("lowest on the {GRID_SPACING} m grid: {value:.4} at ({x:.3}, {y:.3}) m");
         }
         if let Some(descent) = sampled.descent {
             let (start, end) = (descent.path()[0], descent.end_point());
@@ -89,7 +90,7 @@ impl FieldPlotArgs {
                 }
                 DescentEnd::IterationLimit => "the iteration limit, not a minimum".to_owned(),
             };
-            println!(
+            say!(
                 "descent from ({:.3}, {:.3}): {} steps to ({:.3}, {:.3}) m, potential {:.4}, {ending}",
                 start.x,
                 start.y,
@@ -99,7 +100,7 @@ impl FieldPlotArgs {
                 descent.end_potential()
             );
         }
-        println!("figure: {}", self.output.display());
+        say!("figure: {}", self.output.display());
         Ok(())
     }
 }

@@ -12,6 +12,7 @@ use plotters::prelude::*;
 use crate::commands::motion::leg_arguments::parse_triple;
 use crate::commands::motion::walk_setup::WalkSetupArgs;
 use crate::figure::{Figure, png_figure, png_or_svg_figure};
+use crate::output::say;
 use crate::output::write_atomically;
 
 /// Figure size, pixels.
@@ -45,7 +46,7 @@ pub fn run(output: &Path, velocity: [f64; 3], setup: &WalkSetupArgs) -> Result<(
     let figure = record(velocity, setup)?;
     let bytes = png_or_svg_figure(&figure, SIZE, output, "-o")?;
     write_atomically(output, &bytes)?;
-    println!("figure: {}", output.display());
+    say!("figure: {}", output.display());
     Ok(())
 }
 

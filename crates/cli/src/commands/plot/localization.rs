@@ -20,6 +20,7 @@ use crate::field_chart::{
     FieldChart, FieldView, draw_field, draw_legend, draw_paths, ellipse, field_chart, robot_triangle,
 };
 use crate::figure::{drawing, png_figure};
+use crate::output::say;
 use crate::output::{check_output_path, is_png_path, write_atomically};
 
 /// Draws the report's Figure 8 from the live code.
@@ -127,7 +128,7 @@ impl LocalizationPlotArgs {
         check_output_path(&self.output, "-o")?;
         let figure = ConstraintsFigure::new()?;
         write_atomically(&self.output, &figure.png()?)?;
-        println!("{}", figure.summary());
+        say!("{}", figure.summary());
         Ok(())
     }
 }

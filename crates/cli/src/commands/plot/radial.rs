@@ -11,6 +11,7 @@ use cmpack_sim::render::RobotAppearance;
 use cmpack_vision::sonar::{SonarObjectKind, SonarParameters};
 use cmpack_world::{RadialModel, RadialParameters};
 
+use crate::output::say;
 use crate::output::write_atomically;
 use crate::radial_picture::{draw_radial_model, radial_key, radial_model_raster};
 use crate::raster_figure::{PanelAxes, RasterFigure, RasterPanel};
@@ -74,14 +75,14 @@ impl RadialPlotArgs {
             draw_radial_model(&result.model, &result.last_lines, &RobotAppearance::default(), self.size, self.extent)?;
         write_atomically(&self.output, &picture)?;
         let robot_to_field = result.robot_to_field;
-        println!(
+        say!(
             "{} frames; robot at ({:.2}, {:.2}) m, heading {:.1} deg",
             result.frames,
             robot_to_field.x(),
             robot_to_field.y(),
             robot_to_field.theta().to_degrees()
         );
-        print_model(&result.model);
+        print_model(&result.model)?;
         Ok(())
     }
 }
@@ -116,7 +117,7 @@ pub fn default_figure_png() -> Result<Vec<u8>> {
 }
 
 /// Per kind, how many bins hold an entry and the runs of consecutive bins (as angles in degrees).
-fn print_model(model: &RadialModel) {
+fn print_model(model: &RadialModel) -> anyhow::Result<()> {
     for kind in SonarObjectKind::ALL {
         let runs = bin_runs(model, kind);
         if runs.is_empty() {
@@ -131,6 +132,7 @@ fn print_model(model: &RadialModel) {
                 format!("{from:+.0}..{to:+.0} deg")
             })
             .collect();
-        println!("{:<12} {count:>3} bins in {} runs: {}", kind.name(), runs.len(), spans.join(", "));
+        say!("{:<12} {count:>3} bins in {} runs: {}", kind.name(), runs.len(), spans.join(", "));
     }
+    Ok(())
 }

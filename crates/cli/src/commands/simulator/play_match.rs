@@ -20,6 +20,7 @@ use serde::Serialize;
 use super::player_table::print_players;
 use super::view::write_page;
 use crate::commands::eval::localization::PerceptionChoice;
+use crate::output::say;
 use crate::output::{check_distinct, check_output_path, write_atomically};
 
 /// A team's play, as the command line names it.
@@ -198,9 +199,9 @@ impl MatchArgs {
         let wall = started.elapsed().as_secs_f64();
         let [home, away] = game.score();
         let (home_name, away_name) = (self.choices.home.play().name(), self.choices.away.play().name());
-        println!("{home_name} (home, red) {home} - {away} {away_name} (away, blue) after {:.0} s", game.time());
-        println!("{:.1} s wall clock, {:.1}x real time", wall, game.time() / wall);
-        print_players(&game.player_stats());
+        say!("{home_name} (home, red) {home} - {away} {away_name} (away, blue) after {:.0} s", game.time());
+        say!("{:.1} s wall clock, {:.1}x real time", wall, game.time() / wall);
+        print_players(&game.player_stats())?;
         if self.output.is_some() || self.html.is_some() {
             let players = game.players().iter().map(|player| player.id()).collect();
             let header =

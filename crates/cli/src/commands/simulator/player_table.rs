@@ -1,12 +1,13 @@
 //! The table of each robot's match numbers that `cmpack match` and `cmpack replay info` print.
 
+use crate::output::say;
 use cmpack_sim::referee::TeamSide;
 use cmpack_sim::simulated_match::PlayerStats;
 
 /// Prints one row per robot: distance walked, touches, kicks, goals, penalties, localization
 /// error mean and 90th percentile, and how often it saw the ball.
-pub fn print_players(players: &[PlayerStats]) {
-    println!(
+pub fn print_players(players: &[PlayerStats]) -> anyhow::Result<()> {
+    say!(
         "{:<5} {:>6} {:>10} {:>8} {:>6} {:>6} {:>9} {:>12} {:>11} {:>9}",
         "team",
         "player",
@@ -21,7 +22,7 @@ pub fn print_players(players: &[PlayerStats]) {
     );
     let metres = |value: Option<f64>| value.map_or("-".to_owned(), |metres| format!("{metres:.3}"));
     for stats in players {
-        println!(
+        say!(
             "{:<5} {:>6} {:>10.1} {:>8} {:>6} {:>6} {:>9} {:>12} {:>11} {:>9}",
             match stats.team {
                 TeamSide::Home => "home",
@@ -38,4 +39,5 @@ pub fn print_players(players: &[PlayerStats]) {
             stats.saw_ball_fraction.map_or("-".to_owned(), |fraction| format!("{:.0}%", 100.0 * fraction)),
         );
     }
+    Ok(())
 }

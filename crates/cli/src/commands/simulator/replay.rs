@@ -9,6 +9,7 @@ use clap::{Args, Subcommand};
 use cmpack_sim::replay::{Replay, ReplaySummary, export_frames, read_replay};
 
 use super::player_table::print_players;
+use crate::output::say;
 use crate::output::{check_output_path, write_atomically};
 
 /// What to do with a replay.
@@ -63,22 +64,25 @@ fn info(args: &InfoArgs) -> Result<()> {
     let replay = open_replay(&args.replay)?;
     let header = &replay.header;
     let summary = ReplaySummary::of(&replay);
-    println!("{}: cmpack replay, version {}", args.replay.display(), header.version);
-    println!("{} (home, red) {} - {} {} (away, blue)", header.home, summary.score[0], summary.score[1], header.away);
-    println!(
+    say!("{}: cmpack replay, version {}", args.replay.display(), header.version);
+    say!("{} (home, red) {} - {} {} (away, blue)", header.home, summary.score[0], summary.score[1], header.away);
+    say!(
         "seed {}, {} perception, halves of {} min, {} robots",
         header.seed,
         header.perception,
         header.half_minutes,
         header.players.len()
     );
-    println!(
+    say!(
         "{:.1} s of match time: {} frames at {} Hz, {} team messages sent",
-        summary.duration_s, summary.frames, header.frame_rate, summary.messages
+        summary.duration_s,
+        summary.frames,
+        header.frame_rate,
+        summary.messages
     );
     let calls: Vec<String> = summary.events.iter().map(|(name, count)| format!("{count} {name}")).collect();
-    println!("referee: {}", if calls.is_empty() { "no calls".to_owned() } else { calls.join(", ") });
-    print_players(&replay.players);
+    say!("referee: {}", if calls.is_empty() { "no calls".to_owned() } else { calls.join(", ") });
+    print_players(&replay.players)?;
     Ok(())
 }
 

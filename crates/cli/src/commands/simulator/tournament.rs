@@ -14,6 +14,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 
 use super::play_match::MatchChoices;
 use crate::commands::eval::localization::PerceptionChoice;
+use crate::output::say;
 use crate::output::{check_output_path, write_atomically};
 
 /// The most matches one tournament plays.
@@ -159,13 +160,20 @@ impl MergeArgs {
 fn report(outcomes: &[MatchOutcome], summary_path: Option<&Path>) -> Result<()> {
     let Some(summary) = TournamentSummary::of(outcomes) else { bail!("no matches to sum up") };
     let [low, high] = summary.ci95;
-    println!(
+    say!(
         "{} (home) against {} (away), {} matches: goal difference {:+.2} a match (95% CI {low:+.2} to {high:+.2})",
-        summary.home, summary.away, summary.matches, summary.goal_difference_mean
+        summary.home,
+        summary.away,
+        summary.matches,
+        summary.goal_difference_mean
     );
-    println!(
+    say!(
         "{} won, {} drawn, {} lost; goals {} for, {} against",
-        summary.wins, summary.draws, summary.losses, summary.goals_for, summary.goals_against
+        summary.wins,
+        summary.draws,
+        summary.losses,
+        summary.goals_for,
+        summary.goals_against
     );
     let n = outcomes.len() as f64;
     for side in TeamSide::BOTH {
@@ -187,7 +195,7 @@ fn report(outcomes: &[MatchOutcome], summary_path: Option<&Path>) -> Result<()> 
             TeamSide::Home => "home",
             TeamSide::Away => "away",
         };
-        println!(
+        say!(
             "{side}: roles {}; two primary attackers {:.1}% of play; penalties {}",
             shares.join(", "),
             two_attackers * 100.0,

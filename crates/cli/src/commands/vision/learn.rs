@@ -9,6 +9,7 @@ use cmpack_vision::{
 };
 
 use super::image_input::ImageInputArgs;
+use crate::output::say;
 use crate::output::write_atomically;
 
 /// Learns a threshold table from labelled images (labels: 8-bit PNGs of class indices, 0 = background).
@@ -71,11 +72,11 @@ impl LearnArgs {
         let table = learner.learn(self.falloff, &confidence)?;
         let accuracy = training_accuracy(&table, uv_order, &training);
         write_atomically(&self.output, &table.to_tm_bytes())?;
-        println!("{} labelled images", training.len());
+        say!("{} labelled images", training.len());
         for (class, count) in classes.iter().zip(learner.pixels_per_class()) {
-            println!("{:<16} {count:>10} pixels", class.name);
+            say!("{:<16} {count:>10} pixels", class.name);
         }
-        println!("training_accuracy: {:.4}", accuracy);
+        say!("training_accuracy: {:.4}", accuracy);
         Ok(())
     }
 }

@@ -14,6 +14,7 @@ use super::camera_pose_args::CameraPoseArgs;
 use super::image_input::ImageInputArgs;
 use super::percepts_document::PerceptsDocument;
 use super::see_drawing::{Drawing, draw_percepts};
+use crate::output::say;
 use crate::output::write_atomically;
 use crate::picture::png_from_rgb;
 
@@ -113,26 +114,27 @@ impl SeeArgs {
         for (path, bytes) in &outputs {
             write_atomically(path, bytes)?;
         }
-        print_summary(&document);
+        print_summary(&document)?;
         Ok(())
     }
 }
 
-fn print_summary(document: &PerceptsDocument) {
-    let describe = |what: &str, record: &super::percepts_document::ObjectRecord| {
-        println!(
+fn print_summary(document: &PerceptsDocument) -> anyhow::Result<()> {
+    let describe = |what: &str, record: &super::percepts_document::ObjectRecord| -> anyhow::Result<()> {
+        say!(
             "{what:<24} {:>6.2} m at {:>7.1} deg, confidence {:.2}",
             record.distance,
             record.bearing.to_degrees(),
             record.confidence
         );
+        Ok(())
     };
     match &document.ball {
-        Some(ball) => describe("ball", ball),
-        None => println!("ball                     not seen"),
+        Some(ball) => describe("ball", ball)?,
+        None => say!("ball                     not seen"),
     }
     for marker in &document.markers {
-        describe(&format!("marker {}", marker.id), &marker.object);
+        describe(&format!("marker {}", marker.id), &marker.object)?;
     }
     for goal in &document.goals {
         let name = goal.color.name();
@@ -140,11 +142,12 @@ fn print_summary(document: &PerceptsDocument) {
             [("centre", &goal.center), ("left edge", &goal.left_edge), ("right edge", &goal.right_edge)]
         {
             if let Some(record) = record {
-                describe(&format!("{name} goal {part}"), record);
+                describe(&format!("{name} goal {part}"), record)?;
             }
         }
     }
     for robot in &document.robots {
-        describe(&format!("{} robot", robot.team.name()), &robot.object);
+        describe(&format!("{} robot", robot.team.name()), &robot.object)?;
     }
+    Ok(())
 }

@@ -8,6 +8,7 @@ use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions, YuvImage};
 use serde::Serialize;
 
 use super::image_input::{ImageInputArgs, TableArgs};
+use crate::output::say;
 use crate::output::write_atomically;
 use crate::picture::{color_map_to_rgb, png_from_gray, png_from_rgb, side_by_side};
 
@@ -91,7 +92,7 @@ impl SegmentArgs {
         for (path, bytes) in &outputs {
             write_atomically(path, bytes)?;
         }
-        print_summary(&document);
+        print_summary(&document)?;
         Ok(())
     }
 }
@@ -146,11 +147,11 @@ fn cmap_picture(image: &YuvImage, segmenter: &ColorSegmenter, segmentation: &Seg
     png_from_rgb(2 * image.width(), image.height(), &picture)
 }
 
-fn print_summary(document: &RegionsDocument) {
-    println!("{}x{}: {} runs", document.width, document.height, document.runs);
+fn print_summary(document: &RegionsDocument) -> anyhow::Result<()> {
+    say!("{}x{}: {} runs", document.width, document.height, document.runs);
     for color in &document.colors {
         match color.regions.first() {
-            Some(largest) => println!(
+            Some(largest) => say!(
                 "{:>3} {:<14} {:>4} regions, largest {} px at ({}, {})-({}, {}), centroid ({:.1}, {:.1})",
                 color.index,
                 color.name,
@@ -163,7 +164,8 @@ fn print_summary(document: &RegionsDocument) {
                 largest.cx,
                 largest.cy
             ),
-            None => println!("{:>3} {:<14}    0 regions", color.index, color.name),
+            None => say!("{:>3} {:<14}    0 regions", color.index, color.name),
         }
     }
+    Ok(())
 }

@@ -12,6 +12,7 @@ use serde::Serialize;
 
 use super::camera_pose_args::CameraPoseArgs;
 use super::image_input::{ImageInputArgs, TableArgs};
+use crate::output::say;
 use crate::output::write_atomically;
 use crate::sonar_picture::draw_sonar_lines;
 
@@ -120,7 +121,7 @@ impl SonarArgs {
         for (path, bytes) in &outputs {
             write_atomically(path, bytes)?;
         }
-        print_summary(lines);
+        print_summary(lines)?;
         Ok(())
     }
 }
@@ -139,8 +140,8 @@ pub fn scan_lines(
     Ok(sonar.observe(camera, &segmentation).to_vec())
 }
 
-fn print_summary(lines: &[SonarLine]) {
-    println!("{} visible scan lines", lines.len());
+fn print_summary(lines: &[SonarLine]) -> anyhow::Result<()> {
+    say!("{} visible scan lines", lines.len());
     for line in lines {
         let objects = &line.objects;
         let mut text = format!(
@@ -155,6 +156,7 @@ fn print_summary(lines: &[SonarLine]) {
         for object in &objects.objects {
             text.push_str(&format!(", {} {:.2} m", object.kind.name(), object.distance));
         }
-        println!("{text}");
+        say!("{text}");
     }
+    Ok(())
 }

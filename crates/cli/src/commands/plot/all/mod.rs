@@ -15,6 +15,7 @@ use super::field::SupporterScene;
 use super::gait;
 use super::localization::ConstraintsFigure;
 use super::radial;
+use crate::output::say;
 use crate::output::write_atomically;
 
 /// Draws every figure of the report the code can make, and a page showing them.
@@ -157,9 +158,9 @@ impl AllPlotArgs {
         let index = self.output.join("index.html");
         write_atomically(&index, page::index_html(&FIGURES).as_bytes())?;
         for (file, _) in &drawn {
-            println!("figure: {}", self.output.join(file).display());
+            say!("figure: {}", self.output.join(file).display());
         }
-        println!("page: {}", index.display());
+        say!("page: {}", index.display());
         Ok(())
     }
 }
