@@ -59,6 +59,15 @@ pub fn check_output_path(path: &Path, what: &str) -> Result<()> {
     Ok(())
 }
 
+/// [`check_output_path`] for each output asked for, `(path, option)`, before any work, so that
+/// a bad later path does not leave the earlier outputs behind.
+pub fn check_output_paths(outputs: &[(Option<&Path>, &str)]) -> Result<()> {
+    outputs
+        .iter()
+        .filter_map(|&(path, what)| path.map(|path| (path, what)))
+        .try_for_each(|(path, what)| check_output_path(path, what))
+}
+
 /// Checks that `output` (given by the option `what`) is not the file `other` (given by `other_what`),
 /// however the two are spelled: writing the one would overwrite the other.
 pub fn check_distinct(output: &Path, what: &str, other: &Path, other_what: &str) -> Result<()> {

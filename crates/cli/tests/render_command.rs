@@ -76,13 +76,17 @@ fn fails_naming(arguments: &[&str], expected: &[&str]) {
 
 #[test]
 fn bad_input_exits_with_2_naming_the_value() {
-    let out = "/nonexistent-dir/never.png";
+    // A writable place, so that the inputs are what fails (outputs are checked first).
+    let directory = tempfile::tempdir().unwrap();
+    let never = directory.path().join("never.png");
+    let out = never.to_str().unwrap();
     fails_naming(&["render", "--pose", "3,0,0", "-o", out], &["viewer pose", "(3, 0)", "off the field"]);
     fails_naming(&["render", "--pose", "0,0,0", "--ball", "0,2", "-o", out], &["ball", "off the field"]);
     fails_naming(&["render", "--pose", "0,0,0", "--head", "60deg,0,0", "-o", out], &["head tilt", "60.0 deg"]);
     fails_naming(&["render", "--pose", "0,0", "-o", out], &["X,Y,THETA"]);
     fails_naming(&["render", "--pose", "0,0,0", "--robot", "green:1,0,0", "-o", out], &["green"]);
     fails_naming(&["render", "--pose", "0,0,0", "--body-height", "-0.1", "-o", out], &["body height"]);
+    assert!(!never.exists(), "no picture is written on error");
 }
 
 #[test]

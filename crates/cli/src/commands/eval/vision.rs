@@ -9,8 +9,7 @@ use clap::Args;
 use cmpack_sim::vision_eval::{VisionReport, run_vision_eval};
 use cmpack_vision::objects::ObjectParameters;
 
-use crate::output::say;
-use crate::output::write_atomically;
+use crate::output::{check_output_paths, say, write_atomically};
 
 /// Scores the high-level vision over random rendered views.
 #[derive(Debug, Args)]
@@ -33,6 +32,7 @@ impl EvalVisionArgs {
     /// Renders, sees and scores every view, then prints the table and writes the JSON.
     pub fn run(self) -> Result<()> {
         ensure!(self.frames > 0, "--frames must be at least 1");
+        check_output_paths(&[(self.output.as_deref(), "--output")])?;
         let parameters = match &self.parameters {
             Some(path) => ObjectParameters::from_toml_file(path)?,
             None => ObjectParameters::default(),

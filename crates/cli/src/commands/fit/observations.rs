@@ -12,8 +12,7 @@ use cmpack_sim::perception::{
 };
 
 use super::{MAX_FIT_FRAMES, check_fit_bins, check_fit_output, deviation_summary, view_progress};
-use crate::output::say;
-use crate::output::write_atomically;
+use crate::output::{say, write_atomically};
 
 /// Fits the landmarks' range and bearing deviations and detection rates.
 #[derive(Debug, Args)]

@@ -12,8 +12,7 @@ use cmpack_sim::perception::{
 };
 
 use super::{MAX_FIT_FRAMES, check_fit_bins, check_fit_output, deviation_summary, view_progress};
-use crate::output::say;
-use crate::output::write_atomically;
+use crate::output::{say, write_atomically};
 
 /// Fits the ball's and the robots' ranges, detection rates and range and bearing deviations.
 #[derive(Debug, Args)]

@@ -11,8 +11,7 @@ use serde::Serialize;
 
 use super::filter_setup::{FilterKind, LocalizationSetupArgs};
 use super::observation_log::{LogEvent, parse_observation_log};
-use crate::output::say;
-use crate::output::{check_output_path, write_atomically};
+use crate::output::{check_output_path, say, write_atomically};
 use crate::values::{parse_angle, parse_metres, parse_tuple};
 
 /// Localizes from a log of odometry and landmark observations.

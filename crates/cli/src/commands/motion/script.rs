@@ -11,7 +11,7 @@ use cmpack_motion::{
 
 use super::trace_output::{RunKind, report};
 use super::walk_setup::WalkSetupArgs;
-use crate::output::say;
+use crate::output::{check_output_paths, say};
 
 /// Standing time allowed around the script (transitions in and out), seconds.
 const SETTLING_ALLOWANCE: f64 = 5.0;
@@ -33,6 +33,7 @@ pub struct MotionArgs {
 
 /// Plays the script and reports it.
 pub fn run(args: MotionArgs) -> Result<()> {
+    check_output_paths(&[(args.trace.as_deref(), "--trace")])?;
     let script = match BuiltinScript::from_name(&args.script) {
         Some(builtin) => MotionScript::builtin(builtin),
         None if Path::new(&args.script).is_file() => {

@@ -6,8 +6,7 @@ use anyhow::Result;
 use cmpack_geometry::angle_difference;
 use cmpack_motion::{BodyVelocity, TraceRecorder, TraceSummary};
 
-use crate::output::say;
-use crate::output::write_atomically;
+use crate::output::{say, write_atomically};
 
 /// Which figures a run is judged by.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -9,7 +9,7 @@ use cmpack_motion::{BodyVelocity, TraceRecorder};
 use super::leg_arguments::parse_triple;
 use super::trace_output::{RunKind, report};
 use super::walk_setup::WalkSetupArgs;
-use crate::output::say;
+use crate::output::{check_output_paths, say};
 
 /// How close (m/s or rad/s per component) the body's velocity must come to the request to count
 /// as reached.
@@ -35,6 +35,7 @@ pub struct WalkArgs {
 
 /// Walks, prints the figures and writes the trace.
 pub fn run(args: WalkArgs) -> Result<()> {
+    check_output_paths(&[(args.trace.as_deref(), "--trace")])?;
     if !(args.seconds.is_finite() && args.seconds > 0.0 && args.seconds <= MAX_SECONDS) {
         bail!("--seconds {}: must be more than 0 and at most {MAX_SECONDS}", args.seconds);
     }

@@ -14,8 +14,7 @@ use cmpack_geometry::Point2;
 use cmpack_geometry::frames::Field as FieldFrame;
 
 use crate::figure::{Figure, png_figure, png_or_svg_figure};
-use crate::output::say;
-use crate::output::{check_output_path, write_atomically};
+use crate::output::{check_output_path, say, write_atomically};
 use crate::potential_grid::PotentialGrid;
 use crate::potential_picture::{PotentialPicture, SIZE};
 use crate::values::parse_field_point;

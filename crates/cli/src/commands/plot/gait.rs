@@ -12,8 +12,7 @@ use plotters::prelude::*;
 use crate::commands::motion::leg_arguments::parse_triple;
 use crate::commands::motion::walk_setup::WalkSetupArgs;
 use crate::figure::{Figure, png_figure, png_or_svg_figure};
-use crate::output::say;
-use crate::output::write_atomically;
+use crate::output::{say, write_atomically};
 
 /// Figure size, pixels.
 const SIZE: (u32, u32) = (900, 700);

@@ -20,8 +20,7 @@ use crate::field_chart::{
     FieldChart, FieldView, draw_field, draw_legend, draw_paths, ellipse, field_chart, robot_triangle,
 };
 use crate::figure::{drawing, png_figure};
-use crate::output::say;
-use crate::output::{check_output_path, is_png_path, write_atomically};
+use crate::output::{check_output_path, is_png_path, say, write_atomically};
 
 /// Draws the report's Figure 8 from the live code.
 #[derive(Debug, Args)]

@@ -11,8 +11,7 @@ use cmpack_sim::render::RobotAppearance;
 use cmpack_vision::sonar::{SonarObjectKind, SonarParameters};
 use cmpack_world::{RadialModel, RadialParameters};
 
-use crate::output::say;
-use crate::output::write_atomically;
+use crate::output::{say, write_atomically};
 use crate::radial_picture::{draw_radial_model, radial_key, radial_model_raster};
 use crate::raster_figure::{PanelAxes, RasterFigure, RasterPanel};
 

@@ -20,8 +20,7 @@ use serde::Serialize;
 use super::player_table::print_players;
 use super::view::write_page;
 use crate::commands::eval::localization::PerceptionChoice;
-use crate::output::say;
-use crate::output::{check_distinct, check_output_path, write_atomically};
+use crate::output::{check_distinct, check_output_path, say, write_atomically};
 
 /// A team's play, as the command line names it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]

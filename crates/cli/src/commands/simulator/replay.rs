@@ -9,8 +9,7 @@ use clap::{Args, Subcommand};
 use cmpack_sim::replay::{Replay, ReplaySummary, export_frames, read_replay};
 
 use super::player_table::print_players;
-use crate::output::say;
-use crate::output::{check_output_path, write_atomically};
+use crate::output::{check_output_path, say, write_atomically};
 
 /// What to do with a replay.
 #[derive(Debug, Subcommand)]

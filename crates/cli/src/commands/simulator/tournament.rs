@@ -14,8 +14,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 
 use super::play_match::MatchChoices;
 use crate::commands::eval::localization::PerceptionChoice;
-use crate::output::say;
-use crate::output::{check_output_path, write_atomically};
+use crate::output::{check_output_path, say, write_atomically};
 
 /// The most matches one tournament plays.
 const MAX_MATCHES: u64 = 100_000;

@@ -9,8 +9,7 @@ use cmpack_vision::{
 };
 
 use super::image_input::ImageInputArgs;
-use crate::output::say;
-use crate::output::write_atomically;
+use crate::output::{say, write_atomically};
 
 /// Learns a threshold table from labelled images (labels: 8-bit PNGs of class indices, 0 = background).
 #[derive(Debug, Args)]

@@ -14,8 +14,7 @@ use super::camera_pose_args::CameraPoseArgs;
 use super::image_input::ImageInputArgs;
 use super::percepts_document::PerceptsDocument;
 use super::see_drawing::{Drawing, draw_percepts};
-use crate::output::say;
-use crate::output::write_atomically;
+use crate::output::{say, write_atomically};
 use crate::picture::png_from_rgb;
 
 /// Finds the ball, markers, goals and robots in one frame (angles in radians, or degrees with a `deg` suffix).

@@ -8,8 +8,7 @@ use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions, YuvImage};
 use serde::Serialize;
 
 use super::image_input::{ImageInputArgs, TableArgs};
-use crate::output::say;
-use crate::output::write_atomically;
+use crate::output::{check_output_paths, say, write_atomically};
 use crate::picture::{color_map_to_rgb, png_from_gray, png_from_rgb, side_by_side};
 
 /// Segments an image: colour map, runs, regions per colour (largest first), merged by density.
@@ -68,6 +67,11 @@ struct RegionRecord {
 impl SegmentArgs {
     /// Segments the image and writes what was asked for; nothing is written if anything fails.
     pub fn run(self) -> Result<()> {
+        check_output_paths(&[
+            (self.cmap.as_deref(), "--cmap"),
+            (self.classes.as_deref(), "--classes"),
+            (self.regions.as_deref(), "--regions"),
+        ])?;
         let (table, mut classes) = self.table.read()?;
         if let Some(min_area) = self.min_area {
             classes.set_min_area(min_area);

@@ -15,8 +15,7 @@ use super::field::SupporterScene;
 use super::gait;
 use super::localization::ConstraintsFigure;
 use super::radial;
-use crate::output::say;
-use crate::output::write_atomically;
+use crate::output::{say, write_atomically};
 
 /// Draws every figure of the report the code can make, and a page showing them.
 #[derive(Debug, Args)]
