@@ -149,6 +149,7 @@ function momentAt(replay, t) {
     const tr = replay.tracks;
     const mm = function (channel) { return lerp(tr[a + channel], tr[b + channel], f) / 1000; };
     const rad = function (channel) { return lerpAngle(tr[a + channel] / 1e4, tr[b + channel] / 1e4, f); };
+    const tenThousandths = function (channel) { return lerp(tr[a + channel], tr[b + channel], f) / 1e4; };
     const bits = tr[a + c.flags];
     const robot = {
       id: replay.players[r],
@@ -170,8 +171,8 @@ function momentAt(replay, t) {
         theta: rad(c.belief_theta),
         sx: mm(c.belief_deviation_x),
         sy: mm(c.belief_deviation_y),
-        rho: lerp(tr[a + c.belief_correlation], tr[b + c.belief_correlation], f) / 1e4,
-        stheta: lerp(tr[a + c.belief_deviation_theta], tr[b + c.belief_deviation_theta], f) / 1e4,
+        rho: tenThousandths(c.belief_correlation),
+        stheta: tenThousandths(c.belief_deviation_theta),
       };
     }
     if (bits & flags.has_ball_belief) {
@@ -180,7 +181,7 @@ function momentAt(replay, t) {
         y: mm(c.ball_y),
         sx: mm(c.ball_deviation_x),
         sy: mm(c.ball_deviation_y),
-        rho: lerp(tr[a + c.ball_correlation], tr[b + c.ball_correlation], f) / 1e4,
+        rho: tenThousandths(c.ball_correlation),
       };
     }
     robots.push(robot);

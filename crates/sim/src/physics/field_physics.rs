@@ -29,7 +29,7 @@ fn ball_collider(radius: f64, parameters: &PhysicsParameters) -> ColliderBuilder
         .friction(parameters.friction as f32)
 }
 
-/// The ball, the walls and the robots, stepped at the motion frame's period.
+/// The ball, the walls and the robots, stepped every `motion_frames_per_step` motion frames.
 pub struct FieldPhysics {
     world: PhysicsWorld,
     parameters: PhysicsParameters,
