@@ -5,6 +5,7 @@
 //! dropped.
 
 use cmpack_aibo::{CameraModel, HeadGeometry};
+use cmpack_behavior::team_play::SupportPlan;
 use cmpack_behavior::{
     BallReport, Behaviour, HeardTeammates, PlayerIdentity, PoseUncertainty, RejectionCounts, Role, Situation,
     TeamPacket, decode, encode,
@@ -105,6 +106,11 @@ impl Agent {
     /// The team role its behaviour says it plays.
     pub fn team_role(&self) -> Role {
         self.behaviour.team_role()
+    }
+
+    /// The supporter's plan its behaviour's last decision followed, if it was a supporter's.
+    pub fn support_plan(&self) -> Option<&SupportPlan> {
+        self.behaviour.support_plan()
     }
 
     /// What it believes of the field.

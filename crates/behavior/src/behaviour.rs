@@ -7,6 +7,7 @@ use cmpack_localization::PoseEstimate;
 use cmpack_motion::{BodyVelocity, BuiltinScript, MotionStateKind};
 use cmpack_world::WorldModel;
 
+use crate::team_play::SupportPlan;
 use crate::{GameState, HeardTeammates, Role, TeamPacket};
 
 /// Who a robot is in its team.
@@ -96,4 +97,10 @@ pub trait Behaviour: Send {
 
     /// The team role the robot plays after its last decision, as its team packets report it.
     fn team_role(&self) -> Role;
+
+    /// The supporter's plan its last decision followed, if it was a supporter's (for the record
+    /// and the viewer); a team without potential fields has none.
+    fn support_plan(&self) -> Option<&SupportPlan> {
+        None
+    }
 }

@@ -7,7 +7,6 @@ mod field_chart;
 mod figure;
 mod output;
 mod picture;
-mod potential_grid;
 mod potential_picture;
 mod radial_picture;
 mod raster_figure;

@@ -10,7 +10,7 @@ use plotters::prelude::*;
 use crate::contour_bands::ContourBands;
 use crate::field_chart::{FieldChart, FieldView, draw_field_markings, field_chart};
 use crate::figure::{Figure, drawing};
-use crate::potential_grid::PotentialGrid;
+use cmpack_behavior::potential_fields::PotentialGrid;
 
 /// The picture's size, pixels.
 pub const SIZE: (u32, u32) = (1280, 740);

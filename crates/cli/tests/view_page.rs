@@ -10,15 +10,15 @@
 mod headless_chromium;
 
 use std::path::Path;
-use std::process::Command;
 
 use cmpack_field::Field;
 use cmpack_sim::physics::PhysicsParameters;
 use cmpack_sim::referee::{EventKind, TeamSide};
-use cmpack_sim::replay::{Replay, ReplayHeader, write_replay};
+use cmpack_sim::replay::{Replay, ReplayHeader};
 use cmpack_sim::simulated_match::{MatchFrame, MatchSetup, Perception, RobotFrame, SimulatedMatch};
-use headless_chromium::{Run, WINDOW, chromium, run};
-use serde_json::Value;
+use headless_chromium::page_reading::{canvas_box, count_pixels, find_the_carpet, is_carpet, probe};
+use headless_chromium::replay_page::replay_page;
+use headless_chromium::{WINDOW, chromium, run};
 
 /// The match: two a side; after 2.5 s the away robots are picked up (penalised, off the field),
 /// so that the home chaser, alone, scores; it ends 3 s after the goal.
@@ -38,43 +38,6 @@ fn short_match() -> Replay {
     let ids = game.players().iter().map(|player| player.id()).collect();
     let header = ReplayHeader::current("chasers", "chasers", 1, "modelled", 10.0, ids);
     Replay { header, record: game.record().clone(), players: game.player_stats() }
-}
-
-/// The JSON the page writes into its probe element, from a `--dump-dom` run; a page that wrote
-/// none (it never drew) fails with its console.
-fn probe(run: &Run) -> Value {
-    let dom = &run.stdout;
-    let start = dom.find("<pre id=\"cmpack-probe\"").expect("the probe element");
-    let text = &dom[start..];
-    let (open, close) = (text.find('>').unwrap() + 1, text.find("</pre>").unwrap());
-    let json = ["&lt;", "&gt;", "&quot;", "&amp;"]
-        .into_iter()
-        .zip(["<", ">", "\"", "&"])
-        .fold(text[open..close].to_owned(), |json, (reference, character)| json.replace(reference, character));
-    assert!(!json.is_empty(), "the page wrote no probe: it never drew; its console: {:?}", run.console);
-    serde_json::from_str(&json).unwrap()
-}
-
-/// Pixels of `screenshot` within `radius` CSS pixels of `centre` that `matches`.
-fn count_pixels(
-    screenshot: &image::RgbaImage,
-    centre: [f64; 2],
-    radius: f64,
-    matches: impl Fn([u8; 3]) -> bool,
-) -> usize {
-    let mut count = 0;
-    let (x0, y0) = (centre[0].round() as i64, centre[1].round() as i64);
-    let reach = radius.ceil() as i64;
-    for y in y0 - reach..=y0 + reach {
-        for x in x0 - reach..=x0 + reach {
-            let inside = ((x - x0).pow(2) + (y - y0).pow(2)) as f64 <= radius * radius;
-            if inside && x >= 0 && y >= 0 && (x as u32) < screenshot.width() && (y as u32) < screenshot.height() {
-                let [r, g, b, _] = screenshot.get_pixel(x as u32, y as u32).0;
-                count += usize::from(matches([r, g, b]));
-            }
-        }
-    }
-    count
 }
 
 fn is_red([r, g, b]: [u8; 3]) -> bool {
@@ -99,34 +62,12 @@ fn is_orange([r, g, b]: [u8; 3]) -> bool {
     r > 200 && (100..190).contains(&g) && b < 90
 }
 
-fn is_carpet([r, g, b]: [u8; 3]) -> bool {
-    g > 110 && r < 110 && b < 110
-}
-
-/// Where the screenshot's carpet is: its centre and pixels per metre, from the box of its green
-/// pixels. The wall drawn over the carpet's edge hides the same strip `inset` on every side, so
-/// the box is `scale (length - 2 inset)` by `scale (width - 2 inset)`, which gives both.
-fn find_the_carpet(screenshot: &image::RgbaImage, field: &Field) -> ([f64; 2], f64) {
-    let (mut left, mut right, mut top, mut bottom) = (u32::MAX, 0, u32::MAX, 0);
-    for (x, y, pixel) in screenshot.enumerate_pixels() {
-        if is_carpet([pixel[0], pixel[1], pixel[2]]) {
-            (left, right, top, bottom) = (left.min(x), right.max(x), top.min(y), bottom.max(y));
-        }
-    }
-    assert!(left < right && top < bottom, "no carpet in the screenshot");
-    let (across, down) = ((right - left + 1) as f64, (bottom - top + 1) as f64);
-    let scale = (across - down) / (field.carpet.length - field.carpet.width);
-    let inset = (field.carpet.length - across / scale) / 2.0;
-    assert!((0.0..0.05).contains(&inset), "the carpet is drawn to scale: {across} x {down} px, inset {inset} m");
-    ([(left + right) as f64 / 2.0 + 0.5, (top + bottom) as f64 / 2.0 + 0.5], scale)
-}
-
 /// Checks `screenshot` against `frame`: the carpet to scale, each robot's body in its team's
 /// colour where the replay puts it, the ball orange, an empty spot of carpet green.
-fn check_the_drawing(screenshot: &Path, frame: &MatchFrame) {
+fn check_the_drawing(screenshot: &Path, canvas: [f64; 4], frame: &MatchFrame) {
     let screenshot = image::open(screenshot).unwrap().to_rgba8();
     assert_eq!((screenshot.width(), screenshot.height()), WINDOW);
-    let (centre, scale) = find_the_carpet(&screenshot, &Field::default());
+    let (centre, scale) = find_the_carpet(&screenshot, &Field::default(), canvas);
     assert!(scale > 100.0, "the field fills the stage: {scale} px/m");
     let on_page = |x: f64, y: f64| [centre[0] + x * scale, centre[1] - y * scale];
     let physics = PhysicsParameters::default();
@@ -162,9 +103,9 @@ fn check_the_drawing(screenshot: &Path, frame: &MatchFrame) {
 }
 
 /// The followed robot's yellow ring, around its body in `screenshot`.
-fn check_the_followed_ring(screenshot: &Path, robot: &RobotFrame) {
+fn check_the_followed_ring(screenshot: &Path, canvas: [f64; 4], robot: &RobotFrame) {
     let screenshot = image::open(screenshot).unwrap().to_rgba8();
-    let (centre, scale) = find_the_carpet(&screenshot, &Field::default());
+    let (centre, scale) = find_the_carpet(&screenshot, &Field::default(), canvas);
     let truth = &robot.truth;
     let body = [centre[0] + truth.x * scale, centre[1] - truth.y * scale];
     let ring = count_pixels(&screenshot, body, 0.2 * scale, |[r, g, b]| r > 230 && g > 210 && (90..170).contains(&b));
@@ -175,17 +116,9 @@ fn check_the_followed_ring(screenshot: &Path, robot: &RobotFrame) {
 fn the_page_draws_the_match_seeks_to_the_goal_and_logs_nothing() {
     let Some(browser) = chromium("the_page_draws_the_match_seeks_to_the_goal_and_logs_nothing") else { return };
     let directory = tempfile::tempdir().unwrap();
-    let (replay_path, page) = (directory.path().join("short.replay"), directory.path().join("short.html"));
     let replay = short_match();
     let goal = replay.record.events.iter().find(|event| event.kind == EventKind::Goal).copied().expect("a goal");
-    let mut bytes = Vec::new();
-    write_replay(&mut bytes, &replay).unwrap();
-    std::fs::write(&replay_path, bytes).unwrap();
-    let output = Command::new(env!("CARGO_BIN_EXE_cmpack"))
-        .args(["view", replay_path.to_str().unwrap(), "-o", page.to_str().unwrap()])
-        .output()
-        .unwrap();
-    assert!(output.status.success(), "{}", String::from_utf8_lossy(&output.stderr));
+    let page = replay_page(&replay, directory.path(), "short");
     let html = std::fs::read_to_string(&page).unwrap();
     for outside in ["http:", "https:", " src=", "<link", "@import", "url("] {
         assert!(!html.contains(outside), "the page refers to something outside it: {outside}");
@@ -200,7 +133,8 @@ fn the_page_draws_the_match_seeks_to_the_goal_and_logs_nothing() {
     assert_eq!(shown["errors"].as_array().map(Vec::len), Some(0), "{shown}");
     let screenshot = shots.join("view_page_frame.png");
     let drawn = run(&browser, &page, &fragment, &format!("--screenshot={}", screenshot.display()));
-    check_the_drawing(&screenshot, frame);
+    let canvas = canvas_box(&shown);
+    check_the_drawing(&screenshot, canvas, frame);
 
     let at_goal = run(&browser, &page, "goal=1&play=0&probe&follow=1", "--dump-dom");
     let shown = probe(&at_goal);
@@ -214,9 +148,9 @@ fn the_page_draws_the_match_seeks_to_the_goal_and_logs_nothing() {
     assert_eq!(shown["frame_time"], shown["t"], "{shown}");
     let goal_frame = &replay.record.frames[shown["frame"].as_u64().unwrap() as usize];
     assert!(goal_frame.robots.iter().any(|robot| robot.truth.penalised), "the away robots are on the bench");
-    check_the_drawing(&goal_shot, goal_frame);
+    check_the_drawing(&goal_shot, canvas, goal_frame);
     assert_eq!(shown["follow"], 0, "follow=1 is the header's first robot: {shown}");
-    check_the_followed_ring(&goal_shot, &goal_frame.robots[0]);
+    check_the_followed_ring(&goal_shot, canvas, &goal_frame.robots[0]);
     for console in [first.console, drawn.console, at_goal.console, at_goal_drawn.console] {
         assert!(console.is_empty(), "the page's console: {console:?}");
     }

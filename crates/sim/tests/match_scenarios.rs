@@ -1,12 +1,13 @@
 //! Short matches with every robot running the real stack in the loop, each camera frame rendered and
 //! run through the vision or drawn as modelled percepts: a robot alone with the ball on the halfway
-//! line scores, and the other team kicks off after; a seed repeats its match exactly, to the
+//! line scores, and the other team kicks off after, its radial model kept in the record (walls
+//! seen through the visual sonar of rendered frames); a seed repeats its match exactly, to the
 //! replay's bytes, whatever the number of threads.
 
 use cmpack_behavior::GameState;
 use cmpack_sim::referee::{EventKind, TeamSide};
 use cmpack_sim::replay::{Replay, ReplayHeader, read_replay, write_replay};
-use cmpack_sim::simulated_match::{MatchSetup, Perception, SimulatedMatch};
+use cmpack_sim::simulated_match::{MatchSetup, Perception, RADIAL_RECORD_EVERY, SimulatedMatch};
 
 fn a_robot_alone_with_the_ball_on_the_halfway_line_scores_within_a_minute(perception: Perception) {
     let mut setup = MatchSetup::with_players(vec![(TeamSide::Home, 2)], 1);
@@ -36,6 +37,20 @@ fn a_robot_alone_with_the_ball_on_the_halfway_line_scores_within_a_minute(percep
         .map(|event| event.team)
         .collect();
     assert_eq!(kick_offs, [Some(TeamSide::Home), Some(TeamSide::Away)], "the team that conceded kicks off");
+    let frames = &game.record().frames;
+    let radial_kept = |index: usize| frames[index].robots[0].radial.is_some();
+    assert!((0..frames.len()).all(|index| radial_kept(index) == index.is_multiple_of(RADIAL_RECORD_EVERY)));
+    let walls_remembered = frames
+        .iter()
+        .filter_map(|frame| frame.robots[0].radial.as_ref())
+        .filter(|radial| radial.points_in_robot.get("wall").is_some_and(|points| points.len() >= 3))
+        .count();
+    match perception {
+        Perception::Rendered => {
+            assert!(walls_remembered * 2 > frames.len() / RADIAL_RECORD_EVERY, "{walls_remembered}")
+        }
+        Perception::Modelled { .. } => assert_eq!(walls_remembered, 0, "modelled percepts have no visual sonar"),
+    }
 }
 
 #[test]

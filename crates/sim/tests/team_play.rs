@@ -54,6 +54,34 @@ fn a_supporter_takes_over_within_two_seconds_when_the_attacker_is_picked_up() {
     assert!(!attackers(&game).contains(&striker));
 }
 
+#[test]
+fn the_record_keeps_each_supporters_plan_while_it_supports() {
+    let mut game = cmpack_match(4, 3, |_| {});
+    game.play(20.0, |_| {}).unwrap();
+    let (mut supporting, mut planned) = (0, 0);
+    for robot in game.record().frames.iter().flat_map(|frame| &frame.robots) {
+        let Some(support) = &robot.support else { continue };
+        planned += 1;
+        assert_eq!(robot.truth.team, TeamSide::Home, "the chasers have no potential fields");
+        assert_eq!(robot.role, format!("{} supporter", support.role), "a plan only under its own role");
+        let field = Field::default();
+        for [x, y] in [support.ball, support.target].into_iter().chain(support.teammates.iter().copied()) {
+            assert!(x.is_finite() && y.is_finite() && field.within_walls(x, y), "({x}, {y})");
+        }
+        supporting += usize::from(support.attacker.is_some());
+    }
+    let supporter_frames = game
+        .record()
+        .frames
+        .iter()
+        .flat_map(|frame| &frame.robots)
+        .filter(|robot| robot.role.ends_with("supporter"))
+        .count();
+    // The others: a supporter recovering a ball near it, or searching for one it does not know.
+    assert!(planned * 2 >= supporter_frames && planned > 100, "{planned} plans in {supporter_frames} frames");
+    assert!(supporting * 2 > planned, "most plans know where the attacker is: {supporting} of {planned}");
+}
+
 /// The share of the frames of `seconds` of play in which two home robots play the primary attacker.
 fn two_attackers_share(game: &mut SimulatedMatch, seconds: f64) -> f64 {
     let (started, mut frames, mut doubled) = (game.time(), 0, 0);

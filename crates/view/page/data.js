@@ -1,9 +1,11 @@
-// The replay as the page carries it: the JSON document (header, field, calls, messages) and the
+// The replay as the page carries it: the JSON document (header, field, calls, messages), the
 // tracks, quantised numbers packed and compressed (crates/view/src/pack.rs), inflated here into
-// typed arrays (crates/view/src/tracks.rs); and what a moment of the match looks like,
-// interpolated between the two frames around it.
+// typed arrays (crates/view/src/tracks.rs), the supporters' sampled fields
+// (crates/view/src/support_fields.rs) and the radial models (crates/view/src/radial_points.rs);
+// and what a moment of the match looks like, interpolated between the two frames around it.
 
-const PAGE_LAYOUT = 3;
+const PAGE_LAYOUT = 4;
+const NO_FIELD = 0xffff;
 const TEAM_COLOURS = { home: "#d7263d", away: "#1f5fd6" };
 const TEAM_LIGHT = { home: "#ff8a8a", away: "#8fb4ff" };
 
@@ -74,13 +76,22 @@ function loadReplay() {
   if (meta.layout !== PAGE_LAYOUT) {
     throw new Error("page data of layout " + meta.layout + ", this viewer reads " + PAGE_LAYOUT);
   }
-  const element = document.getElementById("cmpack-tracks");
-  const bytes = decodeBase64(element.textContent.trim());
-  element.textContent = "";
   const frames = meta.frames;
   const robots = meta.header.players.length;
-  return inflate(bytes).then(function (packed) {
+  const parts = ["cmpack-tracks", "cmpack-fields", "cmpack-radial"].map(function (id) {
+    const element = document.getElementById(id);
+    const bytes = decodeBase64(element.textContent.trim());
+    element.textContent = "";
+    return inflate(bytes);
+  });
+  return Promise.all(parts).then(function (inflated) {
+    const packed = inflated[0];
     const unpacked = unpackTracks(packed, frames, 2 + robots * meta.robot_channels);
+    const layout = meta.support_fields;
+    const cells = layout.columns * layout.rows;
+    if (inflated[1].byteLength !== layout.count * cells) {
+      throw new Error("the page's supporter fields hold " + inflated[1].byteLength + " bytes, not " + layout.count * cells);
+    }
     const channels = {};
     meta.channels.forEach(function (name, index) { channels[name] = index; });
     const flags = {};
@@ -100,8 +111,58 @@ function loadReplay() {
       }),
       duration: unpacked.times[frames - 1] / 1000,
       goals: meta.events.filter(function (event) { return event.kind === "goal"; }),
+      fieldLevels: new Uint8Array(inflated[1]),
+      fieldCells: cells,
+      radial: indexRadial(inflated[2], robots, frames, meta),
     };
   });
+}
+
+// The radial bins (crates/view/src/radial_points.rs): per kept frame its index, then per robot
+// a byte per kind per angle bin.
+function indexRadial(buffer, robots, frames, meta) {
+  const perRobot = meta.radial_kinds.length * meta.radial_bins;
+  const perFrame = 4 + robots * perRobot;
+  if (buffer.byteLength % perFrame !== 0) throw new Error("the page's radial models are cut short");
+  const data = new DataView(buffer);
+  const kept = [];
+  for (let at = 0; at < buffer.byteLength; at += perFrame) {
+    const frame = data.getUint32(at, true);
+    if (frame >= frames || (kept.length && frame <= kept[kept.length - 1])) {
+      throw new Error("the page's radial models name frame " + frame + " out of order");
+    }
+    kept.push(frame);
+  }
+  return {
+    bins: new Uint8Array(buffer),
+    kept: kept,
+    perFrame: perFrame,
+    perRobot: perRobot,
+    count: meta.radial_bins,
+    step: meta.radial_step,
+  };
+}
+
+// The radial model of robot `r` kept at or before frame `frame`, each point [kind index, x, y]
+// in its robot frame (metres); none before the first kept frame.
+function radialPointsAt(radial, r, frame) {
+  let low = 0;
+  let high = radial.kept.length - 1;
+  if (high < 0 || radial.kept[0] > frame) return [];
+  while (low < high) {
+    const middle = (low + high + 1) >> 1;
+    if (radial.kept[middle] <= frame) low = middle; else high = middle - 1;
+  }
+  const base = low * radial.perFrame + 4 + r * radial.perRobot;
+  const points = [];
+  for (let k = 0; k < radial.perRobot; k++) {
+    const steps = radial.bins[base + k];
+    if (steps === 0) continue;
+    const angle = ((k % radial.count) * 2 * Math.PI) / radial.count;
+    const distance = steps * radial.step;
+    points.push([Math.floor(k / radial.count), distance * Math.cos(angle), distance * Math.sin(angle)]);
+  }
+  return points;
 }
 
 // The index of the last frame at or before `t` seconds (the first frame for earlier times).
@@ -163,7 +224,16 @@ function momentAt(replay, t) {
       holdsBall: (bits & flags.holds_ball) !== 0,
       belief: null,
       ballBelief: null,
+      support: null,
     };
+    if (bits & flags.supports) {
+      const grid = tr[a + c.support_field] & 0xffff;
+      robot.support = {
+        x: tr[a + c.support_target_x] / 1000,
+        y: tr[a + c.support_target_y] / 1000,
+        grid: grid === NO_FIELD ? null : grid,
+      };
+    }
     if (bits & flags.has_belief) {
       robot.belief = {
         x: mm(c.belief_x),

@@ -75,6 +75,22 @@ function fillLegend() {
   legendEntry(list, "its believed ball, 2-sigma ellipse", function (ctx) {
     ctx.beginPath(); ctx.ellipse(14, 8, 11, 6, 0, 0, 2 * Math.PI); ctx.setLineDash([3, 2]); ctx.strokeStyle = CLASS_COLOURS.orange; ctx.lineWidth = 1.5; ctx.stroke();
   });
+  legendEntry(list, "the followed supporter's potential field: dark is low, light high", function (ctx) {
+    const gradient = ctx.createLinearGradient(3, 0, 25, 0);
+    FIELD_RAMP.forEach(function (colour, index) {
+      gradient.addColorStop(index / (FIELD_RAMP.length - 1), "rgb(" + colour.join(",") + ")");
+    });
+    ctx.fillStyle = gradient; ctx.fillRect(3, 3, 22, 10);
+  });
+  legendEntry(list, "where its plan leads (the field's minimum)", function (ctx) {
+    ctx.strokeStyle = PLAN_COLOUR; ctx.lineWidth = 2;
+    ctx.beginPath(); ctx.moveTo(9, 3); ctx.lineTo(19, 13); ctx.moveTo(9, 13); ctx.lineTo(19, 3); ctx.stroke();
+  });
+  legendEntry(list, "its radial model around it: wall, line, robot, ball, goal", function (ctx) {
+    ["wall", "stripe", "red_robot", "ball", "yellow_goal"].forEach(function (kind, index) {
+      ctx.beginPath(); ctx.arc(4 + 5 * index, 8, 2.5, 0, 2 * Math.PI); ctx.fillStyle = RADIAL_COLOURS[kind]; ctx.fill();
+    });
+  });
   legendEntry(list, "team message in flight (drawn over " + MESSAGE_FLIGHT + " s)", function (ctx) {
     ctx.beginPath(); ctx.moveTo(14, 3); ctx.lineTo(19, 8); ctx.lineTo(14, 13); ctx.lineTo(9, 8); ctx.closePath();
     ctx.fillStyle = TEAM_LIGHT.home; ctx.fill(); ctx.strokeStyle = "#fff"; ctx.stroke();
@@ -151,6 +167,8 @@ function updatePanel(panel, replay, moment, follow) {
       rows.push(["believed", "no belief yet"]);
     }
     rows.push(["head pan", Math.round((robot.headPan * 180) / Math.PI) + "\u00b0"]);
+    rows.push(["plan leads to", robot.support ? robot.support.x.toFixed(2) + ", " + robot.support.y.toFixed(2) + " m" : "no supporter's plan"]);
+    rows.push(["radial model", radialPointsAt(replay.radial, follow, moment.frame).length + " points"]);
     rows.push(["sees ball", robot.seesBall ? "yes" : "no"]);
     const ball = robot.ballBelief;
     rows.push(["ball error", ball ? Math.hypot(ball.x - moment.ball.x, ball.y - moment.ball.y).toFixed(2) + " m" : "no ball belief"]);

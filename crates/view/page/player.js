@@ -1,6 +1,7 @@
 // The player: the clock of the page (play, pause, speed, seek), the controls and keys, the URL's
-// fragment (#t=SECONDS&goal=N&follow=N&speed=S&play=0|1&probe&bench=FRAMES; goals and robots
-// counted from 1, as the keys and the list count them, follow=0 for nobody), and the hook for
+// fragment (#t=SECONDS&goal=N&follow=N&speed=S&play=0|1&field=0|1&radial=0|1&probe&bench=FRAMES;
+// goals and robots counted from 1, as the keys and the list count them, follow=0 for nobody;
+// field and radial show or hide the followed robot's layers), and the hook for
 // tests and scripts, window.cmpackViewer. `probe` writes what the page shows into the element
 // #cmpack-probe as JSON after each drawing, with when the script began, when the data was read
 // and when the first frame was drawn (performance.now(), ms since navigation); `bench` first
@@ -39,6 +40,8 @@ function startViewer(replay, scriptStartMs, loadedMs) {
     messages: true,
     allBeliefs: false,
     roles: true,
+    supportField: true,
+    radial: true,
     dirty: true,
     view: null,
     picture: null,
@@ -93,7 +96,13 @@ function startViewer(replay, scriptStartMs, loadedMs) {
   });
   speedSelect.addEventListener("change", function () { setSpeed(Number(speedSelect.value)); });
   playButton.addEventListener("click", function () { setPlaying(!state.playing); });
-  const toggles = { "show-all-beliefs": "allBeliefs", "show-messages": "messages", "show-roles": "roles" };
+  const toggles = {
+    "show-all-beliefs": "allBeliefs",
+    "show-messages": "messages",
+    "show-roles": "roles",
+    "show-support-field": "supportField",
+    "show-radial": "radial",
+  };
   Object.keys(toggles).forEach(function (id) {
     const box = document.getElementById(id);
     box.addEventListener("change", function () { state[toggles[id]] = box.checked; state.dirty = true; });
@@ -121,6 +130,8 @@ function startViewer(replay, scriptStartMs, loadedMs) {
     else if (key === "b" || key === "B") toggle("show-all-beliefs");
     else if (key === "m" || key === "M") toggle("show-messages");
     else if (key === "r" || key === "R") toggle("show-roles");
+    else if (key === "f" || key === "F") toggle("show-support-field");
+    else if (key === "s" || key === "S") toggle("show-radial");
     else if (key === "Home") seek(start);
     else if (key === "End") seek(replay.duration);
     else if (key >= "0" && key <= "9") follow(Number(key) - 1);
@@ -222,6 +233,11 @@ function startViewer(replay, scriptStartMs, loadedMs) {
     window.requestAnimationFrame(tick);
   }
 
+  for (const pair of [["field", "show-support-field"], ["radial", "show-radial"]]) {
+    if (fragment[pair[0]] !== undefined && (fragment[pair[0]] === "0") === document.getElementById(pair[1]).checked) {
+      toggle(pair[1]);
+    }
+  }
   if (fragment.speed) setSpeed(Number(fragment.speed)); else setSpeed(1);
   if (fragment.follow !== undefined) follow(Number(fragment.follow) - 1); else follow(-1);
   if (fragment.t !== undefined) seek(Number(fragment.t));

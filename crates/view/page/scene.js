@@ -271,6 +271,12 @@ function drawMessages(ctx, view, replay, moment) {
 function drawScene(ctx, view, replay, picture, moment, options) {
   ctx.drawImage(picture, 0, 0);
   const followed = moment.robots[options.follow];
+  if (followed && options.supportField) {
+    drawSupportField(ctx, view, replay, followed);
+  }
+  if (followed && options.radial) {
+    drawRadialModel(ctx, view, replay, moment, options.follow);
+  }
   if (followed) {
     drawGaze(ctx, view, replay, followed);
     drawBeliefSpread(ctx, view, replay, followed);
@@ -288,4 +294,7 @@ function drawScene(ctx, view, replay, picture, moment, options) {
       drawBelief(ctx, view, replay, robot, index === options.follow);
     }
   });
+  if (followed && options.supportField) {
+    drawSupportTarget(ctx, view, followed);
+  }
 }

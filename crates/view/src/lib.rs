@@ -7,11 +7,15 @@ mod base64;
 mod meta;
 mod pack;
 mod page;
+mod radial_points;
+mod support_fields;
 mod tracks;
 
 pub use meta::{Footprint, MessageRow, PAGE_LAYOUT_VERSION, PageMeta};
 pub use pack::pack_tracks;
 pub use page::page_html;
+pub use radial_points::{RADIAL_BINS, RADIAL_KINDS, RADIAL_STEP, encode_radial_points};
+pub use support_fields::{FIELD_CELL, FieldGridLayout, NO_FIELD, SupportFields, TOP_QUANTILE};
 pub use tracks::{ROBOT_CHANNELS, RobotChannel, RobotFlag, Tracks, encode_tracks};
 
 use thiserror::Error;
@@ -52,6 +56,9 @@ pub enum ViewError {
     /// The tracks could not be packed (a fault of this build, never of the replay).
     #[error("packing the page's tracks: {0}")]
     Packing(String),
+    /// The replay holds something the page cannot draw.
+    #[error("{0}")]
+    Replay(String),
     /// The document could not be written as JSON.
     #[error("the page's data: {0}")]
     Json(#[from] serde_json::Error),

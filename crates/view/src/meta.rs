@@ -11,10 +11,12 @@ use cmpack_sim::simulated_match::PlayerStats;
 use serde::Serialize;
 
 use crate::ViewError;
+use crate::radial_points::{RADIAL_BINS, RADIAL_KINDS, RADIAL_STEP};
+use crate::support_fields::FieldGridLayout;
 use crate::tracks::{ROBOT_CHANNELS, RobotChannel, RobotFlag};
 
 /// The version of the page's data layout (this document and the tracks), read by its script.
-pub const PAGE_LAYOUT_VERSION: u32 = 3;
+pub const PAGE_LAYOUT_VERSION: u32 = 4;
 
 /// A robot's footprint around its robot frame's origin (the neck), metres, as the physics has it.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -60,12 +62,25 @@ pub struct PageMeta<'a> {
     pub messages: Vec<MessageRow>,
     /// Each robot's numbers at the end of the match.
     pub players: &'a [PlayerStats],
+    /// Where the cells of the supporters' sampled fields are, and how many fields there are.
+    pub support_fields: FieldGridLayout,
+    /// The names of the radial model's kinds, in the order the radial bins give them.
+    pub radial_kinds: Vec<&'static str>,
+    /// The radial bins in a full turn.
+    pub radial_bins: usize,
+    /// The radial bins' distance step, metres.
+    pub radial_step: f64,
 }
 
 impl<'a> PageMeta<'a> {
-    /// The document for `replay` on `field`, whose tracks name `roles`; a message from a robot the
-    /// header does not list is an error.
-    pub fn new(replay: &'a Replay, field: &'a Field, roles: &'a [String]) -> Result<Self, ViewError> {
+    /// The document for `replay` on `field`, whose tracks name `roles` and whose supporters' fields
+    /// are laid out as `support_fields`; a message from a robot the header does not list is an error.
+    pub fn new(
+        replay: &'a Replay,
+        field: &'a Field,
+        roles: &'a [String],
+        support_fields: FieldGridLayout,
+    ) -> Result<Self, ViewError> {
         let players = &replay.header.players;
         let messages = replay
             .record
@@ -98,6 +113,10 @@ impl<'a> PageMeta<'a> {
             events: &replay.record.events,
             messages,
             players: &replay.players,
+            support_fields,
+            radial_kinds: RADIAL_KINDS.map(|kind| kind.name()).to_vec(),
+            radial_bins: RADIAL_BINS,
+            radial_step: RADIAL_STEP,
         })
     }
 }

@@ -47,8 +47,13 @@ pub fn pack_tracks(tracks: &[u8], frames: usize, series: usize) -> Result<Vec<u8
             previous = value;
         }
     }
-    let mut encoder = ZlibEncoder::new(Vec::with_capacity(packed.len() / 4), Compression::default());
-    encoder.write_all(&packed).and_then(|()| encoder.finish()).map_err(|error| ViewError::Packing(error.to_string()))
+    compressed(&packed)
+}
+
+/// `bytes`, zlib-compressed (the page's script inflates them with the browser's `DecompressionStream`).
+pub fn compressed(bytes: &[u8]) -> Result<Vec<u8>, ViewError> {
+    let mut encoder = ZlibEncoder::new(Vec::with_capacity(bytes.len() / 4), Compression::default());
+    encoder.write_all(bytes).and_then(|()| encoder.finish()).map_err(|error| ViewError::Packing(error.to_string()))
 }
 
 #[cfg(test)]

@@ -1,4 +1,5 @@
-//! The page: the HTML template with the style, the scripts, the document and the tracks put in,
+//! The page: the HTML template with the style, the scripts, the document, the tracks, the
+//! supporters' sampled fields and the radial models put in,
 //! so that one file holds everything (no server, no network, nothing beside it).
 
 use cmpack_field::Field;
@@ -7,16 +8,19 @@ use cmpack_sim::replay::{Replay, ReplaySummary};
 use crate::ViewError;
 use crate::base64::base64;
 use crate::meta::PageMeta;
-use crate::pack::pack_tracks;
+use crate::pack::{compressed, pack_tracks};
+use crate::radial_points::encode_radial_points;
+use crate::support_fields::SupportFields;
 use crate::tracks::{ROBOT_CHANNELS, encode_tracks};
 
 const TEMPLATE: &str = include_str!("../page/viewer.html");
 const STYLE: &str = include_str!("../page/viewer.css");
 /// The scripts, in the order they run (each file one part of the viewer).
-const SCRIPTS: [&str; 6] = [
+const SCRIPTS: [&str; 7] = [
     include_str!("../page/data.js"),
     include_str!("../page/field.js"),
     include_str!("../page/scene.js"),
+    include_str!("../page/layers.js"),
     include_str!("../page/timeline.js"),
     include_str!("../page/panel.js"),
     include_str!("../page/player.js"),
@@ -27,8 +31,11 @@ pub fn page_html(replay: &Replay, field: &Field) -> Result<String, ViewError> {
     if replay.record.frames.is_empty() {
         return Err(ViewError::NoFrames);
     }
-    let tracks = encode_tracks(&replay.record.frames, &replay.header.players)?;
-    let meta = PageMeta::new(replay, field, &tracks.roles)?;
+    let players = &replay.header.players;
+    let fields = SupportFields::of(replay, field)?;
+    let tracks = encode_tracks(&replay.record.frames, players, &fields.grid_of)?;
+    let radial = encode_radial_points(&replay.record.frames, players.len())?;
+    let meta = PageMeta::new(replay, field, &tracks.roles, fields.layout)?;
     // `<` written as an escape, so that no text in the document can end its script element.
     let meta = serde_json::to_string(&meta)?.replace('<', "\\u003c");
     let header = &replay.header;
@@ -37,7 +44,20 @@ pub fn page_html(replay: &Replay, field: &Field) -> Result<String, ViewError> {
     let script = SCRIPTS.join("\n");
     let series = 2 + replay.header.players.len() * ROBOT_CHANNELS;
     let tracks = base64(&pack_tracks(&tracks.bytes, replay.record.frames.len(), series)?);
-    filled(TEMPLATE, &[("title", &title), ("style", STYLE), ("script", &script), ("meta", &meta), ("tracks", &tracks)])
+    let fields = base64(&compressed(&fields.levels)?);
+    let radial = base64(&compressed(&radial)?);
+    filled(
+        TEMPLATE,
+        &[
+            ("title", &title),
+            ("style", STYLE),
+            ("script", &script),
+            ("meta", &meta),
+            ("tracks", &tracks),
+            ("fields", &fields),
+            ("radial", &radial),
+        ],
+    )
 }
 
 /// `text` with `&`, `<`, `>` and `"` as HTML character references.

@@ -50,6 +50,12 @@ pub enum RobotChannel {
     BallCorrelation,
     /// The head's pan, 1e-4 rad (positive looks left).
     HeadPan,
+    /// Where the supporter's plan leads: x, mm.
+    SupportTargetX,
+    /// Where the supporter's plan leads: y, mm.
+    SupportTargetY,
+    /// The number of the plan's sampled field (crate::support_fields), as u16 bits; u16::MAX for none.
+    SupportField,
     /// Index of the robot's role in the page's list of role names.
     Role,
     /// The bits of [`RobotFlag`].
@@ -78,6 +84,9 @@ impl RobotChannel {
         RobotChannel::BallDeviationY,
         RobotChannel::BallCorrelation,
         RobotChannel::HeadPan,
+        RobotChannel::SupportTargetX,
+        RobotChannel::SupportTargetY,
+        RobotChannel::SupportField,
         RobotChannel::Role,
         RobotChannel::Flags,
     ];
@@ -101,6 +110,9 @@ impl RobotChannel {
             RobotChannel::BallDeviationY => "ball_deviation_y",
             RobotChannel::BallCorrelation => "ball_correlation",
             RobotChannel::HeadPan => "head_pan",
+            RobotChannel::SupportTargetX => "support_target_x",
+            RobotChannel::SupportTargetY => "support_target_y",
+            RobotChannel::SupportField => "support_field",
             RobotChannel::Role => "role",
             RobotChannel::Flags => "flags",
         }
@@ -120,16 +132,19 @@ pub enum RobotFlag {
     HasBallBelief = 8,
     /// Holds the ball.
     HoldsBall = 16,
+    /// Follows a supporter's plan (the support channels hold it).
+    Supports = 32,
 }
 
 impl RobotFlag {
     /// Every flag.
-    pub const ALL: [RobotFlag; 5] = [
+    pub const ALL: [RobotFlag; 6] = [
         RobotFlag::Penalised,
         RobotFlag::SeesBall,
         RobotFlag::HasBelief,
         RobotFlag::HasBallBelief,
         RobotFlag::HoldsBall,
+        RobotFlag::Supports,
     ];
 
     /// The name the page's script knows the flag by.
@@ -140,6 +155,7 @@ impl RobotFlag {
             RobotFlag::HasBelief => "has_belief",
             RobotFlag::HasBallBelief => "has_ball_belief",
             RobotFlag::HoldsBall => "holds_ball",
+            RobotFlag::Supports => "supports",
         }
     }
 }
@@ -176,8 +192,9 @@ fn deviations(covariance: [f64; 3], scale: f64) -> [i16; 3] {
     [clamped(deviation_x * scale), clamped(deviation_y * scale), ten_thousandths(correlation)]
 }
 
-/// The channels of `robot`; `holds` when it holds the ball; `role` its role's index.
-fn robot_channels(robot: &RobotFrame, holds: bool, role: usize) -> [i16; ROBOT_CHANNELS] {
+/// The channels of `robot`; `holds` when it holds the ball; `role` its role's index; `field` the
+/// number of its plan's sampled field.
+fn robot_channels(robot: &RobotFrame, holds: bool, role: usize, field: u16) -> [i16; ROBOT_CHANNELS] {
     let mut channels = [0; ROBOT_CHANNELS];
     let mut set = |channel: RobotChannel, value: i16| channels[channel as usize] = value;
     let truth = &robot.truth;
@@ -207,6 +224,12 @@ fn robot_channels(robot: &RobotFrame, holds: bool, role: usize) -> [i16; ROBOT_C
         set(RobotChannel::BallCorrelation, correlation);
         flags |= RobotFlag::HasBallBelief as i16;
     }
+    set(RobotChannel::SupportField, field as i16);
+    if let Some(support) = &robot.support {
+        set(RobotChannel::SupportTargetX, millimetres(support.target[0]));
+        set(RobotChannel::SupportTargetY, millimetres(support.target[1]));
+        flags |= RobotFlag::Supports as i16;
+    }
     for (flag, on) in
         [(RobotFlag::Penalised, truth.penalised), (RobotFlag::SeesBall, robot.sees_ball), (RobotFlag::HoldsBall, holds)]
     {
@@ -233,16 +256,17 @@ fn check_frame(frame: &MatchFrame, players: &[PlayerId], previous_t: Option<f64>
     Ok(())
 }
 
-/// The tracks of `frames`, whose robots are `players` in order; a frame with other robots, or
-/// out of time order, is an error.
-pub fn encode_tracks(frames: &[MatchFrame], players: &[PlayerId]) -> Result<Tracks, ViewError> {
+/// The tracks of `frames`, whose robots are `players` in order, each following the sampled field
+/// `grid_of[frame * players + robot]` ([`crate::NO_FIELD`] for none); a frame with other robots,
+/// or out of time order, is an error.
+pub fn encode_tracks(frames: &[MatchFrame], players: &[PlayerId], grid_of: &[u16]) -> Result<Tracks, ViewError> {
     let robots = players.len();
     let mut roles: Vec<String> = Vec::new();
     let mut times = Vec::with_capacity(frames.len() * 4);
     let mut ball = Vec::with_capacity(frames.len() * 4);
     let mut channels = Vec::with_capacity(frames.len() * robots * ROBOT_CHANNELS * 2);
     let mut previous_t = None;
-    for frame in frames {
+    for (frame_index, frame) in frames.iter().enumerate() {
         check_frame(frame, players, previous_t)?;
         previous_t = Some(frame.t);
         let milliseconds = (frame.t * 1e3).round().clamp(0.0, i32::MAX as f64) as i32;
@@ -250,7 +274,7 @@ pub fn encode_tracks(frames: &[MatchFrame], players: &[PlayerId]) -> Result<Trac
         for coordinate in frame.ball {
             ball.extend_from_slice(&millimetres(coordinate).to_le_bytes());
         }
-        for (robot, id) in frame.robots.iter().zip(players) {
+        for (index, (robot, id)) in frame.robots.iter().zip(players).enumerate() {
             let role = match roles.iter().position(|known| *known == robot.role) {
                 Some(index) => index,
                 None => {
@@ -259,7 +283,8 @@ pub fn encode_tracks(frames: &[MatchFrame], players: &[PlayerId]) -> Result<Trac
                 }
             };
             let holds = frame.ball_held_by == Some(*id);
-            for value in robot_channels(robot, holds, role) {
+            let field = grid_of.get(frame_index * robots + index).copied().unwrap_or(crate::NO_FIELD);
+            for value in robot_channels(robot, holds, role, field) {
                 channels.extend_from_slice(&value.to_le_bytes());
             }
         }
@@ -294,6 +319,8 @@ mod tests {
             ball_belief: belief.then_some(BallBelief { position: [-0.5, 0.75], covariance: [1e-4, 0.0, 4e-4] }),
             sees_ball: belief,
             role: role.to_owned(),
+            support: None,
+            radial: None,
         }
     }
 
@@ -310,7 +337,16 @@ mod tests {
             ball_held_by: Some(players[1]),
             robots: vec![robot(1, "goalie", false), robot(2, role, true)],
         };
-        let tracks = encode_tracks(&[frame(0.04, "chasing"), frame(0.08, "goalie")], &players).unwrap();
+        let fields = [crate::NO_FIELD, crate::NO_FIELD, crate::NO_FIELD, 7];
+        let mut frames = [frame(0.04, "chasing"), frame(0.08, "goalie")];
+        frames[1].robots[1].support = Some(cmpack_sim::simulated_match::SupportRecord {
+            role: "offensive".to_owned(),
+            ball: [0.0, 0.0],
+            attacker: None,
+            teammates: Vec::new(),
+            target: [0.5, -1.25],
+        });
+        let tracks = encode_tracks(&frames, &players, &fields).unwrap();
         assert_eq!(tracks.roles, ["goalie", "chasing"]);
         let bytes = &tracks.bytes;
         assert_eq!(bytes.len(), 2 * 4 + 2 * 4 + 2 * 2 * ROBOT_CHANNELS * 2);
@@ -336,8 +372,15 @@ mod tests {
         assert_eq!(channel(0, 1, RobotChannel::Role), 1);
         assert_eq!(channel(1, 1, RobotChannel::Role), 0);
         assert_eq!(channel(0, 1, RobotChannel::Flags), 1 | 2 | 4 | 8 | 16);
+        assert_eq!(channel(0, 1, RobotChannel::SupportField), -1, "none, as u16 bits");
+        assert_eq!(channel(1, 1, RobotChannel::SupportField), 7);
+        assert_eq!(
+            (channel(1, 1, RobotChannel::SupportTargetX), channel(1, 1, RobotChannel::SupportTargetY)),
+            (500, -1250)
+        );
+        assert_eq!(channel(1, 1, RobotChannel::Flags) & RobotFlag::Supports as i16, 32);
         assert!(RobotChannel::ALL.iter().enumerate().all(|(index, channel)| *channel as usize == index));
-        assert_eq!(RobotFlag::ALL.iter().map(|flag| *flag as i16).sum::<i16>(), 31, "one bit each");
+        assert_eq!(RobotFlag::ALL.iter().map(|flag| *flag as i16).sum::<i16>(), 63, "one bit each");
     }
 
     #[test]
@@ -347,10 +390,10 @@ mod tests {
         let both = || vec![robot(1, "goalie", false), robot(2, "chasing", false)];
         let swapped = vec![robot(2, "chasing", false), robot(1, "goalie", false)];
         for robots in [vec![robot(1, "goalie", false)], swapped] {
-            let refused = encode_tracks(&[frame(0.04, both()), frame(0.08, robots)], &players);
+            let refused = encode_tracks(&[frame(0.04, both()), frame(0.08, robots)], &players, &[]);
             assert!(matches!(refused, Err(ViewError::FrameRobots { t: 0.08, expected: 2, .. })), "{refused:?}");
         }
-        let backwards = encode_tracks(&[frame(0.08, both()), frame(0.04, both())], &players);
+        let backwards = encode_tracks(&[frame(0.08, both()), frame(0.04, both())], &players, &[]);
         assert!(matches!(backwards, Err(ViewError::FrameOrder { t: 0.04 })), "{backwards:?}");
     }
 }

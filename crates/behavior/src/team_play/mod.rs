@@ -18,4 +18,4 @@ pub use goalie::{Goalie, GoalieParameters};
 pub use parameters::{HeadPolicy, TeamPlayParameters};
 pub use player::CmpackPlayer;
 pub use role_assignment::{AUCTION_ORDER, Candidate, RoleAssignment, RoleParameters, auction};
-pub use supporter::{SupportScene, Supporter, SupporterParameters};
+pub use supporter::{SupportPlan, SupportScene, Supporter, SupporterParameters};

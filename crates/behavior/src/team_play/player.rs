@@ -11,8 +11,8 @@ use cmpack_motion::{BodyVelocity, MotionStateKind};
 use cmpack_world::BallSource;
 
 use super::{
-    AUCTION_ORDER, Attacker, AttackerView, Bidder, Candidate, Goalie, RoleAssignment, SupportScene, Supporter,
-    TeamPlayParameters, auction,
+    AUCTION_ORDER, Attacker, AttackerView, Bidder, Candidate, Goalie, RoleAssignment, SupportPlan, SupportScene,
+    Supporter, TeamPlayParameters, auction,
 };
 use crate::potential_fields::{DefenceZone, PotentialParameters, SupporterRole};
 use crate::{Behaviour, Decision, GameState, Look, MotionIntent, Role, Situation};
@@ -28,6 +28,8 @@ pub struct CmpackPlayer {
     goalie: Goalie,
     role: Role,
     label: &'static str,
+    /// True when the last decision was the supporter's, down its plan.
+    supporting: bool,
 }
 
 impl CmpackPlayer {
@@ -42,6 +44,7 @@ impl CmpackPlayer {
             assignment: RoleAssignment::default(),
             role: Role::DefensiveSupporter,
             label: "waiting",
+            supporting: false,
         }
     }
 
@@ -190,6 +193,7 @@ impl CmpackPlayer {
                 let supporter_role =
                     if role == Role::OffensiveSupporter { SupporterRole::Offensive } else { SupporterRole::Defensive };
                 let scene = self.support_scene(situation, ball);
+                self.supporting = true;
                 self.supporter.decide(
                     situation.time,
                     situation.field,
@@ -205,6 +209,7 @@ impl CmpackPlayer {
 
 impl Behaviour for CmpackPlayer {
     fn decide(&mut self, situation: &Situation) -> Decision {
+        self.supporting = false;
         if situation.penalised || situation.game_state != GameState::Playing {
             self.label = if situation.penalised { "penalised" } else { "waiting" };
             if situation.penalised {
@@ -257,5 +262,9 @@ impl Behaviour for CmpackPlayer {
 
     fn team_role(&self) -> Role {
         self.role
+    }
+
+    fn support_plan(&self) -> Option<&SupportPlan> {
+        self.supporter.last_plan().filter(|_| self.supporting)
     }
 }

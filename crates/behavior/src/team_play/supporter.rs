@@ -78,11 +78,35 @@ pub struct SupportScene {
     pub teammates: Vec<Point2<FieldFrame>>,
 }
 
+/// A supporter's last plan: the field it was made over and where it leads.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SupportPlan {
+    /// The role whose field it is.
+    pub role: SupporterRole,
+    /// What the field was made of.
+    pub scene: SupportScene,
+    /// Where the robot walks: the field's local minimum, kept out of the defence zone.
+    pub target: Point2<FieldFrame>,
+    /// When it was made, seconds.
+    pub planned_at: f64,
+}
+
+impl SupportScene {
+    /// The scene as the potential field is computed over it: every point brought onto `field`'s
+    /// carpet (a belief may stray off it).
+    pub fn placed_on(&self, field: &Field) -> PotentialScene {
+        let on_carpet = |point| onto_carpet(field, point);
+        let teammates = self.teammates.iter().copied().map(on_carpet).collect();
+        PotentialScene::new(field, on_carpet(self.ball), self.attacker.map(on_carpet), teammates)
+            .expect("every point was moved onto the carpet")
+    }
+}
+
 /// One robot's supporter play.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Supporter {
     parameters: SupporterParameters,
-    plan: Option<(SupporterRole, Point2<FieldFrame>, f64)>,
+    plan: Option<SupportPlan>,
 }
 
 impl Supporter {
@@ -93,7 +117,12 @@ impl Supporter {
 
     /// Where it is going: the local minimum of its last plan (kept out of the defence zone).
     pub fn target(&self) -> Option<Point2<FieldFrame>> {
-        self.plan.map(|(_, target, _)| target)
+        self.plan.as_ref().map(|plan| plan.target)
+    }
+
+    /// Its last plan, if it has one.
+    pub fn last_plan(&self) -> Option<&SupportPlan> {
+        self.plan.as_ref()
     }
 
     /// Forgets the plan (the role changed hands or play stopped).
@@ -109,11 +138,10 @@ impl Supporter {
         scene: &SupportScene,
         robot: Point2<FieldFrame>,
     ) -> Point2<FieldFrame> {
-        let on_carpet = |point| onto_carpet(field, point);
-        let teammates = scene.teammates.iter().copied().map(on_carpet).collect();
-        let placed = PotentialScene::new(field, on_carpet(scene.ball), scene.attacker.map(on_carpet), teammates)
-            .expect("every point was moved onto the carpet");
-        SupporterPotential { role, parameters: potential, scene: &placed }.descend_from(on_carpet(robot)).end_point()
+        let placed = scene.placed_on(field);
+        SupporterPotential { role, parameters: potential, scene: &placed }
+            .descend_from(onto_carpet(field, robot))
+            .end_point()
     }
 
     /// This frame's decision for `role` at `time`.
@@ -127,12 +155,12 @@ impl Supporter {
         robot_to_field: Isometry2<Robot, FieldFrame>,
     ) -> Decision {
         let parameters = self.parameters;
-        let target = match self.plan {
-            Some((planned, target, at)) if planned == role && time - at < parameters.replan_interval => target,
+        let target = match &self.plan {
+            Some(plan) if plan.role == role && time - plan.planned_at < parameters.replan_interval => plan.target,
             _ => {
                 let minimum = Self::plan(field, role, potential, scene, robot_to_field.origin());
                 let target = DefenceZone::of(field).keep_out(minimum, parameters.zone_margin);
-                self.plan = Some((role, target, time));
+                self.plan = Some(SupportPlan { role, scene: scene.clone(), target, planned_at: time });
                 target
             }
         };
@@ -193,6 +221,8 @@ mod tests {
         assert!(zone.distance_outside(minimum) < 0.4, "this minimum is near the own goal: {minimum:?}");
         let minimum = zone.keep_out(minimum, 0.4);
         assert_eq!(supporter.target(), Some(minimum), "moved out of the zone");
+        let plan = supporter.last_plan().unwrap();
+        assert_eq!((plan.role, &plan.scene, plan.planned_at), (role, &scene, 0.0), "the field it was made over");
         let MotionIntent::Walk(step) = decision.motion else { panic!("it walks") };
         let towards = robot.inverse_transform(minimum).coords();
         assert!(step.forward * towards.x + step.sideways * towards.y > 0.0, "{step:?} towards {towards:?}");

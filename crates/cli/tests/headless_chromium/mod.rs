@@ -3,6 +3,9 @@
 //! with the page's console written to stderr so that any message or uncaught error can be found.
 //! Without chromium the test reports itself skipped, except under CI, where that is a failure.
 
+pub mod page_reading;
+pub mod replay_page;
+
 use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};

@@ -84,6 +84,8 @@ mod tests {
             ball_belief: None,
             sees_ball: false,
             role: "penalised".to_owned(),
+            support: None,
+            radial: None,
         };
         let frame = |t| MatchFrame { t, ball: [0.25, 0.5], ball_held_by: None, robots: vec![robot.clone()] };
         let penalty = RefereeEvent {

@@ -161,7 +161,7 @@ pub fn read_replay(reader: impl Read) -> Result<Replay, ReplayError> {
 mod tests {
     use super::*;
     use crate::referee::{EventKind, TeamSide};
-    use crate::simulated_match::{PlayerId, PostureFrame, RobotFrame, RobotTruth};
+    use crate::simulated_match::{PlayerId, PostureFrame, RadialRecord, RobotFrame, RobotTruth, SupportRecord};
 
     fn robot(x: f64) -> RobotFrame {
         RobotFrame {
@@ -176,7 +176,17 @@ mod tests {
             belief: None,
             ball_belief: None,
             sees_ball: true,
-            role: "chasing".to_owned(),
+            role: "defensive supporter".to_owned(),
+            support: (x < 0.06).then(|| SupportRecord {
+                role: "defensive".to_owned(),
+                ball: [0.5, -0.125],
+                attacker: None,
+                teammates: vec![[-2.0, 0.25]],
+                target: [-1.0, 0.5],
+            }),
+            radial: (x < 0.06).then(|| RadialRecord {
+                points_in_robot: [("wall".to_owned(), vec![[1.0, 0.25], [1.0, 0.3]])].into_iter().collect(),
+            }),
         }
     }
 
@@ -216,16 +226,19 @@ mod tests {
         let kinds: Vec<&str> =
             text.lines().skip(1).map(|line| line.split('"').nth(1).expect("a tagged line")).collect();
         assert_eq!(kinds, ["event", "frame", "message", "event", "frame", "event", "players"]);
-        assert!(text.starts_with(r#"{"format":"cmpack-replay","version":1,"#), "{text}");
+        assert!(text.starts_with(r#"{"format":"cmpack-replay","version":2,"#), "{text}");
+        let frames: Vec<&str> = text.lines().filter(|line| line.starts_with(r#"{"frame""#)).collect();
+        assert!(frames[0].contains(r#""radial":{"wall":[[1.0,0.25],[1.0,0.3]]}"#), "{}", frames[0]);
+        assert!(!frames[1].contains(r#""radial""#) && !frames[1].contains(r#""support""#), "left out: {}", frames[1]);
     }
 
     #[test]
     fn another_version_another_format_or_a_bad_line_is_refused_with_its_reason() {
         let header = serde_json::to_string(&replay().header).unwrap();
-        let future = header.replace(r#""version":1"#, r#""version":2"#);
-        let error = read_replay(compressed(&future).as_slice()).unwrap_err();
-        assert!(matches!(error, ReplayError::Version { found: 2 }), "{error}");
-        assert!(error.to_string().contains("reads version 1 only"), "{error}");
+        let past = header.replace(r#""version":2"#, r#""version":1"#);
+        let error = read_replay(compressed(&past).as_slice()).unwrap_err();
+        assert!(matches!(error, ReplayError::Version { found: 1 }), "{error}");
+        assert!(error.to_string().contains("reads version 2 only"), "{error}");
         let other = header.replace("cmpack-replay", "movie");
         assert!(matches!(read_replay(compressed(&other).as_slice()), Err(ReplayError::Format { .. })));
         let bad = format!("{header}\n{{\"frame\": {{\"t\": 1.0}}}}\n");

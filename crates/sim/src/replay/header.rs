@@ -1,5 +1,6 @@
 //! The first line of a replay: what the file is, its version, and what match it records.
 
+use cmpack_behavior::potential_fields::PotentialParameters;
 use serde::{Deserialize, Serialize};
 
 use crate::simulated_match::{CAMERA_EVERY, MOTION_FRAME, PlayerId};
@@ -7,7 +8,7 @@ use crate::simulated_match::{CAMERA_EVERY, MOTION_FRAME, PlayerId};
 /// The `format` every replay's header names.
 pub const REPLAY_FORMAT: &str = "cmpack-replay";
 /// The version of the replay's layout this code writes and reads.
-pub const REPLAY_VERSION: u32 = 1;
+pub const REPLAY_VERSION: u32 = 2;
 
 /// The header of a replay.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -30,10 +31,14 @@ pub struct ReplayHeader {
     pub frame_rate: f64,
     /// The robots, in the order every frame lists them.
     pub players: Vec<PlayerId>,
+    /// The CMPack supporters' potential fields the match was played with (a viewer draws a
+    /// supporter's field from them and the plan the frame records).
+    pub potential_fields: PotentialParameters,
 }
 
 impl ReplayHeader {
-    /// The header of this code's version for a match of `home` against `away` with `players`.
+    /// The header of this code's version for a match of `home` against `away` with `players`,
+    /// its supporters' fields the default ones.
     pub fn current(
         home: &str,
         away: &str,
@@ -52,6 +57,12 @@ impl ReplayHeader {
             half_minutes,
             frame_rate: 1.0 / (MOTION_FRAME * CAMERA_EVERY as f64),
             players,
+            potential_fields: PotentialParameters::default(),
         }
+    }
+
+    /// The header with the supporters' fields played with set to `potential_fields`.
+    pub fn with_potential_fields(self, potential_fields: PotentialParameters) -> Self {
+        Self { potential_fields, ..self }
     }
 }

@@ -2,14 +2,20 @@
 //!
 //! A replay is a gzip-compressed stream of JSON lines (version [`REPLAY_VERSION`]):
 //!
-//! - line 1, the header: `{"format": "cmpack-replay", "version": 1, "home", "away", "seed",
-//!   "perception", "half_minutes", "frame_rate", "players": [{"team", "player"}...]}`;
+//! - line 1, the header: `{"format": "cmpack-replay", "version": 2, "home", "away", "seed",
+//!   "perception", "half_minutes", "frame_rate", "players": [{"team", "player"}...],
+//!   "potential_fields": {...}}` (the supporters' field constants, as
+//!   `config/behavior/potential_fields.toml` names them);
 //! - then, in the order of match time, one line per record:
 //!   - `{"frame": {"t", "ball": [x, y], "ball_held_by": {"team", "player"} | null, "robots": [...]}}`
 //!     at 25 Hz, each robot `{"team", "player", "x", "y", "theta", "penalised", "posture":
 //!     {"body_height", "body_pitch", "head_tilt", "head_pan", "head_roll"}, "belief": {"pose": [x, y,
 //!     theta], "position_covariance": [xx, xy, yy], "heading_variance"} | null, "ball_belief":
-//!     {"position": [x, y], "covariance": [xx, xy, yy]} | null, "sees_ball", "role"}`;
+//!     {"position": [x, y], "covariance": [xx, xy, yy]} | null, "sees_ball", "role", "support"?:
+//!     {"role", "ball": [x, y], "attacker": [x, y] | null, "teammates": [[x, y]...], "target": [x, y]},
+//!     "radial"?: {KIND: [[x, y]...]...}}`, where `support` (a supporter's plan, home frame) is there
+//!     only while the robot plays a supporter and `radial` (the radial model's points by kind,
+//!     robot frame) only on every fifth frame;
 //!   - `{"message": {"t", "from": {"team", "player"}, "pose": [x, y, theta], "ball": [x, y] | null,
 //!     "sees_ball"}}` for each team message sent (whether or not the network delivered it);
 //!   - `{"event": {"t", "kind", ..., "team", "player"}}` for each of the referee's calls (a

@@ -19,8 +19,8 @@ use crate::referee::TeamSide;
 use crate::render::{RenderParameters, Renderer, RobotPlacement, Scene, Team, Viewer, shipped_segmenter};
 use crate::simulated_match::team_frame::{gaussian_to_home, team_to_home};
 use crate::simulated_match::{
-    BallBelief, MatchSetup, Perception, PlayerId, PoseBelief, PostureFrame, recorded_covariance, recorded_length,
-    recorded_variance,
+    BallBelief, MatchSetup, Perception, PlayerId, PoseBelief, PostureFrame, RadialRecord, SupportRecord,
+    recorded_covariance, recorded_length, recorded_variance,
 };
 use crate::{SimulatedRobot, StrikeContact, random_stream};
 
@@ -258,6 +258,16 @@ impl MatchPlayer {
             }
         });
         (pose, ball)
+    }
+
+    /// The supporter's plan its last decision followed, as the record keeps it (home frame).
+    pub fn support_record(&self) -> Option<SupportRecord> {
+        self.agent.support_plan().map(|plan| SupportRecord::of_plan(self.side, plan))
+    }
+
+    /// Its radial model, as the record keeps it.
+    pub fn radial_record(&self) -> RadialRecord {
+        RadialRecord::of_model(&self.agent.world().radial)
     }
 
     /// How the body stands and where the head points, as the record keeps it.

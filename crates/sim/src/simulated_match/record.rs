@@ -1,6 +1,7 @@
 //! What a match leaves, 25 times a second: the truth (the ball, who holds it, every robot's pose,
 //! posture and whether it is penalised) beside each robot's belief (its pose and its ball with
-//! their covariances) and what its behaviour says it is doing; the team messages sent; the
+//! their covariances, its radial model five times a second), what its behaviour says it is doing
+//! and a supporter's plan; the team messages sent; the
 //! referee's calls. Home field frame, metres, radians, seconds of match time; lengths and angles
 //! kept to a ten-thousandth, variances to a ten-billionth (what a replay needs, and it stays small).
 
@@ -9,7 +10,7 @@ use cmpack_geometry::nalgebra::Matrix2;
 use serde::{Deserialize, Serialize};
 
 use crate::referee::{RefereeEvent, TeamSide};
-use crate::simulated_match::{point_to_home, team_to_home};
+use crate::simulated_match::{RadialRecord, SupportRecord, point_to_home, team_to_home};
 
 /// Lengths (metres) and angles (radians) are recorded in steps of one over this.
 pub const RECORD_LENGTH_STEPS: f64 = 1e4;
@@ -109,6 +110,12 @@ pub struct RobotFrame {
     pub sees_ball: bool,
     /// What its behaviour says it is doing (its role or state).
     pub role: String,
+    /// The supporter's plan it followed, when it played a supporter (left out otherwise).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub support: Option<SupportRecord>,
+    /// Its radial model, on every [`RADIAL_RECORD_EVERY`](crate::simulated_match::RADIAL_RECORD_EVERY)th frame (left out on the others).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub radial: Option<RadialRecord>,
 }
 
 /// A team message as it was sent (the network may lose it or deliver it late).

@@ -20,7 +20,8 @@ use crate::referee::{EventKind, Referee, RefereeCommand, RobotOnField, TeamSide,
 use crate::simulated_match::player::{FieldTruth, MatchPlayer, PlayerStep};
 use crate::simulated_match::stats::{PlayCounts, PlayerStats, player_stats};
 use crate::simulated_match::{
-    MatchFrame, MatchRecord, MatchSetup, Perception, RobotFrame, RobotTruth, SentMessage, recorded_length,
+    MatchFrame, MatchRecord, MatchSetup, Perception, RADIAL_RECORD_EVERY, RobotFrame, RobotTruth, SentMessage,
+    recorded_length,
 };
 
 /// The motion frame's period, seconds.
@@ -314,6 +315,7 @@ impl SimulatedMatch {
 
     fn record_frame(&mut self, now: f64, penalised: &[bool]) {
         let ball = self.physics.ball_position();
+        let radial_frame = self.record.frames.len().is_multiple_of(RADIAL_RECORD_EVERY);
         let robots = self
             .players
             .iter()
@@ -336,6 +338,8 @@ impl SimulatedMatch {
                     ball_belief,
                     sees_ball: seen.is_some_and(|seen| now - seen <= 0.1),
                     role: player.agent().role().to_owned(),
+                    support: player.support_record(),
+                    radial: radial_frame.then(|| player.radial_record()),
                 }
             })
             .collect();

@@ -15,9 +15,9 @@ use cmpack_geometry::frames::Field as FieldFrame;
 
 use crate::figure::{Figure, png_figure, png_or_svg_figure};
 use crate::output::{check_output_path, say, write_atomically};
-use crate::potential_grid::PotentialGrid;
 use crate::potential_picture::{PotentialPicture, SIZE};
 use crate::values::parse_field_point;
+use cmpack_behavior::potential_fields::PotentialGrid;
 
 /// The side of the cells the potential is sampled in for the picture, metres.
 const GRID_SPACING: f64 = 0.01;

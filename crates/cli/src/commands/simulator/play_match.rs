@@ -204,7 +204,8 @@ impl MatchArgs {
         if self.output.is_some() || self.html.is_some() {
             let players = game.players().iter().map(|player| player.id()).collect();
             let header =
-                ReplayHeader::current(home_name, away_name, self.seed, perception, self.choices.half_minutes, players);
+                ReplayHeader::current(home_name, away_name, self.seed, perception, self.choices.half_minutes, players)
+                    .with_potential_fields(game.setup().potential);
             let replay = Replay { header, record: game.record().clone(), players: game.player_stats() };
             if let Some(path) = &self.output {
                 let mut bytes = Vec::new();
