@@ -59,6 +59,7 @@ pub struct Agent {
     next_message: f64,
     sequence: u16,
     last_sent: Option<TeamPacket>,
+    last_percepts: Option<Percepts>,
 }
 
 impl Agent {
@@ -90,6 +91,7 @@ impl Agent {
             next_message: 0.0,
             sequence: 0,
             last_sent: None,
+            last_percepts: None,
         }
     }
 
@@ -111,6 +113,16 @@ impl Agent {
     /// The supporter's plan its behaviour's last decision followed, if it was a supporter's.
     pub fn support_plan(&self) -> Option<&SupportPlan> {
         self.behaviour.support_plan()
+    }
+
+    /// Its vision (the last camera frame's segmentation is in it).
+    pub fn vision(&self) -> &VisionPipeline {
+        &self.vision
+    }
+
+    /// What its last camera frame showed (rendered or modelled), if it has seen one.
+    pub fn last_percepts(&self) -> Option<&Percepts> {
+        self.last_percepts.as_ref()
     }
 
     /// What it believes of the field.
@@ -185,6 +197,7 @@ impl Agent {
         };
         self.localizer.sensor_update(&self.percept_landmarks.observations(&percepts));
         self.update_world(sensors.time, &percepts);
+        self.last_percepts = Some(percepts);
     }
 
     fn update_world(&mut self, time: f64, percepts: &Percepts) {

@@ -28,6 +28,11 @@ impl VisionPipeline {
         Ok(Self { detector: ObjectDetector::new(objects, field), segmenter, sonar, segmentation: Segmentation::new() })
     }
 
+    /// The last frame's segmentation: its colour-class map, runs and regions.
+    pub fn segmentation(&self) -> &Segmentation {
+        &self.segmentation
+    }
+
     /// Everything `image`, seen through `camera`, shows, and the sonar's lines.
     pub fn see(&mut self, image: &YuvImage, camera: &CameraModel) -> (Percepts, &[SonarLine]) {
         self.segmenter.segment(image, &mut self.segmentation);

@@ -58,7 +58,7 @@ fn check_the_replay(replay: &std::path::Path, directory: &std::path::Path) {
     let info = cmpack(&["replay", "info", replay.to_str().unwrap()]);
     assert!(info.status.success(), "{}", String::from_utf8_lossy(&info.stderr));
     let text = String::from_utf8_lossy(&info.stdout);
-    for expected in ["version 1", "cmpack (home, red)", "seed 3, rendered perception", "frames at 25 Hz", "1 finished"]
+    for expected in ["version 2", "cmpack (home, red)", "seed 3, rendered perception", "frames at 25 Hz", "1 finished"]
     {
         assert!(text.contains(expected), "{expected:?} in {text}");
     }
@@ -95,7 +95,9 @@ fn rewrite_version(gzip: &[u8]) -> Vec<u8> {
     use std::io::{Read, Write};
     let mut text = String::new();
     flate2::read::GzDecoder::new(gzip).read_to_string(&mut text).unwrap();
-    let text = text.replacen(r#""version":1"#, r#""version":99"#, 1);
+    let current = format!(r#""version":{}"#, cmpack_sim::replay::REPLAY_VERSION);
+    assert!(text.contains(&current), "the header says its version");
+    let text = text.replacen(&current, r#""version":99"#, 1);
     let mut out = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::fast());
     out.write_all(text.as_bytes()).unwrap();
     out.finish().unwrap()
@@ -122,6 +124,14 @@ fn bad_arguments_are_refused_with_a_message() {
         (vec!["match", "--json", "/nonexistent/result.json"], "does not exist"),
         (vec!["match", "-o", "/nonexistent/match.replay"], "--output /nonexistent/match.replay"),
         (vec!["match", "--home", "robots"], "invalid value 'robots'"),
+        (vec!["match", "--record-camera", "home:5", "-o", "m.replay"], "expected TEAM:PLAYER"),
+        (vec!["match", "--record-camera", "3", "-o", "m.replay"], "e.g. home:3"),
+        (vec!["match", "--record-camera", "home:3"], "give -o or --html"),
+        (vec!["match", "--record-camera", "home:3", "--players", "2", "-o", "m.replay"], "player 3 does not play"),
+        (
+            vec!["match", "--record-camera", "away:1", "--perception", "modelled", "--html", "m.html"],
+            "only with --perception rendered",
+        ),
         (vec!["tournament", "-o", "/tmp/results.jsonl"], "--matches is required"),
         (vec!["tournament", "--matches", "2", "--shard", "3/2", "-o", "r.jsonl"], "expected I/N"),
         (vec!["tournament", "--matches", "2", "-o", "/nonexistent/r.jsonl"], "does not exist"),

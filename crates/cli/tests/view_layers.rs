@@ -2,7 +2,8 @@
 //! the CMPack team on rendered frames is written as a page; following a supporter, the page
 //! shades the potential field its plan was made over (dark where the plan leads, light by the
 //! side walls) and marks the target, and draws the radial model's points where the record puts
-//! them around the robot; with both layers off, none of it is there. The screenshots are kept in
+//! them around the robot; with both layers off, none of it is there. The recorded robot's camera
+//! shows each frame's colour classes with a box round the ball it saw. The screenshots are kept in
 //! the target's temporary folder (`target/tmp/view_layers_*.png`).
 
 mod headless_chromium;
@@ -13,17 +14,19 @@ use cmpack_behavior::GameState;
 use cmpack_field::Field;
 use cmpack_sim::referee::TeamSide;
 use cmpack_sim::replay::{Replay, ReplayHeader};
-use cmpack_sim::simulated_match::{MatchSetup, Perception, SimulatedMatch, TeamPlay};
+use cmpack_sim::simulated_match::{MatchSetup, Perception, PlayerId, SimulatedMatch, TeamPlay};
 use headless_chromium::page_reading::{canvas_box, count_pixels, find_the_carpet, probe};
 use headless_chromium::replay_page::replay_page;
 use headless_chromium::{chromium, run};
 
-/// Four CMPack robots against two chasers, every camera frame rendered, for 8 s of play.
+/// Four CMPack robots against two chasers, every camera frame rendered, for 8 s of play, home 3's
+/// camera recorded.
 fn short_match() -> Replay {
     let players = (1..=4).map(|player| (TeamSide::Home, player)).chain((1..=2).map(|player| (TeamSide::Away, player)));
     let mut setup = MatchSetup::with_players(players.collect(), 3);
     setup.teams = [TeamPlay::Cmpack, TeamPlay::Chasers];
     setup.perception = Perception::Rendered;
+    setup.record_camera = Some(PlayerId { team: TeamSide::Home, player: 3 });
     let mut game = SimulatedMatch::new(setup).unwrap();
     while game.referee().state() != GameState::Playing {
         game.step().unwrap();
@@ -147,4 +150,45 @@ fn a_followed_supporter_shows_its_field_its_target_and_its_radial_model() {
     assert!(shown_points * 10 >= walls.len() * 8, "{shown_points} of {} wall points drawn", walls.len());
     let unchanged = plain.pixels().zip(radial.pixels()).filter(|(a, b)| a == b).count();
     assert!(unchanged as f64 > 0.9 * f64::from(plain.width() * plain.height()), "only the points differ");
+}
+
+#[test]
+fn the_recorded_camera_shows_its_colour_classes_and_the_ball_it_saw() {
+    let Some(browser) = chromium("the_recorded_camera_shows_its_colour_classes_and_the_ball_it_saw") else { return };
+    let directory = tempfile::tempdir().unwrap();
+    let replay = short_match();
+    let page = replay_page(&replay, directory.path(), "camera");
+    let camera = &replay.record.camera;
+    assert!(camera.len() as f64 > 0.9 * 8.0 * 25.0, "{} camera frames in 8 s", camera.len());
+    let (number, view) = camera
+        .iter()
+        .enumerate()
+        .rev()
+        .find(|(_, view)| view.percepts.iter().any(|percept| percept.kind == "ball"))
+        .expect("a frame that saw the ball");
+    let fragment = format!("t={}&play=0&probe", view.t);
+    let shown = probe(&run(&browser, &page, &fragment, "--dump-dom"));
+    assert_eq!(shown["camera"]["shown"], number, "{shown}");
+    let path = Path::new(env!("CARGO_TARGET_TMPDIR")).join("view_layers_camera.png");
+    let drawn = run(&browser, &page, &fragment, &format!("--screenshot={}", path.display()));
+    assert!(drawn.console.is_empty(), "the page's console: {:?}", drawn.console);
+    let screenshot = image::open(&path).unwrap().to_rgba8();
+    let at = |key: &str| shown["camera"][key].as_f64().unwrap();
+    let (left, top, width, height) = (at("left"), at("top"), at("width"), at("height"));
+    let scale = width / f64::from(view.width);
+    // The green class's share of the frame, as the record has it and as the page shows it.
+    let green = 5;
+    let recorded: u32 = view.class_runs.iter().filter(|(class, _)| *class == green).map(|(_, length)| length).sum();
+    let recorded = f64::from(recorded) / f64::from(u32::from(view.width) * u32::from(view.height));
+    let shown_green =
+        count_pixels(&screenshot, [left + width / 2.0, top + height / 2.0], width.hypot(height), |colour| {
+            colour == [35, 150, 70]
+        });
+    let shown_green = shown_green as f64 / (width * height);
+    assert!((shown_green - recorded).abs() < 0.05, "green: {shown_green:.3} of the canvas, {recorded:.3} of the frame");
+    let ball = view.percepts.iter().find(|percept| percept.kind == "ball").unwrap();
+    let [x1, y1, x2, _] = ball.bounds.map(f64::from);
+    let edge = [left + (x1 + x2 + 1.0) / 2.0 * scale, top + y1 * scale];
+    let box_pixels = count_pixels(&screenshot, edge, 4.0, |[r, g, b]| r > 230 && (110..170).contains(&g) && b < 60);
+    assert!(box_pixels >= 3, "the ball's box at its top edge {edge:?}: {box_pixels} pixels");
 }

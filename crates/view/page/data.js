@@ -1,7 +1,8 @@
 // The replay as the page carries it: the JSON document (header, field, calls, messages), the
 // tracks, quantised numbers packed and compressed (crates/view/src/pack.rs), inflated here into
 // typed arrays (crates/view/src/tracks.rs), the supporters' sampled fields
-// (crates/view/src/support_fields.rs) and the radial models (crates/view/src/radial_points.rs);
+// (crates/view/src/support_fields.rs), the radial models (crates/view/src/radial_points.rs) and
+// any recorded camera (crates/view/src/camera_frames.rs);
 // and what a moment of the match looks like, interpolated between the two frames around it.
 
 const PAGE_LAYOUT = 4;
@@ -78,7 +79,7 @@ function loadReplay() {
   }
   const frames = meta.frames;
   const robots = meta.header.players.length;
-  const parts = ["cmpack-tracks", "cmpack-fields", "cmpack-radial"].map(function (id) {
+  const parts = ["cmpack-tracks", "cmpack-fields", "cmpack-radial", "cmpack-camera"].map(function (id) {
     const element = document.getElementById(id);
     const bytes = decodeBase64(element.textContent.trim());
     element.textContent = "";
@@ -114,6 +115,7 @@ function loadReplay() {
       fieldLevels: new Uint8Array(inflated[1]),
       fieldCells: cells,
       radial: indexRadial(inflated[2], robots, frames, meta),
+      camera: indexCamera(inflated[3], meta.camera),
     };
   });
 }

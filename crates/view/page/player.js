@@ -87,6 +87,7 @@ function startViewer(replay, scriptStartMs, loadedMs) {
   }
 
   const panel = setupPanel(replay, seek, follow);
+  const camera = setupCamera(replay);
   const timeline = makeTimeline(document.getElementById("timeline"), replay, seek);
   SPEEDS.forEach(function (speed) {
     const option = document.createElement("option");
@@ -167,6 +168,7 @@ function startViewer(replay, scriptStartMs, loadedMs) {
       loaded_ms: loadedMs,
       first_frame_ms: state.firstFrameMs,
       follow: state.follow,
+      camera: camera ? cameraProbe(camera) : null,
       frames_drawn: state.drawn,
       draw_ms_mean: state.drawMs / Math.max(state.drawn, 1),
       bench: state.bench,
@@ -181,6 +183,7 @@ function startViewer(replay, scriptStartMs, loadedMs) {
     drawScene(ctx, state.view, replay, state.picture, state.moment, state);
     drawTimeline(timeline, state.t);
     updatePanel(panel, replay, state.moment, state.follow);
+    drawCamera(camera, replay, state.moment);
     // Tenths counted whole first: 8.2 s is 82 tenths, where (8.2 % 1) * 10 falls short of 2.
     const tenths = Math.floor(state.t * 10 + 1e-6);
     setText("time", clockText(tenths / 10) + "." + (tenths % 10) + " / " + clockText(replay.duration));

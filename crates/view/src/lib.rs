@@ -4,6 +4,7 @@
 //! play, speed, a timeline and keyboard controls.
 
 mod base64;
+mod camera_frames;
 mod meta;
 mod pack;
 mod page;
@@ -11,6 +12,7 @@ mod radial_points;
 mod support_fields;
 mod tracks;
 
+pub use camera_frames::{CameraMeta, encode_camera_frames};
 pub use meta::{Footprint, MessageRow, PAGE_LAYOUT_VERSION, PageMeta};
 pub use pack::pack_tracks;
 pub use page::page_html;

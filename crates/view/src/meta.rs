@@ -11,6 +11,7 @@ use cmpack_sim::simulated_match::PlayerStats;
 use serde::Serialize;
 
 use crate::ViewError;
+use crate::camera_frames::CameraMeta;
 use crate::radial_points::{RADIAL_BINS, RADIAL_KINDS, RADIAL_STEP};
 use crate::support_fields::FieldGridLayout;
 use crate::tracks::{ROBOT_CHANNELS, RobotChannel, RobotFlag};
@@ -70,16 +71,20 @@ pub struct PageMeta<'a> {
     pub radial_bins: usize,
     /// The radial bins' distance step, metres.
     pub radial_step: f64,
+    /// The recorded camera, if the match recorded one.
+    pub camera: Option<CameraMeta>,
 }
 
 impl<'a> PageMeta<'a> {
-    /// The document for `replay` on `field`, whose tracks name `roles` and whose supporters' fields
-    /// are laid out as `support_fields`; a message from a robot the header does not list is an error.
+    /// The document for `replay` on `field`, whose tracks name `roles`, whose supporters' fields
+    /// are laid out as `support_fields`, with its recorded `camera`; a message from a robot the
+    /// header does not list is an error.
     pub fn new(
         replay: &'a Replay,
         field: &'a Field,
         roles: &'a [String],
         support_fields: FieldGridLayout,
+        camera: Option<CameraMeta>,
     ) -> Result<Self, ViewError> {
         let players = &replay.header.players;
         let messages = replay
@@ -117,6 +122,7 @@ impl<'a> PageMeta<'a> {
             radial_kinds: RADIAL_KINDS.map(|kind| kind.name()).to_vec(),
             radial_bins: RADIAL_BINS,
             radial_step: RADIAL_STEP,
+            camera,
         })
     }
 }

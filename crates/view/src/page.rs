@@ -1,12 +1,15 @@
 //! The page: the HTML template with the style, the scripts, the document, the tracks, the
-//! supporters' sampled fields and the radial models put in,
+//! supporters' sampled fields, the radial models and any recorded camera put in,
 //! so that one file holds everything (no server, no network, nothing beside it).
 
 use cmpack_field::Field;
+use cmpack_sim::render::shipped_segmenter;
 use cmpack_sim::replay::{Replay, ReplaySummary};
+use cmpack_vision::SegmenterOptions;
 
 use crate::ViewError;
 use crate::base64::base64;
+use crate::camera_frames::encode_camera_frames;
 use crate::meta::PageMeta;
 use crate::pack::{compressed, pack_tracks};
 use crate::radial_points::encode_radial_points;
@@ -16,11 +19,12 @@ use crate::tracks::{ROBOT_CHANNELS, encode_tracks};
 const TEMPLATE: &str = include_str!("../page/viewer.html");
 const STYLE: &str = include_str!("../page/viewer.css");
 /// The scripts, in the order they run (each file one part of the viewer).
-const SCRIPTS: [&str; 7] = [
+const SCRIPTS: [&str; 8] = [
     include_str!("../page/data.js"),
     include_str!("../page/field.js"),
     include_str!("../page/scene.js"),
     include_str!("../page/layers.js"),
+    include_str!("../page/camera.js"),
     include_str!("../page/timeline.js"),
     include_str!("../page/panel.js"),
     include_str!("../page/player.js"),
@@ -35,7 +39,11 @@ pub fn page_html(replay: &Replay, field: &Field) -> Result<String, ViewError> {
     let fields = SupportFields::of(replay, field)?;
     let tracks = encode_tracks(&replay.record.frames, players, &fields.grid_of)?;
     let radial = encode_radial_points(&replay.record.frames, players.len())?;
-    let meta = PageMeta::new(replay, field, &tracks.roles, fields.layout)?;
+    let segmenter = shipped_segmenter(SegmenterOptions::default())
+        .map_err(|error| ViewError::Template(format!("the shipped colour classes: {error}")))?;
+    let camera = encode_camera_frames(replay, segmenter.classes())?;
+    let (camera_meta, camera_bytes) = camera.map_or((None, Vec::new()), |(meta, bytes)| (Some(meta), bytes));
+    let meta = PageMeta::new(replay, field, &tracks.roles, fields.layout, camera_meta)?;
     // `<` written as an escape, so that no text in the document can end its script element.
     let meta = serde_json::to_string(&meta)?.replace('<', "\\u003c");
     let header = &replay.header;
@@ -46,6 +54,7 @@ pub fn page_html(replay: &Replay, field: &Field) -> Result<String, ViewError> {
     let tracks = base64(&pack_tracks(&tracks.bytes, replay.record.frames.len(), series)?);
     let fields = base64(&compressed(&fields.levels)?);
     let radial = base64(&compressed(&radial)?);
+    let camera = base64(&compressed(&camera_bytes)?);
     filled(
         TEMPLATE,
         &[
@@ -56,6 +65,7 @@ pub fn page_html(replay: &Replay, field: &Field) -> Result<String, ViewError> {
             ("tracks", &tracks),
             ("fields", &fields),
             ("radial", &radial),
+            ("camera", &camera),
         ],
     )
 }

@@ -17,6 +17,14 @@ impl TeamSide {
     /// Both teams, home first.
     pub const BOTH: [TeamSide; 2] = [TeamSide::Home, TeamSide::Away];
 
+    /// `home` or `away`, as files and messages name it.
+    pub fn name(self) -> &'static str {
+        match self {
+            TeamSide::Home => "home",
+            TeamSide::Away => "away",
+        }
+    }
+
     /// The other team.
     pub fn other(self) -> TeamSide {
         match self {

@@ -94,8 +94,12 @@ mod tests {
             team: Some(TeamSide::Home),
             player: Some(2),
         };
-        let record =
-            MatchRecord { frames: vec![frame(0.04), frame(0.08)], messages: Vec::new(), events: vec![penalty] };
+        let record = MatchRecord {
+            frames: vec![frame(0.04), frame(0.08)],
+            messages: Vec::new(),
+            events: vec![penalty],
+            camera: Vec::new(),
+        };
         let header = ReplayHeader::current("chasers", "chasers", 1, "modelled", 1.0, vec![id]);
         let replay = Replay { header, record, players: Vec::new() };
         let mut out = Vec::new();

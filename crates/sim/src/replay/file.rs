@@ -12,7 +12,7 @@ use thiserror::Error;
 
 use crate::referee::RefereeEvent;
 use crate::replay::{REPLAY_FORMAT, REPLAY_VERSION, ReplayHeader};
-use crate::simulated_match::{MatchFrame, MatchRecord, PlayerStats, SentMessage};
+use crate::simulated_match::{CameraFrame, MatchFrame, MatchRecord, PlayerStats, SentMessage};
 
 /// A replay: what match it was, its record, and each robot's numbers at the end.
 #[derive(Debug, Clone, PartialEq)]
@@ -62,10 +62,11 @@ pub enum ReplayError {
 /// One line after the header: a frame, a message or an event (owned when read, borrowed when written).
 #[derive(Debug, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case", deny_unknown_fields)]
-enum ReplayLine<Frame, Message, Event, Players> {
+enum ReplayLine<Frame, Message, Event, Camera, Players> {
     Frame(Frame),
     Message(Message),
     Event(Event),
+    Camera(Camera),
     Players(Players),
 }
 
@@ -85,7 +86,8 @@ pub(crate) fn write_line(out: &mut impl Write, value: &impl Serialize) -> Result
 
 /// Writes `replay` to `writer`: the same replay gives the same bytes.
 pub fn write_replay(writer: impl Write, replay: &Replay) -> Result<(), ReplayError> {
-    type Borrowed<'a> = ReplayLine<&'a MatchFrame, &'a SentMessage, &'a RefereeEvent, &'a [PlayerStats]>;
+    type Borrowed<'a> =
+        ReplayLine<&'a MatchFrame, &'a SentMessage, &'a RefereeEvent, &'a CameraFrame, &'a [PlayerStats]>;
     let (header, record) = (&replay.header, &replay.record);
     // serde_json writes a value in many small pieces: buffer them before the compressor sees them.
     let mut out = BufWriter::new(GzEncoder::new(writer, Compression::default()));
@@ -108,9 +110,17 @@ pub fn write_replay(writer: impl Write, replay: &Replay) -> Result<(), ReplayErr
             }
         }
     };
+    let mut camera = record.camera.iter().peekable();
     for frame in &record.frames {
         write_until(&mut out, frame.t)?;
         write_line(&mut out, &Borrowed::Frame(frame))?;
+        // A camera frame is taken with a recorded frame: it follows the frame of its time.
+        while let Some(view) = camera.next_if(|view| view.t <= frame.t) {
+            write_line(&mut out, &Borrowed::Camera(view))?;
+        }
+    }
+    for view in camera {
+        write_line(&mut out, &Borrowed::Camera(view))?;
     }
     write_until(&mut out, f64::INFINITY)?;
     write_line(&mut out, &Borrowed::Players(&replay.players))?;
@@ -135,7 +145,7 @@ pub fn read_replay(reader: impl Read) -> Result<Replay, ReplayError> {
     for (index, line) in lines.enumerate() {
         let number = index + 2;
         let line = line.map_err(|error| ReplayError::Line { line: number, message: error.to_string() })?;
-        let parsed: ReplayLine<MatchFrame, SentMessage, RefereeEvent, Vec<PlayerStats>> =
+        let parsed: ReplayLine<MatchFrame, SentMessage, RefereeEvent, CameraFrame, Vec<PlayerStats>> =
             serde_json::from_str(&line).map_err(|error| line_error(number, error))?;
         match parsed {
             ReplayLine::Frame(frame) if frame.robots.len() != header.players.len() => {
@@ -151,6 +161,7 @@ pub fn read_replay(reader: impl Read) -> Result<Replay, ReplayError> {
             ReplayLine::Frame(frame) => record.frames.push(frame),
             ReplayLine::Message(message) => record.messages.push(message),
             ReplayLine::Event(event) => record.events.push(event),
+            ReplayLine::Camera(view) => record.camera.push(view),
             ReplayLine::Players(stats) => players = stats,
         }
     }
@@ -161,7 +172,9 @@ pub fn read_replay(reader: impl Read) -> Result<Replay, ReplayError> {
 mod tests {
     use super::*;
     use crate::referee::{EventKind, TeamSide};
-    use crate::simulated_match::{PlayerId, PostureFrame, RadialRecord, RobotFrame, RobotTruth, SupportRecord};
+    use crate::simulated_match::{
+        PerceptBox, PlayerId, PostureFrame, RadialRecord, RobotFrame, RobotTruth, SupportRecord,
+    };
 
     fn robot(x: f64) -> RobotFrame {
         RobotFrame {
@@ -198,6 +211,14 @@ mod tests {
             frames: vec![frame(0.04), frame(0.08)],
             messages: vec![SentMessage { t: 0.05, from, pose: [1.0, 2.0, 0.5], ball: None, sees_ball: false }],
             events: vec![event(0.0, EventKind::KickOff), event(0.06, EventKind::Goal), event(0.1, EventKind::Finished)],
+            camera: vec![CameraFrame {
+                t: 0.08,
+                player: from,
+                width: 4,
+                height: 2,
+                class_runs: vec![(3, 5), (0, 3)],
+                percepts: vec![PerceptBox { kind: "ball".to_owned(), label: "ball".to_owned(), bounds: [0, 0, 2, 1] }],
+            }],
         };
         let header = ReplayHeader::current("chasers", "chasers", 9, "rendered", 10.0, vec![from]);
         Replay { header, record, players: Vec::new() }
@@ -225,7 +246,7 @@ mod tests {
         GzDecoder::new(bytes.as_slice()).read_to_string(&mut text).unwrap();
         let kinds: Vec<&str> =
             text.lines().skip(1).map(|line| line.split('"').nth(1).expect("a tagged line")).collect();
-        assert_eq!(kinds, ["event", "frame", "message", "event", "frame", "event", "players"]);
+        assert_eq!(kinds, ["event", "frame", "message", "event", "frame", "camera", "event", "players"]);
         assert!(text.starts_with(r#"{"format":"cmpack-replay","version":2,"#), "{text}");
         let frames: Vec<&str> = text.lines().filter(|line| line.starts_with(r#"{"frame""#)).collect();
         assert!(frames[0].contains(r#""radial":{"wall":[[1.0,0.25],[1.0,0.3]]}"#), "{}", frames[0]);

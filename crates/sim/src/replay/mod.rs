@@ -20,6 +20,11 @@
 //!     "sees_ball"}}` for each team message sent (whether or not the network delivered it);
 //!   - `{"event": {"t", "kind", ..., "team", "player"}}` for each of the referee's calls (a
 //!     penalty's `"reason"` beside its kind, a half's `"half"`);
+//!   - `{"camera": {"t", "player": {"team", "player"}, "width", "height", "class_runs": [[class,
+//!     length]...], "percepts": [{"kind", "label", "bounds": [left, top, right, bottom]}...]}}`
+//!     after the frame of its time, for each camera frame of the robot whose camera the match
+//!     records (`cmpack match --record-camera`): its colour-class map row by row as runs, and
+//!     the boxes of what its vision recognised;
 //! - last, `{"players": [...]}`: each robot's numbers as `cmpack match --json` gives them.
 //!
 //! Everything is in the home team's field frame: metres, radians, seconds of match time. Lengths

@@ -1,6 +1,7 @@
 //! A simulated match: every robot running the real stack (rendered camera frames through the
 //! vision, or modelled percepts, then PCBL, the world model, its team's play, the motion system), their bodies and the ball in the physics, the referee, the team network, and the record.
 
+mod camera_record;
 mod player;
 mod radial_record;
 mod record;
@@ -11,6 +12,7 @@ mod support_record;
 mod team_frame;
 mod team_play;
 
+pub use camera_record::{CameraFrame, PerceptBox};
 pub use player::{FieldTruth, MatchPlayer, PlayerStep, uniform};
 pub use radial_record::{RADIAL_RECORD_EVERY, RadialRecord};
 pub use record::{

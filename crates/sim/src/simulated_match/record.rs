@@ -10,7 +10,7 @@ use cmpack_geometry::nalgebra::Matrix2;
 use serde::{Deserialize, Serialize};
 
 use crate::referee::{RefereeEvent, TeamSide};
-use crate::simulated_match::{RadialRecord, SupportRecord, point_to_home, team_to_home};
+use crate::simulated_match::{CameraFrame, RadialRecord, SupportRecord, point_to_home, team_to_home};
 
 /// Lengths (metres) and angles (radians) are recorded in steps of one over this.
 pub const RECORD_LENGTH_STEPS: f64 = 1e4;
@@ -170,6 +170,8 @@ pub struct MatchRecord {
     pub messages: Vec<SentMessage>,
     /// The referee's calls.
     pub events: Vec<RefereeEvent>,
+    /// The recorded robot's camera frames, if the match records a camera.
+    pub camera: Vec<CameraFrame>,
 }
 
 #[cfg(test)]

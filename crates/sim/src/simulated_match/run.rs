@@ -20,8 +20,8 @@ use crate::referee::{EventKind, Referee, RefereeCommand, RobotOnField, TeamSide,
 use crate::simulated_match::player::{FieldTruth, MatchPlayer, PlayerStep};
 use crate::simulated_match::stats::{PlayCounts, PlayerStats, player_stats};
 use crate::simulated_match::{
-    MatchFrame, MatchRecord, MatchSetup, Perception, RADIAL_RECORD_EVERY, RobotFrame, RobotTruth, SentMessage,
-    recorded_length,
+    CameraFrame, MatchFrame, MatchRecord, MatchSetup, Perception, RADIAL_RECORD_EVERY, RobotFrame, RobotTruth,
+    SentMessage, recorded_length,
 };
 
 /// The motion frame's period, seconds.
@@ -60,6 +60,17 @@ impl SimulatedMatch {
         for (index, &(side, player)) in setup.players.iter().enumerate() {
             if !(1..=4).contains(&player) || setup.players[..index].contains(&(side, player)) {
                 return Err(SimError::Players(format!("{side:?} player {player} is out of 1 to 4 or listed twice")));
+            }
+        }
+        if let Some(id) = setup.record_camera {
+            if !setup.players.contains(&(id.team, id.player)) {
+                return Err(SimError::Players(format!(
+                    "the camera to record, {:?} player {}, is not playing",
+                    id.team, id.player
+                )));
+            }
+            if setup.perception != Perception::Rendered {
+                return Err(SimError::Players("a camera is recorded only with rendered perception".to_owned()));
             }
         }
         let poses: Vec<Isometry2<Robot, FieldFrame>> = setup
@@ -193,6 +204,7 @@ impl SimulatedMatch {
         self.talk(now, &steps);
         if camera_frame {
             self.record_frame(now, &penalised);
+            self.record_camera(now, &penalised);
         }
         Ok(())
     }
@@ -349,6 +361,16 @@ impl SimulatedMatch {
             ball_held_by: self.physics.holder().map(|index| self.players[index].id()),
             robots,
         });
+    }
+
+    /// The recorded robot's camera frame, when it looked in this frame (not while penalised).
+    fn record_camera(&mut self, now: f64, penalised: &[bool]) {
+        let Some(id) = self.setup.record_camera else { return };
+        let Some(index) = self.index_of(id.team, id.player) else { return };
+        let agent = self.players[index].agent();
+        if let (false, Some(percepts)) = (penalised[index], agent.last_percepts()) {
+            self.record.camera.push(CameraFrame::of_vision(now, id, agent.vision().segmentation(), percepts));
+        }
     }
 
     /// Puts the ball at `at` (home frame), rolling at `velocity` (m/s), out of any hold: a scenario

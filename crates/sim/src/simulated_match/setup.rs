@@ -15,7 +15,7 @@ use cmpack_world::{RadialParameters, WorldParameters};
 use crate::perception::PerceptionNoise;
 use crate::physics::PhysicsParameters;
 use crate::referee::{RefereeParameters, TeamSide};
-use crate::simulated_match::TeamPlay;
+use crate::simulated_match::{PlayerId, TeamPlay};
 use crate::{NetworkParameters, WalkSlip};
 
 /// How the robots perceive (DESIGN §3a); their software cannot tell which.
@@ -95,6 +95,8 @@ pub struct MatchSetup {
     pub world: WorldParameters,
     /// The radial model.
     pub radial: RadialParameters,
+    /// The robot whose camera frames the record keeps (rendered perception only), if any.
+    pub record_camera: Option<PlayerId>,
 }
 
 impl MatchSetup {
@@ -130,6 +132,7 @@ impl MatchSetup {
             pcbl: PcblParameters::default(),
             world: WorldParameters::default(),
             radial: RadialParameters::default(),
+            record_camera: None,
         }
     }
 }

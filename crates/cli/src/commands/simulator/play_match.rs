@@ -13,7 +13,7 @@ use cmpack_behavior::potential_fields::PotentialParameters;
 use cmpack_behavior::team_play::TeamPlayParameters;
 use cmpack_sim::referee::{RefereeEvent, TeamSide};
 use cmpack_sim::replay::{Replay, ReplayHeader, write_replay};
-use cmpack_sim::simulated_match::{MatchSetup, Perception, PlayerStats, SimulatedMatch, TeamPlay};
+use cmpack_sim::simulated_match::{MatchSetup, Perception, PlayerId, PlayerStats, SimulatedMatch, TeamPlay};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 
@@ -136,6 +136,20 @@ pub struct MatchArgs {
     /// Writes the result as JSON: teams, seed, score, the referee's events and each robot's numbers.
     #[arg(long, value_name = "RESULT.json")]
     json: Option<PathBuf>,
+    /// Records this robot's camera, e.g. `home:3` (rendered perception only): the replay keeps
+    /// each of its frames' colour classes and what its vision recognised, and the page shows them.
+    #[arg(long, value_name = "TEAM:PLAYER", value_parser = parse_player)]
+    record_camera: Option<PlayerId>,
+}
+
+/// A robot named as `TEAM:PLAYER` (`home` or `away`, 1 to 4).
+fn parse_player(text: &str) -> Result<PlayerId, String> {
+    let expected =
+        || format!("expected TEAM:PLAYER, with TEAM home or away and PLAYER 1 to 4 (e.g. home:3), got {text:?}");
+    let (team, player) = text.split_once(':').ok_or_else(expected)?;
+    let team = TeamSide::BOTH.into_iter().find(|side| side.name() == team).ok_or_else(expected)?;
+    let player = player.parse::<u8>().ok().filter(|player| (1..=4).contains(player)).ok_or_else(expected)?;
+    Ok(PlayerId { team, player })
 }
 
 /// The `--json` document.
@@ -154,7 +168,23 @@ struct MatchResult<'a> {
 impl MatchArgs {
     /// Plays the match, showing its progress, then prints and writes the result.
     pub fn run(self) -> Result<()> {
-        let setup = self.choices.setup(self.seed, self.perception)?;
+        let mut setup = self.choices.setup(self.seed, self.perception)?;
+        if let Some(id) = self.record_camera {
+            if setup.perception != Perception::Rendered {
+                bail!("--record-camera: a camera is recorded only with --perception rendered");
+            }
+            if id.player > self.choices.players {
+                bail!(
+                    "--record-camera: player {} does not play, only players 1 to {}",
+                    id.player,
+                    self.choices.players
+                );
+            }
+            if self.output.is_none() && self.html.is_none() {
+                bail!("--record-camera: the camera is kept in the replay or the page: give -o or --html");
+            }
+            setup.record_camera = Some(id);
+        }
         if let Some(path) = &self.json {
             check_output_path(path, "--json")?;
         }

@@ -81,6 +81,10 @@ fn info(args: &InfoArgs) -> Result<()> {
     );
     let calls: Vec<String> = summary.events.iter().map(|(name, count)| format!("{count} {name}")).collect();
     say!("referee: {}", if calls.is_empty() { "no calls".to_owned() } else { calls.join(", ") });
+    if let Some(first) = replay.record.camera.first() {
+        let (team, player) = (first.player.team.name(), first.player.player);
+        say!("camera of {team} {player}: {} frames recorded", replay.record.camera.len());
+    }
     print_players(&replay.players)?;
     Ok(())
 }
