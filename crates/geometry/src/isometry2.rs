@@ -9,7 +9,7 @@ use std::ops::Mul;
 use serde::{Deserialize, Serialize};
 
 use crate::frames::Frame;
-use crate::{Point2, Vector2, normalize_angle};
+use crate::{Point2, Vector2, normalize_angle, sin_cos};
 
 /// The pose of frame `From` in frame `To`: its origin `(x, y)` in metres and the heading `theta`
 /// of its +x axis in radians, counter-clockwise positive, normalised to (-pi, pi].
@@ -66,7 +66,7 @@ impl<From, To> Isometry2<From, To> {
 
     /// Rotates a direction of `From` into `To`.
     pub fn rotate(&self, vector: Vector2<From>) -> Vector2<To> {
-        let (sin, cos) = self.theta.sin_cos();
+        let (sin, cos) = sin_cos(self.theta);
         Vector2::new(cos * vector.x - sin * vector.y, sin * vector.x + cos * vector.y)
     }
 
@@ -79,7 +79,7 @@ impl<From, To> Isometry2<From, To> {
     pub fn inverse(&self) -> Isometry2<To, From> {
         // The origin is turned back by the heading the inverse keeps (-theta normalised), so that
         // the two agree to the last bit, as they did in the untyped poses this replaces.
-        let (sin, cos) = normalize_angle(-self.theta).sin_cos();
+        let (sin, cos) = sin_cos(normalize_angle(-self.theta));
         let (back_x, back_y) = (-self.x, -self.y);
         Isometry2::new(cos * back_x - sin * back_y, sin * back_x + cos * back_y, -self.theta)
     }
@@ -87,7 +87,7 @@ impl<From, To> Isometry2<From, To> {
     /// Maps a point of `To` back into `From`.
     pub fn inverse_transform(&self, point: Point2<To>) -> Point2<From> {
         let offset = point - self.origin();
-        let (sin, cos) = self.theta.sin_cos();
+        let (sin, cos) = sin_cos(self.theta);
         Point2::new(cos * offset.x + sin * offset.y, -sin * offset.x + cos * offset.y)
     }
 }

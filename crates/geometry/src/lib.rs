@@ -11,6 +11,7 @@ mod gaussian2;
 mod isometry2;
 mod isometry3;
 mod rotation;
+mod sin_cos;
 
 pub use angle::{angle_difference, degrees, normalize_angle};
 pub use angle_gaussian::AngleGaussian;
@@ -19,6 +20,7 @@ pub use gaussian2::{EllipseAxes, Gaussian2};
 pub use isometry2::Isometry2;
 pub use isometry3::Isometry3;
 pub use rotation::{rotation_x, rotation_y, rotation_z};
+pub use sin_cos::sin_cos;
 
 /// Re-exported so that dependants name the same nalgebra types.
 pub use nalgebra;

@@ -1,8 +1,8 @@
 //! The body's planar velocity in its own frame, its limits and acceleration bound, and the
 //! motion it produces over time.
 
-use cmpack_geometry::Isometry2;
 use cmpack_geometry::frames::Body;
+use cmpack_geometry::{Isometry2, sin_cos};
 use serde::{Deserialize, Serialize};
 
 use crate::walk_settings::WalkSettings;
@@ -78,7 +78,8 @@ impl BodyVelocity {
         let (along, across) = if angle.abs() < SMALL_TURN {
             (duration * (1.0 - angle * angle / 6.0), duration * angle / 2.0)
         } else {
-            (angle.sin() / self.turn, (1.0 - angle.cos()) / self.turn)
+            let (sin, cos) = sin_cos(angle);
+            (sin / self.turn, (1.0 - cos) / self.turn)
         };
         Isometry2::new(
             self.forward * along - self.sideways * across,
