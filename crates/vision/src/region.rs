@@ -50,18 +50,6 @@ impl Region {
         }
     }
 
-    /// Adds a run that lies on or below every run already in the region (as runs arrive in row order).
-    #[inline]
-    fn add_lower_run(&mut self, run: &Run) {
-        let (sum_x, sum_y) = pixel_index_sums(run);
-        self.x1 = self.x1.min(run.x);
-        self.x2 = self.x2.max(run.x + run.width - 1);
-        self.y2 = run.y;
-        self.area += run.width as u32;
-        self.sum_x += sum_x;
-        self.sum_y += sum_y;
-    }
-
     /// Centroid in image coordinates (a pixel's centre is at index + 0.5).
     pub fn centroid(&self) -> (f64, f64) {
         let area = self.area as f64;
@@ -125,8 +113,8 @@ pub fn join_run_chains(head: &mut Region, tail: &Region, runs: &mut [Run]) {
 /// Scratch space of [`extract_regions`], reused from frame to frame.
 #[derive(Debug, Clone, Default)]
 pub struct RegionScratch {
-    /// The region of each run (portable extraction).
-    region_of_run: Vec<u32>,
+    /// The portable extraction's totals and roots.
+    portable: PortableScratch,
     #[cfg(target_arch = "x86_64")]
     vectors: crate::region_sums::SumsScratch,
 }
@@ -176,42 +164,99 @@ pub(crate) fn extract_encoded_regions(
         crate::region_sums::extract_with_vectors(runs, &mut scratch.vectors, min_areas, regions);
         return;
     }
-    extract_regions_portably(runs, &mut scratch.region_of_run, regions);
-    regions.retain(|region| region.area >= min_areas[region.color as usize]);
+    extract_regions_portably(runs, &mut scratch.portable, min_areas, regions);
 }
 
-/// [`extract_regions`] on any processor; `region_of_run` is scratch space.
-pub(crate) fn extract_regions_portably(runs: &mut [Run], region_of_run: &mut Vec<u32>, regions: &mut Vec<Region>) {
-    regions.clear();
-    if region_of_run.len() < runs.len() {
-        region_of_run.resize(runs.len(), 0);
+/// A region's totals while its runs are added, kept at its root run's index: the root's record
+/// is started over when the root is reached, so the records need no clearing between frames.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct RegionTotals {
+    sum_x: u64,
+    sum_y: u64,
+    area: u32,
+    /// The run added last (the head of the chain).
+    first_run: u32,
+    x1: u16,
+    x2: u16,
+    y1: u16,
+    y2: u16,
+}
+
+impl RegionTotals {
+    /// The totals of no runs, for a region whose root run is on row `y`.
+    fn empty(y: u16) -> Self {
+        RegionTotals { sum_x: 0, sum_y: 0, area: 0, first_run: NO_RUN, x1: u16::MAX, x2: 0, y1: y, y2: y }
     }
+}
+
+/// Scratch space of the portable extraction: the totals at each root's index, and the roots in
+/// row order.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct PortableScratch {
+    totals: Vec<RegionTotals>,
+    roots: Vec<u32>,
+}
+
+/// [`extract_regions_of_least_area`] on any processor. Each run adds itself to its root's totals
+/// (a new root starting them without a branch: whether a run starts a region follows the frame's
+/// noise, which no branch predicts), and only the regions that are large enough are then written.
+pub(crate) fn extract_regions_portably(
+    runs: &mut [Run],
+    scratch: &mut PortableScratch,
+    min_areas: &MinAreas,
+    regions: &mut Vec<Region>,
+) {
+    regions.clear();
+    if scratch.totals.len() < runs.len() {
+        scratch.totals.resize(runs.len(), RegionTotals::default());
+        scratch.roots.resize(runs.len(), 0);
+    }
+    let (totals, roots) = (&mut scratch.totals[..runs.len()], &mut scratch.roots[..runs.len()]);
+    let mut root_count = 0;
     for index in 0..runs.len() {
         let run = runs[index];
-        let run_index = index as u32;
         if run.color == 0 {
             // A background run is in no chain.
             runs[index].next = NO_RUN;
             continue;
         }
-        // Only a root is its own parent (a union gives the losing root a parent); it ends its
-        // region's chain.
-        if run.parent == run_index {
-            runs[index].next = NO_RUN;
-            region_of_run[index] = regions.len() as u32;
-            regions.push(Region::from_run(&run, run_index));
-        } else {
-            // The parent comes earlier, in the same region: its region and its root are known. The
-            // region is found from the parent directly, not through the root, to keep the chain of
-            // dependent loads short.
-            let parent = run.parent as usize;
-            let region_index = region_of_run[parent];
-            region_of_run[index] = region_index;
-            runs[index].parent = runs[parent].parent;
-            let region = &mut regions[region_index as usize];
-            region.add_lower_run(&run);
-            runs[index].next = region.first_run;
-            region.first_run = run_index;
+        // The parent comes earlier (or is the run itself), and an earlier run's parent is already its
+        // root: the root is one load away.
+        let root = runs[run.parent as usize].parent;
+        // Only roots' records are read, so the run's own record can be started over whether or
+        // not it is a root: a root then finds its record empty, without a branch or a select.
+        totals[index] = RegionTotals::empty(run.y);
+        let mut region = totals[root as usize];
+        let (sum_x, sum_y) = pixel_index_sums(&run);
+        region.sum_x += sum_x;
+        region.sum_y += sum_y;
+        region.area += u32::from(run.width);
+        region.x1 = region.x1.min(run.x);
+        region.x2 = region.x2.max(run.x + run.width - 1);
+        region.y2 = run.y;
+        runs[index].next = region.first_run;
+        runs[index].parent = root;
+        region.first_run = index as u32;
+        totals[root as usize] = region;
+        roots[root_count] = index as u32;
+        root_count += usize::from(root == index as u32);
+    }
+    for &root in &roots[..root_count] {
+        let totals = totals[root as usize];
+        let color = runs[root as usize].color;
+        if totals.area >= min_areas[usize::from(color)] {
+            regions.push(Region {
+                sum_x: totals.sum_x,
+                sum_y: totals.sum_y,
+                area: totals.area,
+                first_run: totals.first_run,
+                x1: totals.x1,
+                x2: totals.x2,
+                y2: totals.y2,
+                y1: totals.y1,
+                last_run: root,
+                color,
+            });
         }
     }
 }
@@ -245,7 +290,7 @@ mod tests {
         let count = encode_and_connect(&color_map, 60, 20, &mut runs, &mut RowRunMaps::default());
         runs.truncate(count);
         let (mut expected_runs, mut expected) = (runs.clone(), Vec::new());
-        extract_regions_portably(&mut expected_runs, &mut Vec::new(), &mut expected);
+        extract_regions_portably(&mut expected_runs, &mut Default::default(), &[0; 256], &mut expected);
         // As a merge leaves them: some roots' links name other runs.
         for (index, run) in runs.iter_mut().enumerate() {
             run.next = (index as u32 * 7 + 3) % count as u32;

@@ -519,7 +519,7 @@ mod tests {
         runs.truncate(count);
         assert!(count > 1 << 16, "{count} runs");
         let (mut portable_runs, mut portable) = (runs.clone(), Vec::new());
-        extract_regions_portably(&mut portable_runs, &mut Vec::new(), &mut portable);
+        extract_regions_portably(&mut portable_runs, &mut Default::default(), &[0; 256], &mut portable);
         let (mut vector_runs, mut vector) = (runs, Vec::new());
         let mut scratch = SumsScratch::default();
         extract_with_vectors(&mut vector_runs, &mut scratch, &[0; 256], &mut vector);
@@ -533,7 +533,7 @@ mod tests {
             eprintln!("skipped: this processor has no AVX-512");
             return;
         }
-        let (mut region_of_run, mut scratch) = (Vec::new(), SumsScratch::default());
+        let (mut portable_scratch, mut scratch) = (Default::default(), SumsScratch::default());
         let sets = run_sets();
         // Some trees have a parent among the sixteen runs of its own group, whose root the adding
         // loop knows only once it has added that parent.
@@ -545,7 +545,7 @@ mod tests {
         assert!(sets.iter().any(within_group));
         for runs in sets {
             let (mut portable_runs, mut portable) = (runs.clone(), Vec::new());
-            extract_regions_portably(&mut portable_runs, &mut region_of_run, &mut portable);
+            extract_regions_portably(&mut portable_runs, &mut portable_scratch, &[0; 256], &mut portable);
             assert!(portable.len() > 1);
             let (mut vector_runs, mut vector) = (runs.clone(), Vec::new());
             // Twice over the same runs: the second pass starts from the first's roots and chains.
