@@ -2,8 +2,9 @@
 //! the four real ERS-7 frames with `7general.tm` + `default.col`; prints a table of each one's
 //! least time a frame and their ratio. On a machine whose speed drifts from minute to minute the
 //! two see the same minutes, and the least of many batches is the figure such drift disturbs
-//! least. `cargo bench -p cmpack-cmvision-c --bench alternating` (criterion's side-by-side
-//! figures are the `against_c` bench).
+//! least. `cargo bench -p cmpack-cmvision-c --bench alternating`, with `CMPACK_INSTRUCTION_SET`
+//! set to `portable`, `avx2` or `avx512` to time one level (the best this processor has
+//! otherwise); criterion's side-by-side figures are the `against_c` bench.
 
 #[path = "../../vision/tests/shared_data/mod.rs"]
 mod shared_data;
@@ -51,6 +52,7 @@ fn main() {
         }
         eprintln!("round {round} of {ROUNDS} done");
     }
+    println!("instruction set: {}", segmenter.instruction_set());
     println!("| frame | runs | cmpack | C baseline | ratio |");
     println!("| --- | ---: | ---: | ---: | ---: |");
     for ((name, frame), [cmpack, c]) in shared_data::FRAMES.iter().zip(&frames).zip(least) {

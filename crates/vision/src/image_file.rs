@@ -3,7 +3,8 @@
 
 use std::path::Path;
 
-use crate::{FileError, YuvImage};
+use crate::file_error::FileError;
+use crate::yuv_image::YuvImage;
 
 /// How an image file's bytes are to be read.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -7,7 +7,8 @@
 
 use thiserror::Error;
 
-use crate::{TableBits, ThresholdTable, UvOrder, YuvImage};
+use crate::low_level::threshold_table::{TableBits, ThresholdTable, UvOrder};
+use crate::yuv_image::YuvImage;
 
 /// The largest table learning accepts (weights are kept per class per cell).
 pub const MAX_LEARNING_BITS: u8 = 20;

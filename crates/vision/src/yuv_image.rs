@@ -1,7 +1,7 @@
 //! A YUV 4:4:4 image held as three planes, the form every input is converted to at the edge,
 //! and the BT.601 conversions to and from RGB.
 
-use crate::UvOrder;
+use crate::low_level::threshold_table::UvOrder;
 use crate::plane::Plane;
 
 /// A planar YUV 4:4:4 image, rows top to bottom, `width * height` bytes per plane, each plane

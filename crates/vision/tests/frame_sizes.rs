@@ -1,8 +1,11 @@
 //! Frames of any size: the AIBO's 176x144, a single pixel, odd widths, and full HD, each with known
-//! regions; one `Segmentation` reused across sizes.
+//! regions; one `Segmentation` reused across sizes; on every instruction set this processor runs.
+
+mod every_instruction_set;
 
 use cmpack_vision::{
-    ColorClass, ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions, TableBits, ThresholdTable, YuvImage,
+    ColorClass, ColorClasses, ColorSegmenter, InstructionSet, Segmentation, SegmenterOptions, TableBits,
+    ThresholdTable, YuvImage,
 };
 
 /// Y = 200 is class 1; everything else background.
@@ -38,7 +41,13 @@ fn frame(width: usize, height: usize, boxes: &[PixelBox]) -> YuvImage {
 
 #[test]
 fn every_size_finds_its_rectangles() {
-    let segmenter = segmenter();
+    for (set, segmenter) in every_instruction_set::segmenters(&segmenter(), "frame sizes") {
+        finds_rectangles_of_every_size(set, &segmenter);
+    }
+}
+
+/// The cases of [`every_size_finds_its_rectangles`] by one segmenter, of instruction set `set`.
+fn finds_rectangles_of_every_size(set: InstructionSet, segmenter: &ColorSegmenter) {
     let mut segmentation = Segmentation::new();
     let cases: [(usize, usize, Vec<PixelBox>); 5] = [
         (176, 144, vec![(10, 20, 30, 40), (100, 100, 175, 143)]),
@@ -57,7 +66,7 @@ fn every_size_finds_its_rectangles() {
         let mut expected: Vec<_> =
             boxes.iter().map(|&(x1, y1, x2, y2)| (x1, y1, x2, y2, ((x2 - x1 + 1) * (y2 - y1 + 1)) as u32)).collect();
         expected.sort();
-        assert_eq!(found, expected, "{width}x{height}");
+        assert_eq!(found, expected, "{set}, {width}x{height}");
         assert_eq!(segmentation.color_map().len(), width * height);
         assert!(segmentation.runs().len() >= height, "every row has a run");
     }

@@ -1,12 +1,14 @@
 //! The pipeline against a naive reference: per-pixel classification and a 4-connected flood fill
 //! give the same regions, field for field, on random images and random tables; and merging never
-//! leaves a pair of same-colour regions that would still pass the density test.
+//! leaves a pair of same-colour regions that would still pass the density test; on every
+//! instruction set this processor runs.
 
+mod every_instruction_set;
 mod flood_fill;
 
 use cmpack_vision::{
-    ColorClass, ColorClasses, ColorSegmenter, Region, Segmentation, SegmenterOptions, TableBits, ThresholdTable,
-    YuvImage, passes_density_test,
+    ColorClass, ColorClasses, ColorSegmenter, InstructionSet, Region, Segmentation, SegmenterOptions, TableBits,
+    ThresholdTable, YuvImage, passes_density_test,
 };
 use flood_fill::{NaiveRegion, as_naive, flood_fill, largest_first};
 use proptest::prelude::*;
@@ -71,9 +73,23 @@ fn regions_match_a_flood_fill(
         classes_with(class_count, &[0.5], min_area),
         SegmenterOptions { merge_regions: false, ..SegmenterOptions::default() },
     );
-    let mut segmentation = Segmentation::new();
-    segmenter.segment(image, &mut segmentation);
+    for (set, segmenter) in every_instruction_set::segmenters(&segmenter, "regions against a flood fill") {
+        let mut segmentation = Segmentation::new();
+        segmenter.segment(image, &mut segmentation);
+        regions_of_segmentation_match_a_flood_fill(table, image, class_count, min_area, &segmentation)
+            .map_err(|error| TestCaseError::fail(format!("{set}: {error}")))?;
+    }
+    Ok(())
+}
 
+/// [`regions_match_a_flood_fill`] for one segmentation.
+fn regions_of_segmentation_match_a_flood_fill(
+    table: &ThresholdTable,
+    image: &YuvImage,
+    class_count: usize,
+    min_area: u32,
+    segmentation: &Segmentation,
+) -> Result<(), TestCaseError> {
     // Classes the colour file lacks are background, as in CMVision.
     let (width, height) = (image.width(), image.height());
     let classes: Vec<u8> = (0..width * height)
@@ -130,10 +146,22 @@ proptest! {
             classes.clone(),
             SegmenterOptions { merge_regions: false, ..SegmenterOptions::default() },
         );
-        let merged = ColorSegmenter::new(table, classes.clone(), SegmenterOptions::default());
+        let merged = ColorSegmenter::new(table, classes.clone(), SegmenterOptions::default())
+            .with_instruction_set(InstructionSet::Portable)
+            .unwrap();
         let (mut before, mut after) = (Segmentation::new(), Segmentation::new());
         unmerged.segment(&image, &mut before);
         merged.segment(&image, &mut after);
+        // Every instruction set merges as the portable code does.
+        for (set, merged_by_set) in every_instruction_set::segmenters(&merged, "merging") {
+            let mut by_set = Segmentation::new();
+            merged_by_set.segment(&image, &mut by_set);
+            for color in 1..class_count as u8 {
+                let found: Vec<&Region> = by_set.regions_of(color).collect();
+                let expected: Vec<&Region> = after.regions_of(color).collect();
+                prop_assert_eq!(found, expected, "{}, colour {}", set, color);
+            }
+        }
         for color in 1..class_count as u8 {
             let density = classes.get(color).unwrap().merge_density;
             let regions: Vec<&Region> = after.regions_of(color).collect();

@@ -3,6 +3,7 @@
 //! gives pinned region lists; a table learned from labels that a real table made agrees with it on a
 //! frame it did not learn from.
 
+mod every_instruction_set;
 mod flood_fill;
 mod shared_data;
 
@@ -10,8 +11,8 @@ use std::fmt::Write;
 use std::path::Path;
 
 use cmpack_vision::{
-    ColorClasses, ColorSegmenter, DEFAULT_FALLOFF, Segmentation, SegmenterOptions, TableBits, ThresholdLearner,
-    ThresholdTable, UvOrder,
+    ColorClasses, ColorSegmenter, DEFAULT_FALLOFF, InstructionSet, Segmentation, SegmenterOptions, TableBits,
+    ThresholdLearner, ThresholdTable, UvOrder,
 };
 
 #[test]
@@ -76,16 +77,24 @@ fn digest(segmenter: &ColorSegmenter, segmentation: &Segmentation) -> String {
     text
 }
 
-fn segment_real_frames(directory: &Path, options: SegmenterOptions) -> Vec<String> {
+/// Each real frame's digest, by each instruction set this processor runs.
+fn segment_real_frames(directory: &Path, options: SegmenterOptions) -> Vec<(InstructionSet, Vec<String>)> {
     let (table, classes) = shared_data::general_table_and_classes(directory);
     let segmenter = ColorSegmenter::new(table, classes, options);
+    let frames = shared_data::read_frames(directory);
     let mut segmentation = Segmentation::new();
-    shared_data::read_frames(directory)
+    every_instruction_set::segmenters(&segmenter, "real frames")
         .into_iter()
-        .map(|image| {
-            assert_eq!((image.width(), image.height()), (208, 160));
-            segmenter.segment(&image, &mut segmentation);
-            digest(&segmenter, &segmentation)
+        .map(|(set, segmenter)| {
+            let digests = frames
+                .iter()
+                .map(|image| {
+                    assert_eq!((image.width(), image.height()), (208, 160));
+                    segmenter.segment(image, &mut segmentation);
+                    digest(&segmenter, &segmentation)
+                })
+                .collect();
+            (set, digests)
         })
         .collect()
 }
@@ -93,13 +102,14 @@ fn segment_real_frames(directory: &Path, options: SegmenterOptions) -> Vec<Strin
 #[test]
 fn real_frames_segment_to_pinned_regions() {
     let Some(directory) = shared_data::aibo_data_dir("real frames") else { return };
-    let found = segment_real_frames(&directory, SegmenterOptions::default());
-    if std::env::var("PRINT_DIGESTS").is_ok() {
-        for line in &found {
-            println!("{line}");
+    for (set, found) in segment_real_frames(&directory, SegmenterOptions::default()) {
+        if std::env::var("PRINT_DIGESTS").is_ok() {
+            for line in &found {
+                println!("{set}: {line}");
+            }
         }
+        assert_eq!(found, PINNED_MERGED, "{set}");
     }
-    assert_eq!(found, PINNED_MERGED);
 }
 
 #[test]
@@ -110,14 +120,17 @@ fn real_frames_before_merging_equal_a_flood_fill() {
     let options = SegmenterOptions { merge_regions: false, ..SegmenterOptions::default() };
     let segmenter = ColorSegmenter::new(table, classes, options);
     let mut segmentation = Segmentation::new();
-    for (name, image) in shared_data::FRAMES.iter().zip(shared_data::read_frames(&directory)) {
-        segmenter.segment(&image, &mut segmentation);
-        let (naive, _) = flood_fill::flood_fill(segmentation.color_map(), image.width(), image.height());
-        for color in 1..segmenter.classes().len() as u8 {
-            let expected: Vec<_> =
-                flood_fill::largest_first(&naive, color).into_iter().map(|(_, region)| region).collect();
-            let found: Vec<_> = segmentation.regions_of(color).map(flood_fill::as_naive).collect();
-            assert_eq!(found, expected, "{name}, colour {color}");
+    let frames = shared_data::read_frames(&directory);
+    for (set, segmenter) in every_instruction_set::segmenters(&segmenter, "real frames, flood fill") {
+        for (name, image) in shared_data::FRAMES.iter().zip(&frames) {
+            segmenter.segment(image, &mut segmentation);
+            let (naive, _) = flood_fill::flood_fill(segmentation.color_map(), image.width(), image.height());
+            for color in 1..segmenter.classes().len() as u8 {
+                let expected: Vec<_> =
+                    flood_fill::largest_first(&naive, color).into_iter().map(|(_, region)| region).collect();
+                let found: Vec<_> = segmentation.regions_of(color).map(flood_fill::as_naive).collect();
+                assert_eq!(found, expected, "{set}, {name}, colour {color}");
+            }
         }
     }
 }

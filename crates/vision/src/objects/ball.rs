@@ -7,6 +7,9 @@ use cmpack_field::ColourClass;
 use cmpack_geometry::frames::{Image, Robot};
 use cmpack_geometry::{Point2, Point3};
 
+use crate::low_level::region::Region;
+use crate::low_level::segmenter::Segmentation;
+use crate::low_level::sort::RegionId;
 use crate::objects::ball_filters::{
     circle_fill_confidence, divergence_confidence, fringe_confidence, passes_size_filter, squareness_confidence,
     surround_confidence,
@@ -14,7 +17,6 @@ use crate::objects::ball_filters::{
 use crate::objects::ring_histogram::ColorHistogram;
 use crate::objects::view_geometry::{bearing_of_pixel, elevation_of_pixel};
 use crate::objects::{BallParameters, VisualObject};
-use crate::{Region, RegionId, Segmentation};
 
 /// The ball's image circle as far as a region shows it: centre and diameter in pixels, allowing for
 /// a ball cut by the image edge (the uncut side and the longer box side fix the circle).

@@ -2,7 +2,7 @@
 
 use cmpack_field::ColourClass;
 
-use crate::Region;
+use crate::low_level::region::Region;
 use crate::objects::BallParameters;
 use crate::objects::confidence::{agreement_confidence, falling_ramp, gaussian_falloff};
 use crate::objects::ring_histogram::ColorHistogram;

@@ -4,7 +4,7 @@
 use cmpack_aibo::CameraModel;
 use cmpack_field::Field;
 
-use crate::Segmentation;
+use crate::low_level::segmenter::Segmentation;
 use crate::objects::{
     BallDetector, GoalDetector, GoalPercept, MarkerDetector, MarkerPercept, ObjectParameters, RobotDetector,
     RobotPercept, VisualObject,

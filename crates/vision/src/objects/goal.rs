@@ -6,6 +6,8 @@ use cmpack_field::ColourClass;
 use cmpack_geometry::frames::Image;
 use cmpack_geometry::{Point2, Point3, Vector2};
 
+use crate::low_level::segmenter::Segmentation;
+use crate::low_level::sort::RegionId;
 use crate::objects::confidence::agreement_confidence;
 use crate::objects::goal_corners::{
     BOTTOM_LEFT, BOTTOM_RIGHT, CornerSearchLimits, GoalCorners, TOP_LEFT, TOP_RIGHT, find_goal_corners, image_right_of,
@@ -15,7 +17,6 @@ use crate::objects::goal_filters::{
 };
 use crate::objects::view_geometry::{bearing_of_pixel, locate_vertical_segment};
 use crate::objects::{GoalParameters, VisualObject};
-use crate::{RegionId, Segmentation};
 
 /// The colours of the two goals.
 pub const GOAL_COLOURS: [ColourClass; 2] = [ColourClass::Yellow, ColourClass::Cyan];

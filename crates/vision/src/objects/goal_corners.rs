@@ -9,8 +9,9 @@
 use cmpack_geometry::frames::Image;
 use cmpack_geometry::{Point2, Vector2};
 
+use crate::low_level::region::Region;
+use crate::low_level::segmenter::Segmentation;
 use crate::objects::view_geometry::color_at;
-use crate::{Region, Segmentation};
 
 /// The goal's four corners (pixel centres) and the scan points they came from.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -6,7 +6,7 @@ use cmpack_field::ColourClass;
 use cmpack_geometry::frames::Image;
 use cmpack_geometry::{Point2, Vector2};
 
-use crate::Segmentation;
+use crate::low_level::segmenter::Segmentation;
 use crate::objects::GoalParameters;
 use crate::objects::confidence::gaussian_falloff;
 use crate::objects::view_geometry::color_at;

@@ -6,10 +6,11 @@ use cmpack_aibo::CameraModel;
 use cmpack_field::{ColourClass, MarkerPlacement};
 use cmpack_geometry::{Point2, Vector3};
 
+use crate::low_level::segmenter::Segmentation;
+use crate::low_level::sort::RegionId;
 use crate::objects::marker_filters::{ray_spread_confidence, separation_confidence, similar_size_confidence};
 use crate::objects::view_geometry::{bearing_of_pixel, elevation_of_pixel, locate_vertical_segment};
 use crate::objects::{MarkerParameters, VisualObject};
-use crate::{RegionId, Segmentation};
 
 /// The colours a marker pairs with pink.
 pub const MARKER_PARTNER_COLOURS: [ColourClass; 3] = [ColourClass::Yellow, ColourClass::Green, ColourClass::Cyan];

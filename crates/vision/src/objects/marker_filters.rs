@@ -2,7 +2,7 @@
 
 use std::f64::consts::FRAC_PI_2;
 
-use crate::Region;
+use crate::low_level::region::Region;
 use crate::objects::MarkerParameters;
 use crate::objects::confidence::gaussian_falloff;
 

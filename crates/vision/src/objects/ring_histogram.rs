@@ -3,8 +3,9 @@
 
 use cmpack_field::ColourClass;
 
+use crate::low_level::region::Region;
+use crate::low_level::segmenter::Segmentation;
 use crate::objects::view_geometry::color_at;
-use crate::{Region, Segmentation};
 
 /// How many pixels of each colour class lie on a ring.
 #[derive(Debug, Clone, PartialEq)]

@@ -5,10 +5,11 @@ use cmpack_aibo::CameraModel;
 use cmpack_field::ColourClass;
 use cmpack_geometry::{Point2, Point3};
 
+use crate::low_level::segmenter::Segmentation;
+use crate::low_level::sort::RegionId;
 use crate::objects::robot_merge::group_patches;
 use crate::objects::view_geometry::bearing_of_pixel;
 use crate::objects::{RobotParameters, VisualObject};
-use crate::{RegionId, Segmentation};
 
 /// The two teams' uniform colours.
 pub const UNIFORM_COLOURS: [ColourClass; 2] = [ColourClass::Red, ColourClass::Blue];

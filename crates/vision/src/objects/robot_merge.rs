@@ -5,9 +5,11 @@
 
 use cmpack_field::ColourClass;
 
+use crate::low_level::region::Region;
+use crate::low_level::segmenter::Segmentation;
+use crate::low_level::sort::RegionId;
 use crate::objects::RobotParameters;
 use crate::objects::view_geometry::color_at;
-use crate::{Region, RegionId, Segmentation};
 
 /// A patch's leftmost and rightmost column on each of its rows.
 #[derive(Debug, Clone, PartialEq)]

@@ -3,7 +3,9 @@
 use cmpack_aibo::{BodyPosture, CameraModel, HeadAngles, HeadGeometry};
 use cmpack_field::ColourClass;
 
-use crate::{ColorClass, ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions, TableBits, ThresholdTable};
+use crate::low_level::color_classes::{ColorClass, ColorClasses};
+use crate::low_level::segmenter::{ColorSegmenter, Segmentation, SegmenterOptions};
+use crate::low_level::threshold_table::{TableBits, ThresholdTable};
 
 /// The class a character stands for: `.` background, `o` orange, `p` pink, `y` yellow, `c` cyan,
 /// `g` green, `w` white, `r` red, `b` blue.

@@ -5,7 +5,7 @@ use cmpack_aibo::CameraModel;
 use cmpack_geometry::frames::{Image, Robot};
 use cmpack_geometry::{Point2, Point3};
 
-use crate::Segmentation;
+use crate::low_level::segmenter::Segmentation;
 
 /// Bearing of the ray through `pixel`, seen from the camera, radians counter-clockwise from robot +x.
 pub fn bearing_of_pixel(camera: &CameraModel, pixel: &Point2<Image>) -> f64 {

@@ -4,7 +4,7 @@
 use cmpack_geometry::Point3;
 use cmpack_geometry::frames::Robot;
 
-use crate::RegionId;
+use crate::low_level::sort::RegionId;
 
 /// One object found in one frame.
 #[derive(Debug, Clone, PartialEq)]

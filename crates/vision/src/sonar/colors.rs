@@ -2,7 +2,7 @@
 
 use thiserror::Error;
 
-use crate::ColorClasses;
+use crate::low_level::color_classes::ColorClasses;
 
 /// The class indices the sonar tells apart; every other class (background included) is an obstacle.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -47,7 +47,7 @@ impl SonarColors {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ColorClass;
+    use crate::low_level::color_classes::ColorClass;
 
     #[test]
     fn classes_are_found_by_name_and_a_missing_one_is_named() {

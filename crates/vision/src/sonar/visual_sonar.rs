@@ -3,11 +3,12 @@
 
 use cmpack_aibo::CameraModel;
 
+use crate::low_level::color_classes::ColorClasses;
+use crate::low_level::segmenter::Segmentation;
 use crate::sonar::{
     LineObjects, LineRun, MissingColorClass, ScanLine, SonarColors, SonarParameterError, SonarParameters,
     StretchBuffer, line_objects, trace_line, visible_scan_lines,
 };
-use crate::{ColorClasses, Segmentation};
 
 /// One visible scan line and what it shows.
 #[derive(Debug, Clone, PartialEq)]

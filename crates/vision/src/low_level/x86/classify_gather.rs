@@ -1,67 +1,55 @@
 //! The colour-map lookup with vector gathers: a vector of cell indices computed at once, the table
-//! bytes fetched by one gather. AVX-512 does sixty-four pixels a step (four gathers), AVX2 eight;
-//! which one runs is decided at run time from what the processor has.
+//! bytes fetched by one gather. AVX-512 does sixty-four pixels a step (four gathers), AVX2 eight.
 
 #![cfg(target_arch = "x86_64")]
 
 use std::arch::x86_64::*;
 
-use crate::classify::{CellShifts, check_lookup_arguments};
-use crate::flat_marks::{FlatMarks, StepMarker};
-use crate::threshold_table::GATHER_PADDING;
+use crate::low_level::cell_index::{CellShifts, check_lookup_arguments};
+use crate::low_level::flat_marks::FlatMarks;
+use crate::low_level::threshold_table::GATHER_PADDING;
+use crate::low_level::x86::flat_marks_avx512::StepMarker;
+use crate::low_level::x86::tokens::{Avx2Token, Avx512Token};
 
-/// A gather kernel.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum GatherKernel {
-    /// Sixty-four pixels a step (AVX-512 F and BW).
-    Avx512,
-    /// Eight pixels a step (AVX2).
-    Avx2,
+/// Classifies as many leading pixels as whole steps of sixty-four cover with AVX-512 gathers and
+/// returns how many were done; the caller does the rest.
+///
+/// `padded_cells` must be the table's cells followed by [`GATHER_PADDING`] bytes, and every index
+/// `shifts` can produce must be a cell index; `color_map` and the planes have the same length.
+pub(crate) fn classify_avx512(
+    token: Avx512Token,
+    planes: (&[u8], &[u8], &[u8]),
+    shifts: CellShifts,
+    padded_cells: &[u8],
+    color_map: &mut [u8],
+) -> usize {
+    let _ = token;
+    check_arguments(planes, shifts, padded_cells, color_map);
+    // SAFETY: the token proves the kernel's features; the lengths checked above keep every access
+    // in bounds.
+    unsafe { classify_avx512_kernel(planes, shifts, padded_cells, color_map) }
 }
 
-impl GatherKernel {
-    /// Whether this processor can run the kernel.
-    pub(crate) fn is_supported(self) -> bool {
-        match self {
-            GatherKernel::Avx512 => is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("avx512bw"),
-            GatherKernel::Avx2 => is_x86_feature_detected!("avx2"),
-        }
-    }
-
-    /// The kernels this processor can run, widest first.
-    pub(crate) fn available() -> impl Iterator<Item = GatherKernel> {
-        [GatherKernel::Avx512, GatherKernel::Avx2].into_iter().filter(|kernel| kernel.is_supported())
-    }
-
-    /// Classifies as many leading pixels as whole steps of the kernel cover and returns how many were
-    /// done; the caller does the rest.
-    ///
-    /// `padded_cells` must be the table's cells followed by [`GATHER_PADDING`] bytes, and every index
-    /// `shifts` can produce must be a cell index; `color_map` and the planes have the same length.
-    pub(crate) fn classify(
-        self,
-        planes: (&[u8], &[u8], &[u8]),
-        shifts: CellShifts,
-        padded_cells: &[u8],
-        color_map: &mut [u8],
-    ) -> usize {
-        check_arguments(planes, shifts, padded_cells, color_map);
-        assert!(self.is_supported(), "{self:?} kernel on a processor without it");
-        match self {
-            // SAFETY: the kernel's features are present (checked above), and the lengths checked
-            // above keep every access in bounds.
-            GatherKernel::Avx512 => unsafe { classify_avx512(planes, shifts, padded_cells, color_map) },
-            // SAFETY: as above.
-            GatherKernel::Avx2 => unsafe { classify_avx2(planes, shifts, padded_cells, color_map) },
-        }
-    }
+/// As [`classify_avx512`], eight pixels a step with AVX2 gathers.
+pub(crate) fn classify_avx2(
+    token: Avx2Token,
+    planes: (&[u8], &[u8], &[u8]),
+    shifts: CellShifts,
+    padded_cells: &[u8],
+    color_map: &mut [u8],
+) -> usize {
+    let _ = token;
+    check_arguments(planes, shifts, padded_cells, color_map);
+    // SAFETY: the token proves AVX2; the lengths checked above keep every access in bounds.
+    unsafe { classify_avx2_kernel(planes, shifts, padded_cells, color_map) }
 }
 
 /// Classifies the whole 64-pixel steps of `color_map` with AVX-512 and marks them into `marks` as it
-/// goes (see [`classify_and_mark_avx512`]; `marks` is sized here), returning how many pixels were
-/// done; `None`, and nothing done, on a processor without AVX-512 VBMI or for rows narrower than a
-/// step. The arguments are as [`GatherKernel::classify`]'s, and `width` the rows' width.
+/// goes (see [`classify_and_mark_avx512_kernel`]; `marks` is sized here), returning how many pixels
+/// were done; `None`, and nothing done, for rows narrower than a step. The arguments are as
+/// [`classify_avx512`]'s, and `width` the rows' width.
 pub(crate) fn classify_and_mark(
+    token: Avx512Token,
     planes: (&[u8], &[u8], &[u8]),
     shifts: CellShifts,
     padded_cells: &[u8],
@@ -69,15 +57,15 @@ pub(crate) fn classify_and_mark(
     width: usize,
     marks: &mut FlatMarks,
 ) -> Option<usize> {
+    let _ = token;
     check_arguments(planes, shifts, padded_cells, color_map);
-    let supported = GatherKernel::Avx512.is_supported() && is_x86_feature_detected!("avx512vbmi");
-    if !supported || width < 64 {
+    if width < 64 {
         return None;
     }
     marks.resize(color_map.len());
-    // SAFETY: the features are present and the rows wide enough (checked above); the lengths
-    // checked above keep every access in bounds, and the marks are sized for the map.
-    Some(unsafe { classify_and_mark_avx512(planes, shifts, padded_cells, color_map, width, marks) })
+    // SAFETY: the token proves the features, and the rows are wide enough (checked above); the
+    // lengths checked above keep every access in bounds, and the marks are sized for the map.
+    Some(unsafe { classify_and_mark_avx512_kernel(planes, shifts, padded_cells, color_map, width, marks) })
 }
 
 /// Checks what every kernel relies on: planes as long as the colour map, and the table's cells
@@ -173,7 +161,7 @@ impl Avx512Lookup {
 
 /// [`Avx512Lookup`] over the whole steps of the colour map.
 #[target_feature(enable = "avx512f,avx512bw")]
-unsafe fn classify_avx512(
+unsafe fn classify_avx512_kernel(
     planes: (&[u8], &[u8], &[u8]),
     shifts: CellShifts,
     padded_cells: &[u8],
@@ -192,10 +180,10 @@ unsafe fn classify_avx512(
     whole
 }
 
-/// As [`classify_avx512`], also marking each step's pixels in `marks` (sized for the map) by a
+/// As [`classify_avx512_kernel`], also marking each step's pixels in `marks` (sized for the map) by a
 /// [`StepMarker`] as it goes.
 #[target_feature(enable = "avx512f,avx512bw,avx512vbmi")]
-unsafe fn classify_and_mark_avx512(
+unsafe fn classify_and_mark_avx512_kernel(
     planes: (&[u8], &[u8], &[u8]),
     shifts: CellShifts,
     padded_cells: &[u8],
@@ -209,7 +197,7 @@ unsafe fn classify_and_mark_avx512(
     let mut marker = StepMarker::new();
     let whole = color_map.len() / 64 * 64;
     for start in (0..whole).step_by(64) {
-        // SAFETY: as in `classify_avx512`; the marks have a word per step (checked above), and the
+        // SAFETY: as in `classify_avx512_kernel`; the marks have a word per step (checked above), and the
         // pixels `width` back, at or past 0, were stored by earlier steps (`width >= 64`).
         unsafe {
             let classes = lookup.classes(planes, start, padded_cells);
@@ -220,8 +208,9 @@ unsafe fn classify_and_mark_avx512(
     whole
 }
 
+/// The AVX2 gathers over the whole eight-pixel steps of the colour map.
 #[target_feature(enable = "avx2")]
-unsafe fn classify_avx2(
+unsafe fn classify_avx2_kernel(
     (y_plane, u_plane, v_plane): (&[u8], &[u8], &[u8]),
     shifts: CellShifts,
     padded_cells: &[u8],
@@ -258,23 +247,38 @@ unsafe fn classify_avx2(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::TableBits;
+    use crate::low_level::threshold_table::TableBits;
 
     #[test]
     fn every_kernel_agrees_with_the_cell_lookup() {
-        let mut next_byte = crate::test_bytes::byte_source(0x9e37_79b9_7f4a_7c15);
-        let table = crate::test_bytes::random_table(TableBits::new(4, 6, 6).unwrap(), 9, &mut next_byte);
+        let mut next_byte = crate::low_level::test_bytes::byte_source(0x9e37_79b9_7f4a_7c15);
+        let table = crate::low_level::test_bytes::random_table(TableBits::new(4, 6, 6).unwrap(), 9, &mut next_byte);
         let shifts = CellShifts::new(table.bits());
         let mut plane = || (0..1000).map(|_| next_byte()).collect::<Vec<u8>>();
         let (y, u, v) = (plane(), plane(), plane());
-        for kernel in GatherKernel::available() {
+        let planes = (&y[..], &u[..], &v[..]);
+        let cells = table.padded_cells();
+        let mut maps = Vec::new();
+        if let Some(token) = Avx512Token::detect() {
             let mut color_map = vec![0xee; 1000];
-            let done = kernel.classify((&y, &u, &v), shifts, table.padded_cells(), &mut color_map);
-            assert!(done > 1000 - 64, "{kernel:?} did {done}");
+            let done = classify_avx512(token, planes, shifts, cells, &mut color_map);
+            maps.push(("avx512", done, color_map));
+        } else {
+            eprintln!("skipped: the AVX-512 gathers (this processor has no AVX-512)");
+        }
+        if let Some(token) = Avx2Token::detect() {
+            let mut color_map = vec![0xee; 1000];
+            let done = classify_avx2(token, planes, shifts, cells, &mut color_map);
+            maps.push(("avx2", done, color_map));
+        } else {
+            eprintln!("skipped: the AVX2 gathers (this processor has no AVX2)");
+        }
+        for (kernel, done, color_map) in maps {
+            assert!(done > 1000 - 64, "{kernel} did {done}");
             for x in 0..done {
-                assert_eq!(color_map[x], table.class_of(y[x], u[x], v[x]), "{kernel:?}, pixel {x}");
+                assert_eq!(color_map[x], table.class_of(y[x], u[x], v[x]), "{kernel}, pixel {x}");
             }
-            assert!(color_map[done..].iter().all(|&class| class == 0xee), "{kernel:?} wrote past its steps");
+            assert!(color_map[done..].iter().all(|&class| class == 0xee), "{kernel} wrote past its steps");
         }
     }
 }

@@ -11,7 +11,9 @@
 
 use std::arch::x86_64::*;
 
-use crate::{MinAreas, Region, Run};
+use crate::low_level::region::{MinAreas, Region};
+use crate::low_level::runs::Run;
+use crate::low_level::x86::tokens::Avx512Token;
 
 /// Runs whose records are made before they are added, one bit each in a 64-bit mask of the runs
 /// to add.
@@ -77,25 +79,17 @@ fn records(pairs: &mut [RecordPair]) -> &mut [RegionSums] {
     unsafe { std::slice::from_raw_parts_mut(pairs.as_mut_ptr().cast(), 2 * pairs.len()) }
 }
 
-/// Whether this processor can run [`extract_with_vectors`].
-pub(crate) fn vectors_available() -> bool {
-    is_x86_feature_detected!("avx512f")
-        && is_x86_feature_detected!("avx512bw")
-        && is_x86_feature_detected!("popcnt")
-        && is_x86_feature_detected!("bmi1")
-}
-
 /// As [`crate::extract_regions_of_least_area`] for runs whose roots' links are none (as every
-/// run's is when encoded, and every root's after an extraction), on a processor with AVX-512 F and
-/// BW, POPCNT and BMI1 (see [`vectors_available`]). The roots' links are not written: each root
-/// ends its region's chain as it is.
+/// run's is when encoded, and every root's after an extraction), with AVX-512. The roots' links
+/// are not written: each root ends its region's chain as it is.
 pub(crate) fn extract_with_vectors(
+    token: Avx512Token,
     runs: &mut [Run],
     scratch: &mut SumsScratch,
     min_areas: &MinAreas,
     regions: &mut Vec<Region>,
 ) {
-    assert!(vectors_available(), "vector region extraction on a processor without AVX-512");
+    let _ = token;
     assert!(runs.len() <= MAX_VECTOR_RUNS, "too many runs for the vector extraction");
     regions.clear();
     let run_count = runs.len();
@@ -112,7 +106,7 @@ pub(crate) fn extract_with_vectors(
     if scratch.roots_and_colors.len() < entries {
         scratch.roots_and_colors.resize(entries, 0);
     }
-    // SAFETY: the features are present (checked above) and the buffers have the sizes needed.
+    // SAFETY: the token proves the features, and the buffers have the sizes needed.
     let region_count = unsafe { add_all_runs(runs, scratch) };
     // SAFETY: as above; the roots and colours have an entry per region.
     unsafe {
@@ -206,7 +200,7 @@ unsafe fn list_regions(
 /// 16-bit maximum that keeps its box (a later run's index is larger), one instruction fewer.
 ///
 /// # Safety
-/// The features of [`vectors_available`] must be present; the buffers need the sizes
+/// The features of the AVX-512 level must be present; the buffers need the sizes
 /// [`extract_with_vectors`] gives them.
 #[target_feature(enable = "avx2,bmi1,popcnt,avx512f,avx512bw")]
 unsafe fn add_all_runs(runs: &mut [Run], scratch: &mut SumsScratch) -> usize {
@@ -334,7 +328,7 @@ struct PreparedBlock {
 /// which the two steps of their transposition put back in run order.
 ///
 /// # Safety
-/// The features of [`vectors_available`] must be present; the buffers need the sizes
+/// The features of the AVX-512 level must be present; the buffers need the sizes
 /// [`extract_with_vectors`] gives them.
 #[target_feature(enable = "avx2,popcnt,avx512f,avx512bw")]
 #[inline]
@@ -454,14 +448,15 @@ unsafe fn prepare_block(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::connect::encode_and_join;
-    use crate::region::extract_regions_portably;
-    use crate::{NO_RUN, RowRunMaps, encode_and_connect};
+    use crate::low_level::encode_and_connect::encode_and_join;
+    use crate::low_level::encode_and_connect::{RowRunMaps, encode_and_connect};
+    use crate::low_level::extract_regions::extract_regions_portably;
+    use crate::low_level::runs::NO_RUN;
 
     /// Runs of pseudo-random colour maps: noisy, of one to many blocks and groups, as left by the
     /// union-find (trees) and after the root pass.
     fn run_sets() -> Vec<Vec<Run>> {
-        let mut next_byte = crate::test_bytes::byte_source(0x9e37_79b9_7f4a_7c15);
+        let mut next_byte = crate::low_level::test_bytes::byte_source(0x9e37_79b9_7f4a_7c15);
         let mut sets = Vec::new();
         // Colours past the first sixteen too, whose least areas the listing gathers.
         let maps = [
@@ -507,11 +502,11 @@ mod tests {
 
     #[test]
     fn frames_of_more_than_65536_runs_take_the_general_adding() {
-        if !vectors_available() {
-            eprintln!("skipped: this processor has no AVX-512");
+        let Some(token) = Avx512Token::detect() else {
+            eprintln!("skipped: the avx512 region sums (this processor has no AVX-512)");
             return;
-        }
-        let mut next_byte = crate::test_bytes::byte_source(0x6a09_e667_f3bc_c909);
+        };
+        let mut next_byte = crate::low_level::test_bytes::byte_source(0x6a09_e667_f3bc_c909);
         let (width, height) = (420, 400);
         let color_map: Vec<u8> = (0..width * height).map(|_| [1, 2, 3][next_byte() as usize % 3]).collect();
         let mut runs = Vec::new();
@@ -522,17 +517,17 @@ mod tests {
         extract_regions_portably(&mut portable_runs, &mut Default::default(), &[0; 256], &mut portable);
         let (mut vector_runs, mut vector) = (runs, Vec::new());
         let mut scratch = SumsScratch::default();
-        extract_with_vectors(&mut vector_runs, &mut scratch, &[0; 256], &mut vector);
+        extract_with_vectors(token, &mut vector_runs, &mut scratch, &[0; 256], &mut vector);
         assert_eq!(vector, portable);
         assert_eq!(vector_runs, portable_runs);
     }
 
     #[test]
     fn the_vector_extraction_matches_the_portable_one() {
-        if !vectors_available() {
-            eprintln!("skipped: this processor has no AVX-512");
+        let Some(token) = Avx512Token::detect() else {
+            eprintln!("skipped: the avx512 region sums (this processor has no AVX-512)");
             return;
-        }
+        };
         let (mut portable_scratch, mut scratch) = (Default::default(), SumsScratch::default());
         let sets = run_sets();
         // Some trees have a parent among the sixteen runs of its own group, whose root the adding
@@ -550,7 +545,7 @@ mod tests {
             let (mut vector_runs, mut vector) = (runs.clone(), Vec::new());
             // Twice over the same runs: the second pass starts from the first's roots and chains.
             for _ in 0..2 {
-                extract_with_vectors(&mut vector_runs, &mut scratch, &[0; 256], &mut vector);
+                extract_with_vectors(token, &mut vector_runs, &mut scratch, &[0; 256], &mut vector);
                 assert_eq!(vector, portable, "{} runs", runs.len());
                 assert_eq!(vector_runs, portable_runs, "{} runs", runs.len());
             }
@@ -561,14 +556,14 @@ mod tests {
             let mut min_areas = [3; 256];
             (min_areas[2], min_areas[17], min_areas[200]) = (5, 2, 6);
             let (mut vector_runs, mut vector) = (runs.clone(), Vec::new());
-            extract_with_vectors(&mut vector_runs, &mut scratch, &min_areas, &mut vector);
+            extract_with_vectors(token, &mut vector_runs, &mut scratch, &min_areas, &mut vector);
             portable.retain(|region| region.area >= min_areas[region.color as usize]);
             assert!(!portable.is_empty());
             assert_eq!(vector, portable, "{} runs, least areas", runs.len());
         }
         // No runs, no regions (the last frame's are cleared).
         let mut regions = vec![Region::from_run(&Run { width: 1, color: 1, ..Run::default() }, 0)];
-        extract_with_vectors(&mut [], &mut scratch, &[0; 256], &mut regions);
+        extract_with_vectors(token, &mut [], &mut scratch, &[0; 256], &mut regions);
         assert!(regions.is_empty());
     }
 }

@@ -1,34 +1,15 @@
-//! Region merging: same-colour regions whose union fills enough of its bounding box become one.
+//! Region merging, the last stage: same-colour regions whose union fills enough of its bounding
+//! box become one (the passes are `merge_passes`; at the AVX-512 level they are compiled with its
+//! filter, `x86::merge_passes_avx512`).
 
-use crate::color_lists::{RegionId, sort_largest_first};
-use crate::merge_reach::{KeeperReaches, Reach, lay_out_portably};
-use crate::region::join_run_chains;
-use crate::{Region, Run};
-
-/// True when `a` and `b` together cover more than `density` of the box that bounds them both.
-pub fn passes_density_test(a: &Region, b: &Region, density: f64) -> bool {
-    (a.area + b.area) as f64 > density * a.combined_box_area(b) as f64
-}
-
-/// Candidates the filter takes at once.
-const FILTER_WIDTH: usize = 32;
-
-/// Scratch space of [`merge_regions`], reused from call to call.
-#[derive(Debug, Clone, Default)]
-pub struct MergeScratch {
-    /// The left edge of each region of the list, in list order, then [`FILTER_WIDTH`] zeros, so
-    /// that candidates are filtered many at a time without reading the regions (entries past
-    /// those are left from longer lists).
-    left_edges: Vec<u16>,
-    /// The top row of each region of the list, likewise.
-    top_rows: Vec<u16>,
-    /// The reach of each region of the list as a keeper at the start of a pass.
-    reaches: Vec<Reach>,
-    /// One bit per region of the list, in words of 64: whether its reach holds anything.
-    reachable: Vec<u64>,
-    /// Sort keys for the list, sorted again after a pass that merged.
-    keys: Vec<u64>,
-}
+use crate::low_level::instruction_set::Kernels;
+use crate::low_level::merge_passes::{CandidateFilter, merge_in_passes};
+pub use crate::low_level::merge_passes::{MergeScratch, passes_density_test};
+use crate::low_level::region::Region;
+use crate::low_level::runs::Run;
+use crate::low_level::sort::RegionId;
+#[cfg(target_arch = "x86_64")]
+use crate::low_level::x86::merge_passes_avx512;
 
 /// Merges the regions of one colour's list (largest first) until no pair passes the density test,
 /// and returns how many regions were absorbed. Each pass offers every region, largest first, the
@@ -47,224 +28,39 @@ pub fn merge_regions(
     if list.len() < 2 {
         return 0;
     }
-    match CandidateFilter::fastest() {
-        // SAFETY: the build is chosen only where the features are present.
+    merge_regions_with(Kernels::process_default(), list, regions, runs, density, scratch)
+}
+
+/// As [`merge_regions`], with `kernels`.
+pub(crate) fn merge_regions_with(
+    kernels: Kernels,
+    list: &mut Vec<RegionId>,
+    regions: &mut [Region],
+    runs: &mut [Run],
+    density: f64,
+    scratch: &mut MergeScratch,
+) -> usize {
+    if list.len() < 2 {
+        return 0;
+    }
+    match CandidateFilter::of(kernels) {
         #[cfg(target_arch = "x86_64")]
-        CandidateFilter::Avx512 => unsafe { merge_with_avx512(list, regions, runs, density, scratch) },
+        CandidateFilter::Avx512(token) => {
+            merge_passes_avx512::merge_in_passes(token, list, regions, runs, density, scratch)
+        }
         CandidateFilter::Portable => merge_in_passes(list, regions, runs, density, scratch, CandidateFilter::Portable),
-    }
-}
-
-/// [`merge_in_passes`] compiled for AVX-512 F and BW, so that the filter's compares are inlined.
-///
-/// # Safety
-/// AVX-512 F and BW must be present.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f,avx512bw")]
-unsafe fn merge_with_avx512(
-    list: &mut Vec<RegionId>,
-    regions: &mut [Region],
-    runs: &mut [Run],
-    density: f64,
-    scratch: &mut MergeScratch,
-) -> usize {
-    merge_in_passes(list, regions, runs, density, scratch, CandidateFilter::Avx512)
-}
-
-/// The passes of [`merge_regions`], with `filter`.
-#[inline(always)]
-fn merge_in_passes(
-    list: &mut Vec<RegionId>,
-    regions: &mut [Region],
-    runs: &mut [Run],
-    density: f64,
-    scratch: &mut MergeScratch,
-    filter: CandidateFilter,
-) -> usize {
-    let mut merged_total = 0;
-    loop {
-        scratch.index(list, regions, density, filter);
-        let mut merged = 0;
-        for position in 0..list.len() {
-            if regions[list[position] as usize].area == 0 {
-                continue;
-            }
-            merged += absorb_neighbours(list, position, regions, runs, density, scratch, filter);
-        }
-        if merged == 0 {
-            return merged_total;
-        }
-        merged_total += merged;
-        list.retain(|&id| regions[id as usize].area != 0);
-        sort_largest_first(list, regions, &mut scratch.keys);
-    }
-}
-
-impl MergeScratch {
-    /// Lays out the left edges and top rows of `list`'s regions, and their reaches as keepers at
-    /// the start of a pass, eight at a time with the AVX-512 build.
-    fn index(&mut self, list: &[RegionId], regions: &[Region], density: f64, filter: CandidateFilter) {
-        // The parts only grow: each colour's list has its own length, and a part grown again
-        // after shrinking is filled again (a call to `memset`).
-        let padded = list.len() + FILTER_WIDTH;
-        if self.left_edges.len() < padded {
-            self.left_edges.resize(padded, 0);
-            self.top_rows.resize(padded, 0);
-        }
-        if self.reaches.len() < list.len() {
-            self.reaches.resize(list.len(), Reach::default());
-        }
-        let words = list.len().div_ceil(64);
-        if self.reachable.len() < words {
-            self.reachable.resize(words, 0);
-        }
-        let out = KeeperReaches {
-            left_edges: &mut self.left_edges[..list.len()],
-            top_rows: &mut self.top_rows[..list.len()],
-            reaches: &mut self.reaches[..list.len()],
-            reachable: &mut self.reachable[..words],
-        };
-        match filter {
-            // SAFETY: the build is chosen only where the features are present.
-            #[cfg(target_arch = "x86_64")]
-            CandidateFilter::Avx512 => unsafe { crate::merge_reach::lay_out_with_avx512(list, regions, density, out) },
-            CandidateFilter::Portable => lay_out_portably(list, regions, density, out),
-        }
-        // The filter's padding, as fixed-size arrays: a fill of a slice calls `memset`.
-        for padding in [&mut self.left_edges[list.len()..padded], &mut self.top_rows[list.len()..padded]] {
-            *<&mut [u16; FILTER_WIDTH]>::try_from(padding).expect("padded by the filter's width") = [0; FILTER_WIDTH];
-        }
-    }
-
-    /// The reach of the region at list position `position` as a keeper at the start of the pass,
-    /// or none when nothing can pass with it.
-    fn reach_at(&self, position: usize) -> Option<Reach> {
-        crate::merge_reach::reach_at(&self.reaches, &self.reachable, position)
-    }
-
-    /// The [`FILTER_WIDTH`] left edges and top rows from list position `first`.
-    fn edges_from(&self, first: usize) -> (&[u16; FILTER_WIDTH], &[u16; FILTER_WIDTH]) {
-        let lefts = self.left_edges[first..first + FILTER_WIDTH].try_into().expect("padded by the filter's width");
-        let tops = self.top_rows[first..first + FILTER_WIDTH].try_into().expect("padded by the filter's width");
-        (lefts, tops)
-    }
-}
-
-/// The builds of the candidate filter.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-enum CandidateFilter {
-    /// Two compares of 32 lanes (AVX-512 BW).
-    #[cfg(target_arch = "x86_64")]
-    Avx512,
-    /// Any processor.
-    Portable,
-}
-
-impl CandidateFilter {
-    /// The fastest build this processor can run.
-    fn fastest() -> CandidateFilter {
-        #[cfg(target_arch = "x86_64")]
-        if is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("avx512bw") {
-            return CandidateFilter::Avx512;
-        }
-        CandidateFilter::Portable
-    }
-
-    /// The regions among `lefts` and `tops` (as bits) whose left edge and top row are within `reach`.
-    #[inline]
-    fn within(self, lefts: &[u16; FILTER_WIDTH], tops: &[u16; FILTER_WIDTH], reach: &Reach) -> u32 {
-        match self {
-            // SAFETY: the build is chosen only where the features are present.
-            #[cfg(target_arch = "x86_64")]
-            CandidateFilter::Avx512 => unsafe { within_avx512(lefts, tops, reach) },
-            CandidateFilter::Portable => {
-                let mut inside = 0;
-                for bit in 0..FILTER_WIDTH {
-                    let left_in = lefts[bit].wrapping_sub(reach.lowest_left) <= reach.left_span;
-                    let top_in = tops[bit].wrapping_sub(reach.lowest_top) <= reach.top_span;
-                    inside |= u32::from(left_in & top_in) << bit;
-                }
-                inside
-            }
-        }
-    }
-}
-
-/// [`CandidateFilter::within`] by two compares of 32 lanes.
-///
-/// # Safety
-/// AVX-512 F and BW must be present.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f,avx512bw")]
-#[inline]
-unsafe fn within_avx512(lefts: &[u16; FILTER_WIDTH], tops: &[u16; FILTER_WIDTH], reach: &Reach) -> u32 {
-    use std::arch::x86_64::*;
-    const { assert!(FILTER_WIDTH == 32) };
-    // SAFETY: 64 bytes from each array of 32 entries.
-    let (lefts, tops) =
-        unsafe { (_mm512_loadu_si512(lefts.as_ptr().cast()), _mm512_loadu_si512(tops.as_ptr().cast())) };
-    let left_offsets = _mm512_sub_epi16(lefts, _mm512_set1_epi16(reach.lowest_left as i16));
-    let top_offsets = _mm512_sub_epi16(tops, _mm512_set1_epi16(reach.lowest_top as i16));
-    let left_in = _mm512_cmple_epu16_mask(left_offsets, _mm512_set1_epi16(reach.left_span as i16));
-    _mm512_mask_cmple_epu16_mask(left_in, top_offsets, _mm512_set1_epi16(reach.top_span as i16))
-}
-
-/// Offers the keeper at `position` in `list` every later region of the list, in list order,
-/// again and again until none merges; each candidate is tested against the keeper as it has grown
-/// so far, and only those within the grown keeper's reach are tested at all. Absorbed regions get
-/// area 0.
-#[inline(always)]
-fn absorb_neighbours(
-    list: &[RegionId],
-    position: usize,
-    regions: &mut [Region],
-    runs: &mut [Run],
-    density: f64,
-    scratch: &MergeScratch,
-    filter: CandidateFilter,
-) -> usize {
-    let kept = list[position] as usize;
-    let pass_area = regions[kept].area;
-    let mut absorbed_count = 0;
-    let Some(mut reach) = scratch.reach_at(position) else { return 0 };
-    loop {
-        let mut grew = false;
-        let mut first = position + 1;
-        while first < list.len() {
-            let (lefts, tops) = scratch.edges_from(first);
-            let in_list = if list.len() - first < FILTER_WIDTH { (1 << (list.len() - first)) - 1 } else { u32::MAX };
-            let mut candidates = filter.within(lefts, tops, &reach) & in_list;
-            while candidates != 0 {
-                let bit = candidates.trailing_zeros();
-                let candidate = list[first + bit as usize] as usize;
-                candidates &= candidates - 1;
-                let other = regions[candidate];
-                if other.area != 0 && passes_density_test(&regions[kept], &other, density) {
-                    regions[kept].absorb(&other);
-                    join_run_chains(&mut regions[kept], &other, runs);
-                    regions[candidate].area = 0;
-                    absorbed_count += 1;
-                    grew = true;
-                    // Grown, the keeper may pass with regions its old reach left out: the rest of
-                    // the list is filtered again by the new reach.
-                    let Some(grown) = Reach::of(&regions[kept], pass_area, density) else { return absorbed_count };
-                    reach = grown;
-                    let later_in_list = in_list & !((2u64 << bit) - 1) as u32;
-                    candidates = filter.within(lefts, tops, &reach) & later_in_list;
-                }
-            }
-            first += FILTER_WIDTH;
-        }
-        if !grew {
-            return absorbed_count;
-        }
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::NO_RUN;
+    use crate::low_level::instruction_set::each_available_kernels;
+    use crate::low_level::merge_passes::FILTER_WIDTH;
+    use crate::low_level::merge_reach::Reach;
+    use crate::low_level::region::join_run_chains;
+    use crate::low_level::runs::NO_RUN;
+    use crate::low_level::sort::sort_largest_first;
 
     fn block(x: u16, y: u16, width: u16, rows: u16, first_run: u32) -> Region {
         let run = Run { x, y, width, color: 1, parent: first_run, next: NO_RUN };
@@ -336,7 +132,7 @@ mod tests {
 
     #[test]
     fn a_region_out_of_reach_never_passes_and_both_filters_agree() {
-        let mut next_byte = crate::test_bytes::byte_source(0x2545_f491_4f6c_dd1d);
+        let mut next_byte = crate::low_level::test_bytes::byte_source(0x2545_f491_4f6c_dd1d);
         // Regions from within 40 pixels of `origin`, ending by column and row 65534 (a run ends
         // within 16 bits).
         let mut random_region = |origin: u16| {
@@ -347,7 +143,8 @@ mod tests {
             region.area = 1 + (next_byte() as u32) % region.area;
             region
         };
-        let filters = [CandidateFilter::fastest(), CandidateFilter::Portable];
+        let filters: Vec<CandidateFilter> =
+            each_available_kernels("candidate filters").into_iter().map(CandidateFilter::of).collect();
         let (mut passing, mut mixed_masks) = (0, 0);
         for round in 0..4000 {
             let (origin, density) = ([0, 100, 65_480, 65_495][round % 4], [0.0, 0.3, 0.75, 0.95][round / 4 % 4]);
@@ -366,7 +163,7 @@ mod tests {
             let Some(reach) = reach else { continue };
             let lefts = others.map(|other| other.x1);
             let tops = others.map(|other| other.y1);
-            let masks = filters.map(|filter| filter.within(&lefts, &tops, &reach));
+            let masks: Vec<u32> = filters.iter().map(|filter| filter.within(&lefts, &tops, &reach)).collect();
             assert_eq!(masks[0], masks[1], "{reach:?}");
             mixed_masks += usize::from(masks[0] != 0 && masks[0] != u32::MAX);
         }
@@ -406,7 +203,7 @@ mod tests {
 
     #[test]
     fn merging_merges_as_a_plain_merge_of_every_pair_does() {
-        let mut next_byte = crate::test_bytes::byte_source(0x3c6e_f372_fe94_f82b);
+        let mut next_byte = crate::low_level::test_bytes::byte_source(0x3c6e_f372_fe94_f82b);
         let (mut merging_lists, mut unmerged_lists) = (0, 0);
         for round in 0..600 {
             let count = 1 + next_byte() as usize % 90;
@@ -436,9 +233,9 @@ mod tests {
     }
 
     #[test]
-    fn the_portable_merge_merges_as_the_fastest_does() {
-        let mut next_byte = crate::test_bytes::byte_source(0x6a09_e667_f3bc_c909);
-        let mut regions: Vec<Region> = (0..120)
+    fn every_instruction_set_merges_as_the_portable_merge_does() {
+        let mut next_byte = crate::low_level::test_bytes::byte_source(0x6a09_e667_f3bc_c909);
+        let regions: Vec<Region> = (0..120)
             .map(|id| {
                 let (x, y) = (next_byte() as u16 % 60, next_byte() as u16 % 60);
                 block(x, y, next_byte() as u16 % 6 + 1, next_byte() as u16 % 6 + 1, id)
@@ -446,9 +243,8 @@ mod tests {
             .collect();
         let mut list: Vec<RegionId> = (0..regions.len() as RegionId).collect();
         sort_largest_first(&mut list, &regions, &mut Vec::new());
-        let mut runs = vec![Run { next: NO_RUN, ..Run::default() }; regions.len()];
+        let runs = vec![Run { next: NO_RUN, ..Run::default() }; regions.len()];
         let (mut portable, mut portable_list, mut portable_runs) = (regions.clone(), list.clone(), runs.clone());
-        let merged = merge_regions(&mut list, &mut regions, &mut runs, 0.6, &mut MergeScratch::default());
         let portable_merged = merge_in_passes(
             &mut portable_list,
             &mut portable,
@@ -457,8 +253,18 @@ mod tests {
             &mut MergeScratch::default(),
             CandidateFilter::Portable,
         );
-        assert!(merged > 10, "{merged} merged");
-        assert_eq!((merged, &list, &regions, &runs), (portable_merged, &portable_list, &portable, &portable_runs));
+        assert!(portable_merged > 10, "{portable_merged} merged");
+        for kernels in each_available_kernels("merging") {
+            let (mut regions, mut list, mut runs) = (regions.clone(), list.clone(), runs.clone());
+            let merged =
+                merge_regions_with(kernels, &mut list, &mut regions, &mut runs, 0.6, &mut MergeScratch::default());
+            assert_eq!(
+                (merged, &list, &regions, &runs),
+                (portable_merged, &portable_list, &portable, &portable_runs),
+                "{:?}",
+                kernels.instruction_set()
+            );
+        }
     }
 
     /// A region of the one-pixel runs at `pixels` (in row order), chained from run `first_run`.

@@ -1,114 +1,13 @@
-//! Regions: the connected components of runs, with box, area, centroid and their chain of runs.
+//! Region extraction, the stage after the connection: each run added to its region's sums and
+//! chain, every run pointed at its root, and the regions of at least their colour's least area
+//! listed in the order of their roots. The portable extraction is here; at the AVX-512 level,
+//! `x86::extract_regions_sums` adds sixteen runs at a time.
 
-use crate::{NO_RUN, Run};
-
-/// A connected region of one colour. Boxes are inclusive pixel indices; the pixel sums give an
-/// exact centroid, also after merging. The layout is fixed (the vector extraction writes the
-/// first 32 bytes as one vector).
-#[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Region {
-    /// Sum of the column indices of its pixels.
-    pub sum_x: u64,
-    /// Sum of the row indices of its pixels.
-    pub sum_y: u64,
-    /// Number of pixels.
-    pub area: u32,
-    /// First run of its chain (follow `Run::next`): the run added last, so the chain runs from
-    /// the region's bottom row up to its root.
-    pub first_run: u32,
-    /// Leftmost column.
-    pub x1: u16,
-    /// Rightmost column.
-    pub x2: u16,
-    /// Bottom row.
-    pub y2: u16,
-    /// Top row.
-    pub y1: u16,
-    /// Last run of its chain: the root, the region's first run in row order (after merging, the
-    /// root of the last region absorbed).
-    pub last_run: u32,
-    /// Colour-class index.
-    pub color: u8,
-}
-
-impl Region {
-    /// A region made of a single run.
-    pub fn from_run(run: &Run, run_index: u32) -> Self {
-        let (sum_x, sum_y) = pixel_index_sums(run);
-        Region {
-            color: run.color,
-            x1: run.x,
-            y1: run.y,
-            x2: run.x + run.width - 1,
-            y2: run.y,
-            area: run.width as u32,
-            sum_x,
-            sum_y,
-            first_run: run_index,
-            last_run: run_index,
-        }
-    }
-
-    /// Centroid in image coordinates (a pixel's centre is at index + 0.5).
-    pub fn centroid(&self) -> (f64, f64) {
-        let area = self.area as f64;
-        (self.sum_x as f64 / area + 0.5, self.sum_y as f64 / area + 0.5)
-    }
-
-    /// Box width in pixels.
-    pub fn box_width(&self) -> u32 {
-        (self.x2 - self.x1) as u32 + 1
-    }
-
-    /// Box height in pixels.
-    pub fn box_height(&self) -> u32 {
-        (self.y2 - self.y1) as u32 + 1
-    }
-
-    /// Adds the pixels of `other` (a disjoint region of the same colour) to this region's box, area and
-    /// sums; the run chains are joined separately by [`join_run_chains`].
-    pub fn absorb(&mut self, other: &Region) {
-        self.x1 = self.x1.min(other.x1);
-        self.y1 = self.y1.min(other.y1);
-        self.x2 = self.x2.max(other.x2);
-        self.y2 = self.y2.max(other.y2);
-        self.area += other.area;
-        self.sum_x += other.sum_x;
-        self.sum_y += other.sum_y;
-    }
-
-    /// The area of the box bounding both regions, in pixels.
-    pub fn combined_box_area(&self, other: &Region) -> u64 {
-        let width = self.x2.max(other.x2) - self.x1.min(other.x1);
-        let height = self.y2.max(other.y2) - self.y1.min(other.y1);
-        (width as u64 + 1) * (height as u64 + 1)
-    }
-
-    /// The runs of this region, following the chain from `first_run`: the runs of each region it
-    /// was built from in reverse row order (right to left within a row).
-    pub fn runs<'a>(&self, runs: &'a [Run]) -> impl Iterator<Item = &'a Run> + 'a {
-        let mut next = self.first_run;
-        std::iter::from_fn(move || {
-            let run = runs.get(next as usize)?;
-            next = run.next;
-            Some(run)
-        })
-    }
-}
-
-/// The sums of the column and of the row indices of a run's pixels.
-#[inline]
-fn pixel_index_sums(run: &Run) -> (u64, u64) {
-    let width = run.width as u64;
-    (width * run.x as u64 + width * (width - 1) / 2, width * run.y as u64)
-}
-
-/// Appends `tail`'s chain of runs to `head`'s.
-pub fn join_run_chains(head: &mut Region, tail: &Region, runs: &mut [Run]) {
-    runs[head.last_run as usize].next = tail.first_run;
-    head.last_run = tail.last_run;
-}
+use crate::low_level::instruction_set::Kernels;
+use crate::low_level::region::{MinAreas, Region, pixel_index_sums};
+use crate::low_level::runs::{NO_RUN, Run};
+#[cfg(target_arch = "x86_64")]
+use crate::low_level::x86::extract_regions_sums;
 
 /// Scratch space of [`extract_regions`], reused from frame to frame.
 #[derive(Debug, Clone, Default)]
@@ -116,7 +15,7 @@ pub struct RegionScratch {
     /// The portable extraction's totals and roots.
     portable: PortableScratch,
     #[cfg(target_arch = "x86_64")]
-    vectors: crate::region_sums::SumsScratch,
+    vectors: extract_regions_sums::SumsScratch,
 }
 
 /// Builds one region per connected component of non-background runs (after
@@ -125,14 +24,10 @@ pub struct RegionScratch {
 /// a background run's [`NO_RUN`]). The runs' parents may also be trees whose parents come before
 /// their children; they are pointed at their roots on the way (a parent after its run, or a
 /// background run with a parent other than itself, may be a panic). The runs must lie within a
-/// frame (no run ends past column 65535), as encoded runs do. Uses AVX-512 where the processor has
-/// it.
+/// frame (no run ends past column 65535), as encoded runs do.
 pub fn extract_regions(runs: &mut [Run], scratch: &mut RegionScratch, regions: &mut Vec<Region>) {
     extract_regions_of_least_area(runs, scratch, &[0; 256], regions);
 }
-
-/// The least area of a region that [`extract_regions_of_least_area`] keeps, by colour-class index.
-pub type MinAreas = [u32; 256];
 
 /// As [`extract_regions`], keeping only the regions of at least `min_areas[color]` pixels, in the
 /// same order (the others' runs are still pointed at their roots and chained).
@@ -148,21 +43,25 @@ pub fn extract_regions_of_least_area(
             run.next = NO_RUN;
         }
     }
-    extract_encoded_regions(runs, scratch, min_areas, regions);
+    extract_encoded_regions(Kernels::process_default(), runs, scratch, min_areas, regions);
 }
 
 /// As [`extract_regions_of_least_area`], for runs whose roots' links are already [`NO_RUN`], as
 /// the encoder leaves every run's (the vector extraction leaves the roots' links as they are).
 pub(crate) fn extract_encoded_regions(
+    kernels: Kernels,
     runs: &mut [Run],
     scratch: &mut RegionScratch,
     min_areas: &MinAreas,
     regions: &mut Vec<Region>,
 ) {
-    #[cfg(target_arch = "x86_64")]
-    if crate::region_sums::vectors_available() && runs.len() <= crate::region_sums::MAX_VECTOR_RUNS {
-        crate::region_sums::extract_with_vectors(runs, &mut scratch.vectors, min_areas, regions);
-        return;
+    match kernels {
+        #[cfg(target_arch = "x86_64")]
+        Kernels::Avx512(token) if runs.len() <= extract_regions_sums::MAX_VECTOR_RUNS => {
+            extract_regions_sums::extract_with_vectors(token, runs, &mut scratch.vectors, min_areas, regions);
+            return;
+        }
+        _ => {}
     }
     extract_regions_portably(runs, &mut scratch.portable, min_areas, regions);
 }
@@ -264,7 +163,7 @@ pub(crate) fn extract_regions_portably(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{RowRunMaps, encode_and_connect};
+    use crate::low_level::encode_and_connect::{RowRunMaps, encode_and_connect};
 
     #[test]
     fn an_l_shape_has_its_box_area_centroid_and_runs() {
@@ -284,7 +183,7 @@ mod tests {
 
     #[test]
     fn links_left_from_elsewhere_do_not_survive_an_extraction() {
-        let mut next_byte = crate::test_bytes::byte_source(0x2545_f491_4f6c_dd1d);
+        let mut next_byte = crate::low_level::test_bytes::byte_source(0x2545_f491_4f6c_dd1d);
         let color_map: Vec<u8> = (0..60 * 20).map(|_| [1, 1, 2, 0][next_byte() as usize % 4]).collect();
         let mut runs = Vec::new();
         let count = encode_and_connect(&color_map, 60, 20, &mut runs, &mut RowRunMaps::default());
@@ -298,12 +197,5 @@ mod tests {
         let (mut scratch, mut regions) = (RegionScratch::default(), Vec::new());
         extract_regions(&mut runs, &mut scratch, &mut regions);
         assert_eq!((regions, runs), (expected, expected_runs));
-    }
-
-    #[test]
-    fn a_lone_pixel_at_the_origin_has_its_centroid_at_the_pixel_centre() {
-        let region = Region::from_run(&Run { x: 0, y: 0, width: 1, color: 1, parent: 0, next: NO_RUN }, 0);
-        assert_eq!(region.centroid(), (0.5, 0.5));
-        assert_eq!(region.combined_box_area(&region), 1);
     }
 }

@@ -6,7 +6,7 @@
 
 use std::arch::x86_64::*;
 
-use crate::row_masks::store_listed_places;
+use crate::low_level::x86::row_masks_compress::store_listed_places;
 
 /// A segment start listed for the vector segment loop (a pixel of its row), or the row's width
 /// after the row's last start.
@@ -18,9 +18,9 @@ pub(crate) trait SegmentStart: Copy + Into<usize> {
     fn of_width(width: usize) -> Self;
 
     /// Stores the places of `word`'s set bits, compressed by the word from
-    /// [`crate::row_masks::bit_places`] into `listed`, as pixels from `first_pixel` (a row's
+    /// [`crate::low_level::x86::row_masks_compress::bit_places`] into `listed`, as pixels from `first_pixel` (a row's
     /// pixels, all below [`Self::WIDEST_ROW`]), at `starts[count..]`, which needs room for 64
-    /// entries, or for the set bits and [`crate::row_masks::LISTING_SLACK`] more.
+    /// entries, or for the set bits and [`crate::low_level::row_masks::LISTING_SLACK`] more.
     ///
     /// # Safety
     /// AVX-512 F and BW must be present.

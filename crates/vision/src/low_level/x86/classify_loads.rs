@@ -2,16 +2,18 @@
 //! vectors and stored, then each table byte fetched by a scalar load, eight packed to a word. AMD's
 //! processors run a vector gather as microcode, about a cycle a lane (a sixteen-lane gather took
 //! 17 to 27 cycles on the test machine's EPYC), where they take three loads a cycle; there this
-//! lookup takes a third less time than the gathers (`classify_gather`). Which of the two runs is
-//! timed once per process (`lookup_choice`).
+//! lookup takes a third less time than the gathers (`classify_gather`), so AMD's processors use
+//! it (`classify` decides).
 
 #![cfg(target_arch = "x86_64")]
 
 use std::arch::x86_64::*;
 
-use crate::classify::{CellShifts, check_lookup_arguments};
-use crate::classify_gather::shift_operands;
-use crate::flat_marks::{FlatMarks, StepMarker};
+use crate::low_level::cell_index::{CellShifts, check_lookup_arguments};
+use crate::low_level::flat_marks::FlatMarks;
+use crate::low_level::x86::classify_gather::shift_operands;
+use crate::low_level::x86::flat_marks_avx512::StepMarker;
+use crate::low_level::x86::tokens::Avx512Token;
 
 /// The most cells whose indices fit the 16 bits this lookup stores.
 const MAX_CELLS: usize = 1 << 16;
@@ -21,16 +23,11 @@ const MAX_CELLS: usize = 1 << 16;
 #[derive(Clone, Copy)]
 struct StepIndices([u16; 64]);
 
-/// Whether this processor can run the lookup (AVX-512 F and BW).
-fn is_supported() -> bool {
-    is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("avx512bw")
-}
-
 /// Classifies as many leading pixels as whole steps of 64 cover and returns how many were done;
-/// `None`, and nothing done, on a processor without AVX-512 F and BW or for tables of more than
-/// 2^16 cells. `cells` must hold every index `shifts` can make, and the planes be as long as
-/// `color_map`.
+/// `None`, and nothing done, for tables of more than 2^16 cells. `cells` must hold every index
+/// `shifts` can make, and the planes be as long as `color_map`.
 pub(crate) fn classify(
+    token: Avx512Token,
     planes: (&[u8], &[u8], &[u8]),
     shifts: CellShifts,
     cells: &[u8],
@@ -38,17 +35,19 @@ pub(crate) fn classify(
 ) -> Option<usize> {
     // A cell at every index the shifts can make.
     check_lookup_arguments(planes, cells, shifts.cell_count(), color_map);
-    if !is_supported() || shifts.cell_count() > MAX_CELLS {
+    let _ = token;
+    if shifts.cell_count() > MAX_CELLS {
         return None;
     }
-    // SAFETY: the features are present, the lengths and the table checked above.
+    // SAFETY: the token proves the features; the lengths and the table are checked above.
     Some(unsafe { classify_avx512(planes, shifts, cells, color_map) })
 }
 
 /// As [`classify`], then marks the steps done into `marks` (sized here) as the gathers' marking
-/// kernel does while it classifies (see [`StepMarker`]); `None`, and nothing done, also without
-/// AVX-512 VBMI or for rows narrower than a step.
+/// kernel does while it classifies (see [`StepMarker`]); `None`, and nothing done, also for rows
+/// narrower than a step.
 pub(crate) fn classify_and_mark(
+    token: Avx512Token,
     planes: (&[u8], &[u8], &[u8]),
     shifts: CellShifts,
     cells: &[u8],
@@ -56,13 +55,13 @@ pub(crate) fn classify_and_mark(
     width: usize,
     marks: &mut FlatMarks,
 ) -> Option<usize> {
-    if !is_x86_feature_detected!("avx512vbmi") || width < 64 {
+    if width < 64 {
         return None;
     }
-    let done = classify(planes, shifts, cells, color_map)?;
+    let done = classify(token, planes, shifts, cells, color_map)?;
     marks.resize(color_map.len());
-    // SAFETY: VBMI is present, and AVX-512 F and BW (`classify` did its work); the marks are
-    // sized for the map, and the rows wide enough.
+    // SAFETY: the token proves the features; the marks are sized for the map, and the rows wide
+    // enough.
     unsafe { mark_avx512(&color_map[..done], width, marks) };
     Some(done)
 }
@@ -172,21 +171,25 @@ unsafe fn mark_avx512(color_map: &[u8], width: usize, marks: &mut FlatMarks) {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::TableBits;
+    use crate::low_level::threshold_table::TableBits;
 
     #[test]
     fn the_loads_agree_with_the_cell_lookup_for_tables_of_up_to_sixteen_bits() {
-        let mut next_byte = crate::test_bytes::byte_source(0x3c6e_f372_fe94_f82b);
+        let mut next_byte = crate::low_level::test_bytes::byte_source(0x3c6e_f372_fe94_f82b);
         for (y_bits, u_bits, v_bits) in [(4, 6, 6), (5, 5, 6), (2, 3, 1), (8, 8, 8)] {
-            let table =
-                crate::test_bytes::random_table(TableBits::new(y_bits, u_bits, v_bits).unwrap(), 9, &mut next_byte);
+            let table = crate::low_level::test_bytes::random_table(
+                TableBits::new(y_bits, u_bits, v_bits).unwrap(),
+                9,
+                &mut next_byte,
+            );
             let shifts = CellShifts::new(table.bits());
             for pixel_count in [0, 63, 64, 65, 1000] {
                 let mut plane = || (0..pixel_count).map(|_| next_byte()).collect::<Vec<u8>>();
                 let (y, u, v) = (plane(), plane(), plane());
                 let mut color_map = vec![0xee; pixel_count];
-                let Some(done) = classify((&y, &u, &v), shifts, table.cells(), &mut color_map) else {
-                    assert!(!is_supported() || table.cells().len() > MAX_CELLS, "bits {y_bits},{u_bits},{v_bits}");
+                let Some(token) = Avx512Token::detect() else { continue };
+                let Some(done) = classify(token, (&y, &u, &v), shifts, table.cells(), &mut color_map) else {
+                    assert!(table.cells().len() > MAX_CELLS, "bits {y_bits},{u_bits},{v_bits}");
                     continue;
                 };
                 assert_eq!(done, pixel_count / 64 * 64);
@@ -200,8 +203,8 @@ mod tests {
                 assert!(color_map[done..].iter().all(|&class| class == 0xee), "wrote past its steps");
             }
         }
-        if !is_supported() {
-            eprintln!("skipped: this processor has no AVX-512 BW");
+        if Avx512Token::detect().is_none() {
+            eprintln!("skipped: the AVX-512 loads (this processor has no AVX-512)");
         }
     }
 }

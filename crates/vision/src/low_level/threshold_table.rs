@@ -3,7 +3,7 @@
 
 use std::path::Path;
 
-use crate::FileError;
+use crate::file_error::FileError;
 
 /// How many high bits of each channel index the table (CMVision's default is 4, 6, 6).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

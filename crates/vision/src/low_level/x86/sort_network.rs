@@ -7,6 +7,8 @@
 
 use std::arch::x86_64::*;
 
+use crate::low_level::x86::tokens::Avx512Token;
+
 /// The fewest keys the network sorts: the standard sort's insertion sort is quicker below (2 keys
 /// in 4 ns against 21 on the test machine; 8 in 16 against 14).
 pub(crate) const MIN_NETWORK_KEYS: usize = 8;
@@ -21,17 +23,17 @@ pub(crate) const MAX_NETWORK_KEYS: usize = 64;
 const MAX_INSERTED_KEYS: usize = 4;
 
 /// Sorts `keys` in increasing order with the network (and at most [`MAX_INSERTED_KEYS`] more
-/// inserted) and returns true, or returns false and leaves them as they are on a processor without
-/// AVX-512 F or for fewer than [`MIN_NETWORK_KEYS`] or more than `MAX_NETWORK_KEYS +
-/// MAX_INSERTED_KEYS` keys.
-pub(crate) fn sort_with_network(keys: &mut [u64]) -> bool {
+/// inserted) and returns true, or returns false and leaves them as they are for fewer than
+/// [`MIN_NETWORK_KEYS`] or more than `MAX_NETWORK_KEYS + MAX_INSERTED_KEYS` keys.
+pub(crate) fn sort_with_network(token: Avx512Token, keys: &mut [u64]) -> bool {
+    let _ = token;
     let sorted_keys = MIN_NETWORK_KEYS..=MAX_NETWORK_KEYS + MAX_INSERTED_KEYS;
-    if !sorted_keys.contains(&keys.len()) || !is_x86_feature_detected!("avx512f") {
+    if !sorted_keys.contains(&keys.len()) {
         return false;
     }
     let network_keys = keys.len().min(MAX_NETWORK_KEYS);
     let by_network = &mut keys[..network_keys];
-    // SAFETY: AVX-512 F is present (checked above), and each network has room for its keys.
+    // SAFETY: the token proves AVX-512 F, and each network has room for its keys.
     unsafe {
         match network_keys {
             ..=8 => sort_registers::<1>(by_network),
@@ -146,11 +148,11 @@ mod tests {
 
     #[test]
     fn the_network_sorts_as_the_standard_sort_does() {
-        if !is_x86_feature_detected!("avx512f") {
-            eprintln!("skipped: this processor has no AVX-512");
+        let Some(token) = Avx512Token::detect() else {
+            eprintln!("skipped: the avx512 sorting network (this processor has no AVX-512)");
             return;
-        }
-        let mut next_byte = crate::test_bytes::byte_source(0x5be0_cd19_137e_2179);
+        };
+        let mut next_byte = crate::low_level::test_bytes::byte_source(0x5be0_cd19_137e_2179);
         let mut next_key = |spread: u32| {
             let key = u64::from_le_bytes(std::array::from_fn(|_| next_byte()));
             // Few distinct keys too, so that ties and the padding's value occur.
@@ -161,11 +163,11 @@ mod tests {
                 let keys: Vec<u64> = (0..length).map(|_| next_key(spread)).collect();
                 let (mut sorted, mut network) = (keys.clone(), keys);
                 sorted.sort_unstable();
-                assert!(sort_with_network(&mut network));
+                assert!(sort_with_network(token, &mut network));
                 assert_eq!(network, sorted, "{length} keys");
             }
         }
-        assert!(!sort_with_network(&mut vec![1; MAX_NETWORK_KEYS + MAX_INSERTED_KEYS + 1]));
-        assert!(!sort_with_network(&mut [1; MIN_NETWORK_KEYS - 1]));
+        assert!(!sort_with_network(token, &mut vec![1; MAX_NETWORK_KEYS + MAX_INSERTED_KEYS + 1]));
+        assert!(!sort_with_network(token, &mut [1; MIN_NETWORK_KEYS - 1]));
     }
 }

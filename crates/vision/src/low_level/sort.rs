@@ -1,6 +1,10 @@
 //! Per-colour region lists: regions under their colour's minimum area dropped, the rest largest first.
 
-use crate::{ColorClasses, Region};
+use crate::low_level::color_classes::ColorClasses;
+use crate::low_level::instruction_set::Kernels;
+use crate::low_level::region::Region;
+#[cfg(target_arch = "x86_64")]
+use crate::low_level::x86::sort_network;
 
 /// Index of a region in a [`Segmentation`](crate::Segmentation).
 pub type RegionId = u32;
@@ -9,6 +13,17 @@ pub type RegionId = u32;
 /// sorted by decreasing area (ties by id). `lists` gets one list per class; inner buffers are reused.
 /// `keys` is scratch space.
 pub fn separate_by_color(
+    regions: &[Region],
+    classes: &ColorClasses,
+    lists: &mut Vec<Vec<RegionId>>,
+    keys: &mut Vec<u64>,
+) {
+    separate_by_color_with(Kernels::process_default(), regions, classes, lists, keys);
+}
+
+/// As [`separate_by_color`], with `kernels`.
+pub(crate) fn separate_by_color_with(
+    kernels: Kernels,
     regions: &[Region],
     classes: &ColorClasses,
     lists: &mut Vec<Vec<RegionId>>,
@@ -25,21 +40,32 @@ pub fn separate_by_color(
         }
     }
     for list in lists.iter_mut() {
-        sort_largest_first(list, regions, keys);
+        sort_largest_first_with(kernels, list, regions, keys);
     }
 }
 
 /// Sorts region ids by decreasing area, ties by increasing id. `keys` is scratch space: each id is
 /// sorted as one integer that holds its area's complement above the id, which is much quicker than
 /// comparing through the regions. Lists of 8 to 68 regions are sorted by a sorting network (of up
-/// to 64, the rest inserted) where the processor has AVX-512.
+/// to 64, the rest inserted) at the AVX-512 level.
 pub fn sort_largest_first(list: &mut [RegionId], regions: &[Region], keys: &mut Vec<u64>) {
+    sort_largest_first_with(Kernels::process_default(), list, regions, keys);
+}
+
+/// As [`sort_largest_first`], with `kernels`.
+pub(crate) fn sort_largest_first_with(
+    kernels: Kernels,
+    list: &mut [RegionId],
+    regions: &[Region],
+    keys: &mut Vec<u64>,
+) {
     keys.clear();
     keys.extend(list.iter().map(|&id| (u64::from(!regions[id as usize].area) << 32) | u64::from(id)));
-    #[cfg(target_arch = "x86_64")]
-    let sorted = crate::sort_network::sort_with_network(keys);
-    #[cfg(not(target_arch = "x86_64"))]
-    let sorted = false;
+    let sorted = match kernels {
+        #[cfg(target_arch = "x86_64")]
+        Kernels::Avx512(token) => sort_network::sort_with_network(token, keys),
+        _ => false,
+    };
     if !sorted {
         keys.sort_unstable();
     }
@@ -51,7 +77,8 @@ pub fn sort_largest_first(list: &mut [RegionId], regions: &[Region], keys: &mut 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{ColorClass, NO_RUN, Run};
+    use crate::low_level::color_classes::ColorClass;
+    use crate::low_level::runs::{NO_RUN, Run};
 
     #[test]
     fn small_regions_go_and_the_rest_come_largest_first() {

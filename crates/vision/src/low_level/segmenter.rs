@@ -1,14 +1,17 @@
 //! The whole low-level pipeline: threshold table lookup, runs, connected components, regions,
 //! per-colour sorted lists and merging, into buffers that are reused from frame to frame.
 
-use crate::classify::classify_and_mark;
-use crate::color_lists::{RegionId, separate_by_color};
-use crate::connect::{MaskSource, encode_and_join_with};
-use crate::region::extract_encoded_regions;
-use crate::{
-    ColorClasses, MergeScratch, MinAreas, Region, RegionScratch, RowRunMaps, Run, ThresholdTable, UvOrder, YuvImage,
-    merge_regions,
-};
+use crate::low_level::classify::classify_and_mark;
+use crate::low_level::color_classes::ColorClasses;
+use crate::low_level::encode_and_connect::{MaskSource, RowRunMaps, encode_and_join_with};
+use crate::low_level::extract_regions::{RegionScratch, extract_encoded_regions};
+use crate::low_level::instruction_set::{InstructionSet, InstructionSetError, Kernels};
+use crate::low_level::merge::{MergeScratch, merge_regions_with};
+use crate::low_level::region::{MinAreas, Region};
+use crate::low_level::runs::Run;
+use crate::low_level::sort::{RegionId, separate_by_color_with};
+use crate::low_level::threshold_table::{ThresholdTable, UvOrder};
+use crate::yuv_image::YuvImage;
 
 /// The stages of the pipeline, in order.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -66,15 +69,31 @@ pub struct ColorSegmenter {
     options: SegmenterOptions,
     /// Each class's minimum region area (no region of a colour without a class is kept).
     min_areas: Box<MinAreas>,
+    /// The kernels every stage runs.
+    kernels: Kernels,
 }
 
 impl ColorSegmenter {
-    /// Cells of `table` naming a class that `classes` lacks become background.
+    /// Cells of `table` naming a class that `classes` lacks become background. The segmenter runs
+    /// the kernels of [`InstructionSet::process_default`] (see
+    /// [`with_instruction_set`](Self::with_instruction_set)).
     pub fn new(mut table: ThresholdTable, classes: ColorClasses, options: SegmenterOptions) -> Self {
         table.clear_classes_from(classes.len());
         let min_areas =
             Box::new(std::array::from_fn(|color| classes.get(color as u8).map_or(u32::MAX, |class| class.min_area)));
-        Self { table, classes, options, min_areas }
+        Self { table, classes, options, min_areas, kernels: Kernels::process_default() }
+    }
+
+    /// The same segmenter running the kernels of `instruction_set`; an error, and no segmenter,
+    /// where this processor lacks it. Every instruction set gives the same segmentation.
+    pub fn with_instruction_set(mut self, instruction_set: InstructionSet) -> Result<Self, InstructionSetError> {
+        self.kernels = instruction_set.kernels()?;
+        Ok(self)
+    }
+
+    /// The instruction set the segmenter runs.
+    pub fn instruction_set(&self) -> InstructionSet {
+        self.kernels.instruction_set()
     }
 
     /// The table in use.
@@ -104,7 +123,8 @@ impl ColorSegmenter {
         out.height = height;
         out.color_map.resize(width * height, 0);
         let flat_marks = out.row_maps.flat_marks_mut();
-        let marked = classify_and_mark(image, &self.table, self.options.uv_order, &mut out.color_map, flat_marks);
+        let (table, uv_order) = (&self.table, self.options.uv_order);
+        let marked = classify_and_mark(self.kernels, image, table, uv_order, &mut out.color_map, flat_marks);
         after_stage(Stage::Classify);
         self.segment_classified(out, marked, after_stage);
     }
@@ -132,18 +152,19 @@ impl ColorSegmenter {
         let (width, height) = (out.width, out.height);
         let (color_map, runs, maps) = (&out.color_map, &mut out.runs, &mut out.row_maps);
         let masks = if flat_marked { MaskSource::FlatMarks } else { MaskSource::ColorMap };
-        out.run_count = encode_and_join_with(color_map, width, height, runs, maps, masks);
+        out.run_count = encode_and_join_with(self.kernels, color_map, width, height, runs, maps, masks);
         after_stage(Stage::EncodeAndConnect);
         // Regions under their colour's minimum area are dropped here, before they are listed.
         let runs = &mut out.runs[..out.run_count];
-        extract_encoded_regions(runs, &mut out.region_scratch, &self.min_areas, &mut out.regions);
+        extract_encoded_regions(self.kernels, runs, &mut out.region_scratch, &self.min_areas, &mut out.regions);
         after_stage(Stage::ExtractRegions);
-        separate_by_color(&out.regions, &self.classes, &mut out.lists, &mut out.order_keys);
+        separate_by_color_with(self.kernels, &out.regions, &self.classes, &mut out.lists, &mut out.order_keys);
         after_stage(Stage::SortRegions);
         if self.options.merge_regions {
             for (color, list) in out.lists.iter_mut().enumerate().skip(1) {
                 let density = self.classes.get(color as u8).map_or(1.0, |class| class.merge_density);
-                merge_regions(list, &mut out.regions, &mut out.runs[..out.run_count], density, &mut out.merge_scratch);
+                let runs = &mut out.runs[..out.run_count];
+                merge_regions_with(self.kernels, list, &mut out.regions, runs, density, &mut out.merge_scratch);
             }
         }
         after_stage(Stage::MergeRegions);

@@ -3,7 +3,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::FileError;
+use crate::file_error::FileError;
 
 /// One colour class: how to show it and how its regions are filtered and merged.
 #[derive(Debug, Clone, PartialEq)]

@@ -13,10 +13,12 @@
 
 use std::arch::x86_64::*;
 
-use crate::connect::union;
-use crate::row_masks::{LISTING_SLACK, RowMasks, bit_places, bits_from, for_each_stretch_start};
-use crate::segment_start::SegmentStart;
-use crate::{NO_RUN, Run};
+use crate::low_level::row_masks::{LISTING_SLACK, RowMasks, bits_from, for_each_stretch_start};
+use crate::low_level::runs::{NO_RUN, Run};
+use crate::low_level::union_find::union;
+use crate::low_level::x86::encode_segment_starts::SegmentStart;
+use crate::low_level::x86::row_masks_compress::bit_places;
+use crate::low_level::x86::tokens::Avx512Token;
 
 /// The widest row the vector loop takes: its mask words and zero word fill sixteen 64-bit lanes.
 pub(crate) const MAX_VECTOR_WIDTH: usize = 15 * 64;
@@ -26,18 +28,6 @@ const LANES: usize = 16;
 
 /// Pixels of a segment a step looks at (one 32-bit lane); longer segments are joined one by one.
 const WINDOW: usize = 32;
-
-/// Whether this processor can run [`encode_rows_with_vectors`].
-pub(crate) fn vectors_available() -> bool {
-    is_x86_feature_detected!("avx512f")
-        && is_x86_feature_detected!("avx512bw")
-        && is_x86_feature_detected!("avx512vpopcntdq")
-        && is_x86_feature_detected!("avx512vbmi")
-        && is_x86_feature_detected!("avx512vbmi2")
-        && is_x86_feature_detected!("popcnt")
-        && is_x86_feature_detected!("bmi1")
-        && is_x86_feature_detected!("bmi2")
-}
 
 /// Per-row scratch of the vector loop, reused from frame to frame: three pages, so that no buffer
 /// crosses a page boundary wherever the allocator puts it (a vector load or store across pages is
@@ -155,17 +145,16 @@ fn low_bits_up_to(bits: __m512i) -> __m512i {
 /// masks, as the scalar segment loop does; returns the count of runs. Rows of at most 255 pixels
 /// list their segment starts as bytes: encoding a real frame took 0.3-0.5 us less than with 16-bit
 /// starts.
-///
-/// # Safety
-/// The features of [`vectors_available`] must be present.
-pub(crate) unsafe fn encode_rows_with_vectors(
+pub(crate) fn encode_rows_with_vectors(
+    token: Avx512Token,
     color_map: &[u8],
     width: usize,
     runs: &mut Vec<Run>,
     masks: &RowMasks,
     rows: &mut SegmentRows,
 ) -> usize {
-    // SAFETY: the features are present (this function's contract).
+    let _ = token;
+    // SAFETY: the token proves the features of the AVX-512 level, which are the loop's.
     unsafe {
         if width <= u8::WIDEST_ROW {
             encode_rows::<u8>(color_map, width, runs, masks, rows)
@@ -178,7 +167,7 @@ pub(crate) unsafe fn encode_rows_with_vectors(
 /// [`encode_rows_with_vectors`] with segment starts listed as `S`, which holds the rows' pixels.
 ///
 /// # Safety
-/// The features of [`vectors_available`] must be present.
+/// The features of the AVX-512 level ([`Avx512Token`]) must be present.
 #[target_feature(enable = "avx2,bmi1,bmi2,popcnt,avx512f,avx512bw,avx512vpopcntdq,avx512vbmi,avx512vbmi2")]
 unsafe fn encode_rows<S: SegmentStart + Word>(
     color_map: &[u8],
@@ -341,7 +330,7 @@ impl VectorRow<'_> {
     /// `parents`.
     ///
     /// # Safety
-    /// The features of [`vectors_available`] must be present; `segment_starts` must hold the row's
+    /// The features of the AVX-512 level must be present; `segment_starts` must hold the row's
     /// starts and width and be readable 17 entries from `first`, `colors` the row's colours and be
     /// readable 16 entries from `first`, `parents` have 16 entries past the row's segments, and `runs`
     /// 16 entries from `count`.
