@@ -9,7 +9,7 @@ use cmpack_behavior::{
     BallReport, Behaviour, HeardTeammates, PlayerIdentity, PoseUncertainty, RejectionCounts, Role, Situation,
     TeamPacket, decode, encode,
 };
-use cmpack_field::{ColourClass, Field};
+use cmpack_field::{Field, FieldColor};
 use cmpack_localization::{LandmarkMap, Localizer, MotionModel, ObservationModel, Pcbl, PcblParameters, Start};
 use cmpack_vision::objects::Percepts;
 use cmpack_world::{RadialModel, SeenRobot, SharedBall, TeammateReport, WorldModel, WorldParameters};
@@ -44,7 +44,7 @@ pub struct AgentSetup {
 /// One robot's software.
 pub struct Agent {
     identity: PlayerIdentity,
-    uniform: ColourClass,
+    uniform: FieldColor,
     setup: AgentSetup,
     vision: VisionPipeline,
     percept_landmarks: PerceptLandmarks,
@@ -64,7 +64,7 @@ impl Agent {
     /// The software of player `identity` in a team wearing `uniform`, not knowing where it starts.
     pub fn new(
         identity: PlayerIdentity,
-        uniform: ColourClass,
+        uniform: FieldColor,
         setup: AgentSetup,
         vision: VisionPipeline,
         behaviour: Box<dyn Behaviour>,

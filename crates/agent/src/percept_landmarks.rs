@@ -1,7 +1,7 @@
 //! Which landmark each percept is: a marker by its band order, a goal edge by the goal's colour
 //! and the side it is seen on, so that a frame's percepts become landmark observations.
 
-use cmpack_field::{ColourClass, Field, GoalEnd};
+use cmpack_field::{Field, FieldColor, GoalEnd};
 use cmpack_localization::{LandmarkId, LandmarkMap, LandmarkObservation};
 use cmpack_vision::objects::{Percepts, VisualObject};
 
@@ -11,7 +11,7 @@ pub struct PerceptLandmarks {
     /// The landmark of each of the field's markers, by marker index.
     marker_landmarks: Vec<Option<LandmarkId>>,
     /// Each goal's colour with the landmarks of its left and right edges (seen from the field).
-    goal_edge_landmarks: Vec<(ColourClass, [Option<LandmarkId>; 2])>,
+    goal_edge_landmarks: Vec<(FieldColor, [Option<LandmarkId>; 2])>,
 }
 
 impl PerceptLandmarks {
@@ -75,8 +75,8 @@ mod tests {
         cut_at_side: bool,
     ) -> MarkerPercept {
         MarkerPercept {
-            top: ColourClass::Pink,
-            bottom: ColourClass::Cyan,
+            top: FieldColor::Pink,
+            bottom: FieldColor::Cyan,
             marker_index: index,
             object,
             cut_at_top_or_bottom,

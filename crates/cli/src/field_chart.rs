@@ -3,7 +3,7 @@
 //! ellipses.
 
 use anyhow::Result;
-use cmpack_field::{ColourClass, Field, GoalEnd};
+use cmpack_field::{Field, FieldColor, GoalEnd};
 use cmpack_geometry::Gaussian2;
 use cmpack_geometry::frames::Field as FieldFrame;
 use plotters::coord::Shift;
@@ -16,12 +16,12 @@ use crate::figure::drawing;
 pub type FieldChart<'a, 'b, DB = BitMapBackend<'b>> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
 /// The colour a field colour class is drawn in.
-pub fn class_colour(class: ColourClass) -> RGBColor {
+pub fn class_colour(class: FieldColor) -> RGBColor {
     match class {
-        ColourClass::Yellow => RGBColor(230, 200, 0),
-        ColourClass::Cyan => RGBColor(0, 170, 230),
-        ColourClass::Pink => RGBColor(240, 90, 170),
-        ColourClass::Green => RGBColor(40, 150, 60),
+        FieldColor::Yellow => RGBColor(230, 200, 0),
+        FieldColor::Cyan => RGBColor(0, 170, 230),
+        FieldColor::Pink => RGBColor(240, 90, 170),
+        FieldColor::Green => RGBColor(40, 150, 60),
         _ => RGBColor(120, 120, 120),
     }
 }

@@ -41,11 +41,11 @@ pub fn side_by_side(width: usize, left: &[u8], right: &[u8]) -> Vec<u8> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use cmpack_vision::ColorClass;
+    use cmpack_vision::ColorClassSpec;
 
     #[test]
     fn classes_are_drawn_in_their_colours_and_pictures_sit_side_by_side() {
-        let class = |rgb| ColorClass { name: "c".into(), display_rgb: rgb, min_area: 1, merge_density: 0.5 };
+        let class = |rgb| ColorClassSpec { name: "c".into(), display_rgb: rgb, min_area: 1, merge_density: 0.5 };
         let classes = ColorClasses::new(vec![class([1, 2, 3]), class([9, 8, 7])]);
         assert_eq!(color_map_to_rgb(&[1, 0, 5], &classes), [9, 8, 7, 1, 2, 3, 0, 0, 0]);
         assert_eq!(side_by_side(1, &[1, 1, 1, 2, 2, 2], &[3, 3, 3, 4, 4, 4]), [1, 1, 1, 3, 3, 3, 2, 2, 2, 4, 4, 4]);

@@ -207,7 +207,7 @@ unsafe fn slice_or_empty<'a, T>(pointer: *const T, count: usize) -> &'a [T] {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use cmpack_vision::{ColorClass, ColorClasses, ThresholdTable};
+    use cmpack_vision::{ColorClassSpec, ColorClasses, ThresholdTable};
 
     #[test]
     fn the_rust_declarations_have_the_c_layouts() {
@@ -217,8 +217,8 @@ mod tests {
         assert_eq!(region_size as usize, size_of::<CmvRegion>());
     }
 
-    fn class(index: usize) -> ColorClass {
-        ColorClass { name: format!("c{index}"), display_rgb: [0; 3], min_area: 1, merge_density: 0.5 }
+    fn class(index: usize) -> ColorClassSpec {
+        ColorClassSpec { name: format!("c{index}"), display_rgb: [0; 3], min_area: 1, merge_density: 0.5 }
     }
 
     #[test]

@@ -7,7 +7,7 @@
 
 use cmpack_cmvision_c::{CmvisionC, RegionStats};
 use cmpack_vision::{
-    ColorClass, ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions, TableBits, ThresholdTable, YuvImage,
+    ColorClassSpec, ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions, TableBits, ThresholdTable, YuvImage,
 };
 
 /// Class 1 where `x`, background where `.`; class 1 merges at density 0.5.
@@ -20,7 +20,7 @@ fn segmenter(options: SegmenterOptions) -> ColorSegmenter {
     let mut table = ThresholdTable::new(TableBits::default());
     let cell = table.cell_index(CLASS_ONE_PIXEL, CLASS_ONE_PIXEL, CLASS_ONE_PIXEL);
     table.cells_mut()[cell] = 1;
-    let class = |merge_density| ColorClass { name: "c".into(), display_rgb: [0; 3], min_area: 1, merge_density };
+    let class = |merge_density| ColorClassSpec { name: "c".into(), display_rgb: [0; 3], min_area: 1, merge_density };
     ColorSegmenter::new(table, ColorClasses::new(vec![class(1.0), class(0.5)]), options)
 }
 

@@ -8,7 +8,7 @@ use std::cell::{Cell, RefCell};
 use agreement::compare;
 use cmpack_cmvision_c::CmvisionC;
 use cmpack_vision::{
-    ColorClass, ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions, TableBits, ThresholdTable, YuvImage,
+    ColorClassSpec, ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions, TableBits, ThresholdTable, YuvImage,
 };
 use proptest::collection::vec;
 use proptest::prelude::*;
@@ -62,7 +62,7 @@ impl Scene {
             .iter()
             .zip(&self.densities)
             .enumerate()
-            .map(|(index, (&min_area, &merge_density))| ColorClass {
+            .map(|(index, (&min_area, &merge_density))| ColorClassSpec {
                 name: format!("c{index}"),
                 display_rgb: [0; 3],
                 min_area,

@@ -10,7 +10,7 @@ mod agreement;
 
 use agreement::{Outcome, compare};
 use cmpack_cmvision_c::CmvisionC;
-use cmpack_vision::{ColorClass, ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions};
+use cmpack_vision::{ColorClassSpec, ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions};
 
 /// Each frame's outcome with the given options and, if given, every class's merge density
 /// replaced; `None` when the real files are absent.
@@ -19,7 +19,7 @@ fn outcomes_on_real_frames(test_name: &str, merge: bool, density: Option<f64>) -
     let (table, mut classes) = shared_data::general_table_and_classes(&directory);
     if let Some(merge_density) = density {
         classes =
-            ColorClasses::new(classes.iter().map(|class| ColorClass { merge_density, ..class.clone() }).collect());
+            ColorClasses::new(classes.iter().map(|class| ColorClassSpec { merge_density, ..class.clone() }).collect());
     }
     let options = SegmenterOptions { merge_regions: merge, ..SegmenterOptions::default() };
     let segmenter = ColorSegmenter::new(table, classes, options);

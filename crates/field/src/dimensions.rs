@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::ColourClass;
+use crate::FieldColor;
 
 /// The carpet inside the walls.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -67,9 +67,9 @@ pub struct Goals {
     /// Depth behind the end wall (along x), metres.
     pub depth: f64,
     /// Colour of the goal at +x, the one this team attacks.
-    pub attacked_colour: ColourClass,
+    pub attacked_colour: FieldColor,
     /// Colour of the goal at -x, the one this team defends.
-    pub defended_colour: ColourClass,
+    pub defended_colour: FieldColor,
 }
 
 impl Default for Goals {
@@ -78,8 +78,8 @@ impl Default for Goals {
             width: 0.60,
             height: 0.30,
             depth: 0.30,
-            attacked_colour: ColourClass::Yellow,
-            defended_colour: ColourClass::Cyan,
+            attacked_colour: FieldColor::Yellow,
+            defended_colour: FieldColor::Cyan,
         }
     }
 }

@@ -6,7 +6,7 @@ use cmpack_config::{TomlFileError, parse_toml, read_toml_file};
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
-use crate::{Ball, Carpet, ColourClass, Goals, Lines, MarkerPlacement, MarkerShape, Walls, default_markers};
+use crate::{Ball, Carpet, FieldColor, Goals, Lines, MarkerPlacement, MarkerShape, Walls, default_markers};
 
 /// The field of the design's section 4, in the field frame (origin at the centre spot, +x towards
 /// the attacked goal, +y left, z up), metres.
@@ -167,7 +167,7 @@ impl Field {
     }
 
     /// The colour of the goal at `end`.
-    pub fn goal_colour(&self, end: GoalEnd) -> ColourClass {
+    pub fn goal_colour(&self, end: GoalEnd) -> FieldColor {
         match end {
             GoalEnd::Attacked => self.goals.attacked_colour,
             GoalEnd::Defended => self.goals.defended_colour,
@@ -248,12 +248,12 @@ impl Field {
             ("goals.attacked_colour", self.goals.attacked_colour),
             ("goals.defended_colour", self.goals.defended_colour),
         ] {
-            if class == ColourClass::Background {
+            if class == FieldColor::Background {
                 return Err(invalid(key, class.name().to_owned(), "a goal needs a colour"));
             }
         }
         for (index, marker) in self.markers.iter().enumerate() {
-            if marker.top == ColourClass::Background || marker.bottom == ColourClass::Background {
+            if marker.top == FieldColor::Background || marker.bottom == FieldColor::Background {
                 return Err(invalid(
                     &format!("markers[{index}] ({})", marker.name),
                     "background".to_owned(),
@@ -329,7 +329,7 @@ mod tests {
     fn the_other_end_sees_the_same_markers_at_turned_places_under_the_names_of_those_places() {
         let field = Field::default();
         let turned = field.seen_from_other_end();
-        assert_eq!(turned.goal_colour(GoalEnd::Attacked), ColourClass::Cyan);
+        assert_eq!(turned.goal_colour(GoalEnd::Attacked), FieldColor::Cyan);
         for marker in &field.markers {
             let same =
                 turned.markers.iter().find(|other| other.top == marker.top && other.bottom == marker.bottom).unwrap();
@@ -344,7 +344,7 @@ mod tests {
         let attacked_left = turned.markers.iter().find(|marker| marker.name == "attacked-left").unwrap();
         assert_eq!(
             (attacked_left.top, attacked_left.bottom),
-            (ColourClass::Cyan, ColourClass::Pink),
+            (FieldColor::Cyan, FieldColor::Pink),
             "pink below on this side"
         );
         assert_eq!(turned.seen_from_other_end(), field);
@@ -355,6 +355,6 @@ mod tests {
         let text = "[[markers]]\nname = \"only\"\nx = 0.0\ny = 1.5\ntop = \"pink\"\nbottom = \"green\"\n";
         let field = Field::from_toml_str(text, Path::new("f.toml")).unwrap();
         assert_eq!(field.markers.len(), 1);
-        assert_eq!(field.markers[0].bottom, ColourClass::Green);
+        assert_eq!(field.markers[0].bottom, FieldColor::Green);
     }
 }

@@ -66,7 +66,7 @@ impl Field {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ColourClass;
+    use crate::FieldColor;
 
     #[test]
     fn the_default_field_has_six_markers_and_four_goal_edges_with_ids_in_order() {
@@ -87,12 +87,12 @@ mod tests {
         let field = Field::default();
         for marker in &field.markers {
             assert!((marker.y.abs() - 1.50).abs() < 1e-12, "{marker:?}");
-            assert_eq!(marker.top == ColourClass::Pink, marker.y > 0.0, "{marker:?}");
-            let other = if marker.top == ColourClass::Pink { marker.bottom } else { marker.top };
+            assert_eq!(marker.top == FieldColor::Pink, marker.y > 0.0, "{marker:?}");
+            let other = if marker.top == FieldColor::Pink { marker.bottom } else { marker.top };
             let expected = match marker.x {
-                x if x > 0.5 => ColourClass::Yellow,
-                x if x < -0.5 => ColourClass::Cyan,
-                _ => ColourClass::Green,
+                x if x > 0.5 => FieldColor::Yellow,
+                x if x < -0.5 => FieldColor::Cyan,
+                _ => FieldColor::Green,
             };
             assert_eq!(other, expected, "{marker:?}");
         }

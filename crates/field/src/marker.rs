@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::ColourClass;
+use crate::FieldColor;
 
 /// One marker: its position in the field frame and its band colours.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -15,9 +15,9 @@ pub struct MarkerPlacement {
     /// Axis position in the field frame, y, metres.
     pub y: f64,
     /// Colour of the upper band.
-    pub top: ColourClass,
+    pub top: FieldColor,
     /// Colour of the lower band.
-    pub bottom: ColourClass,
+    pub bottom: FieldColor,
 }
 
 /// How far from the halfway line the four goal-end markers stand, metres (default field).
@@ -27,23 +27,17 @@ pub const DEFAULT_GOAL_END_MARKER_X: f64 = 1.35;
 /// a side wall, touching it. Pink is on top on the left (+y) side and at the bottom on the right,
 /// so the band order tells the sides apart; the other colour is that of the nearer goal, or green
 /// at the halfway line.
-pub fn default_markers(width: f64, radius: f64, attacked: ColourClass, defended: ColourClass) -> Vec<MarkerPlacement> {
+pub fn default_markers(width: f64, radius: f64, attacked: FieldColor, defended: FieldColor) -> Vec<MarkerPlacement> {
     let y = width / 2.0 + radius;
     let ends = [
         ("attacked", DEFAULT_GOAL_END_MARKER_X, attacked),
-        ("halfway", 0.0, ColourClass::Green),
+        ("halfway", 0.0, FieldColor::Green),
         ("defended", -DEFAULT_GOAL_END_MARKER_X, defended),
     ];
     let mut markers = Vec::with_capacity(6);
     for (end, x, colour) in ends {
-        markers.push(MarkerPlacement { name: format!("{end}-left"), x, y, top: ColourClass::Pink, bottom: colour });
-        markers.push(MarkerPlacement {
-            name: format!("{end}-right"),
-            x,
-            y: -y,
-            top: colour,
-            bottom: ColourClass::Pink,
-        });
+        markers.push(MarkerPlacement { name: format!("{end}-left"), x, y, top: FieldColor::Pink, bottom: colour });
+        markers.push(MarkerPlacement { name: format!("{end}-right"), x, y: -y, top: colour, bottom: FieldColor::Pink });
     }
     markers
 }

@@ -6,7 +6,7 @@
 use cmpack_agent::{Agent, AgentParameters, AgentSetup, CameraInput, Sensors, VisionPipeline};
 use cmpack_aibo::HeadGeometry;
 use cmpack_behavior::{Chaser, ChaserParameters, GameState, PlayerIdentity};
-use cmpack_field::{ColourClass, Field};
+use cmpack_field::{Field, FieldColor};
 use cmpack_geometry::frames::{Field as FieldFrame, Robot};
 use cmpack_geometry::{Isometry2, Point2, angle_difference};
 use cmpack_localization::{MotionModel, ObservationModel, PcblParameters};
@@ -35,7 +35,7 @@ fn agent(field: &Field) -> Agent {
     let vision =
         VisionPipeline::new(segmenter, ObjectParameters::default(), SonarParameters::default(), field).unwrap();
     let chaser = Chaser::new(ChaserParameters::default());
-    Agent::new(PlayerIdentity::numbered(1, 2), ColourClass::Red, setup, vision, Box::new(chaser))
+    Agent::new(PlayerIdentity::numbered(1, 2), FieldColor::Red, setup, vision, Box::new(chaser))
 }
 
 #[test]

@@ -4,7 +4,7 @@
 
 mod common;
 
-use cmpack_field::{ColourClass, Field};
+use cmpack_field::{Field, FieldColor};
 use cmpack_geometry::{Isometry2, Point2};
 use cmpack_sim::render::{CameraEffects, Palette, RobotPlacement, Scene, Surface, Team, ViewTruth};
 
@@ -42,12 +42,12 @@ fn clean_pixels_have_the_palette_colour_of_their_label_class() {
         }
     }
     for class in [
-        ColourClass::Orange,
-        ColourClass::Yellow,
-        ColourClass::Green,
-        ColourClass::White,
-        ColourClass::Red,
-        ColourClass::Blue,
+        FieldColor::Orange,
+        FieldColor::Yellow,
+        FieldColor::Green,
+        FieldColor::White,
+        FieldColor::Red,
+        FieldColor::Blue,
     ] {
         assert!(classes_seen[usize::from(class.index())], "{class:?} not in view");
     }
@@ -83,7 +83,7 @@ fn the_truth_boxes_and_counts_are_those_of_the_labels_and_positions_are_true() {
     let [x, y, z] = ball.position_in_robot.unwrap();
     let expected = scene.viewer().robot_to_field.inverse().transform(Point2::new(0.7, 0.05));
     assert!((x - expected.x).abs() < 1e-12 && (y - expected.y).abs() < 1e-12 && (z - 0.0425).abs() < 1e-12);
-    assert_eq!(ball.class, ColourClass::Orange);
+    assert_eq!(ball.class, FieldColor::Orange);
     let camera = &truth.camera;
     let lens = view.camera_to_field.origin();
     assert_eq!(camera.camera_in_field.position, [lens.x, lens.y, lens.z]);
@@ -111,6 +111,6 @@ fn vignetting_darkens_the_corners_of_a_uniform_view() {
     let scene = common::scene(Field::default(), Isometry2::new(-1.0, 0.6, 0.0), [-1.4, 0.0, 0.0], None, vec![]);
     let view = common::render(&scene, effects, 0);
     let (centre, corner) = (view.frame.pixel(88, 72)[0], view.frame.pixel(0, 0)[0]);
-    assert_eq!(view.labels.class_at(0, 0), ColourClass::Green.index());
+    assert_eq!(view.labels.class_at(0, 0), FieldColor::Green.index());
     assert!(f32::from(corner) < 0.75 * f32::from(centre), "corner {corner}, centre {centre}");
 }

@@ -35,7 +35,7 @@ fn every_marker_shows_its_bands_and_base_on_its_axis_in_the_field_colours() {
         let expectations = [
             (on_face(base_top + 1.5 * band), ObjectKind::MarkerBand { marker: index, top: true }, marker.top),
             (on_face(base_top + 0.5 * band), ObjectKind::MarkerBand { marker: index, top: false }, marker.bottom),
-            (on_face(0.15), ObjectKind::MarkerBase { marker: index }, cmpack_field::ColourClass::White),
+            (on_face(0.15), ObjectKind::MarkerBase { marker: index }, cmpack_field::FieldColor::White),
         ];
         for (point, kind, class) in expectations {
             let seen =

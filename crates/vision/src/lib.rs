@@ -20,7 +20,7 @@ pub use learning::{
     DEFAULT_CONFIDENCE, DEFAULT_FALLOFF, LearningError, MAX_LEARNING_BITS, ThresholdLearner, spread_exponentially,
 };
 pub use low_level::classify::classify;
-pub use low_level::color_classes::{ColorClass, ColorClasses};
+pub use low_level::color_classes::{ColorClassSpec, ColorClasses};
 pub use low_level::encode_and_connect::{RowRunMaps, encode_and_connect};
 pub use low_level::extract_regions::{RegionScratch, extract_regions, extract_regions_of_least_area};
 pub use low_level::instruction_set::{INSTRUCTION_SET_VARIABLE, InstructionSet, InstructionSetError};

@@ -4,7 +4,7 @@
 mod every_instruction_set;
 
 use cmpack_vision::{
-    ColorClass, ColorClasses, ColorSegmenter, InstructionSet, Segmentation, SegmenterOptions, TableBits,
+    ColorClassSpec, ColorClasses, ColorSegmenter, InstructionSet, Segmentation, SegmenterOptions, TableBits,
     ThresholdTable, YuvImage,
 };
 
@@ -17,7 +17,7 @@ fn segmenter() -> ColorSegmenter {
             table.cells_mut()[cell] = 1;
         }
     }
-    let class = |name: &str| ColorClass { name: name.into(), display_rgb: [0; 3], min_area: 1, merge_density: 0.9 };
+    let class = |name: &str| ColorClassSpec { name: name.into(), display_rgb: [0; 3], min_area: 1, merge_density: 0.9 };
     ColorSegmenter::new(
         table,
         ColorClasses::new(vec![class("background"), class("target")]),

@@ -6,7 +6,7 @@ mod every_instruction_set;
 mod shared_data;
 
 use cmpack_vision::{
-    ColorClass, ColorClasses, ColorSegmenter, InstructionSet, InstructionSetError, Region, Segmentation,
+    ColorClassSpec, ColorClasses, ColorSegmenter, InstructionSet, InstructionSetError, Region, Segmentation,
     SegmenterOptions, TableBits, ThresholdTable, YuvImage,
 };
 
@@ -17,8 +17,12 @@ fn noise_segmenter() -> ColorSegmenter {
     for (cell, class) in table.cells_mut().iter_mut().enumerate() {
         *class = ((cell as u32).wrapping_mul(0x9e37_79b9) >> 29) as u8 % 5;
     }
-    let class =
-        |index: usize| ColorClass { name: format!("c{index}"), display_rgb: [0; 3], min_area: 2, merge_density: 0.5 };
+    let class = |index: usize| ColorClassSpec {
+        name: format!("c{index}"),
+        display_rgb: [0; 3],
+        min_area: 2,
+        merge_density: 0.5,
+    };
     ColorSegmenter::new(table, ColorClasses::new((0..5).map(class).collect()), SegmenterOptions::default())
 }
 

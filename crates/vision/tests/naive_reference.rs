@@ -7,7 +7,7 @@ mod every_instruction_set;
 mod flood_fill;
 
 use cmpack_vision::{
-    ColorClass, ColorClasses, ColorSegmenter, InstructionSet, Region, Segmentation, SegmenterOptions, TableBits,
+    ColorClassSpec, ColorClasses, ColorSegmenter, InstructionSet, Region, Segmentation, SegmenterOptions, TableBits,
     ThresholdTable, YuvImage, passes_density_test,
 };
 use flood_fill::{NaiveRegion, as_naive, flood_fill, largest_first};
@@ -16,7 +16,7 @@ use proptest::prelude::*;
 fn classes_with(count: usize, densities: &[f64], min_area: u32) -> ColorClasses {
     ColorClasses::new(
         (0..count)
-            .map(|index| ColorClass {
+            .map(|index| ColorClassSpec {
                 name: format!("c{index}"),
                 display_rgb: [0; 3],
                 min_area,

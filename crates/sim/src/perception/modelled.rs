@@ -136,7 +136,7 @@ impl ModelledPerception {
                 let (range, bearing) = draw(noise.detection_rate, &noise.range, &noise.bearing, truth, rng)?;
                 let half = half_angle(half_length, range);
                 Some(RobotPercept {
-                    team: placements[in_view.robot].team.colour_class(),
+                    team: placements[in_view.robot].team.field_color(),
                     object: VisualObject::new(at(range, bearing, 0.0), bearing + half, bearing - half, 1.0, vec![]),
                 })
             })
@@ -346,7 +346,7 @@ mod tests {
             let percepts = perception.perceive(&view, &mut rng);
             ball_ranges.extend(percepts.ball.map(|ball| ball.distance - 1.0f64.hypot(0.2)));
             for seen in &percepts.robots {
-                assert_eq!(seen.team, cmpack_field::ColourClass::Blue);
+                assert_eq!(seen.team, cmpack_field::FieldColor::Blue);
                 robot_bearings.push(angle_difference(seen.object.bearing, (-0.2f64).atan2(1.5)));
             }
         }

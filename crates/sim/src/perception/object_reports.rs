@@ -61,7 +61,7 @@ pub fn gather_object_reports(
         let mut in_view = robots_in_view(&appearance, &sight);
         in_view.sort_by(|a, b| a.place.range.total_cmp(&b.place.range));
         for robot in in_view {
-            let team = scene.robots()[robot.robot].team.colour_class();
+            let team = scene.robots()[robot.robot].team.field_color();
             let off = |percept: &RobotPercept| angle_difference(percept.object.bearing, robot.place.bearing).abs();
             let nearest = unmatched
                 .iter()

@@ -1,6 +1,6 @@
 //! The things in a scene that the truth speaks of, each with an id that the object map stores per pixel.
 
-use cmpack_field::{ColourClass, GoalEnd};
+use cmpack_field::{FieldColor, GoalEnd};
 use cmpack_geometry::Point3;
 use cmpack_geometry::frames::Field;
 use serde::Serialize;
@@ -64,7 +64,7 @@ pub struct SceneObject {
     #[serde(flatten)]
     pub kind: ObjectKind,
     /// Colour class of its pixels.
-    pub class: ColourClass,
+    pub class: FieldColor,
     /// Reference point in the field frame, metres: the ball's centre, a band's axis point at
     /// mid-height, a goal's mouth centre at mid-height, a robot's pose point on the ground. `None`
     /// for extended things (carpet, walls, lines, sky).
@@ -97,11 +97,11 @@ impl SceneObjects {
     /// The objects every scene has: sky, outer floor, carpet, lines, walls (ids as in [`fixed_ids`]).
     pub fn with_field_surfaces() -> Self {
         let mut objects = Self::default();
-        objects.add("sky", ObjectKind::Sky, ColourClass::Background, None);
-        objects.add("outer floor", ObjectKind::OuterFloor, ColourClass::Background, None);
-        objects.add("carpet", ObjectKind::Carpet, ColourClass::Green, None);
-        objects.add("lines", ObjectKind::Lines, ColourClass::White, None);
-        objects.add("walls", ObjectKind::Walls, ColourClass::White, None);
+        objects.add("sky", ObjectKind::Sky, FieldColor::Background, None);
+        objects.add("outer floor", ObjectKind::OuterFloor, FieldColor::Background, None);
+        objects.add("carpet", ObjectKind::Carpet, FieldColor::Green, None);
+        objects.add("lines", ObjectKind::Lines, FieldColor::White, None);
+        objects.add("walls", ObjectKind::Walls, FieldColor::White, None);
         objects
     }
 
@@ -110,7 +110,7 @@ impl SceneObjects {
         &mut self,
         name: &str,
         kind: ObjectKind,
-        class: ColourClass,
+        class: FieldColor,
         point_in_field: Option<Point3<Field>>,
     ) -> ObjectId {
         let id = ObjectId::try_from(self.objects.len()).unwrap_or(ObjectId::MAX);

@@ -1,7 +1,7 @@
 //! The renderer's palette: the colour of every kind of surface before camera effects, as RGB, and
 //! its YUV under the same full-range BT.601 conversion that vision uses for RGB pictures.
 
-use cmpack_field::ColourClass;
+use cmpack_field::FieldColor;
 use cmpack_vision::rgb_to_yuv;
 use serde::{Deserialize, Serialize};
 
@@ -61,32 +61,32 @@ impl Surface {
     ];
 
     /// The colour class a correct segmentation gives this surface.
-    pub fn class(self) -> ColourClass {
+    pub fn class(self) -> FieldColor {
         match self {
-            Surface::Carpet | Surface::MarkerGreen => ColourClass::Green,
-            Surface::Line | Surface::Wall | Surface::MarkerBase => ColourClass::White,
-            Surface::Pink => ColourClass::Pink,
-            Surface::Yellow => ColourClass::Yellow,
-            Surface::Cyan => ColourClass::Cyan,
-            Surface::Orange => ColourClass::Orange,
-            Surface::Red => ColourClass::Red,
-            Surface::Blue => ColourClass::Blue,
-            Surface::RobotBody | Surface::OuterFloor | Surface::Sky => ColourClass::Background,
+            Surface::Carpet | Surface::MarkerGreen => FieldColor::Green,
+            Surface::Line | Surface::Wall | Surface::MarkerBase => FieldColor::White,
+            Surface::Pink => FieldColor::Pink,
+            Surface::Yellow => FieldColor::Yellow,
+            Surface::Cyan => FieldColor::Cyan,
+            Surface::Orange => FieldColor::Orange,
+            Surface::Red => FieldColor::Red,
+            Surface::Blue => FieldColor::Blue,
+            Surface::RobotBody | Surface::OuterFloor | Surface::Sky => FieldColor::Background,
         }
     }
 
     /// The surface painted in a field colour (a band, a goal or a uniform of that class).
-    pub fn painted(class: ColourClass) -> Surface {
+    pub fn painted(class: FieldColor) -> Surface {
         match class {
-            ColourClass::Background => Surface::RobotBody,
-            ColourClass::Orange => Surface::Orange,
-            ColourClass::Pink => Surface::Pink,
-            ColourClass::Yellow => Surface::Yellow,
-            ColourClass::Cyan => Surface::Cyan,
-            ColourClass::Green => Surface::MarkerGreen,
-            ColourClass::White => Surface::MarkerBase,
-            ColourClass::Red => Surface::Red,
-            ColourClass::Blue => Surface::Blue,
+            FieldColor::Background => Surface::RobotBody,
+            FieldColor::Orange => Surface::Orange,
+            FieldColor::Pink => Surface::Pink,
+            FieldColor::Yellow => Surface::Yellow,
+            FieldColor::Cyan => Surface::Cyan,
+            FieldColor::Green => Surface::MarkerGreen,
+            FieldColor::White => Surface::MarkerBase,
+            FieldColor::Red => Surface::Red,
+            FieldColor::Blue => Surface::Blue,
         }
     }
 }
@@ -190,7 +190,7 @@ mod tests {
 
     #[test]
     fn every_field_class_has_a_painted_surface_of_that_class() {
-        for class in ColourClass::ALL.into_iter().skip(1) {
+        for class in FieldColor::ALL.into_iter().skip(1) {
             assert_eq!(Surface::painted(class).class(), class);
         }
     }

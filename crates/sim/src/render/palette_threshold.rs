@@ -4,8 +4,8 @@
 //! it reaches; where several surfaces reach a cell, the one with a colour nearest the cell's centre
 //! takes it. The files shipped in `config/vision/` are what these functions make from the defaults.
 
-use cmpack_field::ColourClass;
-use cmpack_vision::{ColorClass, ColorClasses, TableBits, ThresholdTable};
+use cmpack_field::FieldColor;
+use cmpack_vision::{ColorClassSpec, ColorClasses, TableBits, ThresholdTable};
 
 use crate::render::{CameraEffects, Palette, Surface};
 
@@ -46,7 +46,7 @@ fn surface_colours(palette: &Palette, effects: &CameraEffects, surface: Surface)
 }
 
 /// The threshold table (CMVision's 4, 6, 6 bits) under which frames rendered with `palette` and
-/// `effects` segment into their label classes (class indices as [`ColourClass::index`]).
+/// `effects` segment into their label classes (class indices as [`FieldColor::index`]).
 pub fn rendered_threshold_table(palette: &Palette, effects: &CameraEffects) -> ThresholdTable {
     let bits = TableBits::default();
     let mut table = ThresholdTable::new(bits);
@@ -88,12 +88,12 @@ pub fn rendered_threshold_table(palette: &Palette, effects: &CameraEffects) -> T
     table
 }
 
-/// The colour classes of [`rendered_threshold_table`], in [`ColourClass`] order, drawn in palette colours.
+/// The colour classes of [`rendered_threshold_table`], in [`FieldColor`] order, drawn in palette colours.
 pub fn rendered_colour_classes(palette: &Palette) -> ColorClasses {
     ColorClasses::new(
-        ColourClass::ALL
+        FieldColor::ALL
             .iter()
-            .map(|class| ColorClass {
+            .map(|class| ColorClassSpec {
                 name: class.name().to_owned(),
                 display_rgb: palette.rgb(Surface::painted(*class)),
                 min_area: RENDERED_MIN_AREA,
@@ -135,6 +135,6 @@ mod tests {
         let classes = rendered_colour_classes(&Palette::default());
         let parsed = ColorClasses::parse_col(&colour_class_file_text(&classes), Path::new("rendered.col")).unwrap();
         assert_eq!(parsed, classes);
-        assert_eq!(parsed.index_of("orange"), Some(ColourClass::Orange.index()));
+        assert_eq!(parsed.index_of("orange"), Some(FieldColor::Orange.index()));
     }
 }

@@ -1,7 +1,7 @@
 //! What a view is rendered from: the field, the viewing robot's pose, posture and head, the ball and the other robots.
 
 use cmpack_aibo::{BodyPosture, CameraModel, HeadAngles, HeadGeometry};
-use cmpack_field::{ColourClass, Field};
+use cmpack_field::{Field, FieldColor};
 use cmpack_geometry::frames::{self, Camera, Robot};
 use cmpack_geometry::{Isometry2, Isometry3, Point2};
 use serde::{Deserialize, Serialize};
@@ -19,10 +19,10 @@ pub enum Team {
 
 impl Team {
     /// The colour class of its uniforms.
-    pub fn colour_class(self) -> ColourClass {
+    pub fn field_color(self) -> FieldColor {
         match self {
-            Team::Red => ColourClass::Red,
-            Team::Blue => ColourClass::Blue,
+            Team::Red => FieldColor::Red,
+            Team::Blue => FieldColor::Blue,
         }
     }
 }

@@ -1,6 +1,6 @@
 //! A scene turned into shapes in the field frame (walls, goals, markers, ball, robots) and the objects they belong to.
 
-use cmpack_field::{ColourClass, Field, GoalEnd};
+use cmpack_field::{Field, FieldColor, GoalEnd};
 use cmpack_geometry::{Point2, Point3};
 
 use crate::render::shapes::{Ground, MarkerCylinder, MarkerSection, Shape, Sphere, VerticalQuad};
@@ -29,19 +29,19 @@ impl SceneShapes {
         if let Some(ball) = scene.ball_in_field() {
             let radius = field.ball.radius();
             let centre = ball.with_z(radius);
-            let id = objects.add("ball", ObjectKind::Ball, ColourClass::Orange, Some(centre));
+            let id = objects.add("ball", ObjectKind::Ball, FieldColor::Orange, Some(centre));
             shapes.push(Shape::Sphere(Sphere::new(centre, radius, Surface::Orange, id)));
         }
         for (index, robot) in scene.robots().iter().enumerate() {
             let (uniform, class) = match robot.team {
-                Team::Red => (Surface::Red, ColourClass::Red),
-                Team::Blue => (Surface::Blue, ColourClass::Blue),
+                Team::Red => (Surface::Red, FieldColor::Red),
+                Team::Blue => (Surface::Blue, FieldColor::Blue),
             };
             let point = Some(robot.robot_to_field.origin().with_z(0.0));
             let body_id = objects.add(
                 &format!("robot {index}"),
                 ObjectKind::RobotBody { robot: index },
-                ColourClass::Background,
+                FieldColor::Background,
                 point,
             );
             let uniform_id =
@@ -116,7 +116,7 @@ fn add_markers(field: &Field, shapes: &mut Vec<Shape>, objects: &mut SceneObject
         let base = objects.add(
             &format!("marker {} base", marker.name),
             ObjectKind::MarkerBase { marker: index },
-            ColourClass::White,
+            FieldColor::White,
             at(base_top / 2.0),
         );
         let lower = objects.add(

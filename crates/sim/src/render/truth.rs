@@ -3,7 +3,7 @@
 //! pixel box, pixel count and true robot-frame position.
 
 use cmpack_aibo::CameraIntrinsics;
-use cmpack_field::ColourClass;
+use cmpack_field::FieldColor;
 use cmpack_geometry::frames::{Field, Robot};
 use cmpack_geometry::{Isometry2, Isometry3};
 use serde::Serialize;
@@ -53,7 +53,7 @@ pub struct ObjectTruth {
     #[serde(flatten)]
     pub kind: ObjectKind,
     /// Its colour class.
-    pub class: ColourClass,
+    pub class: FieldColor,
     /// Inclusive pixel box `[x_min, y_min, x_max, y_max]` of its visible pixels.
     pub pixel_box: [u32; 4],
     /// Number of its visible pixels.

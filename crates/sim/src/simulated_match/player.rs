@@ -4,7 +4,7 @@
 
 use cmpack_agent::{Actions, Agent, AgentSetup, CameraInput, Sensors, VisionPipeline};
 use cmpack_behavior::{Behaviour, GameState, PlayerIdentity};
-use cmpack_field::{ColourClass, Field};
+use cmpack_field::{Field, FieldColor};
 use cmpack_geometry::frames::{Field as FieldFrame, Robot};
 use cmpack_geometry::{Isometry2, Point2};
 use cmpack_motion::MotionStateKind;
@@ -25,10 +25,10 @@ use crate::simulated_match::{
 use crate::{SimulatedRobot, StrikeContact, random_stream};
 
 /// The uniform each team wears: home red, away blue.
-pub fn uniform(side: TeamSide) -> (Team, ColourClass) {
+pub fn uniform(side: TeamSide) -> (Team, FieldColor) {
     match side {
-        TeamSide::Home => (Team::Red, ColourClass::Red),
-        TeamSide::Away => (Team::Blue, ColourClass::Blue),
+        TeamSide::Home => (Team::Red, FieldColor::Red),
+        TeamSide::Away => (Team::Blue, FieldColor::Blue),
     }
 }
 

@@ -214,7 +214,7 @@ impl VisionScores {
         }
         for percept in &percepts.robots {
             self.robots.negatives += 1;
-            let team = if percept.team == cmpack_field::ColourClass::Red { Team::Red } else { Team::Blue };
+            let team = if percept.team == cmpack_field::FieldColor::Red { Team::Red } else { Team::Blue };
             let bearing = percept.object.bearing;
             let outside = |candidate: &Visible| {
                 let (left, right) = candidate.span;

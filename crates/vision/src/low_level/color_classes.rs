@@ -5,9 +5,10 @@ use std::path::{Path, PathBuf};
 
 use crate::file_error::FileError;
 
-/// One colour class: how to show it and how its regions are filtered and merged.
+/// One line of a `.col` file: a color class's name, how to show it, and how its regions are
+/// filtered and merged (the class itself, as the field knows it, is `cmpack_field::FieldColor`).
 #[derive(Debug, Clone, PartialEq)]
-pub struct ColorClass {
+pub struct ColorClassSpec {
     /// The class name, e.g. `orange`.
     pub name: String,
     /// The colour used to draw this class, RGB.
@@ -21,12 +22,12 @@ pub struct ColorClass {
 /// The colour classes of a threshold table, indexed by class index (0 = background).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ColorClasses {
-    classes: Vec<ColorClass>,
+    classes: Vec<ColorClassSpec>,
 }
 
 impl ColorClasses {
     /// Classes from a list whose position is the class index; the first is the background.
-    pub fn new(classes: Vec<ColorClass>) -> Self {
+    pub fn new(classes: Vec<ColorClassSpec>) -> Self {
         Self { classes }
     }
 
@@ -72,12 +73,12 @@ impl ColorClasses {
     }
 
     /// The class with this index.
-    pub fn get(&self, index: u8) -> Option<&ColorClass> {
+    pub fn get(&self, index: u8) -> Option<&ColorClassSpec> {
         self.classes.get(index as usize)
     }
 
     /// All classes in index order.
-    pub fn iter(&self) -> impl Iterator<Item = &ColorClass> {
+    pub fn iter(&self) -> impl Iterator<Item = &ColorClassSpec> {
         self.classes.iter()
     }
 
@@ -95,7 +96,7 @@ impl ColorClasses {
 }
 
 /// Parses `index (r g b) "name" min_area merge_density`.
-fn parse_class_line(line: &str) -> Result<(usize, ColorClass), String> {
+fn parse_class_line(line: &str) -> Result<(usize, ColorClassSpec), String> {
     let expected = "expected `index (r g b) \"name\" min_area merge_density`";
     let (index_text, rest) = line.split_once('(').ok_or_else(|| format!("no `(` before the colour: {expected}"))?;
     let (rgb_text, rest) = rest.split_once(')').ok_or_else(|| format!("no `)` after the colour: {expected}"))?;
@@ -118,7 +119,7 @@ fn parse_class_line(line: &str) -> Result<(usize, ColorClass), String> {
     if !(0.0..=1.0).contains(&merge_density) {
         return Err(format!("merge_density {merge_density} is outside 0..1"));
     }
-    Ok((index, ColorClass { name: name.to_owned(), display_rgb, min_area, merge_density }))
+    Ok((index, ColorClassSpec { name: name.to_owned(), display_rgb, min_area, merge_density }))
 }
 
 fn parse_number<T: std::str::FromStr>(text: &str, field: &str) -> Result<T, String> {
@@ -144,7 +145,12 @@ mod tests {
         let orange = classes.get(1).unwrap();
         assert_eq!(
             orange,
-            &ColorClass { name: "orange ball".into(), display_rgb: [235, 127, 52], min_area: 5, merge_density: 0.6 }
+            &ColorClassSpec {
+                name: "orange ball".into(),
+                display_rgb: [235, 127, 52],
+                min_area: 5,
+                merge_density: 0.6
+            }
         );
         assert_eq!(classes.index_of("orange ball"), Some(1));
     }

@@ -77,12 +77,12 @@ pub(crate) fn sort_largest_first_with(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::low_level::color_classes::ColorClass;
+    use crate::low_level::color_classes::ColorClassSpec;
     use crate::low_level::runs::{NO_RUN, Run};
 
     #[test]
     fn small_regions_go_and_the_rest_come_largest_first() {
-        let class = |min_area| ColorClass { name: "c".into(), display_rgb: [0; 3], min_area, merge_density: 0.5 };
+        let class = |min_area| ColorClassSpec { name: "c".into(), display_rgb: [0; 3], min_area, merge_density: 0.5 };
         let classes = ColorClasses::new(vec![class(1), class(3)]);
         let region = |width| Region::from_run(&Run { x: 0, y: 0, width, color: 1, parent: 0, next: NO_RUN }, 0);
         let regions = [region(3), region(2), region(9), region(3)];

@@ -3,7 +3,7 @@
 //! by its apparent size otherwise.
 
 use cmpack_aibo::CameraModel;
-use cmpack_field::ColourClass;
+use cmpack_field::FieldColor;
 use cmpack_geometry::frames::{Image, Robot};
 use cmpack_geometry::{Point2, Point3};
 
@@ -82,7 +82,7 @@ pub struct BallDetector {
 impl BallDetector {
     /// The most confident ball among the largest orange regions, if any is confident enough.
     pub fn detect(&self, segmentation: &Segmentation, camera: &CameraModel) -> Option<VisualObject> {
-        let ids = segmentation.region_ids_of(ColourClass::Orange.index());
+        let ids = segmentation.region_ids_of(FieldColor::Orange.index());
         ids.iter()
             .take(self.parameters.candidates)
             .filter_map(|&id| self.judge(segmentation, camera, id))
@@ -144,7 +144,7 @@ mod tests {
         let pixel_radius = (edge - centre).norm();
         let inside =
             move |x: usize, y: usize| (Point2::new(x as f64 + 0.5, y as f64 + 0.5) - centre).norm() <= pixel_radius;
-        segmentation_drawn(176, 144, ColourClass::Green, &[(ColourClass::Orange, &inside)])
+        segmentation_drawn(176, 144, FieldColor::Green, &[(FieldColor::Orange, &inside)])
     }
 
     #[test]
@@ -166,13 +166,13 @@ mod tests {
         let rows = segmentation_drawn(
             20,
             20,
-            ColourClass::Green,
-            &[(ColourClass::Orange, &|x, y| {
+            FieldColor::Green,
+            &[(FieldColor::Orange, &|x, y| {
                 let (dx, dy) = (x as f64 + 0.5 - 2.0, y as f64 + 0.5 - 10.0);
                 dx * dx + dy * dy <= 36.0
             })],
         );
-        let region = rows.regions_of(ColourClass::Orange.index()).next().unwrap();
+        let region = rows.regions_of(FieldColor::Orange.index()).next().unwrap();
         assert!(touches_image_edge(region, 20, 20));
         let circle = BallCircle::of_region(region, 20, 20);
         assert!((circle.diameter - 12.0).abs() <= 1.0, "{}", circle.diameter);

@@ -1,6 +1,6 @@
 //! The ball's filters of the CMPack'02 report, each a confidence in [0, 1] (the size filter is binary).
 
-use cmpack_field::ColourClass;
+use cmpack_field::FieldColor;
 
 use crate::low_level::region::Region;
 use crate::objects::BallParameters;
@@ -30,10 +30,10 @@ pub fn circle_fill_confidence(region: &Region, at_image_edge: bool, parameters: 
 
 /// Against the orange fringe on red uniforms near the yellow goal: with yellow on the ring, red there lowers it.
 pub fn fringe_confidence(ring: &ColorHistogram, parameters: &BallParameters) -> f64 {
-    if ring.fraction_of(&[ColourClass::Yellow]) < parameters.fringe_min_yellow_fraction {
+    if ring.fraction_of(&[FieldColor::Yellow]) < parameters.fringe_min_yellow_fraction {
         return 1.0;
     }
-    falling_ramp(ring.fraction_of(&[ColourClass::Red]), 0.0, parameters.fringe_red_fraction_at_zero)
+    falling_ramp(ring.fraction_of(&[FieldColor::Red]), 0.0, parameters.fringe_red_fraction_at_zero)
 }
 
 /// The ball is mostly surrounded by field, wall or robots, and not by the yellow goal.
@@ -41,10 +41,10 @@ pub fn surround_confidence(ring: &ColorHistogram, parameters: &BallParameters) -
     if ring.total() == 0 {
         return 1.0;
     }
-    let surround = [ColourClass::Green, ColourClass::White, ColourClass::Red, ColourClass::Blue];
+    let surround = [FieldColor::Green, FieldColor::White, FieldColor::Red, FieldColor::Blue];
     let surrounded = (ring.fraction_of(&surround) / parameters.surround_full_fraction).min(1.0);
     let yellow =
-        falling_ramp(ring.fraction_of(&[ColourClass::Yellow]), 0.0, parameters.surround_yellow_fraction_at_zero);
+        falling_ramp(ring.fraction_of(&[FieldColor::Yellow]), 0.0, parameters.surround_yellow_fraction_at_zero);
     surrounded * yellow
 }
 
@@ -63,7 +63,7 @@ mod tests {
     }
 
     fn only_orange(rows: &[&str]) -> Region {
-        *segmentation_of(rows).regions_of(ColourClass::Orange.index()).next().unwrap()
+        *segmentation_of(rows).regions_of(FieldColor::Orange.index()).next().unwrap()
     }
 
     #[test]
@@ -91,12 +91,12 @@ mod tests {
     #[test]
     fn orange_between_red_and_yellow_is_fringe_and_a_ball_on_yellow_is_doubted() {
         let fringe = segmentation_of(&["yyyyyyy", "yyyyyyy", "yyyyyyy", "yyyooyy", "rrrrrrr", "rrrrrrr", "rrrrrrr"]);
-        let blob = fringe.regions_of(ColourClass::Orange.index()).next().unwrap();
+        let blob = fringe.regions_of(FieldColor::Orange.index()).next().unwrap();
         let ring = ColorHistogram::of_ring(&fringe, blob, 3);
         assert!(fringe_confidence(&ring, &parameters()) < 0.5);
         assert!(surround_confidence(&ring, &parameters()) < 0.5, "yellow on top");
         let field = segmentation_of(&["ggggggg", "ggggggg", "ggggggg", "gggoggg", "ggggggg", "ggggggg", "ggggggg"]);
-        let ball = field.regions_of(ColourClass::Orange.index()).next().unwrap();
+        let ball = field.regions_of(FieldColor::Orange.index()).next().unwrap();
         let ring = ColorHistogram::of_ring(&field, ball, 3);
         assert_eq!(fringe_confidence(&ring, &parameters()), 1.0);
         assert_eq!(surround_confidence(&ring, &parameters()), 1.0);

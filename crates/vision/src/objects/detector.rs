@@ -67,20 +67,20 @@ impl ObjectDetector {
 mod tests {
     use super::*;
     use crate::objects::test_maps::{full_frame_camera, segmentation_drawn};
-    use cmpack_field::ColourClass;
+    use cmpack_field::FieldColor;
 
     #[test]
     fn an_empty_field_shows_nothing_and_a_lone_ball_only_the_ball() {
         let detector = ObjectDetector::new(ObjectParameters::default(), &Field::default());
         let camera = full_frame_camera(-0.5, 0.0, 0.0);
-        let carpet = segmentation_drawn(176, 144, ColourClass::Green, &[]);
+        let carpet = segmentation_drawn(176, 144, FieldColor::Green, &[]);
         assert_eq!(detector.detect(&carpet, &camera), Percepts::default());
         let radius = Field::default().ball.radius();
         let centre = camera.project(&cmpack_geometry::Point3::new(0.5, 0.0, radius)).unwrap();
         let side = camera.project(&cmpack_geometry::Point3::new(0.5, radius, radius)).unwrap();
         let ball =
             |x: usize, y: usize| (x as f64 + 0.5 - centre.x).hypot(y as f64 + 0.5 - centre.y) < centre.x - side.x;
-        let with_ball = segmentation_drawn(176, 144, ColourClass::Green, &[(ColourClass::Orange, &ball)]);
+        let with_ball = segmentation_drawn(176, 144, FieldColor::Green, &[(FieldColor::Orange, &ball)]);
         let percepts = detector.detect(&with_ball, &camera);
         assert!(percepts.ball.is_some());
         assert!(percepts.markers.is_empty() && percepts.goals.is_empty() && percepts.robots.is_empty());

@@ -2,7 +2,7 @@
 //! found by the corner search, reported as three objects: the goal's centre and its left and right edges.
 
 use cmpack_aibo::CameraModel;
-use cmpack_field::ColourClass;
+use cmpack_field::FieldColor;
 use cmpack_geometry::frames::Image;
 use cmpack_geometry::{Point2, Point3, Vector2};
 
@@ -19,13 +19,13 @@ use crate::objects::view_geometry::{bearing_of_pixel, locate_vertical_segment};
 use crate::objects::{GoalParameters, VisualObject};
 
 /// The colours of the two goals.
-pub const GOAL_COLOURS: [ColourClass; 2] = [ColourClass::Yellow, ColourClass::Cyan];
+pub const GOAL_COLOURS: [FieldColor; 2] = [FieldColor::Yellow, FieldColor::Cyan];
 
 /// One goal seen: its centre and its two edges, each reported only if confident enough.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GoalPercept {
     /// The goal's colour.
-    pub color: ColourClass,
+    pub color: FieldColor,
     /// The goal's centre, at half the goal's height.
     pub center: Option<VisualObject>,
     /// The goal's left edge (seen from the robot), on the ground; an edge's left and right angles are its bearing.
@@ -69,7 +69,7 @@ impl GoalDetector {
         &self,
         segmentation: &Segmentation,
         camera: &CameraModel,
-        colour: ColourClass,
+        colour: FieldColor,
         id: RegionId,
     ) -> Option<GoalPercept> {
         let parameters = &self.parameters;
@@ -209,7 +209,7 @@ mod tests {
             u >= top_left.x && u < top_right.x && below_top(u, v) && above_bottom(u, v)
         };
         let carpet = move |_x: usize, y: usize| y as f64 + 0.5 > horizon_y + 6.0;
-        segmentation_drawn(176, 144, ColourClass::White, &[(ColourClass::Green, &carpet), (ColourClass::Yellow, &goal)])
+        segmentation_drawn(176, 144, FieldColor::White, &[(FieldColor::Green, &carpet), (FieldColor::Yellow, &goal)])
     }
 
     #[test]
@@ -220,7 +220,7 @@ mod tests {
         let goals = detector().detect(&segmentation, &camera);
         assert_eq!(goals.len(), 1);
         let goal = &goals[0];
-        assert_eq!(goal.color, ColourClass::Yellow);
+        assert_eq!(goal.color, FieldColor::Yellow);
         for (edge, post) in [(&goal.left_edge, left_post), (&goal.right_edge, right_post)] {
             let edge = edge.as_ref().expect("both edges are in view");
             let truth = post.y.atan2(post.x);

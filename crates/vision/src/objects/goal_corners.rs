@@ -195,10 +195,10 @@ pub fn find_goal_corners(
 mod tests {
     use super::*;
     use crate::objects::test_maps::segmentation_of;
-    use cmpack_field::ColourClass;
+    use cmpack_field::FieldColor;
 
     const LIMITS: CornerSearchLimits = CornerSearchLimits { scan_gap: 1, diagonal_steps: 10 };
-    const YELLOW: u8 = ColourClass::Yellow as u8;
+    const YELLOW: u8 = FieldColor::Yellow as u8;
 
     fn goal(rows: &[&str]) -> (Segmentation, Region) {
         let segmentation = segmentation_of(rows);

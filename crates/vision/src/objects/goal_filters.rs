@@ -2,7 +2,7 @@
 //! goal edge (clear of the image border, upright, not goal colour or a uniform just outside, green
 //! below its bottom corner, and the two distance estimates agreeing).
 
-use cmpack_field::ColourClass;
+use cmpack_field::FieldColor;
 use cmpack_geometry::frames::Image;
 use cmpack_geometry::{Point2, Vector2};
 
@@ -64,7 +64,7 @@ pub fn green_below_confidence(
     parameters: &GoalParameters,
 ) -> Option<f64> {
     let probes = probes_along(start, end, *down * parameters.probe_offset);
-    let green = probe_fraction(segmentation, probes, |color| color == ColourClass::Green.index())?;
+    let green = probe_fraction(segmentation, probes, |color| color == FieldColor::Green.index())?;
     Some((green / parameters.green_full_fraction).min(1.0))
 }
 
@@ -106,7 +106,7 @@ pub fn outside_confidence(
     goal_color: u8,
     parameters: &GoalParameters,
 ) -> f64 {
-    let uniforms = [ColourClass::Red.index(), ColourClass::Blue.index()];
+    let uniforms = [FieldColor::Red.index(), FieldColor::Blue.index()];
     let clear = probe_fraction(segmentation, probes_along(top, bottom, *outward * parameters.probe_offset), |color| {
         color != goal_color && !uniforms.contains(&color)
     });
@@ -165,7 +165,7 @@ mod tests {
         let beside_robot = segmentation_of(&["rryyyy", "rryyyy", "rryyyy"]);
         let (top, bottom) = (Point2::new(2.5, 0.5), Point2::new(2.5, 2.5));
         let outward = Vector2::new(-1.0, 0.0);
-        let yellow = ColourClass::Yellow.index();
+        let yellow = FieldColor::Yellow.index();
         assert_eq!(outside_confidence(&beside_wall, top, bottom, &outward, yellow, &parameters()), 1.0);
         assert_eq!(outside_confidence(&beside_robot, top, bottom, &outward, yellow, &parameters()), 0.0);
     }

@@ -3,7 +3,7 @@
 //! bands coplanar, and identified from which band is on top.
 
 use cmpack_aibo::CameraModel;
-use cmpack_field::{ColourClass, MarkerPlacement};
+use cmpack_field::{FieldColor, MarkerPlacement};
 use cmpack_geometry::{Point2, Vector3};
 
 use crate::low_level::segmenter::Segmentation;
@@ -13,15 +13,15 @@ use crate::objects::view_geometry::{bearing_of_pixel, elevation_of_pixel, locate
 use crate::objects::{MarkerParameters, VisualObject};
 
 /// The colours a marker pairs with pink.
-pub const MARKER_PARTNER_COLOURS: [ColourClass; 3] = [ColourClass::Yellow, ColourClass::Green, ColourClass::Cyan];
+pub const MARKER_PARTNER_COLOURS: [FieldColor; 3] = [FieldColor::Yellow, FieldColor::Green, FieldColor::Cyan];
 
 /// One marker seen.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MarkerPercept {
     /// The upper band's colour.
-    pub top: ColourClass,
+    pub top: FieldColor,
     /// The lower band's colour.
-    pub bottom: ColourClass,
+    pub bottom: FieldColor,
     /// Which of the field's markers has this band order, if one does.
     pub marker_index: Option<usize>,
     /// Where: the marker's axis at the height where the bands meet. Region ids: upper band, lower band.
@@ -50,7 +50,7 @@ impl MarkerDetector {
     /// Every marker seen, the most confident pair for each band order, most confident first.
     pub fn detect(&self, segmentation: &Segmentation, camera: &CameraModel) -> Vec<MarkerPercept> {
         let mut found: Vec<MarkerPercept> = Vec::new();
-        for pink in self.candidates(segmentation, ColourClass::Pink) {
+        for pink in self.candidates(segmentation, FieldColor::Pink) {
             for partner_colour in MARKER_PARTNER_COLOURS {
                 for partner in self.candidates(segmentation, partner_colour) {
                     let Some(percept) = self.judge(segmentation, camera, pink, partner) else { continue };
@@ -69,7 +69,7 @@ impl MarkerDetector {
     fn candidates<'a>(
         &self,
         segmentation: &'a Segmentation,
-        colour: ColourClass,
+        colour: FieldColor,
     ) -> impl Iterator<Item = RegionId> + 'a {
         let min_area = self.parameters.min_band_area;
         segmentation
@@ -115,7 +115,7 @@ impl MarkerDetector {
         let middle_row = (top_centre.y + bottom_centre.y) / 2.0;
         let left_angle = bearing_of_pixel(camera, &Point2::new(f64::from(x1), middle_row));
         let right_angle = bearing_of_pixel(camera, &Point2::new(f64::from(x2) + 1.0, middle_row));
-        let colour_of = |id: RegionId| ColourClass::from_index(segmentation.region(id).color);
+        let colour_of = |id: RegionId| FieldColor::from_index(segmentation.region(id).color);
         let (top_colour, bottom_colour) = (colour_of(top)?, colour_of(bottom)?);
         let (last_column, last_row) = (segmentation.width() as u16 - 1, segmentation.height() as u16 - 1);
         let bands = [pink_region, partner_region];
@@ -143,13 +143,13 @@ mod tests {
             parameters: MarkerParameters::default(),
             band_height: 0.10,
             radius: 0.05,
-            markers: default_markers(2.9, 0.05, ColourClass::Yellow, ColourClass::Cyan),
+            markers: default_markers(2.9, 0.05, FieldColor::Yellow, FieldColor::Cyan),
         }
     }
 
     /// The pixels of a marker at `axis` with its bands between heights 0.2 and 0.4, as its projected
     /// silhouette: upright rectangles 0.1 m wide, as seen by a level camera.
-    fn marker_scene(camera: &CameraModel, axis: Point3<Robot>, top: ColourClass, bottom: ColourClass) -> Segmentation {
+    fn marker_scene(camera: &CameraModel, axis: Point3<Robot>, top: FieldColor, bottom: FieldColor) -> Segmentation {
         let band = |low: f64, high: f64| {
             let side = Vector3::new(-axis.y, axis.x, 0.0).normalize() * 0.05;
             let corner_a = camera.project(&(Point3::new(axis.x, axis.y, high) + side)).unwrap();
@@ -160,7 +160,7 @@ mod tests {
             }
         };
         let (upper, lower) = (band(0.3, 0.4), band(0.2, 0.3));
-        segmentation_drawn(176, 144, ColourClass::Background, &[(top, &upper), (bottom, &lower)])
+        segmentation_drawn(176, 144, FieldColor::Background, &[(top, &upper), (bottom, &lower)])
     }
 
     #[test]
@@ -168,8 +168,7 @@ mod tests {
         let camera = full_frame_camera(cmpack_aibo::DEFAULT_STANCE_BODY_ANGLE, 0.0, 0.0);
         let axis = Point3::new(1.5, 0.3, 0.3);
         let front = axis - Vector3::new(axis.x, axis.y, 0.0).normalize() * 0.05;
-        for (top, bottom, index) in
-            [(ColourClass::Pink, ColourClass::Green, 2), (ColourClass::Cyan, ColourClass::Pink, 5)]
+        for (top, bottom, index) in [(FieldColor::Pink, FieldColor::Green, 2), (FieldColor::Cyan, FieldColor::Pink, 5)]
         {
             let segmentation = marker_scene(&camera, front, top, bottom);
             let found = detector().detect(&segmentation, &camera);
@@ -193,10 +192,10 @@ mod tests {
         let segmentation = segmentation_drawn(
             176,
             144,
-            ColourClass::Background,
+            FieldColor::Background,
             &[
-                (ColourClass::Pink, &|x, y| (10..20).contains(&x) && (40..50).contains(&y)),
-                (ColourClass::Yellow, &|x, y| (120..130).contains(&x) && (50..60).contains(&y)),
+                (FieldColor::Pink, &|x, y| (10..20).contains(&x) && (40..50).contains(&y)),
+                (FieldColor::Yellow, &|x, y| (120..130).contains(&x) && (50..60).contains(&y)),
             ],
         );
         assert!(detector().detect(&segmentation, &camera).is_empty());

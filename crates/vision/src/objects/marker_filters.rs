@@ -39,7 +39,7 @@ pub fn separation_confidence(first: &Region, second: &Region, parameters: &Marke
 mod tests {
     use super::*;
     use crate::objects::test_maps::segmentation_of;
-    use cmpack_field::ColourClass;
+    use cmpack_field::FieldColor;
 
     fn parameters() -> MarkerParameters {
         MarkerParameters::default()
@@ -47,8 +47,8 @@ mod tests {
 
     fn bands(rows: &[&str]) -> (Region, Region) {
         let segmentation = segmentation_of(rows);
-        let pink = *segmentation.regions_of(ColourClass::Pink.index()).next().unwrap();
-        let yellow = *segmentation.regions_of(ColourClass::Yellow.index()).next().unwrap();
+        let pink = *segmentation.regions_of(FieldColor::Pink.index()).next().unwrap();
+        let yellow = *segmentation.regions_of(FieldColor::Yellow.index()).next().unwrap();
         (pink, yellow)
     }
 

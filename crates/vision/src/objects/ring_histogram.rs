@@ -1,7 +1,7 @@
 //! The colours of the pixels exactly a few pixels outside a region's box: what the ball's histogram
 //! filters (and the goal's "green beneath") look at.
 
-use cmpack_field::ColourClass;
+use cmpack_field::FieldColor;
 
 use crate::low_level::region::Region;
 use crate::low_level::segmenter::Segmentation;
@@ -33,7 +33,7 @@ impl ColorHistogram {
     }
 
     /// The fraction of the counted pixels that are of any of `classes` (0 if none were counted).
-    pub fn fraction_of(&self, classes: &[ColourClass]) -> f64 {
+    pub fn fraction_of(&self, classes: &[FieldColor]) -> f64 {
         if self.total == 0 {
             return 0.0;
         }
@@ -73,12 +73,12 @@ mod tests {
     fn the_ring_three_pixels_out_counts_only_its_own_pixels() {
         let segmentation =
             segmentation_of(&["yyyyyyy", "g.....r", "g.....r", "g..o..r", "g.....r", "g.....r", "wwwwwww"]);
-        let ball = segmentation.regions_of(ColourClass::Orange.index()).next().unwrap();
+        let ball = segmentation.regions_of(FieldColor::Orange.index()).next().unwrap();
         let ring = ColorHistogram::of_ring(&segmentation, ball, 3);
         assert_eq!(ring.total(), 7 * 2 + 5 * 2);
-        assert!((ring.fraction_of(&[ColourClass::Yellow]) - 7.0 / 24.0).abs() < 1e-12);
-        assert!((ring.fraction_of(&[ColourClass::Green, ColourClass::Red]) - 10.0 / 24.0).abs() < 1e-12);
-        assert_eq!(ring.fraction_of(&[ColourClass::Background]), 0.0);
+        assert!((ring.fraction_of(&[FieldColor::Yellow]) - 7.0 / 24.0).abs() < 1e-12);
+        assert!((ring.fraction_of(&[FieldColor::Green, FieldColor::Red]) - 10.0 / 24.0).abs() < 1e-12);
+        assert_eq!(ring.fraction_of(&[FieldColor::Background]), 0.0);
         let clipped = ColorHistogram::of_ring(&segmentation, ball, 4);
         assert_eq!(clipped.total(), 0);
     }

@@ -2,7 +2,7 @@
 //! each located along the bearing of its pixels at the distance its pixel count implies.
 
 use cmpack_aibo::CameraModel;
-use cmpack_field::ColourClass;
+use cmpack_field::FieldColor;
 use cmpack_geometry::{Point2, Point3};
 
 use crate::low_level::segmenter::Segmentation;
@@ -12,13 +12,13 @@ use crate::objects::view_geometry::bearing_of_pixel;
 use crate::objects::{RobotParameters, VisualObject};
 
 /// The two teams' uniform colours.
-pub const UNIFORM_COLOURS: [ColourClass; 2] = [ColourClass::Red, ColourClass::Blue];
+pub const UNIFORM_COLOURS: [FieldColor; 2] = [FieldColor::Red, FieldColor::Blue];
 
 /// One robot seen.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RobotPercept {
     /// Its uniform colour (red or blue).
-    pub team: ColourClass,
+    pub team: FieldColor,
     /// Where, on the ground; its regions are its uniform patches.
     pub object: VisualObject,
 }
@@ -98,13 +98,13 @@ mod tests {
         let segmentation = segmentation_drawn(
             176,
             144,
-            ColourClass::Green,
-            &[(ColourClass::Red, &near_red), (ColourClass::Blue, &far_blue)],
+            FieldColor::Green,
+            &[(FieldColor::Red, &near_red), (FieldColor::Blue, &far_blue)],
         );
         let robots = RobotDetector { parameters: RobotParameters::default() }.detect(&segmentation, &camera);
         assert_eq!(robots.len(), 2);
         let (red, blue) = (&robots[0], &robots[1]);
-        assert_eq!((red.team, blue.team), (ColourClass::Red, ColourClass::Blue));
+        assert_eq!((red.team, blue.team), (FieldColor::Red, FieldColor::Blue));
         assert_eq!(red.object.region_ids.len(), 2, "the split patch is one robot");
         assert!(red.object.distance < blue.object.distance);
         assert!(red.object.bearing > 0.0 && blue.object.bearing < 0.0);

@@ -3,7 +3,7 @@
 //! and the median of each scanline's longest run of green between them is short (a few noise pixels
 //! do not split a robot; a thin band of field between two robots does).
 
-use cmpack_field::ColourClass;
+use cmpack_field::FieldColor;
 
 use crate::low_level::region::Region;
 use crate::low_level::segmenter::Segmentation;
@@ -40,7 +40,7 @@ impl RowExtents {
 fn longest_green_run(segmentation: &Segmentation, y: u16, start: u16, end: u16) -> u32 {
     let (mut longest, mut current) = (0, 0);
     for x in start..=end {
-        if color_at(segmentation, i64::from(x), i64::from(y)) == Some(ColourClass::Green.index()) {
+        if color_at(segmentation, i64::from(x), i64::from(y)) == Some(FieldColor::Green.index()) {
             current += 1;
             longest = longest.max(current);
         } else {
@@ -127,7 +127,7 @@ mod tests {
 
     fn groups(rows: &[&str]) -> Vec<Vec<RegionId>> {
         let segmentation = segmentation_of(rows);
-        group_patches(&segmentation, segmentation.region_ids_of(ColourClass::Red.index()), &RobotParameters::default())
+        group_patches(&segmentation, segmentation.region_ids_of(FieldColor::Red.index()), &RobotParameters::default())
     }
 
     #[test]
@@ -151,7 +151,7 @@ mod tests {
     #[test]
     fn row_extents_cover_every_run_of_a_row() {
         let segmentation = segmentation_of(&["r.r", "rrr"]);
-        let region = segmentation.regions_of(ColourClass::Red.index()).next().unwrap();
+        let region = segmentation.regions_of(FieldColor::Red.index()).next().unwrap();
         let extents = RowExtents::of_region(&segmentation, region);
         assert_eq!((extents.on_row(0), extents.on_row(1), extents.on_row(2)), (Some((0, 2)), Some((0, 2)), None));
     }

@@ -1,33 +1,38 @@
 //! Helpers for the detectors' tests: small colour maps drawn as text, segmented, and cameras to look through them.
 
 use cmpack_aibo::{BodyPosture, CameraModel, HeadAngles, HeadGeometry};
-use cmpack_field::ColourClass;
+use cmpack_field::FieldColor;
 
-use crate::low_level::color_classes::{ColorClass, ColorClasses};
+use crate::low_level::color_classes::{ColorClassSpec, ColorClasses};
 use crate::low_level::segmenter::{ColorSegmenter, Segmentation, SegmenterOptions};
 use crate::low_level::threshold_table::{TableBits, ThresholdTable};
 
 /// The class a character stands for: `.` background, `o` orange, `p` pink, `y` yellow, `c` cyan,
 /// `g` green, `w` white, `r` red, `b` blue.
-fn class_of(character: char) -> ColourClass {
+fn class_of(character: char) -> FieldColor {
     match character {
-        'o' => ColourClass::Orange,
-        'p' => ColourClass::Pink,
-        'y' => ColourClass::Yellow,
-        'c' => ColourClass::Cyan,
-        'g' => ColourClass::Green,
-        'w' => ColourClass::White,
-        'r' => ColourClass::Red,
-        'b' => ColourClass::Blue,
-        _ => ColourClass::Background,
+        'o' => FieldColor::Orange,
+        'p' => FieldColor::Pink,
+        'y' => FieldColor::Yellow,
+        'c' => FieldColor::Cyan,
+        'g' => FieldColor::Green,
+        'w' => FieldColor::White,
+        'r' => FieldColor::Red,
+        'b' => FieldColor::Blue,
+        _ => FieldColor::Background,
     }
 }
 
 /// The field's colour classes, every region kept (minimum area 1), no merging.
 fn segmenter() -> ColorSegmenter {
-    let classes = ColourClass::ALL
+    let classes = FieldColor::ALL
         .iter()
-        .map(|class| ColorClass { name: class.name().to_owned(), display_rgb: [0; 3], min_area: 1, merge_density: 1.0 })
+        .map(|class| ColorClassSpec {
+            name: class.name().to_owned(),
+            display_rgb: [0; 3],
+            min_area: 1,
+            merge_density: 1.0,
+        })
         .collect();
     let options = SegmenterOptions { merge_regions: false, ..SegmenterOptions::default() };
     ColorSegmenter::new(ThresholdTable::new(TableBits::default()), ColorClasses::new(classes), options)
@@ -49,8 +54,8 @@ pub type PixelTest<'a> = dyn Fn(usize, usize) -> bool + 'a;
 pub fn segmentation_drawn(
     width: usize,
     height: usize,
-    background: ColourClass,
-    shapes: &[(ColourClass, &PixelTest)],
+    background: FieldColor,
+    shapes: &[(FieldColor, &PixelTest)],
 ) -> Segmentation {
     let mut color_map = vec![background.index(); width * height];
     for (class, inside) in shapes {

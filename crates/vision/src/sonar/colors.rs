@@ -47,11 +47,12 @@ impl SonarColors {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::low_level::color_classes::ColorClass;
+    use crate::low_level::color_classes::ColorClassSpec;
 
     #[test]
     fn classes_are_found_by_name_and_a_missing_one_is_named() {
-        let class = |name: &str| ColorClass { name: name.into(), display_rgb: [0; 3], min_area: 1, merge_density: 1.0 };
+        let class =
+            |name: &str| ColorClassSpec { name: name.into(), display_rgb: [0; 3], min_area: 1, merge_density: 1.0 };
         let names = ["background", "orange", "cyan", "yellow", "green", "white", "red", "blue"];
         let classes = ColorClasses::new(names.iter().map(|name| class(name)).collect());
         let colors = SonarColors::from_classes(&classes).unwrap();

@@ -1,6 +1,6 @@
 //! The JSON form of what the high-level vision saw in one frame (`cmpack see -o`).
 
-use cmpack_field::{ColourClass, Field};
+use cmpack_field::{Field, FieldColor};
 use cmpack_vision::objects::{Percepts, VisualObject};
 use serde::Serialize;
 
@@ -57,7 +57,7 @@ pub struct MarkerRecord {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct GoalRecord {
     /// Its colour.
-    pub color: ColourClass,
+    pub color: FieldColor,
     /// Its centre.
     pub center: Option<ObjectRecord>,
     /// Its left edge.
@@ -70,7 +70,7 @@ pub struct GoalRecord {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RobotRecord {
     /// Its uniform colour.
-    pub team: ColourClass,
+    pub team: FieldColor,
     /// Where.
     #[serde(flatten)]
     pub object: ObjectRecord,

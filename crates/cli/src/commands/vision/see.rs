@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use cmpack_field::{ColourClass, Field};
+use cmpack_field::{Field, FieldColor};
 use cmpack_sim::render::shipped_segmenter;
 use cmpack_vision::objects::{ObjectDetector, ObjectParameters};
 use cmpack_vision::{ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions, ThresholdTable};
@@ -48,7 +48,7 @@ pub struct SeeArgs {
 
 /// Refuses colour classes whose order differs from the field's, which the detectors rely on.
 fn check_class_order(classes: &ColorClasses, path: &Path) -> Result<()> {
-    for class in &ColourClass::ALL[1..] {
+    for class in &FieldColor::ALL[1..] {
         match classes.index_of(class.name()) {
             Some(index) if index == class.index() => {}
             Some(index) => bail!(

@@ -1,14 +1,15 @@
-//! The colour classes the whole system shares: what the renderer paints, what the threshold
-//! table assigns and what vision segments.
+//! The colors of the field that the whole system shares: what the renderer paints, what the
+//! threshold table assigns and what vision segments (a `.col` file's lines describe how each is
+//! shown and filtered: `cmpack_vision::ColorClassSpec`).
 
 use serde::{Deserialize, Serialize};
 
-/// A colour class. Its index (`as u8`) is the value stored in label images and threshold tables;
-/// index 0 is background, as in CMVision's `.col` files.
+/// A color of the field, as a color class: its index (`as u8`) is the value stored in label images
+/// and threshold tables; index 0 is background, as in CMVision's `.col` files.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 #[repr(u8)]
-pub enum ColourClass {
+pub enum FieldColor {
     /// Anything that is none of the others (room, floor outside the field, robot bodies).
     Background = 0,
     /// The ball.
@@ -29,18 +30,18 @@ pub enum ColourClass {
     Blue = 8,
 }
 
-impl ColourClass {
+impl FieldColor {
     /// Every class, in index order.
-    pub const ALL: [ColourClass; 9] = [
-        ColourClass::Background,
-        ColourClass::Orange,
-        ColourClass::Pink,
-        ColourClass::Yellow,
-        ColourClass::Cyan,
-        ColourClass::Green,
-        ColourClass::White,
-        ColourClass::Red,
-        ColourClass::Blue,
+    pub const ALL: [FieldColor; 9] = [
+        FieldColor::Background,
+        FieldColor::Orange,
+        FieldColor::Pink,
+        FieldColor::Yellow,
+        FieldColor::Cyan,
+        FieldColor::Green,
+        FieldColor::White,
+        FieldColor::Red,
+        FieldColor::Blue,
     ];
 
     /// The class's index in label images and threshold tables.
@@ -49,22 +50,22 @@ impl ColourClass {
     }
 
     /// The class with this index, if there is one.
-    pub fn from_index(index: u8) -> Option<ColourClass> {
-        ColourClass::ALL.get(usize::from(index)).copied()
+    pub fn from_index(index: u8) -> Option<FieldColor> {
+        FieldColor::ALL.get(usize::from(index)).copied()
     }
 
     /// The lowercase name used in files and on the command line.
     pub fn name(self) -> &'static str {
         match self {
-            ColourClass::Background => "background",
-            ColourClass::Orange => "orange",
-            ColourClass::Pink => "pink",
-            ColourClass::Yellow => "yellow",
-            ColourClass::Cyan => "cyan",
-            ColourClass::Green => "green",
-            ColourClass::White => "white",
-            ColourClass::Red => "red",
-            ColourClass::Blue => "blue",
+            FieldColor::Background => "background",
+            FieldColor::Orange => "orange",
+            FieldColor::Pink => "pink",
+            FieldColor::Yellow => "yellow",
+            FieldColor::Cyan => "cyan",
+            FieldColor::Green => "green",
+            FieldColor::White => "white",
+            FieldColor::Red => "red",
+            FieldColor::Blue => "blue",
         }
     }
 }
@@ -75,26 +76,26 @@ mod tests {
 
     #[test]
     fn indices_round_trip_and_background_is_zero() {
-        for (position, class) in ColourClass::ALL.iter().enumerate() {
+        for (position, class) in FieldColor::ALL.iter().enumerate() {
             assert_eq!(usize::from(class.index()), position);
-            assert_eq!(ColourClass::from_index(class.index()), Some(*class));
+            assert_eq!(FieldColor::from_index(class.index()), Some(*class));
         }
-        assert_eq!(ColourClass::Background.index(), 0);
-        assert_eq!(ColourClass::from_index(9), None);
+        assert_eq!(FieldColor::Background.index(), 0);
+        assert_eq!(FieldColor::from_index(9), None);
     }
 
     #[test]
     fn serde_names_match_name() {
-        for class in ColourClass::ALL {
+        for class in FieldColor::ALL {
             let text = serde_json_like(class);
             assert_eq!(text, class.name());
         }
     }
 
-    fn serde_json_like(class: ColourClass) -> String {
+    fn serde_json_like(class: FieldColor) -> String {
         #[derive(Serialize)]
         struct Holder {
-            class: ColourClass,
+            class: FieldColor,
         }
         let text = toml::to_string(&Holder { class }).unwrap();
         text.trim().trim_start_matches("class = ").trim_matches('"').to_owned()
