@@ -1,14 +1,18 @@
 //! Random small frames, tables and colour classes: the C baseline and `cmpack-vision` give the
-//! same runs and the same regions of every colour, in the same order, with merging and without.
+//! same runs and the same regions of every colour, in the same order, with merging and without;
+//! on every instruction set this processor runs.
 
 mod agreement;
+#[path = "../../vision/tests/every_instruction_set/mod.rs"]
+mod every_instruction_set;
 
 use std::cell::{Cell, RefCell};
 
 use agreement::compare;
 use cmpack_cmvision_c::CmvisionC;
 use cmpack_vision::{
-    ColorClassSpec, ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions, TableBits, ThresholdTable, YuvImage,
+    ColorClassSpec, ColorClasses, ColorSegmenter, InstructionSet, Segmentation, SegmenterOptions, TableBits,
+    ThresholdTable, YuvImage,
 };
 use proptest::collection::vec;
 use proptest::prelude::*;
@@ -117,12 +121,18 @@ fn agree_on_random_scenes(merge: bool, cases: u32) -> Tally {
         let image = scene.image();
         let mut counts = tally.get();
         // A larger frame first, so that the C's buffers hold more than the scene's frame.
-        for frame in [tiled_twice(&image), image.clone()] {
-            let outcome = compare(&segmenter, &mut baseline, &frame, segmentation).map_err(TestCaseError::fail)?;
-            counts.with_regions += usize::from(outcome.regions > 0);
-            if merge {
-                let unmerged = unmerged_region_count(&scene, &frame);
-                counts.with_merges += usize::from(unmerged > outcome.regions);
+        for (set, segmenter) in every_instruction_set::segmenters(&segmenter, "random scenes") {
+            for frame in [tiled_twice(&image), image.clone()] {
+                let outcome = compare(&segmenter, &mut baseline, &frame, segmentation)
+                    .map_err(|difference| TestCaseError::fail(format!("{set}: {difference}")))?;
+                if set != InstructionSet::Portable {
+                    continue;
+                }
+                counts.with_regions += usize::from(outcome.regions > 0);
+                if merge {
+                    let unmerged = unmerged_region_count(&scene, &frame);
+                    counts.with_merges += usize::from(unmerged > outcome.regions);
+                }
             }
         }
         tally.set(counts);

@@ -1,8 +1,10 @@
 //! The four real ERS-7 frames with `7general.tm` + `default.col`: the C baseline and
 //! `cmpack-vision` give the same runs and the same regions of every colour, in the same order,
 //! with merging and without, and with merging at lower densities than the file's, where it
-//! absorbs far more regions.
+//! absorbs far more regions; on every instruction set this processor runs.
 
+#[path = "../../vision/tests/every_instruction_set/mod.rs"]
+mod every_instruction_set;
 #[path = "../../vision/tests/shared_data/mod.rs"]
 mod shared_data;
 
@@ -25,15 +27,21 @@ fn outcomes_on_real_frames(test_name: &str, merge: bool, density: Option<f64>) -
     let segmenter = ColorSegmenter::new(table, classes, options);
     let mut baseline = CmvisionC::new(&segmenter).unwrap();
     let mut segmentation = Segmentation::new();
-    let outcomes = shared_data::FRAMES
-        .iter()
-        .zip(shared_data::read_frames(&directory))
-        .map(|(name, frame)| {
-            let outcome = compare(&segmenter, &mut baseline, &frame, &mut segmentation);
-            outcome.unwrap_or_else(|difference| panic!("{name}: {difference}"))
-        })
-        .collect();
-    Some(outcomes)
+    let frames = shared_data::read_frames(&directory);
+    let mut outcomes_of_every_set = Vec::new();
+    // Every instruction set agrees with the C; the outcomes are each set's, all alike.
+    for (set, segmenter) in every_instruction_set::segmenters(&segmenter, test_name) {
+        let outcomes: Vec<Outcome> = shared_data::FRAMES
+            .iter()
+            .zip(&frames)
+            .map(|(name, frame)| {
+                let outcome = compare(&segmenter, &mut baseline, frame, &mut segmentation);
+                outcome.unwrap_or_else(|difference| panic!("{set}, {name}: {difference}"))
+            })
+            .collect();
+        outcomes_of_every_set = outcomes;
+    }
+    Some(outcomes_of_every_set)
 }
 
 /// Regions absorbed by merging, over the four frames.

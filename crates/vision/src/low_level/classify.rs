@@ -3,15 +3,13 @@
 use crate::low_level::cell_index::CellShifts;
 use crate::low_level::flat_marks::FlatMarks;
 use crate::low_level::instruction_set::Kernels;
+use crate::low_level::table_lookup::classify_scalar;
 use crate::low_level::threshold_table::{ThresholdTable, UvOrder};
 #[cfg(target_arch = "x86_64")]
 use crate::low_level::x86::tokens::{Avx512Token, runs_gathers_as_microcode};
 #[cfg(target_arch = "x86_64")]
 use crate::low_level::x86::{classify_gather, classify_loads};
 use crate::yuv_image::YuvImage;
-
-/// Pixels whose cell indices are computed together, so that the index arithmetic vectorises.
-const CHUNK: usize = 64;
 
 /// Writes the class index of every pixel of `image` into `color_map` (row-major, one byte per pixel).
 /// `color_map` must hold exactly `width * height` bytes.
@@ -56,8 +54,10 @@ fn classify_vectors(
 ) -> usize {
     match kernels {
         Kernels::Portable => 0,
+        // The portable lookup compiled for AVX2 takes less time than the AVX2 gathers on AMD's
+        // processors (18 against 22 us a real frame on a Zen 3) and as little elsewhere.
         #[cfg(target_arch = "x86_64")]
-        Kernels::Avx2(token) => classify_gather::classify_avx2(token, planes, shifts, table.padded_cells(), color_map),
+        Kernels::Avx2(token) => classify_loads::classify_avx2(token, planes, shifts, table, color_map),
         #[cfg(target_arch = "x86_64")]
         Kernels::Avx512(token) => {
             let by_loads = MarkingLookup::in_order_of_preference()[0] == MarkingLookup::Loads;
@@ -148,50 +148,6 @@ impl MarkingLookup {
         classify_rest(planes, shifts, table, color_map, done);
         marks.mark_rest(color_map, width, done);
         true
-    }
-}
-
-/// The portable lookup.
-fn classify_scalar(planes: (&[u8], &[u8], &[u8]), shifts: CellShifts, table: &ThresholdTable, color_map: &mut [u8]) {
-    let cells = table.cells();
-    if let Ok(cells) = <&[u8; 1 << 16]>::try_from(cells) {
-        // CMVision's 4, 6, 6 bits: a u16 index needs no bounds check.
-        classify_with_u16_indices(planes, shifts, color_map, |index| cells[index as usize]);
-    } else if cells.len() < 1 << 16 {
-        classify_with_u16_indices(planes, shifts, color_map, |index| cells[index as usize]);
-    } else {
-        for (((class, &y), &u), &v) in color_map.iter_mut().zip(planes.0).zip(planes.1).zip(planes.2) {
-            *class = cells[shifts.cell_index(y, u, v)];
-        }
-    }
-}
-
-/// Classifies a chunk at a time: first every index of the chunk (vectorised), then the lookups.
-#[inline(always)]
-fn classify_with_u16_indices(
-    (y_plane, u_plane, v_plane): (&[u8], &[u8], &[u8]),
-    shifts: CellShifts,
-    color_map: &mut [u8],
-    lookup: impl Fn(u16) -> u8,
-) {
-    let mut indices = [0u16; CHUNK];
-    let pixel_count = color_map.len();
-    let whole = pixel_count - pixel_count % CHUNK;
-    let chunks = color_map[..whole]
-        .chunks_exact_mut(CHUNK)
-        .zip(y_plane[..whole].chunks_exact(CHUNK))
-        .zip(u_plane[..whole].chunks_exact(CHUNK).zip(v_plane[..whole].chunks_exact(CHUNK)));
-    for ((classes, ys), (us, vs)) in chunks {
-        for (((index, &y), &u), &v) in indices.iter_mut().zip(ys).zip(us).zip(vs) {
-            *index = shifts.cell_index_u16(y, u, v);
-        }
-        for (class, &index) in classes.iter_mut().zip(&indices) {
-            *class = lookup(index);
-        }
-    }
-    let rest = color_map[whole..].iter_mut().zip(&y_plane[whole..]).zip(&u_plane[whole..]).zip(&v_plane[whole..]);
-    for (((class, &y), &u), &v) in rest {
-        *class = lookup(shifts.cell_index_u16(y, u, v));
     }
 }
 

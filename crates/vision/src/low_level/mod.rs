@@ -21,6 +21,7 @@ pub mod runs;
 pub(crate) mod segment_loop;
 pub mod segmenter;
 pub mod sort;
+pub(crate) mod table_lookup;
 #[cfg(test)]
 pub(crate) mod test_bytes;
 pub mod threshold_table;

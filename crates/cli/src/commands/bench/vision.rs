@@ -10,6 +10,7 @@ use clap::Args;
 use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions, Stage};
 
 use crate::commands::vision::image_input::{ImageInputArgs, TableArgs};
+use crate::commands::vision::instruction_set_args::InstructionSetArgs;
 use crate::output::say;
 
 /// Times the low-level vision per frame.
@@ -25,6 +26,8 @@ pub struct BenchVisionArgs {
     /// Passes over all frames (after one warm-up pass).
     #[arg(long, default_value_t = 2000)]
     iterations: u32,
+    #[command(flatten)]
+    instruction_set: InstructionSetArgs,
 }
 
 impl BenchVisionArgs {
@@ -35,7 +38,8 @@ impl BenchVisionArgs {
         let (table, classes) = self.table.read()?;
         let frames = self.input.read_images(&self.images)?;
         let options = SegmenterOptions { uv_order: self.input.uv_order.into(), ..SegmenterOptions::default() };
-        let segmenter = ColorSegmenter::new(table, classes, options);
+        self.instruction_set.check_environment()?;
+        let segmenter = self.instruction_set.apply(ColorSegmenter::new(table, classes, options))?;
         let mut segmentation = Segmentation::new();
         for frame in &frames {
             segmenter.segment(frame, &mut segmentation);
@@ -58,7 +62,12 @@ impl BenchVisionArgs {
 
         let frame_count = f64::from(self.iterations) * frames.len() as f64;
         let microseconds_per_frame = |total: Duration| total.as_secs_f64() * 1e6 / frame_count;
-        say!("{} frames x {} iterations", frames.len(), self.iterations);
+        say!(
+            "{} frames x {} iterations, instruction set {}",
+            frames.len(),
+            self.iterations,
+            segmenter.instruction_set()
+        );
         for (stage, total) in Stage::ALL.iter().zip(stage_totals) {
             say!("{:<20} {:>9.2} us/frame", stage.name(), microseconds_per_frame(total));
         }

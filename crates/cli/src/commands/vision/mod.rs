@@ -3,6 +3,7 @@
 
 mod camera_pose_args;
 pub mod image_input;
+pub mod instruction_set_args;
 pub mod learn;
 mod percepts_document;
 pub mod see;

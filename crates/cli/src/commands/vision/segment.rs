@@ -8,6 +8,7 @@ use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions, YuvImage};
 use serde::Serialize;
 
 use super::image_input::{ImageInputArgs, TableArgs};
+use super::instruction_set_args::InstructionSetArgs;
 use crate::output::{check_output_paths, say, write_atomically};
 use crate::picture::{color_map_to_rgb, png_from_gray, png_from_rgb, side_by_side};
 
@@ -26,6 +27,8 @@ pub struct SegmentArgs {
     /// Keep regions as found, without density merging.
     #[arg(long)]
     no_merge: bool,
+    #[command(flatten)]
+    instruction_set: InstructionSetArgs,
     /// Writes the source (left) beside the classified image (right) as PNG.
     #[arg(long, value_name = "OUT.png")]
     cmap: Option<PathBuf>,
@@ -78,7 +81,8 @@ impl SegmentArgs {
         }
         let image = self.input.read_image(&self.image)?;
         let options = SegmenterOptions { uv_order: self.input.uv_order.into(), merge_regions: !self.no_merge };
-        let segmenter = ColorSegmenter::new(table, classes, options);
+        self.instruction_set.check_environment()?;
+        let segmenter = self.instruction_set.apply(ColorSegmenter::new(table, classes, options))?;
         let mut segmentation = Segmentation::new();
         segmenter.segment(&image, &mut segmentation);
 

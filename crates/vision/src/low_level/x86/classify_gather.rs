@@ -1,5 +1,7 @@
 //! The colour-map lookup with vector gathers: a vector of cell indices computed at once, the table
-//! bytes fetched by one gather. AVX-512 does sixty-four pixels a step (four gathers), AVX2 eight.
+//! bytes fetched by one gather, sixty-four pixels a step (four gathers), with AVX-512. (AVX2's
+//! eight-lane gathers took longer than the portable lookup compiled for AVX2: 19.5 against 15 us a
+//! real frame on a Zen 3, so the AVX2 level uses that, `classify_loads::classify_avx2`.)
 
 #![cfg(target_arch = "x86_64")]
 
@@ -9,7 +11,7 @@ use crate::low_level::cell_index::{CellShifts, check_lookup_arguments};
 use crate::low_level::flat_marks::FlatMarks;
 use crate::low_level::threshold_table::GATHER_PADDING;
 use crate::low_level::x86::flat_marks_avx512::StepMarker;
-use crate::low_level::x86::tokens::{Avx2Token, Avx512Token};
+use crate::low_level::x86::tokens::Avx512Token;
 
 /// Classifies as many leading pixels as whole steps of sixty-four cover with AVX-512 gathers and
 /// returns how many were done; the caller does the rest.
@@ -28,20 +30,6 @@ pub(crate) fn classify_avx512(
     // SAFETY: the token proves the kernel's features; the lengths checked above keep every access
     // in bounds.
     unsafe { classify_avx512_kernel(planes, shifts, padded_cells, color_map) }
-}
-
-/// As [`classify_avx512`], eight pixels a step with AVX2 gathers.
-pub(crate) fn classify_avx2(
-    token: Avx2Token,
-    planes: (&[u8], &[u8], &[u8]),
-    shifts: CellShifts,
-    padded_cells: &[u8],
-    color_map: &mut [u8],
-) -> usize {
-    let _ = token;
-    check_arguments(planes, shifts, padded_cells, color_map);
-    // SAFETY: the token proves AVX2; the lengths checked above keep every access in bounds.
-    unsafe { classify_avx2_kernel(planes, shifts, padded_cells, color_map) }
 }
 
 /// Classifies the whole 64-pixel steps of `color_map` with AVX-512 and marks them into `marks` as it
@@ -208,42 +196,6 @@ unsafe fn classify_and_mark_avx512_kernel(
     whole
 }
 
-/// The AVX2 gathers over the whole eight-pixel steps of the colour map.
-#[target_feature(enable = "avx2")]
-unsafe fn classify_avx2_kernel(
-    (y_plane, u_plane, v_plane): (&[u8], &[u8], &[u8]),
-    shifts: CellShifts,
-    padded_cells: &[u8],
-    color_map: &mut [u8],
-) -> usize {
-    let [y_drop, u_drop, v_drop, y_shift, u_shift] = shift_operands(shifts);
-    let low_byte = _mm256_set1_epi32(0xff);
-    let first_dwords_of_lanes = _mm256_setr_epi32(0, 4, 0, 0, 0, 0, 0, 0);
-    let whole = color_map.len() / 8 * 8;
-    for start in (0..whole).step_by(8) {
-        // SAFETY: `start + 8 <= len` for each plane and the colour map; each gather reads four bytes
-        // at a cell index, and the table is padded by three bytes past its last cell.
-        unsafe {
-            let widen = |plane: &[u8]| _mm256_cvtepu8_epi32(_mm_loadl_epi64(plane.as_ptr().add(start).cast()));
-            let (y, u, v) = (widen(y_plane), widen(u_plane), widen(v_plane));
-            let index = _mm256_or_si256(
-                _mm256_or_si256(
-                    _mm256_sll_epi32(_mm256_srl_epi32(y, y_drop), y_shift),
-                    _mm256_sll_epi32(_mm256_srl_epi32(u, u_drop), u_shift),
-                ),
-                _mm256_srl_epi32(v, v_drop),
-            );
-            let gathered = _mm256_i32gather_epi32::<1>(padded_cells.as_ptr().cast(), index);
-            let classes = _mm256_and_si256(gathered, low_byte);
-            let words = _mm256_packus_epi32(classes, classes);
-            let bytes = _mm256_packus_epi16(words, words);
-            let packed = _mm256_permutevar8x32_epi32(bytes, first_dwords_of_lanes);
-            _mm_storel_epi64(color_map.as_mut_ptr().add(start).cast(), _mm256_castsi256_si128(packed));
-        }
-    }
-    whole
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -265,13 +217,6 @@ mod tests {
             maps.push(("avx512", done, color_map));
         } else {
             eprintln!("skipped: the AVX-512 gathers (this processor has no AVX-512)");
-        }
-        if let Some(token) = Avx2Token::detect() {
-            let mut color_map = vec![0xee; 1000];
-            let done = classify_avx2(token, planes, shifts, cells, &mut color_map);
-            maps.push(("avx2", done, color_map));
-        } else {
-            eprintln!("skipped: the AVX2 gathers (this processor has no AVX2)");
         }
         for (kernel, done, color_map) in maps {
             assert!(done > 1000 - 64, "{kernel} did {done}");

@@ -11,9 +11,11 @@ use std::arch::x86_64::*;
 
 use crate::low_level::cell_index::{CellShifts, check_lookup_arguments};
 use crate::low_level::flat_marks::FlatMarks;
+use crate::low_level::table_lookup::classify_scalar;
+use crate::low_level::threshold_table::ThresholdTable;
 use crate::low_level::x86::classify_gather::shift_operands;
 use crate::low_level::x86::flat_marks_avx512::StepMarker;
-use crate::low_level::x86::tokens::Avx512Token;
+use crate::low_level::x86::tokens::{Avx2Token, Avx512Token};
 
 /// The most cells whose indices fit the 16 bits this lookup stores.
 const MAX_CELLS: usize = 1 << 16;
@@ -41,6 +43,33 @@ pub(crate) fn classify(
     }
     // SAFETY: the token proves the features; the lengths and the table are checked above.
     Some(unsafe { classify_avx512(planes, shifts, cells, color_map) })
+}
+
+/// The portable lookup of every pixel compiled for the AVX2 level (whose wider index arithmetic
+/// and loads it is made of); returns how many pixels were done: all of them.
+pub(crate) fn classify_avx2(
+    token: Avx2Token,
+    planes: (&[u8], &[u8], &[u8]),
+    shifts: CellShifts,
+    table: &ThresholdTable,
+    color_map: &mut [u8],
+) -> usize {
+    let _ = token;
+    check_lookup_arguments(planes, table.cells(), shifts.cell_count(), color_map);
+    // SAFETY: the token proves AVX2.
+    unsafe { classify_avx2_kernel(planes, shifts, table, color_map) };
+    color_map.len()
+}
+
+/// [`classify_avx2`]'s body.
+#[target_feature(enable = "avx2,bmi1,bmi2")]
+unsafe fn classify_avx2_kernel(
+    planes: (&[u8], &[u8], &[u8]),
+    shifts: CellShifts,
+    table: &ThresholdTable,
+    color_map: &mut [u8],
+) {
+    classify_scalar(planes, shifts, table, color_map);
 }
 
 /// As [`classify`], then marks the steps done into `marks` (sized here) as the gathers' marking
