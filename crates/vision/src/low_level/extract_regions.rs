@@ -7,13 +7,17 @@ use crate::low_level::instruction_set::Kernels;
 use crate::low_level::region::{MinAreas, Region, pixel_index_sums};
 use crate::low_level::runs::{NO_RUN, Run};
 #[cfg(target_arch = "x86_64")]
-use crate::low_level::x86::extract_regions_sums;
+use crate::low_level::x86::{extract_regions_avx2, extract_regions_sums};
 
 /// Scratch space of [`extract_regions`], reused from frame to frame.
 #[derive(Debug, Clone, Default)]
 pub struct RegionScratch {
     /// The portable extraction's totals and roots.
     portable: PortableScratch,
+    /// The AVX2 extraction's records and roots.
+    #[cfg(target_arch = "x86_64")]
+    avx2: extract_regions_avx2::ExtractScratch,
+    /// The AVX-512 extraction's records and lists.
     #[cfg(target_arch = "x86_64")]
     vectors: extract_regions_sums::SumsScratch,
 }
@@ -59,6 +63,11 @@ pub(crate) fn extract_encoded_regions(
         #[cfg(target_arch = "x86_64")]
         Kernels::Avx512(token) if runs.len() <= extract_regions_sums::MAX_VECTOR_RUNS => {
             extract_regions_sums::extract_with_vectors(token, runs, &mut scratch.vectors, min_areas, regions);
+            return;
+        }
+        #[cfg(target_arch = "x86_64")]
+        Kernels::Avx2(token) => {
+            extract_regions_avx2::extract(token, runs, &mut scratch.avx2, min_areas, regions);
             return;
         }
         _ => {}
@@ -163,7 +172,8 @@ pub(crate) fn extract_regions_portably(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::low_level::encode_and_connect::{RowRunMaps, encode_and_connect};
+    use crate::low_level::encode_and_connect::{RowRunMaps, encode_and_connect, encode_and_join};
+    use crate::low_level::instruction_set::each_available_kernels;
 
     #[test]
     fn an_l_shape_has_its_box_area_centroid_and_runs() {
@@ -197,5 +207,28 @@ mod tests {
         let (mut scratch, mut regions) = (RegionScratch::default(), Vec::new());
         extract_regions(&mut runs, &mut scratch, &mut regions);
         assert_eq!((regions, runs), (expected, expected_runs));
+    }
+
+    #[test]
+    fn every_instruction_set_extracts_as_the_portable_code_does() {
+        let mut next_byte = crate::low_level::test_bytes::byte_source(0x510e_527f_ade6_82d1);
+        let mut scratch = RegionScratch::default();
+        // Trees as the union-find leaves them, noisy and blocky, with least areas that drop some.
+        for (width, height, palette) in [(60, 20, &[1, 1, 2, 0][..]), (208, 160, &[1, 2, 3, 4, 0]), (7, 3, &[0, 5])] {
+            let color_map: Vec<u8> =
+                (0..width * height).map(|_| palette[next_byte() as usize % palette.len()]).collect();
+            let mut runs = Vec::new();
+            let count = encode_and_join(&color_map, width, height, &mut runs, &mut RowRunMaps::default());
+            runs.truncate(count);
+            let min_areas: MinAreas = std::array::from_fn(|color| (color % 3) as u32);
+            let (mut expected_runs, mut expected) = (runs.clone(), Vec::new());
+            extract_regions_portably(&mut expected_runs, &mut Default::default(), &min_areas, &mut expected);
+            for kernels in each_available_kernels("region extraction") {
+                let (mut found_runs, mut found) = (runs.clone(), Vec::new());
+                extract_encoded_regions(kernels, &mut found_runs, &mut scratch, &min_areas, &mut found);
+                let set = kernels.instruction_set();
+                assert_eq!((found, found_runs), (expected.clone(), expected_runs.clone()), "{set}, {width}x{height}");
+            }
+        }
     }
 }

@@ -7,6 +7,7 @@ pub(crate) mod classify_loads;
 pub(crate) mod encode_scalar_loop;
 pub(crate) mod encode_segment_starts;
 pub(crate) mod encode_vectors;
+pub(crate) mod extract_regions_avx2;
 pub(crate) mod extract_regions_sums;
 pub(crate) mod flat_marks_avx512;
 pub(crate) mod merge_filter;
