@@ -157,12 +157,20 @@ pub(crate) const LISTING_SLACK: usize = 32;
 pub(crate) fn list_set_bits(words: &[u64], pixels: &mut [u16]) -> usize {
     let mut count = 0;
     for (word_index, &word) in words.iter().enumerate() {
+        let first_pixel = (word_index * 64) as u16;
+        let set_bits = word.count_ones() as usize;
         let mut bits = word;
-        while bits != 0 {
-            pixels[count] = (word_index * 64) as u16 + bits.trailing_zeros() as u16;
-            count += 1;
-            bits &= bits - 1;
+        // Eight places a step, whether or not they are set bits (the entries past the count are
+        // scratch): the loop's branch is taken once every eight bits rather than once a bit.
+        let mut at = count;
+        while at < count + set_bits {
+            for place in &mut pixels[at..at + 8] {
+                *place = first_pixel + bits.trailing_zeros() as u16;
+                bits &= bits.wrapping_sub(1);
+            }
+            at += 8;
         }
+        count += set_bits;
     }
     count
 }

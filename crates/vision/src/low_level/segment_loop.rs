@@ -10,7 +10,7 @@ use crate::low_level::runs::{NO_RUN, Run};
 use crate::low_level::union_find::union;
 
 /// Map entries written at once for a segment; longer segments fill the rest separately.
-const FILL_SPAN: usize = 16;
+const FILL_SPAN: usize = 32;
 
 /// Scratch space reused from frame to frame: the colour map's row masks, the vector loop's per-row
 /// buffers, and for the scalar loop a row's segment starts and per-pixel maps of the row above and
