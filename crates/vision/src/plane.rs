@@ -1,7 +1,7 @@
 //! An image plane that starts on a cache line, so that the classification's vector loads of its
 //! pixels (32 or 64 at a time, from pixel 0) never split a line. From the allocator, a plane's
-//! bytes started 16 bytes into a line, and every second 32-byte load split one: classification
-//! took 0.15-0.3 us longer a real frame.
+//! bytes started 16 bytes into a line, and every second 32-byte load split one, which made the
+//! classification slower.
 
 /// Bytes a cache line holds.
 const LINE: usize = 64;

@@ -55,7 +55,7 @@ fn classify_vectors(
     match kernels {
         Kernels::Portable => 0,
         // The portable lookup compiled for AVX2 takes less time than the AVX2 gathers on AMD's
-        // processors (18 against 22 us a real frame on a Zen 3) and as little elsewhere.
+        // processors, whose gathers are microcode (`docs/low-level-speed.md`).
         #[cfg(target_arch = "x86_64")]
         Kernels::Avx2(token) => classify_loads::classify_avx2(token, planes, shifts, table, color_map),
         #[cfg(target_arch = "x86_64")]
@@ -109,10 +109,10 @@ pub(crate) enum MarkingLookup {
 #[cfg(target_arch = "x86_64")]
 impl MarkingLookup {
     /// Both lookups, the one to use first on this processor first: the plain loads on AMD's
-    /// processors, which run a gather as microcode (a sixteen-lane gather took 17 to 27 cycles on
-    /// an EPYC, where the loads took a third less time than the gathers), the gathers elsewhere
-    /// (8.5 cycles on an Intel processor timed earlier, where they were the faster). A fixed rule,
-    /// so that the path does not change from run to run; both give the same map and marks.
+    /// processors, which run a gather as microcode (there the loads took less time than the
+    /// gathers), the gathers elsewhere (faster on the Intel processor timed earlier; the figures
+    /// are in `docs/low-level-speed.md`). A fixed rule, so that the path does not change from run
+    /// to run; both give the same map and marks.
     pub(crate) fn in_order_of_preference() -> [MarkingLookup; 2] {
         if runs_gathers_as_microcode() {
             [MarkingLookup::Loads, MarkingLookup::Gathers]

@@ -1,8 +1,8 @@
 //! A keeper's reach in merging: where a region's left edge and top row must lie to pass the
 //! density test with it. At the start of each pass every region of the list gets one, as a keeper
 //! of regions no larger than itself: one region at a time, or eight at a time with AVX-512
-//! (`x86::merge_reach_vectors`), where no branch waits on the division (one at a time, each region took a division and then branches
-//! on its quotient, about 1 us of a real frame's 154 regions).
+//! (`x86::merge_reach_vectors`), where no branch waits on the division (one at a time, each region
+//! takes a division and then branches on its quotient; the time is in `docs/low-level-speed.md`).
 
 use crate::low_level::region::Region;
 use crate::low_level::sort::RegionId;

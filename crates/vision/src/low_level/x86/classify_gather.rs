@@ -1,7 +1,7 @@
 //! The colour-map lookup with vector gathers: a vector of cell indices computed at once, the table
 //! bytes fetched by one gather, sixty-four pixels a step (four gathers), with AVX-512. (AVX2's
-//! eight-lane gathers took longer than the portable lookup compiled for AVX2: 19.5 against 15 us a
-//! real frame on a Zen 3, so the AVX2 level uses that, `classify_loads::classify_avx2`.)
+//! eight-lane gathers took longer than the portable lookup compiled for AVX2, so the AVX2 level
+//! uses that, `classify_loads::classify_avx2`; the figures are in `docs/low-level-speed.md`.)
 
 #![cfg(target_arch = "x86_64")]
 

@@ -1,9 +1,8 @@
 //! The colour-map lookup with plain loads: sixty-four cell indices a step made 16 bits wide in
 //! vectors and stored, then each table byte fetched by a scalar load, eight packed to a word. AMD's
-//! processors run a vector gather as microcode, about a cycle a lane (a sixteen-lane gather took
-//! 17 to 27 cycles on the test machine's EPYC), where they take three loads a cycle; there this
-//! lookup takes a third less time than the gathers (`classify_gather`), so AMD's processors use
-//! it (`classify` decides).
+//! processors run a vector gather as microcode, about a cycle a lane, where they take three loads
+//! a cycle; there this lookup takes less time than the gathers (`classify_gather`), so AMD's
+//! processors use it (`classify` decides; the figures are in `docs/low-level-speed.md`).
 
 #![cfg(target_arch = "x86_64")]
 

@@ -31,8 +31,8 @@ const WINDOW: usize = 32;
 
 /// Per-row scratch of the vector loop, reused from frame to frame: three pages, so that no buffer
 /// crosses a page boundary wherever the allocator puts it (a vector load or store across pages is
-/// many times slower, and every row's listing and steps would cross it: encoding took 15 to 22 us
-/// on the same frame depending on where the buffers fell).
+/// many times slower, and every row's listing and steps would cross it: the time to encode the
+/// same frame followed where the buffers fell).
 #[derive(Debug, Clone, Default)]
 pub(crate) struct SegmentRows {
     pages: Vec<Page>,
@@ -143,8 +143,7 @@ fn low_bits_up_to(bits: __m512i) -> __m512i {
 
 /// Encodes and joins every row of a colour map no wider than [`MAX_VECTOR_WIDTH`], given its
 /// masks, as the scalar segment loop does; returns the count of runs. Rows of at most 255 pixels
-/// list their segment starts as bytes: encoding a real frame took 0.3-0.5 us less than with 16-bit
-/// starts.
+/// list their segment starts as bytes, which encodes a real frame faster than 16-bit starts.
 pub(crate) fn encode_rows_with_vectors(
     token: Avx512Token,
     color_map: &[u8],
@@ -440,7 +439,7 @@ impl VectorRow<'_> {
             let stretch_starts = _mm512_andnot_si512(_mm512_add_epi32(matching, matching), matching);
             // Hidden, the lowest stretch start is cleared by an add and an `and`: seen through, the
             // compiler tests for more than one by a popcount, which takes the port the steps wait
-            // on (encode 0.05-0.2 us slower).
+            // on (encoding slower).
             let later = _mm512_and_si512(stretch_starts, opaque_lanes(_mm512_add_epi32(stretch_starts, ones)));
             let several = _mm512_test_epi32_mask(later, later);
             // The first match's offset counts the bits below the lowest set bit; an unmatched lane
@@ -460,7 +459,7 @@ impl VectorRow<'_> {
     /// Joins the segments of the row's `pending` steps one by one with every run above they touch,
     /// in order, as the scalar loop's `join_stretches` and `join_later_stretches` do (written out
     /// again here rather than shared through a lookup closure, which the compiler then leaves out
-    /// of line, about 2 us a frame slower): a segment with the runs above its later stretches (its
+    /// of line, slower): a segment with the runs above its later stretches (its
     /// first stretch's gave its parent, or gives it if that stretch starts past the window), all
     /// its stretches taken from one word up to 64 pixels, stretch by stretch beyond. Each segment
     /// starts from the parent its step gave it in `parents` (the first stretch's run above's, or
@@ -468,7 +467,7 @@ impl VectorRow<'_> {
     ///
     /// The joins wait for the row's steps: their branches, which no predictor learns, resolve
     /// only once a step's parents are known, and inside the steps each misprediction also threw
-    /// away the next step's work (waiting, encoding is 0.1-0.3 us faster a frame). No step reads
+    /// away the next step's work (waiting, encoding is faster). No step reads
     /// what a join writes (the runs' parents), so the unions are the same, in the same order.
     ///
     /// # Safety
@@ -580,7 +579,7 @@ impl VectorRow<'_> {
     /// one by one take this for each stretch, and bounds checks made a tenth of their work. The
     /// starts are read as the 32-bit half holding `x` and cut above it by one BMI2 `bzhi`: taken
     /// from their 64-bit word by a shift and a mask made from `x`, the lookup was nine
-    /// instructions longer, and the joins 0.7-0.9 us slower on every real frame.
+    /// instructions longer, and the joins slower on every real frame.
     ///
     /// # Safety
     /// BMI2 must be present, and `x` be a pixel of the row (below its width).

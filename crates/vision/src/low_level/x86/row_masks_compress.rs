@@ -18,8 +18,7 @@ pub(crate) fn list_set_bits(token: Avx512Token, words: &[u64], pixels: &mut [u16
 /// [`crate::low_level::row_masks::list_set_bits`] a word at a time with the AVX-512 compress of bytes (VBMI2), which needs no
 /// branch per bit: the set bits' places in the word ([`bit_places`] compressed), widened and
 /// offset by [`store_listed_places`]. One byte compress a word instead of two of 16-bit lanes: a
-/// compress takes 4.5 to 5 cycles on AMD's processors, and holds up the other vector operations
-/// meanwhile. `pixels` must have room for the set bits and [`LISTING_SLACK`] more.
+/// compress is slow on AMD's processors, and holds up the other vector operations meanwhile. `pixels` must have room for the set bits and [`LISTING_SLACK`] more.
 #[target_feature(enable = "popcnt,avx512f,avx512bw,avx512vbmi2")]
 #[inline]
 pub(crate) fn list_set_bits_kernel(words: &[u64], pixels: &mut [u16]) -> usize {

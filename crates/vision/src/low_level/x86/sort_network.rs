@@ -1,7 +1,7 @@
 //! Short lists of 64-bit keys sorted by an AVX-512 bitonic network: eight keys a register, up to
 //! [`MAX_NETWORK_KEYS`], padded with the largest key; a few keys more are inserted one by one. A
-//! real frame's per-colour lists hold 1 to 65 regions. On the test machine the network sorts 15 keys in 24 ns, 40 in 123 and 64 in 125, where
-//! the standard sort, whose branches on comparisons no predictor learns, took 42, 155 and 327 ns.
+//! real frame's per-colour lists hold 1 to 65 regions; the network sorts them in less time than the
+//! standard sort, whose branches on comparisons no predictor learns (`docs/low-level-speed.md`).
 
 #![cfg(target_arch = "x86_64")]
 
@@ -9,17 +9,15 @@ use std::arch::x86_64::*;
 
 use crate::low_level::x86::tokens::Avx512Token;
 
-/// The fewest keys the network sorts: the standard sort's insertion sort is quicker below (2 keys
-/// in 4 ns against 21 on the test machine; 8 in 16 against 14).
+/// The fewest keys the network sorts: the standard sort's insertion sort is quicker below.
 pub(crate) const MIN_NETWORK_KEYS: usize = 8;
 
 /// The most keys the network sorts: eight registers of eight keys. Sixteen registers, sorted as
 /// two halves and merged, took twice as long as the standard sort on 65 keys.
 pub(crate) const MAX_NETWORK_KEYS: usize = 64;
 
-/// The most keys past the network's that are inserted one by one into its sorted keys: on the
-/// test machine 65 keys so took 131 ns and 68 took 190, against 245 and 254 by the standard sort,
-/// but 72 took 283 against 269.
+/// The most keys past the network's that are inserted one by one into its sorted keys: up to
+/// here that is quicker than the standard sort, past it slower.
 const MAX_INSERTED_KEYS: usize = 4;
 
 /// Sorts `keys` in increasing order with the network (and at most [`MAX_INSERTED_KEYS`] more
