@@ -54,8 +54,8 @@ fn classify_vectors(
 ) -> usize {
     match kernels {
         Kernels::Portable => 0,
-        // The portable lookup compiled for AVX2 takes less time than the AVX2 gathers on AMD's
-        // processors, whose gathers are microcode (`docs/low-level-speed.md`).
+        // Plain loads take less time than the AVX2 gathers on AMD's processors, whose gathers are
+        // microcode (`docs/low-level-speed.md`).
         #[cfg(target_arch = "x86_64")]
         Kernels::Avx2(token) => classify_loads::classify_avx2(token, planes, shifts, table, color_map),
         #[cfg(target_arch = "x86_64")]

@@ -1,7 +1,7 @@
 //! The colour-map lookup with vector gathers: a vector of cell indices computed at once, the table
 //! bytes fetched by one gather, sixty-four pixels a step (four gathers), with AVX-512. (AVX2's
-//! eight-lane gathers took longer than the portable lookup compiled for AVX2, so the AVX2 level
-//! uses that, `classify_loads::classify_avx2`; the figures are in `docs/low-level-speed.md`.)
+//! eight-lane gathers took longer than plain loads, so the AVX2 level uses those,
+//! `classify_loads::classify_avx2`; the figures are in `docs/low-level-speed.md`.)
 
 #![cfg(target_arch = "x86_64")]
 

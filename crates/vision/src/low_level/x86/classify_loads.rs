@@ -44,8 +44,9 @@ pub(crate) fn classify(
     Some(unsafe { classify_avx512(planes, shifts, cells, color_map) })
 }
 
-/// The portable lookup of every pixel compiled for the AVX2 level (whose wider index arithmetic
-/// and loads it is made of); returns how many pixels were done: all of them.
+/// As [`classify`] at the AVX2 level: the indices made sixteen a vector; returns how many pixels
+/// were done (whole steps of 64), and the rest, or the whole map for tables of more than 2^16
+/// cells, by the portable lookup compiled for AVX2.
 pub(crate) fn classify_avx2(
     token: Avx2Token,
     planes: (&[u8], &[u8], &[u8]),
@@ -55,12 +56,15 @@ pub(crate) fn classify_avx2(
 ) -> usize {
     let _ = token;
     check_lookup_arguments(planes, table.cells(), shifts.cell_count(), color_map);
-    // SAFETY: the token proves AVX2.
+    // SAFETY: the token proves AVX2; the lengths and the table are checked above.
     unsafe { classify_avx2_kernel(planes, shifts, table, color_map) };
     color_map.len()
 }
 
 /// [`classify_avx2`]'s body.
+///
+/// # Safety
+/// AVX2 must be present, the planes as long as the map, and every index the shifts make a cell.
 #[target_feature(enable = "avx2,bmi1,bmi2")]
 unsafe fn classify_avx2_kernel(
     planes: (&[u8], &[u8], &[u8]),
@@ -68,7 +72,36 @@ unsafe fn classify_avx2_kernel(
     table: &ThresholdTable,
     color_map: &mut [u8],
 ) {
-    classify_scalar(planes, shifts, table, color_map);
+    let done = if shifts.cell_count() > MAX_CELLS {
+        0
+    } else {
+        let (y_plane, u_plane, v_plane) = planes;
+        let [y_drop, u_drop, v_drop, y_shift, u_shift] = shift_operands(shifts);
+        // The indices of the step from `start`, 16 a vector.
+        let make_indices = |start: usize, indices: &mut StepIndices| {
+            for quarter in 0..4 {
+                let at = start + 16 * quarter;
+                // SAFETY: `at + 16 <= len` for each plane (the caller's lengths); the store is
+                // within the aligned indices.
+                unsafe {
+                    let widen = |plane: &[u8]| _mm256_cvtepu8_epi16(_mm_loadu_si128(plane.as_ptr().add(at).cast()));
+                    let (y, u, v) = (widen(y_plane), widen(u_plane), widen(v_plane));
+                    let index = _mm256_or_si256(
+                        _mm256_or_si256(
+                            _mm256_sll_epi16(_mm256_srl_epi16(y, y_drop), y_shift),
+                            _mm256_sll_epi16(_mm256_srl_epi16(u, u_drop), u_shift),
+                        ),
+                        _mm256_srl_epi16(v, v_drop),
+                    );
+                    _mm256_store_si256(indices.0.as_mut_ptr().add(16 * quarter).cast(), index);
+                }
+            }
+        };
+        // SAFETY: every index the shifts make is a cell (this function's contract), below 2^16.
+        unsafe { look_up_steps(make_indices, table.cells(), color_map) }
+    };
+    let (y, u, v) = planes;
+    classify_scalar((&y[done..], &u[done..], &v[done..]), shifts, table, &mut color_map[done..]);
 }
 
 /// As [`classify`], then marks the steps done into `marks` (sized here) as the gathers' marking
@@ -128,6 +161,19 @@ unsafe fn classify_avx512(
             }
         }
     };
+    // SAFETY: as this function's contract.
+    unsafe { look_up_steps(make_indices, cells, color_map) }
+}
+
+/// The steps of the lookup over the whole steps of the map, each step's indices made by
+/// `make_indices` (for the pixels from its first argument) a step ahead, so that their loads find
+/// the stores done; returns how many pixels were done.
+///
+/// # Safety
+/// Every index `make_indices` makes must be a cell of `cells`, and it must be callable for every
+/// step of the map.
+#[inline(always)]
+unsafe fn look_up_steps(make_indices: impl Fn(usize, &mut StepIndices), cells: &[u8], color_map: &mut [u8]) -> usize {
     let whole = color_map.len() / 64 * 64;
     if whole == 0 {
         return 0;
