@@ -6,6 +6,7 @@
 use crate::low_level::instruction_set::Kernels;
 use crate::low_level::region::{MinAreas, Region, pixel_index_sums};
 use crate::low_level::runs::{NO_RUN, Run};
+use crate::low_level::union_find::root_in_order;
 #[cfg(target_arch = "x86_64")]
 use crate::low_level::x86::{extract_regions_avx2, extract_regions_sums};
 
@@ -122,15 +123,8 @@ pub(crate) fn extract_regions_portably(
     let (totals, roots) = (&mut scratch.totals[..runs.len()], &mut scratch.roots[..runs.len()]);
     let mut root_count = 0;
     for index in 0..runs.len() {
+        let Some(root) = root_in_order(runs, index) else { continue };
         let run = runs[index];
-        if run.color == 0 {
-            // A background run is in no chain.
-            runs[index].next = NO_RUN;
-            continue;
-        }
-        // The parent comes earlier (or is the run itself), and an earlier run's parent is already its
-        // root: the root is one load away.
-        let root = runs[run.parent as usize].parent;
         // Only roots' records are read, so the run's own record can be started over whether or
         // not it is a root: a root then finds its record empty, without a branch or a select.
         totals[index] = RegionTotals::empty(run.y);

@@ -7,6 +7,7 @@ use std::arch::x86_64::*;
 
 use crate::low_level::region::{MinAreas, Region, pixel_index_sums};
 use crate::low_level::runs::{NO_RUN, Run};
+use crate::low_level::union_find::root_in_order;
 use crate::low_level::x86::tokens::Avx2Token;
 
 /// The box's 64 bits of a record (left column, right column, bottom row, top row, 16 bits each)
@@ -86,15 +87,8 @@ unsafe fn add_runs(runs: &mut [Run], records: &mut [Record], roots: &mut [u32]) 
     let empty = _mm256_set_epi64x(0, (u64::from(NO_RUN) << 32) as i64, 0, 0);
     let mut root_count = 0;
     for index in 0..runs.len() {
+        let Some(root) = root_in_order(runs, index) else { continue };
         let run = runs[index];
-        if run.color == 0 {
-            // A background run is in no chain.
-            runs[index].next = NO_RUN;
-            continue;
-        }
-        // The parent comes earlier (or is the run itself), and an earlier run's parent is already
-        // its root.
-        let root = runs[run.parent as usize].parent;
         let (sum_x, sum_y) = pixel_index_sums(&run);
         let right = run.x + run.width - 1;
         let box_fields = u64::from(!run.x) | u64::from(right) << 16 | u64::from(run.y) << 32 | u64::from(!run.y) << 48;
