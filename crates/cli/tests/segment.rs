@@ -1,9 +1,10 @@
 //! `cmpack segment` and `cmpack bench vision` as a user runs them: on a small scene made here, with
-//! a table written by the library, in every input format; and every kind of bad input gives one
-//! clear message, exit code 2, and no output file.
+//! a table written by the library, in every input format and on every instruction set; and every
+//! kind of bad input gives one clear message, exit code 2, and no output file.
 
 mod common;
 
+use cmpack_vision::InstructionSet;
 use common::{COLORS, Fixture, read_json, stderr};
 
 #[test]
@@ -155,6 +156,38 @@ fn bad_input_is_one_clear_message_exit_code_2_and_no_output() {
         fixture.run(&["segment", "scene.yuv", "--size", "-10x6", "--thresholds", "t.tm", "--colors", "c.col"]);
     assert_eq!(negative.status.code(), Some(2));
     assert!(stderr(&negative).contains("expected a size like 176x144, found `-10x6`"), "{}", stderr(&negative));
+}
+
+#[test]
+fn every_instruction_set_gives_the_same_regions_and_one_that_cannot_run_is_exit_code_2() {
+    let fixture = Fixture::new();
+    let segment = ["segment", "scene.png", "--thresholds", "t.tm", "--colors", "c.col", "--regions", "r.json"];
+    let mut portable = None;
+    for set in InstructionSet::ALL {
+        let output = fixture.run(&[&segment[..], &["--instruction-set", set.name()]].concat());
+        if set.is_available() {
+            assert!(output.status.success(), "{set}: {}", stderr(&output));
+            let regions = read_json(&fixture.path("r.json"));
+            assert_eq!(portable.get_or_insert_with(|| regions.clone()), &regions, "{set}");
+        } else {
+            assert_eq!(output.status.code(), Some(2), "{set}");
+            let message = stderr(&output);
+            assert!(message.contains(&format!("cannot run the {set} instruction set")), "{message}");
+        }
+    }
+    // The environment variable's set is checked as the option's is.
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_cmpack"))
+        .current_dir(fixture.path(""))
+        .args(segment)
+        .env("CMPACK_INSTRUCTION_SET", "sse9")
+        .output()
+        .unwrap();
+    assert_eq!(output.status.code(), Some(2));
+    assert!(
+        stderr(&output).contains("CMPACK_INSTRUCTION_SET: unknown instruction set \"sse9\""),
+        "{}",
+        stderr(&output)
+    );
 }
 
 #[test]
