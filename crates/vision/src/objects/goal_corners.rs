@@ -9,8 +9,9 @@
 use cmpack_geometry::frames::Image;
 use cmpack_geometry::{Point2, Vector2};
 
+use crate::low_level::region::Region;
+use crate::low_level::segmenter::Segmentation;
 use crate::objects::view_geometry::color_at;
-use crate::{Region, Segmentation};
 
 /// The goal's four corners (pixel centres) and the scan points they came from.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -194,10 +195,10 @@ pub fn find_goal_corners(
 mod tests {
     use super::*;
     use crate::objects::test_maps::segmentation_of;
-    use cmpack_field::ColourClass;
+    use cmpack_field::FieldColor;
 
     const LIMITS: CornerSearchLimits = CornerSearchLimits { scan_gap: 1, diagonal_steps: 10 };
-    const YELLOW: u8 = ColourClass::Yellow as u8;
+    const YELLOW: u8 = FieldColor::Yellow as u8;
 
     fn goal(rows: &[&str]) -> (Segmentation, Region) {
         let segmentation = segmentation_of(rows);

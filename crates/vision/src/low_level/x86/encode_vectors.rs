@@ -13,10 +13,12 @@
 
 use std::arch::x86_64::*;
 
-use crate::connect::union;
-use crate::row_masks::{LISTING_SLACK, RowMasks, bit_places, bits_from, for_each_stretch_start};
-use crate::segment_start::SegmentStart;
-use crate::{NO_RUN, Run};
+use crate::low_level::row_masks::{LISTING_SLACK, RowMasks, bits_from, for_each_stretch_start};
+use crate::low_level::runs::{NO_RUN, Run};
+use crate::low_level::union_find::union;
+use crate::low_level::x86::encode_segment_starts::SegmentStart;
+use crate::low_level::x86::row_masks_compress::bit_places;
+use crate::low_level::x86::tokens::Avx512Token;
 
 /// The widest row the vector loop takes: its mask words and zero word fill sixteen 64-bit lanes.
 pub(crate) const MAX_VECTOR_WIDTH: usize = 15 * 64;
@@ -27,22 +29,10 @@ const LANES: usize = 16;
 /// Pixels of a segment a step looks at (one 32-bit lane); longer segments are joined one by one.
 const WINDOW: usize = 32;
 
-/// Whether this processor can run [`encode_rows_with_vectors`].
-pub(crate) fn vectors_available() -> bool {
-    is_x86_feature_detected!("avx512f")
-        && is_x86_feature_detected!("avx512bw")
-        && is_x86_feature_detected!("avx512vpopcntdq")
-        && is_x86_feature_detected!("avx512vbmi")
-        && is_x86_feature_detected!("avx512vbmi2")
-        && is_x86_feature_detected!("popcnt")
-        && is_x86_feature_detected!("bmi1")
-        && is_x86_feature_detected!("bmi2")
-}
-
 /// Per-row scratch of the vector loop, reused from frame to frame: three pages, so that no buffer
 /// crosses a page boundary wherever the allocator puts it (a vector load or store across pages is
-/// many times slower, and every row's listing and steps would cross it: encoding took 15 to 22 us
-/// on the same frame depending on where the buffers fell).
+/// many times slower, and every row's listing and steps would cross it: the time to encode the
+/// same frame followed where the buffers fell).
 #[derive(Debug, Clone, Default)]
 pub(crate) struct SegmentRows {
     pages: Vec<Page>,
@@ -153,19 +143,17 @@ fn low_bits_up_to(bits: __m512i) -> __m512i {
 
 /// Encodes and joins every row of a colour map no wider than [`MAX_VECTOR_WIDTH`], given its
 /// masks, as the scalar segment loop does; returns the count of runs. Rows of at most 255 pixels
-/// list their segment starts as bytes: encoding a real frame took 0.3-0.5 us less than with 16-bit
-/// starts.
-///
-/// # Safety
-/// The features of [`vectors_available`] must be present.
-pub(crate) unsafe fn encode_rows_with_vectors(
+/// list their segment starts as bytes, which encodes a real frame faster than 16-bit starts.
+pub(crate) fn encode_rows_with_vectors(
+    token: Avx512Token,
     color_map: &[u8],
     width: usize,
     runs: &mut Vec<Run>,
     masks: &RowMasks,
     rows: &mut SegmentRows,
 ) -> usize {
-    // SAFETY: the features are present (this function's contract).
+    let _ = token;
+    // SAFETY: the token proves the features of the AVX-512 level, which are the loop's.
     unsafe {
         if width <= u8::WIDEST_ROW {
             encode_rows::<u8>(color_map, width, runs, masks, rows)
@@ -178,7 +166,7 @@ pub(crate) unsafe fn encode_rows_with_vectors(
 /// [`encode_rows_with_vectors`] with segment starts listed as `S`, which holds the rows' pixels.
 ///
 /// # Safety
-/// The features of [`vectors_available`] must be present.
+/// The features of the AVX-512 level ([`Avx512Token`]) must be present.
 #[target_feature(enable = "avx2,bmi1,bmi2,popcnt,avx512f,avx512bw,avx512vpopcntdq,avx512vbmi,avx512vbmi2")]
 unsafe fn encode_rows<S: SegmentStart + Word>(
     color_map: &[u8],
@@ -341,7 +329,7 @@ impl VectorRow<'_> {
     /// `parents`.
     ///
     /// # Safety
-    /// The features of [`vectors_available`] must be present; `segment_starts` must hold the row's
+    /// The features of the AVX-512 level must be present; `segment_starts` must hold the row's
     /// starts and width and be readable 17 entries from `first`, `colors` the row's colours and be
     /// readable 16 entries from `first`, `parents` have 16 entries past the row's segments, and `runs`
     /// 16 entries from `count`.
@@ -451,7 +439,7 @@ impl VectorRow<'_> {
             let stretch_starts = _mm512_andnot_si512(_mm512_add_epi32(matching, matching), matching);
             // Hidden, the lowest stretch start is cleared by an add and an `and`: seen through, the
             // compiler tests for more than one by a popcount, which takes the port the steps wait
-            // on (encode 0.05-0.2 us slower).
+            // on (encoding slower).
             let later = _mm512_and_si512(stretch_starts, opaque_lanes(_mm512_add_epi32(stretch_starts, ones)));
             let several = _mm512_test_epi32_mask(later, later);
             // The first match's offset counts the bits below the lowest set bit; an unmatched lane
@@ -471,7 +459,7 @@ impl VectorRow<'_> {
     /// Joins the segments of the row's `pending` steps one by one with every run above they touch,
     /// in order, as the scalar loop's `join_stretches` and `join_later_stretches` do (written out
     /// again here rather than shared through a lookup closure, which the compiler then leaves out
-    /// of line, about 2 us a frame slower): a segment with the runs above its later stretches (its
+    /// of line, slower): a segment with the runs above its later stretches (its
     /// first stretch's gave its parent, or gives it if that stretch starts past the window), all
     /// its stretches taken from one word up to 64 pixels, stretch by stretch beyond. Each segment
     /// starts from the parent its step gave it in `parents` (the first stretch's run above's, or
@@ -479,7 +467,7 @@ impl VectorRow<'_> {
     ///
     /// The joins wait for the row's steps: their branches, which no predictor learns, resolve
     /// only once a step's parents are known, and inside the steps each misprediction also threw
-    /// away the next step's work (waiting, encoding is 0.1-0.3 us faster a frame). No step reads
+    /// away the next step's work (waiting, encoding is faster). No step reads
     /// what a join writes (the runs' parents), so the unions are the same, in the same order.
     ///
     /// # Safety
@@ -591,7 +579,7 @@ impl VectorRow<'_> {
     /// one by one take this for each stretch, and bounds checks made a tenth of their work. The
     /// starts are read as the 32-bit half holding `x` and cut above it by one BMI2 `bzhi`: taken
     /// from their 64-bit word by a shift and a mask made from `x`, the lookup was nine
-    /// instructions longer, and the joins 0.7-0.9 us slower on every real frame.
+    /// instructions longer, and the joins slower on every real frame.
     ///
     /// # Safety
     /// BMI2 must be present, and `x` be a pixel of the row (below its width).

@@ -1,37 +1,37 @@
 //! Short lists of 64-bit keys sorted by an AVX-512 bitonic network: eight keys a register, up to
 //! [`MAX_NETWORK_KEYS`], padded with the largest key; a few keys more are inserted one by one. A
-//! real frame's per-colour lists hold 1 to 65 regions. On the test machine the network sorts 15 keys in 24 ns, 40 in 123 and 64 in 125, where
-//! the standard sort, whose branches on comparisons no predictor learns, took 42, 155 and 327 ns.
+//! real frame's per-colour lists hold 1 to 65 regions; the network sorts them in less time than the
+//! standard sort, whose branches on comparisons no predictor learns (`docs/low-level-speed.md`).
 
 #![cfg(target_arch = "x86_64")]
 
 use std::arch::x86_64::*;
 
-/// The fewest keys the network sorts: the standard sort's insertion sort is quicker below (2 keys
-/// in 4 ns against 21 on the test machine; 8 in 16 against 14).
+use crate::low_level::x86::tokens::Avx512Token;
+
+/// The fewest keys the network sorts: the standard sort's insertion sort is quicker below.
 pub(crate) const MIN_NETWORK_KEYS: usize = 8;
 
 /// The most keys the network sorts: eight registers of eight keys. Sixteen registers, sorted as
 /// two halves and merged, took twice as long as the standard sort on 65 keys.
 pub(crate) const MAX_NETWORK_KEYS: usize = 64;
 
-/// The most keys past the network's that are inserted one by one into its sorted keys: on the
-/// test machine 65 keys so took 131 ns and 68 took 190, against 245 and 254 by the standard sort,
-/// but 72 took 283 against 269.
+/// The most keys past the network's that are inserted one by one into its sorted keys: up to
+/// here that is quicker than the standard sort, past it slower.
 const MAX_INSERTED_KEYS: usize = 4;
 
 /// Sorts `keys` in increasing order with the network (and at most [`MAX_INSERTED_KEYS`] more
-/// inserted) and returns true, or returns false and leaves them as they are on a processor without
-/// AVX-512 F or for fewer than [`MIN_NETWORK_KEYS`] or more than `MAX_NETWORK_KEYS +
-/// MAX_INSERTED_KEYS` keys.
-pub(crate) fn sort_with_network(keys: &mut [u64]) -> bool {
+/// inserted) and returns true, or returns false and leaves them as they are for fewer than
+/// [`MIN_NETWORK_KEYS`] or more than `MAX_NETWORK_KEYS + MAX_INSERTED_KEYS` keys.
+pub(crate) fn sort_with_network(token: Avx512Token, keys: &mut [u64]) -> bool {
+    let _ = token;
     let sorted_keys = MIN_NETWORK_KEYS..=MAX_NETWORK_KEYS + MAX_INSERTED_KEYS;
-    if !sorted_keys.contains(&keys.len()) || !is_x86_feature_detected!("avx512f") {
+    if !sorted_keys.contains(&keys.len()) {
         return false;
     }
     let network_keys = keys.len().min(MAX_NETWORK_KEYS);
     let by_network = &mut keys[..network_keys];
-    // SAFETY: AVX-512 F is present (checked above), and each network has room for its keys.
+    // SAFETY: the token proves AVX-512 F, and each network has room for its keys.
     unsafe {
         match network_keys {
             ..=8 => sort_registers::<1>(by_network),
@@ -146,11 +146,11 @@ mod tests {
 
     #[test]
     fn the_network_sorts_as_the_standard_sort_does() {
-        if !is_x86_feature_detected!("avx512f") {
-            eprintln!("skipped: this processor has no AVX-512");
+        let Some(token) = Avx512Token::detect() else {
+            eprintln!("skipped: the avx512 sorting network (this processor has no AVX-512)");
             return;
-        }
-        let mut next_byte = crate::test_bytes::byte_source(0x5be0_cd19_137e_2179);
+        };
+        let mut next_byte = crate::low_level::test_bytes::byte_source(0x5be0_cd19_137e_2179);
         let mut next_key = |spread: u32| {
             let key = u64::from_le_bytes(std::array::from_fn(|_| next_byte()));
             // Few distinct keys too, so that ties and the padding's value occur.
@@ -161,11 +161,11 @@ mod tests {
                 let keys: Vec<u64> = (0..length).map(|_| next_key(spread)).collect();
                 let (mut sorted, mut network) = (keys.clone(), keys);
                 sorted.sort_unstable();
-                assert!(sort_with_network(&mut network));
+                assert!(sort_with_network(token, &mut network));
                 assert_eq!(network, sorted, "{length} keys");
             }
         }
-        assert!(!sort_with_network(&mut vec![1; MAX_NETWORK_KEYS + MAX_INSERTED_KEYS + 1]));
-        assert!(!sort_with_network(&mut [1; MIN_NETWORK_KEYS - 1]));
+        assert!(!sort_with_network(token, &mut vec![1; MAX_NETWORK_KEYS + MAX_INSERTED_KEYS + 1]));
+        assert!(!sort_with_network(token, &mut [1; MIN_NETWORK_KEYS - 1]));
     }
 }
