@@ -103,7 +103,7 @@ mod tests {
     use cmpack_sim::referee::TeamSide;
     use cmpack_sim::replay::ReplayHeader;
     use cmpack_sim::simulated_match::{MatchFrame, MatchRecord, PerceptBox, PlayerId};
-    use cmpack_vision::ColorClass;
+    use cmpack_vision::ColorClassSpec;
 
     #[test]
     fn camera_frames_are_written_run_by_run_with_their_boxes() {
@@ -126,8 +126,8 @@ mod tests {
         let header = ReplayHeader::current("cmpack", "chasers", 1, "rendered", 1.0, vec![id]);
         let replay = Replay { header, record, players: Vec::new() };
         let classes = ColorClasses::new(vec![
-            ColorClass { name: "background".into(), display_rgb: [0, 0, 0], min_area: 0, merge_density: 0.0 },
-            ColorClass { name: "orange".into(), display_rgb: [255, 128, 0], min_area: 0, merge_density: 0.0 },
+            ColorClassSpec { name: "background".into(), display_rgb: [0, 0, 0], min_area: 0, merge_density: 0.0 },
+            ColorClassSpec { name: "orange".into(), display_rgb: [255, 128, 0], min_area: 0, merge_density: 0.0 },
         ]);
         let (meta, bytes) = encode_camera_frames(&replay, &classes).unwrap().unwrap();
         assert_eq!((meta.robot, meta.size, meta.count), (0, [3, 2], 1));
