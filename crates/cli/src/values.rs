@@ -1,8 +1,53 @@
-//! Parsers for command-line values: angles in radians or with a `deg` suffix, comma-separated
-//! tuples, and field-frame points.
+//! Parsers for command-line values: whole numbers and decimals within a range, angles in radians
+//! or with a `deg` suffix, comma-separated tuples, and field-frame points. Each parser's error says
+//! what is expected, in words; clap puts the flag and the value given in front of it.
 
 use cmpack_geometry::Point2;
 use cmpack_geometry::frames::Field as FieldFrame;
+
+/// A value parser for clap (`value_parser = whole_number::<u32>(1, 100)`): a whole number from
+/// `min` to `max`, as the type `T` (whose range must hold `max`).
+pub fn whole_number<T>(min: u64, max: u64) -> impl Fn(&str) -> Result<T, String> + Clone + Send + Sync + 'static
+where
+    T: TryFrom<u64> + Clone + Send + Sync + 'static,
+{
+    move |text| {
+        let expected = || format!("expected a whole number from {min} to {max}");
+        let value: u64 = text.trim().parse().map_err(|_| expected())?;
+        if !(min..=max).contains(&value) {
+            return Err(expected());
+        }
+        T::try_from(value).map_err(|_| expected())
+    }
+}
+
+/// A value parser for clap: a whole number from 0 up, as a seed.
+pub fn seed(text: &str) -> Result<u64, String> {
+    whole_number(0, u64::MAX)(text)
+}
+
+/// A value parser for clap: a finite number more than `above` and at most `max`.
+pub fn number_above(above: f64, max: f64) -> impl Fn(&str) -> Result<f64, String> + Clone + Send + Sync + 'static {
+    move |text| {
+        parse_finite(text)
+            .filter(|value| *value > above && *value <= max)
+            .ok_or_else(|| format!("expected a number more than {above} and at most {max}"))
+    }
+}
+
+/// A value parser for clap: a finite number from `min` to `max`.
+pub fn number_within(min: f64, max: f64) -> impl Fn(&str) -> Result<f64, String> + Clone + Send + Sync + 'static {
+    move |text| {
+        parse_finite(text)
+            .filter(|value| (min..=max).contains(value))
+            .ok_or_else(|| format!("expected a number from {min} to {max}"))
+    }
+}
+
+/// The finite number `text` spells, if it spells one.
+fn parse_finite(text: &str) -> Option<f64> {
+    text.trim().parse::<f64>().ok().filter(|value| value.is_finite())
+}
 
 /// An angle: radians, or degrees when written with a `deg` suffix (`30deg`); normalised by the caller where needed.
 pub fn parse_angle(text: &str) -> Result<f64, String> {
@@ -62,6 +107,24 @@ mod tests {
         assert!((parse_angle("-30deg").unwrap() + std::f64::consts::PI / 6.0).abs() < 1e-12);
         assert!(parse_angle("thirty").unwrap_err().contains("thirty"));
         assert!(parse_angle("inf").is_err());
+    }
+
+    #[test]
+    fn numbers_out_of_range_say_what_is_expected() {
+        let frames = whole_number::<u32>(1, 1000);
+        assert_eq!(frames("25").unwrap(), 25);
+        for bad in ["-8", "0", "1001", "2.5", "many", ""] {
+            assert_eq!(frames(bad).unwrap_err(), "expected a whole number from 1 to 1000", "{bad}");
+        }
+        assert_eq!(seed("18446744073709551615").unwrap(), u64::MAX);
+        assert!(seed("-1").unwrap_err().contains("whole number from 0"));
+        let seconds = number_above(0.0, 3600.0);
+        assert_eq!(seconds("1.5").unwrap(), 1.5);
+        for bad in ["0", "-1", "3601", "nan", "inf", "soon"] {
+            assert_eq!(seconds(bad).unwrap_err(), "expected a number more than 0 and at most 3600", "{bad}");
+        }
+        assert_eq!(number_within(0.0, 1.0)("1").unwrap(), 1.0);
+        assert!(number_within(0.0, 1.0)("1.5").unwrap_err().contains("from 0 to 1"));
     }
 
     #[test]

@@ -64,7 +64,7 @@ fn bad_arguments_name_the_problem_and_write_nothing() {
     let report = directory.path().join("report.json");
     let report = report.to_str().unwrap();
     for (arguments, expected) in [
-        (vec!["eval", "localization", "--seconds", "-1", "-o", report], "--seconds -1"),
+        (vec!["eval", "localization", "--seconds", "-1", "-o", report], "'-1' for '--seconds"),
         (vec!["eval", "localization", "--seconds", "1", "--plot", "paths.svg", "-o", report], "PNG"),
         (vec!["eval", "localization", "--seconds", "1", "--runs", "0", "-o", report], "--runs"),
         (

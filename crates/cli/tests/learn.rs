@@ -99,7 +99,7 @@ fn bad_learning_inputs_are_clear_errors_and_write_nothing() {
         ),
         (
             &["--images", "scene.png", "--labels", "labels.png", "--falloff", "1.5"],
-            "falloff 1.5: expected a number between 0 and 1",
+            "'1.5' for '--falloff <F>': expected a number from 0 to 1",
         ),
     ];
     for (arguments, expected) in cases {

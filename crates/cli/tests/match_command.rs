@@ -116,8 +116,8 @@ fn a_modelled_match_says_so_in_its_result() {
 #[test]
 fn bad_arguments_are_refused_with_a_message() {
     for (arguments, expected) in [
-        (vec!["match", "--half-minutes", "0"], "--half-minutes 0"),
-        (vec!["match", "--players", "5"], "5 is not in 1..=4"),
+        (vec!["match", "--half-minutes", "0"], "expected a number more than 0 and at most 60"),
+        (vec!["match", "--players", "5"], "expected a whole number from 1 to 4"),
         (vec!["match", "--perception", "imagined"], "invalid value 'imagined'"),
         (vec!["match", "--json", "/nonexistent/result.json"], "does not exist"),
         (vec!["match", "-o", "/nonexistent/match.replay"], "--output /nonexistent/match.replay"),

@@ -153,7 +153,7 @@ fn walk_durations_out_of_range_are_refused_at_once_negative_ones_included() {
         let output = cmpack(&["walk", "--velocity", "0.2,0,0", "--seconds", seconds]);
         assert_eq!(output.status.code(), Some(2), "--seconds {seconds}");
         let message = String::from_utf8_lossy(&output.stderr);
-        assert!(message.contains("must be more than 0 and at most 3600"), "--seconds {seconds}: {message}");
+        assert!(message.contains("expected a number more than 0 and at most 3600"), "--seconds {seconds}: {message}");
         assert!(started.elapsed().as_secs() < 10, "--seconds {seconds} ran before it was refused");
     }
 }

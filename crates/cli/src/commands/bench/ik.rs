@@ -4,11 +4,14 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use crate::output::say;
-use anyhow::{Result, bail};
+use crate::values::number_above;
+use anyhow::Result;
 use clap::Args;
 use cmpack_aibo::LegGeometry;
 use cmpack_motion::IkWorkload;
 
+/// The longest measurement, seconds.
+const MAX_SECONDS: f64 = 3600.0;
 /// Lattice points per joint for the IK targets (12^3 per leg).
 const SAMPLES_PER_JOINT: usize = 12;
 
@@ -16,7 +19,7 @@ const SAMPLES_PER_JOINT: usize = 12;
 #[derive(Debug, Args)]
 pub struct BenchIkArgs {
     /// Wall-clock time to measure for, seconds.
-    #[arg(long, default_value_t = 2.0)]
+    #[arg(long, default_value_t = 2.0, allow_hyphen_values = true, value_parser = number_above(0.0, MAX_SECONDS))]
     seconds: f64,
 }
 
@@ -24,9 +27,6 @@ impl BenchIkArgs {
     /// Solves until the time is up and prints `solutions_per_second`.
     pub fn run(self) -> Result<()> {
         let seconds = self.seconds;
-        if !(seconds.is_finite() && seconds > 0.0) {
-            bail!("--seconds must be a positive number, not {seconds}");
-        }
         let workload = IkWorkload::new(&LegGeometry::default(), SAMPLES_PER_JOINT);
         let started = Instant::now();
         let mut solutions: u64 = 0;

@@ -5,12 +5,13 @@
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
-use anyhow::{Result, ensure};
+use anyhow::Result;
 use clap::Args;
 use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions, Stage};
 
 use crate::commands::vision::image_input::{ImageInputArgs, TableArgs};
 use crate::output::say;
+use crate::values::whole_number;
 
 /// Times the low-level vision per frame.
 #[derive(Debug, Args)]
@@ -23,7 +24,7 @@ pub struct BenchVisionArgs {
     #[command(flatten)]
     input: ImageInputArgs,
     /// Passes over all frames (after one warm-up pass).
-    #[arg(long, default_value_t = 2000)]
+    #[arg(long, default_value_t = 2000, allow_hyphen_values = true, value_parser = whole_number::<u32>(1, u64::from(u32::MAX)))]
     iterations: u32,
 }
 
@@ -31,7 +32,6 @@ impl BenchVisionArgs {
     /// Runs the timing and prints microseconds per frame for each stage, then the least time of
     /// one segmentation of each frame, then `frames_per_second`.
     pub fn run(self) -> Result<()> {
-        ensure!(self.iterations > 0, "--iterations must be at least 1");
         let (table, classes) = self.table.read()?;
         let frames = self.input.read_images(&self.images)?;
         let options = SegmenterOptions { uv_order: self.input.uv_order.into(), ..SegmenterOptions::default() };

@@ -20,6 +20,7 @@ use super::localization_plot::draw_run;
 use super::localization_table::print_table;
 use crate::commands::localization::filter_setup::{FilterKind, LocalizationSetup, LocalizationSetupArgs};
 use crate::output::{check_output_path, is_png_path, write_atomically};
+use crate::values::{number_above, seed, whole_number};
 
 /// Longest run the command takes, seconds.
 const MAX_SECONDS: f64 = 3600.0;
@@ -50,13 +51,13 @@ pub enum PerceptionChoice {
 #[derive(Debug, Args)]
 pub struct EvalLocalizationArgs {
     /// How long each run walks, seconds (at most 3600).
-    #[arg(long, default_value_t = 60.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 60.0, allow_hyphen_values = true, value_parser = number_above(0.0, MAX_SECONDS))]
     seconds: f64,
     /// Seed of the first run (path, slip, kidnaps, camera noise, particles); run k has seed S + k.
-    #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 0, allow_hyphen_values = true, value_parser = seed)]
     seed: u64,
     /// How many runs, 1 to 1000, on consecutive seeds, in parallel.
-    #[arg(long, default_value_t = 1, allow_hyphen_values = true, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_RUNS)))]
+    #[arg(long, default_value_t = 1, allow_hyphen_values = true, value_parser = whole_number::<u32>(1, u64::from(MAX_RUNS)))]
     runs: u32,
     /// Which filters.
     #[arg(long, value_enum, default_value = "both")]
@@ -101,9 +102,6 @@ struct LocalizationReport {
 impl EvalLocalizationArgs {
     /// Runs the evaluation, prints the table, writes the report and the picture.
     pub fn run(self) -> Result<()> {
-        if !(self.seconds.is_finite() && self.seconds > 0.0 && self.seconds <= MAX_SECONDS) {
-            bail!("--seconds {}: must be more than 0 and at most {MAX_SECONDS}", self.seconds);
-        }
         if self.seed.checked_add(u64::from(self.runs) - 1).is_none() {
             bail!("--seed {} with --runs {}: the seeds would run past {}", self.seed, self.runs, u64::MAX);
         }

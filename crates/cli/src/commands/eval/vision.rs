@@ -4,21 +4,22 @@
 
 use std::path::PathBuf;
 
-use anyhow::{Result, ensure};
+use anyhow::Result;
 use clap::Args;
 use cmpack_sim::vision_eval::{VisionReport, run_vision_eval};
 use cmpack_vision::objects::ObjectParameters;
 
 use crate::output::{check_output_paths, say, write_atomically};
+use crate::values::{seed, whole_number};
 
 /// Scores the high-level vision over random rendered views.
 #[derive(Debug, Args)]
 pub struct EvalVisionArgs {
     /// How many views to render.
-    #[arg(long, default_value_t = 2000)]
+    #[arg(long, default_value_t = 2000, allow_hyphen_values = true, value_parser = whole_number::<u32>(1, u64::from(u32::MAX)))]
     frames: u32,
     /// Seed of the scenes and the sensor noise.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, allow_hyphen_values = true, value_parser = seed)]
     seed: u64,
     /// The detectors' parameter file (TOML) instead of the built-in defaults.
     #[arg(long, value_name = "OBJECTS.toml")]
@@ -31,7 +32,6 @@ pub struct EvalVisionArgs {
 impl EvalVisionArgs {
     /// Renders, sees and scores every view, then prints the table and writes the JSON.
     pub fn run(self) -> Result<()> {
-        ensure!(self.frames > 0, "--frames must be at least 1");
         check_output_paths(&[(self.output.as_deref(), "--output")])?;
         let parameters = match &self.parameters {
             Some(path) => ObjectParameters::from_toml_file(path)?,

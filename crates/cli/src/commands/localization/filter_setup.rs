@@ -3,6 +3,7 @@
 
 use std::path::PathBuf;
 
+use crate::values::whole_number;
 use anyhow::Result;
 use clap::{Args, ValueEnum};
 use cmpack_field::Field;
@@ -33,7 +34,7 @@ impl FilterKind {
 #[derive(Debug, Args)]
 pub struct LocalizationSetupArgs {
     /// Particles of the particle filter, 1 to 1000000 [default: particles.toml's, 500].
-    #[arg(long, allow_hyphen_values = true, value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
+    #[arg(long, allow_hyphen_values = true, value_parser = whole_number::<u32>(1, 1_000_000))]
     particles: Option<u32>,
     /// Field file (TOML) instead of the built-in field.
     #[arg(long, value_name = "FIELD.toml")]

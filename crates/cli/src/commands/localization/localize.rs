@@ -12,7 +12,7 @@ use serde::Serialize;
 use super::filter_setup::{FilterKind, LocalizationSetupArgs};
 use super::observation_log::{LogEvent, parse_observation_log};
 use crate::output::{check_output_path, say, write_atomically};
-use crate::values::{parse_angle, parse_metres, parse_tuple};
+use crate::values::{parse_angle, parse_metres, parse_tuple, seed};
 
 /// Localizes from a log of odometry and landmark observations.
 #[derive(Debug, Args)]
@@ -32,7 +32,7 @@ pub struct LocalizeArgs {
     #[arg(long, value_parser = parse_start, allow_hyphen_values = true)]
     start: Option<[f64; 3]>,
     /// Seed of the particle filter's random stream.
-    #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 0, allow_hyphen_values = true, value_parser = seed)]
     seed: u64,
     #[command(flatten)]
     setup: LocalizationSetupArgs,

@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use anyhow::{Result, bail};
+use anyhow::Result;
 use clap::Args;
 use cmpack_motion::{BodyVelocity, TraceRecorder};
 
@@ -10,6 +10,7 @@ use super::leg_arguments::parse_triple;
 use super::trace_output::{RunKind, report};
 use super::walk_setup::WalkSetupArgs;
 use crate::output::{check_output_paths, say};
+use crate::values::number_above;
 
 /// How close (m/s or rad/s per component) the body's velocity must come to the request to count
 /// as reached.
@@ -24,7 +25,7 @@ pub struct WalkArgs {
     #[arg(long, value_parser = parse_triple, allow_hyphen_values = true)]
     velocity: [f64; 3],
     /// Simulated time to walk, seconds (more than 0, at most 3600).
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = number_above(0.0, MAX_SECONDS))]
     seconds: f64,
     /// Write a CSV row per 8 ms frame here.
     #[arg(long)]
@@ -36,9 +37,6 @@ pub struct WalkArgs {
 /// Walks, prints the figures and writes the trace.
 pub fn run(args: WalkArgs) -> Result<()> {
     check_output_paths(&[(args.trace.as_deref(), "--trace")])?;
-    if !(args.seconds.is_finite() && args.seconds > 0.0 && args.seconds <= MAX_SECONDS) {
-        bail!("--seconds {}: must be more than 0 and at most {MAX_SECONDS}", args.seconds);
-    }
     let mut engine = args.setup.engine()?;
     let [forward, sideways, turn] = args.velocity;
     engine.request(BodyVelocity::new(forward, sideways, turn));

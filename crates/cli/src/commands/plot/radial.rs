@@ -4,7 +4,7 @@
 
 use std::path::PathBuf;
 
-use anyhow::{Result, bail};
+use anyhow::Result;
 use clap::Args;
 use cmpack_sim::corridor_walk::{CorridorWalk, bin_runs};
 use cmpack_sim::render::RobotAppearance;
@@ -14,6 +14,7 @@ use cmpack_world::{RadialModel, RadialParameters};
 use crate::output::{say, write_atomically};
 use crate::radial_picture::{draw_radial_model, radial_key, radial_model_raster};
 use crate::raster_figure::{PanelAxes, RasterFigure, RasterPanel};
+use crate::values::{number_above, seed, whole_number};
 
 /// Longest walk the command takes, seconds.
 const MAX_SECONDS: f64 = 600.0;
@@ -21,24 +22,28 @@ const MAX_SECONDS: f64 = 600.0;
 const DEFAULT_SECONDS: f64 = 6.0;
 /// Metres shown each side of the robot unless told.
 const DEFAULT_EXTENT: f64 = 1.5;
+/// The widest corridor, metres (wider than the field is long).
+const MAX_CORRIDOR_WIDTH: f64 = 10.0;
+/// The most metres shown each side of the robot.
+const MAX_EXTENT: f64 = 10.0;
 
 /// Plots the radial model built walking between two walls.
 #[derive(Debug, Args)]
 pub struct RadialPlotArgs {
     /// How long the robot walks, seconds of simulation time.
-    #[arg(long, value_name = "T", default_value_t = DEFAULT_SECONDS)]
+    #[arg(long, value_name = "T", default_value_t = DEFAULT_SECONDS, allow_hyphen_values = true, value_parser = number_above(0.0, MAX_SECONDS))]
     seconds: f64,
     /// Distance between the two walls, metres.
-    #[arg(long, value_name = "W", default_value_t = CorridorWalk::default().corridor_width)]
+    #[arg(long, value_name = "W", default_value_t = CorridorWalk::default().corridor_width, allow_hyphen_values = true, value_parser = number_above(0.0, MAX_CORRIDOR_WIDTH))]
     corridor_width: f64,
     /// Seed of the camera noise.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, allow_hyphen_values = true, value_parser = seed)]
     seed: u64,
     /// Side of the square picture, pixels.
-    #[arg(long, value_name = "PIXELS", default_value_t = 600, value_parser = clap::value_parser!(u32).range(100..=4000))]
+    #[arg(long, value_name = "PIXELS", default_value_t = 600, allow_hyphen_values = true, value_parser = whole_number::<u32>(100, 4000))]
     size: u32,
     /// Metres shown each side of the robot.
-    #[arg(long, value_name = "M", default_value_t = DEFAULT_EXTENT)]
+    #[arg(long, value_name = "M", default_value_t = DEFAULT_EXTENT, allow_hyphen_values = true, value_parser = number_above(0.0, MAX_EXTENT))]
     extent: f64,
     /// A sonar parameter file (TOML; see config/vision/sonar.toml) instead of the built-in defaults.
     #[arg(long, value_name = "SONAR.toml")]
@@ -54,12 +59,6 @@ pub struct RadialPlotArgs {
 impl RadialPlotArgs {
     /// Walks, builds the model, draws it and prints what it holds.
     pub fn run(self) -> Result<()> {
-        if !(self.seconds.is_finite() && self.seconds > 0.0 && self.seconds <= MAX_SECONDS) {
-            bail!("--seconds {}: must be more than 0 and at most {MAX_SECONDS}", self.seconds);
-        }
-        if !(self.extent.is_finite() && self.extent > 0.0) {
-            bail!("--extent {}: must be a positive number of metres", self.extent);
-        }
         let sonar = match &self.sonar_parameters {
             Some(path) => SonarParameters::from_toml_file(path)?,
             None => SonarParameters::default(),

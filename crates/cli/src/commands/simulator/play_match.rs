@@ -7,7 +7,7 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
 use cmpack_behavior::potential_fields::PotentialParameters;
 use cmpack_behavior::team_play::TeamPlayParameters;
@@ -21,6 +21,7 @@ use super::player_table::print_players;
 use super::view::write_page;
 use crate::commands::eval::localization::PerceptionChoice;
 use crate::output::{check_distinct, check_output_path, say, write_atomically};
+use crate::values::{number_above, seed, whole_number};
 
 /// A team's play, as the command line names it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -80,10 +81,10 @@ pub struct MatchChoices {
     #[arg(long, value_enum, default_value_t = TeamChoice::Chasers)]
     away: TeamChoice,
     /// Length of a half, minutes (two halves are played).
-    #[arg(long, default_value_t = 10.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 10.0, allow_hyphen_values = true, value_parser = number_above(0.0, MAX_HALF_MINUTES))]
     half_minutes: f64,
     /// Robots a side, 1 to 4 (player 1, the goalie, always plays).
-    #[arg(long, default_value_t = 4, allow_hyphen_values = true, value_parser = clap::value_parser!(u8).range(1..=4))]
+    #[arg(long, default_value_t = 4, allow_hyphen_values = true, value_parser = whole_number::<u8>(1, 4))]
     players: u8,
     #[command(flatten)]
     files: TeamPlayFiles,
@@ -94,9 +95,6 @@ impl MatchChoices {
     /// parameter file that cannot be read, is an error naming it.
     pub fn setup(&self, seed: u64, perception: PerceptionChoice) -> Result<MatchSetup> {
         let half = self.half_minutes;
-        if !(half.is_finite() && half > 0.0 && half <= MAX_HALF_MINUTES) {
-            bail!("--half-minutes {half}: must be more than 0 and at most {MAX_HALF_MINUTES}");
-        }
         let players =
             TeamSide::BOTH.into_iter().flat_map(|side| (1..=self.players).map(move |player| (side, player))).collect();
         let mut setup = MatchSetup::with_players(players, seed);
@@ -117,14 +115,14 @@ pub struct MatchArgs {
     #[command(flatten)]
     choices: MatchChoices,
     /// Seed of every random stream (the walks' slip, camera noise, the network).
-    #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 0, allow_hyphen_values = true, value_parser = seed)]
     seed: u64,
     /// How the robots perceive: each camera frame rendered and run through the whole vision, or the
     /// vision's reports drawn from the truth with the fitted noise.
     #[arg(long, value_enum, default_value = "rendered")]
     perception: PerceptionChoice,
     /// Threads the robots run on [default: one per core].
-    #[arg(long, allow_hyphen_values = true, value_parser = clap::value_parser!(u16).range(1..=256))]
+    #[arg(long, allow_hyphen_values = true, value_parser = whole_number::<u16>(1, 256))]
     threads: Option<u16>,
     /// Writes the replay: at 25 Hz the truth and every robot's belief, the messages, the referee's
     /// calls (see `cmpack replay`).

@@ -16,7 +16,7 @@ use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 
 use crate::output::{check_output_paths, write_atomically};
-use crate::values::{parse_angle, parse_field_point, parse_head, parse_metres, parse_tuple};
+use crate::values::{parse_angle, parse_field_point, parse_head, parse_metres, parse_tuple, seed};
 
 /// Render a robot's camera view of the field (positions in metres in the field frame; angles in
 /// radians, or degrees with a `deg` suffix).
@@ -47,7 +47,7 @@ pub struct RenderArgs {
     #[arg(long, value_name = "RENDER.toml")]
     render_parameters: Option<PathBuf>,
     /// Seed of the sensor noise.
-    #[arg(long, default_value_t = 0)]
+    #[arg(long, default_value_t = 0, allow_hyphen_values = true, value_parser = seed)]
     seed: u64,
     /// No noise, vignetting or shading: every pixel in its palette colour.
     #[arg(long)]

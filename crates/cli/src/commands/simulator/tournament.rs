@@ -15,6 +15,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use super::play_match::MatchChoices;
 use crate::commands::eval::localization::PerceptionChoice;
 use crate::output::{check_output_path, say, write_atomically};
+use crate::values::{seed, whole_number};
 
 /// The most matches one tournament plays.
 const MAX_MATCHES: u64 = 100_000;
@@ -53,7 +54,7 @@ struct MergeArgs {
 #[derive(Debug, Args)]
 struct PlayArgs {
     /// How many matches the whole tournament has (required; a shard plays its share).
-    #[arg(long, allow_hyphen_values = true)]
+    #[arg(long, allow_hyphen_values = true, value_parser = whole_number::<u64>(1, MAX_MATCHES))]
     matches: Option<u64>,
     #[command(flatten)]
     choices: MatchChoices,
@@ -61,13 +62,13 @@ struct PlayArgs {
     #[arg(long, value_enum, default_value = "modelled")]
     perception: PerceptionChoice,
     /// Match `i` (from 0) is played with seed `SEED + i`.
-    #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 0, allow_hyphen_values = true, value_parser = seed)]
     seed: u64,
     /// Plays only shard I of N: the matches whose index leaves I - 1 when divided by N.
     #[arg(long, value_name = "I/N", value_parser = parse_shard, default_value = "1/1")]
     shard: (u64, u64),
     /// Threads the matches run on [default: one per core].
-    #[arg(long, allow_hyphen_values = true, value_parser = clap::value_parser!(u16).range(1..=256))]
+    #[arg(long, allow_hyphen_values = true, value_parser = whole_number::<u16>(1, 256))]
     threads: Option<u16>,
     /// Writes one JSON line per match (its seed, score, penalties and role shares).
     #[arg(short, long, value_name = "RESULTS.jsonl")]
@@ -101,9 +102,6 @@ impl TournamentArgs {
 impl PlayArgs {
     fn run(self) -> Result<()> {
         let Some(matches) = self.matches else { bail!("--matches is required (how many matches to play)") };
-        if !(1..=MAX_MATCHES).contains(&matches) {
-            bail!("--matches {matches}: must be 1 to {MAX_MATCHES}");
-        }
         let setup = self.choices.setup(self.seed, self.perception)?;
         let Some(output) = &self.output else { bail!("--output is required (the results, one JSON line per match)") };
         check_output_path(output, "--output")?;

@@ -10,6 +10,7 @@ use cmpack_vision::{
 
 use super::image_input::ImageInputArgs;
 use crate::output::{say, write_atomically};
+use crate::values::number_within;
 
 /// Learns a threshold table from labelled images (labels: 8-bit PNGs of class indices, 0 = background).
 #[derive(Debug, Args)]
@@ -29,7 +30,7 @@ pub struct LearnArgs {
     #[arg(long, value_name = "Y,U,V", default_value = "4,6,6", value_parser = parse_bits)]
     bits: TableBits,
     /// Weight ratio per cell of Manhattan distance, between 0 and 1.
-    #[arg(long, value_name = "F", default_value_t = DEFAULT_FALLOFF)]
+    #[arg(long, value_name = "F", default_value_t = DEFAULT_FALLOFF, allow_hyphen_values = true, value_parser = number_within(0.0, 1.0))]
     falloff: f64,
     /// The share of a cell's weight a class needs to win it (default 0.5), e.g. `orange=0.6`; repeatable.
     #[arg(long, value_name = "NAME=VALUE", value_parser = parse_confidence)]

@@ -10,6 +10,7 @@ use serde::Serialize;
 use super::image_input::{ImageInputArgs, TableArgs};
 use crate::output::{check_output_paths, say, write_atomically};
 use crate::picture::{color_map_to_rgb, png_from_gray, png_from_rgb, side_by_side};
+use crate::values::whole_number;
 
 /// Segments an image: colour map, runs, regions per colour (largest first), merged by density.
 #[derive(Debug, Args)]
@@ -21,7 +22,7 @@ pub struct SegmentArgs {
     #[command(flatten)]
     input: ImageInputArgs,
     /// Minimum region area in pixels for every class, instead of the .col file's.
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_hyphen_values = true, value_parser = whole_number::<u32>(1, u64::from(u32::MAX)))]
     min_area: Option<u32>,
     /// Keep regions as found, without density merging.
     #[arg(long)]

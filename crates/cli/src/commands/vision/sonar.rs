@@ -14,6 +14,7 @@ use super::camera_pose_args::CameraPoseArgs;
 use super::image_input::{ImageInputArgs, TableArgs};
 use crate::output::{check_output_paths, say, write_atomically};
 use crate::sonar_picture::draw_sonar_lines;
+use crate::values::whole_number;
 
 /// Runs the visual sonar on an image taken with the given head pose (angles in radians, or degrees
 /// with a `deg` suffix).
@@ -37,7 +38,7 @@ pub struct SonarArgs {
     #[arg(long, value_name = "OUT.png")]
     draw: Option<PathBuf>,
     /// How many times larger than the image the drawing is.
-    #[arg(long, value_name = "N", default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=16))]
+    #[arg(long, value_name = "N", default_value_t = 3, value_parser = whole_number::<u32>(1, 16))]
     draw_scale: u32,
 }
 
