@@ -5,11 +5,12 @@ use std::sync::Once;
 
 use std::path::Path;
 
-use anyhow::{Result, anyhow, bail};
+use anyhow::{Result, anyhow};
 use plotters::coord::Shift;
 use plotters::prelude::{BitMapBackend, DrawingArea, DrawingBackend, IntoDrawingArea, SVGBackend};
 use plotters::style::FontStyle;
 
+use crate::output::{PNG_OR_SVG, check_picture_path};
 use crate::picture::png_from_rgb;
 
 /// DejaVu Sans, Bitstream Vera licence (`crates/cli/fonts/DejaVuSans-LICENSE.txt`).
@@ -52,6 +53,7 @@ pub trait Figure {
 /// Draws `figure` at `size` pixels as PNG or SVG bytes, as `path` ends in `.png` or `.svg`;
 /// `option` names the output option in the error for any other name.
 pub fn png_or_svg_figure(figure: &impl Figure, size: (u32, u32), path: &Path, option: &str) -> Result<Vec<u8>> {
+    check_picture_path(path, option, PNG_OR_SVG)?;
     let extension = path.extension().and_then(|extension| extension.to_str()).unwrap_or_default();
     if extension.eq_ignore_ascii_case("svg") {
         register_fonts();
@@ -62,10 +64,8 @@ pub fn png_or_svg_figure(figure: &impl Figure, size: (u32, u32), path: &Path, op
             root.present().map_err(|error| anyhow!("drawing the figure: {error}"))?;
         }
         Ok(svg.into_bytes())
-    } else if extension.eq_ignore_ascii_case("png") {
-        png_figure(size.0, size.1, |root| figure.draw(root))
     } else {
-        bail!("{option} {}: the figure is written as PNG or SVG; give a .png or .svg name", path.display())
+        png_figure(size.0, size.1, |root| figure.draw(root))
     }
 }
 

@@ -78,11 +78,37 @@ pub fn check_distinct(output: &Path, what: &str, other: &Path, other_what: &str)
     Ok(())
 }
 
-/// True when `path` names a PNG file (`.png`, in any case).
-pub fn is_png_path(path: &Path) -> bool {
-    path.extension()
-        .and_then(|extension| extension.to_str())
-        .is_some_and(|extension| extension.eq_ignore_ascii_case("png"))
+/// The picture formats of an output that only writes PNG, by their file name extensions.
+pub const PNG_ONLY: &[&str] = &["png"];
+
+/// The picture formats of a figure that can be drawn as PNG or SVG.
+pub const PNG_OR_SVG: &[&str] = &["png", "svg"];
+
+/// Checks before any work that the picture `path` (given by the option `what`) ends in one of
+/// `extensions` (in any case): a picture is written in the format its name says, or not at all.
+/// A device (`/dev/null`, a pipe) has no name to honour and takes the first format.
+pub fn check_picture_path(path: &Path, what: &str, extensions: &[&str]) -> Result<()> {
+    let extension = path.extension().and_then(|extension| extension.to_str()).unwrap_or_default();
+    let is_device = std::fs::metadata(path).is_ok_and(|metadata| !metadata.is_file() && !metadata.is_dir());
+    if is_device || extensions.iter().any(|wanted| extension.eq_ignore_ascii_case(wanted)) {
+        return Ok(());
+    }
+    let formats: Vec<String> = extensions.iter().map(|wanted| wanted.to_uppercase()).collect();
+    let names: Vec<String> = extensions.iter().map(|wanted| format!(".{wanted}")).collect();
+    anyhow::bail!(
+        "{what} {}: the picture is written as {}; give a name ending in {}",
+        path.display(),
+        formats.join(" or "),
+        names.join(" or ")
+    )
+}
+
+/// [`check_picture_path`] for each PNG picture asked for, `(path, option)`, before any work.
+pub fn check_png_paths(outputs: &[(Option<&Path>, &str)]) -> Result<()> {
+    outputs
+        .iter()
+        .filter_map(|&(path, what)| path.map(|path| (path, what)))
+        .try_for_each(|(path, what)| check_picture_path(path, what, PNG_ONLY))
 }
 
 /// Writes `bytes` to `path` atomically (temporary file in the same directory, then rename).
@@ -139,7 +165,11 @@ mod tests {
         assert!(message.starts_with("-o ") && message.contains("same file as the replay"), "{message}");
         assert!(check_distinct(Path::new("page.html"), "--html", Path::new("./match.replay"), "-o").is_ok());
         assert!(check_distinct(Path::new("page.html"), "--html", Path::new("./page.html"), "-o").is_err());
-        assert!(is_png_path(Path::new("a.PNG")) && !is_png_path(Path::new("a.svg")) && !is_png_path(Path::new("png")));
+        assert!(check_picture_path(Path::new("a.PNG"), "-o", PNG_ONLY).is_ok());
+        assert!(check_picture_path(Path::new("png"), "-o", PNG_ONLY).is_err());
+        assert!(check_picture_path(Path::new("/dev/null"), "-o", PNG_ONLY).is_ok());
+        let message = check_picture_path(Path::new("r.bmp"), "-o", PNG_OR_SVG).unwrap_err().to_string();
+        assert_eq!(message, "-o r.bmp: the picture is written as PNG or SVG; give a name ending in .png or .svg");
     }
 
     #[test]

@@ -19,7 +19,7 @@ use serde::Serialize;
 use super::localization_plot::draw_run;
 use super::localization_table::print_table;
 use crate::commands::localization::filter_setup::{FilterKind, LocalizationSetup, LocalizationSetupArgs};
-use crate::output::{check_output_path, is_png_path, write_atomically};
+use crate::output::{PNG_ONLY, check_output_path, check_picture_path, write_atomically};
 use crate::values::{number_above, seed, whole_number};
 
 /// Longest run the command takes, seconds.
@@ -106,9 +106,7 @@ impl EvalLocalizationArgs {
             bail!("--seed {} with --runs {}: the seeds would run past {}", self.seed, self.runs, u64::MAX);
         }
         if let Some(path) = &self.plot {
-            if !is_png_path(path) {
-                bail!("--plot {}: the picture is written as PNG; give a .png name", path.display());
-            }
+            check_picture_path(path, "--plot", PNG_ONLY)?;
             check_output_path(path, "--plot")?;
         }
         if let Some(path) = &self.output {

@@ -14,7 +14,7 @@ use cmpack_geometry::Point2;
 use cmpack_geometry::frames::Field as FieldFrame;
 
 use crate::figure::{Figure, png_figure, png_or_svg_figure};
-use crate::output::{check_output_path, say, write_atomically};
+use crate::output::{PNG_OR_SVG, check_output_path, check_picture_path, say, write_atomically};
 use crate::potential_grid::PotentialGrid;
 use crate::potential_picture::{PotentialPicture, SIZE};
 use crate::values::parse_field_point;
@@ -59,6 +59,7 @@ fn parse_role(text: &str) -> Result<SupporterRole, String> {
 impl FieldPlotArgs {
     /// Samples the potential, descends it if asked, draws the picture and prints what it shows.
     pub fn run(self) -> Result<()> {
+        check_picture_path(&self.output, "-o", PNG_OR_SVG)?;
         check_output_path(&self.output, "-o")?;
         let field = match &self.field {
             Some(path) => Field::from_toml_file(path).context("--field")?,

@@ -12,7 +12,7 @@ use plotters::prelude::*;
 use crate::commands::motion::leg_arguments::parse_triple;
 use crate::commands::motion::walk_setup::WalkSetupArgs;
 use crate::figure::{Figure, png_figure, png_or_svg_figure};
-use crate::output::{say, write_atomically};
+use crate::output::{PNG_OR_SVG, check_output_path, check_picture_path, say, write_atomically};
 
 /// Figure size, pixels.
 const SIZE: (u32, u32) = (900, 700);
@@ -42,6 +42,8 @@ pub fn default_png() -> Result<Vec<u8>> {
 
 /// Runs the engine, draws the figure and writes it.
 pub fn run(output: &Path, velocity: [f64; 3], setup: &WalkSetupArgs) -> Result<()> {
+    check_picture_path(output, "-o", PNG_OR_SVG)?;
+    check_output_path(output, "-o")?;
     let figure = record(velocity, setup)?;
     let bytes = png_or_svg_figure(&figure, SIZE, output, "-o")?;
     write_atomically(output, &bytes)?;

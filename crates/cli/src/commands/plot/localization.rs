@@ -20,7 +20,7 @@ use crate::field_chart::{
     FieldChart, FieldView, draw_field, draw_legend, draw_paths, ellipse, field_chart, robot_triangle,
 };
 use crate::figure::{drawing, png_figure};
-use crate::output::{check_output_path, is_png_path, say, write_atomically};
+use crate::output::{PNG_ONLY, check_output_path, check_picture_path, say, write_atomically};
 
 /// Draws the report's Figure 8 from the live code.
 #[derive(Debug, Args)]
@@ -121,9 +121,7 @@ const VIEW: FieldView = FieldView { x: -0.9..2.5, y: -1.6..1.7 };
 impl LocalizationPlotArgs {
     /// Draws the four panels and writes the PNG.
     pub fn run(self) -> Result<()> {
-        if !is_png_path(&self.output) {
-            bail!("-o {}: the figure is written as PNG; give a .png name", self.output.display());
-        }
+        check_picture_path(&self.output, "-o", PNG_ONLY)?;
         check_output_path(&self.output, "-o")?;
         let figure = ConstraintsFigure::new()?;
         write_atomically(&self.output, &figure.png()?)?;

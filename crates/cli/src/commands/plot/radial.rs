@@ -11,7 +11,7 @@ use cmpack_sim::render::RobotAppearance;
 use cmpack_vision::sonar::{SonarObjectKind, SonarParameters};
 use cmpack_world::{RadialModel, RadialParameters};
 
-use crate::output::{say, write_atomically};
+use crate::output::{PNG_ONLY, check_output_path, check_picture_path, say, write_atomically};
 use crate::radial_picture::{draw_radial_model, radial_key, radial_model_raster};
 use crate::raster_figure::{PanelAxes, RasterFigure, RasterPanel};
 use crate::values::{number_above, seed, whole_number};
@@ -59,6 +59,8 @@ pub struct RadialPlotArgs {
 impl RadialPlotArgs {
     /// Walks, builds the model, draws it and prints what it holds.
     pub fn run(self) -> Result<()> {
+        check_picture_path(&self.output, "-o", PNG_ONLY)?;
+        check_output_path(&self.output, "-o")?;
         let sonar = match &self.sonar_parameters {
             Some(path) => SonarParameters::from_toml_file(path)?,
             None => SonarParameters::default(),

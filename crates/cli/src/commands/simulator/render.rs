@@ -15,7 +15,7 @@ use image::{ExtendedColorType, ImageEncoder, codecs::png::PngEncoder};
 use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 
-use crate::output::{check_output_paths, write_atomically};
+use crate::output::{check_output_paths, check_png_paths, write_atomically};
 use crate::values::{parse_angle, parse_field_point, parse_head, parse_metres, parse_tuple, seed};
 
 /// Render a robot's camera view of the field (positions in metres in the field frame; angles in
@@ -84,6 +84,7 @@ fn parse_robot(text: &str) -> Result<RobotPlacement, String> {
 impl RenderArgs {
     /// Renders the view and writes every asked-for file.
     pub fn run(self) -> Result<()> {
+        check_png_paths(&[(Some(self.output.as_path()), "--output"), (self.labels.as_deref(), "--labels")])?;
         check_output_paths(&[
             (Some(self.output.as_path()), "--output"),
             (self.yuv.as_deref(), "--yuv"),

@@ -14,7 +14,7 @@ use super::camera_pose_args::CameraPoseArgs;
 use super::image_input::ImageInputArgs;
 use super::percepts_document::PerceptsDocument;
 use super::see_drawing::{Drawing, draw_percepts};
-use crate::output::{say, write_atomically};
+use crate::output::{check_output_paths, check_png_paths, say, write_atomically};
 use crate::picture::png_from_rgb;
 
 /// Finds the ball, markers, goals and robots in one frame (angles in radians, or degrees with a `deg` suffix).
@@ -83,6 +83,8 @@ impl SeeArgs {
 
     /// Sees the frame, writes what was asked for and prints a summary.
     pub fn run(self) -> Result<()> {
+        check_png_paths(&[(self.draw.as_deref(), "--draw")])?;
+        check_output_paths(&[(self.output.as_deref(), "--output"), (self.draw.as_deref(), "--draw")])?;
         let field = match &self.field {
             Some(path) => Field::from_toml_file(path)?,
             None => Field::default(),

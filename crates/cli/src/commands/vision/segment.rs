@@ -8,7 +8,7 @@ use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions, YuvImage};
 use serde::Serialize;
 
 use super::image_input::{ImageInputArgs, TableArgs};
-use crate::output::{check_output_paths, say, write_atomically};
+use crate::output::{check_output_paths, check_png_paths, say, write_atomically};
 use crate::picture::{color_map_to_rgb, png_from_gray, png_from_rgb, side_by_side};
 use crate::values::whole_number;
 
@@ -68,6 +68,7 @@ struct RegionRecord {
 impl SegmentArgs {
     /// Segments the image and writes what was asked for; nothing is written if anything fails.
     pub fn run(self) -> Result<()> {
+        check_png_paths(&[(self.cmap.as_deref(), "--cmap"), (self.classes.as_deref(), "--classes")])?;
         check_output_paths(&[
             (self.cmap.as_deref(), "--cmap"),
             (self.classes.as_deref(), "--classes"),

@@ -12,7 +12,7 @@ use serde::Serialize;
 
 use super::camera_pose_args::CameraPoseArgs;
 use super::image_input::{ImageInputArgs, TableArgs};
-use crate::output::{check_output_paths, say, write_atomically};
+use crate::output::{check_output_paths, check_png_paths, say, write_atomically};
 use crate::sonar_picture::draw_sonar_lines;
 use crate::values::whole_number;
 
@@ -87,6 +87,7 @@ impl LineRecord {
 impl SonarArgs {
     /// Runs the sonar and writes what was asked for; nothing is written if anything fails.
     pub fn run(self) -> Result<()> {
+        check_png_paths(&[(self.draw.as_deref(), "--draw")])?;
         check_output_paths(&[(self.output.as_deref(), "--output"), (self.draw.as_deref(), "--draw")])?;
         let pose = self.pose.camera_pose()?;
         let (posture, head, camera) = (&pose.posture, &pose.head, &pose.camera);
