@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{COLORS, Fixture, read_json, stderr};
+use common::{COLORS, Fixture, HEIGHT, WIDTH, read_json, stderr};
 
 #[test]
 fn planar_yuv_segments_into_the_scene_regions_and_pictures() {
@@ -194,4 +194,27 @@ fn bench_vision_reports_every_stage_then_each_frames_least_time_then_frames_per_
 fn stage_figure(text: &str, label: &str, unit: &str) -> f64 {
     let line = text.lines().find(|line| line.starts_with(label)).unwrap_or_else(|| panic!("{label}: {text}"));
     line[label.len()..].trim().strip_suffix(unit).unwrap().trim().parse().unwrap()
+}
+
+/// A PNG that cannot hold a YUV frame (grey, 16-bit) given where one is expected is refused with
+/// a message saying what it holds, not taken as YUV silently; read as an RGB picture, it is converted.
+#[test]
+fn grey_and_16_bit_pngs_are_refused_as_yuv_and_read_as_rgb_when_asked() {
+    let fixture = Fixture::new();
+    let (width, height) = (WIDTH as u32, HEIGHT as u32);
+    let grey = vec![128u8; WIDTH * HEIGHT];
+    image::save_buffer(fixture.path("grey.png"), &grey, width, height, image::ColorType::L8).unwrap();
+    let deep: image::ImageBuffer<image::Rgb<u16>, Vec<u16>> =
+        image::ImageBuffer::from_pixel(width, height, image::Rgb([40000, 30000, 20000]));
+    deep.save(fixture.path("deep.png")).unwrap();
+    for (name, holds) in [("grey.png", "holds 8-bit grey"), ("deep.png", "holds 16-bit colour")] {
+        let output = fixture.run(&["segment", name, "--thresholds", "t.tm", "--colors", "c.col"]);
+        assert_eq!(output.status.code(), Some(2), "{name}: {}", stderr(&output));
+        let message = stderr(&output);
+        assert!(message.contains(name) && message.contains(holds), "{name}: {message}");
+        assert!(message.contains("three 8-bit channels holding Y, U, V"), "{name}: {message}");
+        let as_rgb =
+            fixture.run(&["segment", name, "--input-format", "rgb", "--thresholds", "t.tm", "--colors", "c.col"]);
+        assert!(as_rgb.status.success(), "{name} as rgb: {}", stderr(&as_rgb));
+    }
 }

@@ -39,6 +39,9 @@ pub fn read_yuv_image(path: &Path, format: InputFormat, size: Option<(usize, usi
         return image.map_err(content_error);
     }
     let decoded = image::load_from_memory(&bytes).map_err(|error| content_error(format!("cannot decode: {error}")))?;
+    if format == InputFormat::YuvPng {
+        check_yuv_channels(decoded.color()).map_err(content_error)?;
+    }
     let rgb = decoded.to_rgb8();
     let (width, height) = (rgb.width() as usize, rgb.height() as usize);
     if let Some((expected_width, expected_height)) = size
@@ -51,4 +54,24 @@ pub fn read_yuv_image(path: &Path, format: InputFormat, size: Option<(usize, usi
         _ => YuvImage::from_rgb(width, height, rgb.as_raw()),
     };
     image.map_err(content_error)
+}
+
+/// Refuses pixels that cannot hold Y, U, V in three 8-bit channels (grey, 16-bit, floating
+/// point), which would otherwise be taken as YUV silently: there is no one meaning to give them.
+fn check_yuv_channels(color: image::ColorType) -> Result<(), String> {
+    use image::ColorType;
+    let described = match color {
+        ColorType::Rgb8 | ColorType::Rgba8 => return Ok(()),
+        ColorType::L8 => "8-bit grey",
+        ColorType::La8 => "8-bit grey with alpha",
+        ColorType::L16 => "16-bit grey",
+        ColorType::La16 => "16-bit grey with alpha",
+        ColorType::Rgb16 | ColorType::Rgba16 => "16-bit colour",
+        ColorType::Rgb32F | ColorType::Rgba32F => "floating-point colour",
+        _ => "pixels of an unknown kind",
+    };
+    Err(format!(
+        "holds {described}; a YUV frame in a PNG needs three 8-bit channels holding Y, U, V \
+         (read an ordinary picture as RGB instead)"
+    ))
 }
