@@ -1,22 +1,38 @@
 //! Pictures for people: PNG encoding in memory, and colour maps drawn in their classes' colours.
+//! Every RGB picture is tagged as RGB (the text chunk `cmpack_vision::PNG_CHANNELS_KEYWORD`), so
+//! that the commands reading frames never take one of ours as a YUV frame.
 
 use anyhow::{Context, Result};
-use cmpack_vision::ColorClasses;
-use image::{ExtendedColorType, ImageEncoder, codecs::png::PngEncoder};
+use cmpack_vision::{ColorClasses, PNG_CHANNELS_KEYWORD, PNG_CHANNELS_RGB};
 
-/// Encodes interleaved 8-bit RGB as PNG bytes.
+/// Encodes interleaved 8-bit RGB as PNG bytes, tagged as RGB.
 pub fn png_from_rgb(width: usize, height: usize, rgb: &[u8]) -> Result<Vec<u8>> {
-    encode(width, height, rgb, ExtendedColorType::Rgb8)
+    encode(width, height, rgb, png::ColorType::Rgb, Some(PNG_CHANNELS_RGB))
 }
 
 /// Encodes 8-bit greyscale as PNG bytes.
 pub fn png_from_gray(width: usize, height: usize, gray: &[u8]) -> Result<Vec<u8>> {
-    encode(width, height, gray, ExtendedColorType::L8)
+    encode(width, height, gray, png::ColorType::Grayscale, None)
 }
 
-fn encode(width: usize, height: usize, pixels: &[u8], color_type: ExtendedColorType) -> Result<Vec<u8>> {
+/// Encodes 8-bit `pixels` of `color_type`, with the channels' tag when there is one.
+fn encode(
+    width: usize,
+    height: usize,
+    pixels: &[u8],
+    color_type: png::ColorType,
+    channels: Option<&str>,
+) -> Result<Vec<u8>> {
     let mut bytes = Vec::new();
-    PngEncoder::new(&mut bytes).write_image(pixels, width as u32, height as u32, color_type).context("encoding PNG")?;
+    let mut encoder = png::Encoder::new(&mut bytes, width as u32, height as u32);
+    encoder.set_color(color_type);
+    encoder.set_depth(png::BitDepth::Eight);
+    if let Some(channels) = channels {
+        encoder.add_text_chunk(PNG_CHANNELS_KEYWORD.to_owned(), channels.to_owned()).context("encoding PNG")?;
+    }
+    let mut writer = encoder.write_header().context("encoding PNG")?;
+    writer.write_image_data(pixels).context("encoding PNG")?;
+    writer.finish().context("encoding PNG")?;
     Ok(bytes)
 }
 

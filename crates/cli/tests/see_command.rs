@@ -20,6 +20,13 @@ fn rendered_frame(directory: &std::path::Path) -> String {
     frame
 }
 
+/// The ball of [`rendered_frame`]'s view, 0.6 m ahead and 0.1 m left, is found there.
+fn assert_the_ball_is_where_rendered(ball: &serde_json::Value) {
+    let truth_distance = 0.6f64.hypot(0.1);
+    assert!((ball["distance"].as_f64().unwrap() - truth_distance).abs() < 0.05 * truth_distance, "{ball}");
+    assert!((ball["bearing"].as_f64().unwrap() - 0.1f64.atan2(0.6)).abs() < 2f64.to_radians(), "{ball}");
+}
+
 #[test]
 fn the_ball_and_the_goal_ahead_are_found_where_they_are() {
     let directory = tempfile::tempdir().unwrap();
@@ -42,11 +49,8 @@ fn the_ball_and_the_goal_ahead_are_found_where_they_are() {
     ]);
     assert!(output.status.success(), "{}", stderr(&output));
     let json: serde_json::Value = serde_json::from_slice(&std::fs::read(&percepts).unwrap()).unwrap();
-    let ball = &json["ball"];
-    let truth_distance = 0.6f64.hypot(0.1);
-    assert!((ball["distance"].as_f64().unwrap() - truth_distance).abs() < 0.05 * truth_distance, "{ball}");
-    assert!((ball["bearing"].as_f64().unwrap() - 0.1f64.atan2(0.6)).abs() < 2f64.to_radians(), "{ball}");
-    assert!(ball["confidence"].as_f64().unwrap() > 0.5);
+    assert_the_ball_is_where_rendered(&json["ball"]);
+    assert!(json["ball"]["confidence"].as_f64().unwrap() > 0.5);
     let goal = &json["goals"][0];
     assert_eq!(goal["color"], "yellow");
     for (edge, y) in [("left_edge", 0.3f64), ("right_edge", -0.3)] {
@@ -115,4 +119,20 @@ fn the_halfway_marker_on_the_left_wall_is_identified_and_located() {
     let true_distance = dx.hypot(dy);
     assert!((marker["bearing"].as_f64().unwrap() - true_bearing).abs() < 2f64.to_radians(), "{marker}");
     assert!((marker["distance"].as_f64().unwrap() - true_distance).abs() < 0.05 * true_distance, "{marker}");
+}
+
+#[test]
+fn the_picture_render_writes_is_read_back_as_the_picture_it_is() {
+    let directory = tempfile::tempdir().unwrap();
+    let picture = directory.path().join("view.png");
+    let picture = picture.to_str().unwrap();
+    let render = cmpack(&["render", "--pose", "0,0,0", "--ball", "0.6,0.1", "--seed", "3", "-o", picture]);
+    assert!(render.status.success(), "{}", stderr(&render));
+    let percepts = directory.path().join("percepts.json");
+    let level_head = format!("{},0,0", cmpack_aibo::DEFAULT_STANCE_BODY_ANGLE);
+    let output = cmpack(&["see", picture, "--head", &level_head, "-o", percepts.to_str().unwrap()]);
+    assert!(output.status.success(), "{}", stderr(&output));
+    let json: serde_json::Value = serde_json::from_slice(&std::fs::read(&percepts).unwrap()).unwrap();
+    assert_the_ball_is_where_rendered(&json["ball"]);
+    assert_eq!(json["goals"][0]["color"], "yellow", "{json}");
 }

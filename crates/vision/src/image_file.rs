@@ -1,9 +1,21 @@
 //! Reading camera frames from files in the formats people have: planar YUV, packed YUYV,
 //! PNG whose R, G, B hold Y, U, V (EasyTrain's convention), and ordinary RGB PNG or JPEG.
+//! A PNG whose text chunk [`PNG_CHANNELS_KEYWORD`] says what its channels hold is read that way,
+//! whatever format was asked for: the file knows better than a guess from its name.
 
 use std::path::Path;
 
 use crate::{FileError, YuvImage};
+
+/// The keyword of the PNG text chunk that says what a PNG's three channels hold:
+/// [`PNG_CHANNELS_RGB`] or [`PNG_CHANNELS_YUV`].
+pub const PNG_CHANNELS_KEYWORD: &str = "cmpack channels";
+
+/// The [`PNG_CHANNELS_KEYWORD`] text of an ordinary picture: R, G, B.
+pub const PNG_CHANNELS_RGB: &str = "RGB";
+
+/// The [`PNG_CHANNELS_KEYWORD`] text of a frame whose R, G, B hold Y, U, V.
+pub const PNG_CHANNELS_YUV: &str = "YUV";
 
 /// How an image file's bytes are to be read.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -38,6 +50,7 @@ pub fn read_yuv_image(path: &Path, format: InputFormat, size: Option<(usize, usi
         };
         return image.map_err(content_error);
     }
+    let format = tagged_png_format(&bytes).map_err(content_error)?.unwrap_or(format);
     let decoded = image::load_from_memory(&bytes).map_err(|error| content_error(format!("cannot decode: {error}")))?;
     if format == InputFormat::YuvPng {
         check_yuv_channels(decoded.color()).map_err(content_error)?;
@@ -54,6 +67,26 @@ pub fn read_yuv_image(path: &Path, format: InputFormat, size: Option<(usize, usi
         _ => YuvImage::from_rgb(width, height, rgb.as_raw()),
     };
     image.map_err(content_error)
+}
+
+/// The format a PNG's [`PNG_CHANNELS_KEYWORD`] chunk names, if the bytes are a PNG with one.
+fn tagged_png_format(bytes: &[u8]) -> Result<Option<InputFormat>, String> {
+    const PNG_SIGNATURE: &[u8] = b"\x89PNG\r\n\x1a\n";
+    if !bytes.starts_with(PNG_SIGNATURE) {
+        return Ok(None);
+    }
+    let Ok(reader) = png::Decoder::new(std::io::Cursor::new(bytes)).read_info() else {
+        return Ok(None); // Not decodable: the decoder proper says why.
+    };
+    let text = reader.info().uncompressed_latin1_text.iter().find(|chunk| chunk.keyword == PNG_CHANNELS_KEYWORD);
+    match text.map(|chunk| chunk.text.as_str()) {
+        None => Ok(None),
+        Some(PNG_CHANNELS_RGB) => Ok(Some(InputFormat::Rgb)),
+        Some(PNG_CHANNELS_YUV) => Ok(Some(InputFormat::YuvPng)),
+        Some(other) => Err(format!(
+            "its `{PNG_CHANNELS_KEYWORD}` text is `{other}`; expected {PNG_CHANNELS_RGB} or {PNG_CHANNELS_YUV}"
+        )),
+    }
 }
 
 /// Refuses pixels that cannot hold Y, U, V in three 8-bit channels (grey, 16-bit, floating

@@ -11,11 +11,11 @@ use cmpack_geometry::{Isometry2, Point2};
 use cmpack_sim::render::{
     CameraEffects, RenderParameters, RenderedView, Renderer, RobotPlacement, Scene, Team, ViewTruth, Viewer,
 };
-use image::{ExtendedColorType, ImageEncoder, codecs::png::PngEncoder};
 use rand::SeedableRng;
 use rand_pcg::Pcg64Mcg;
 
 use crate::output::{check_output_paths, check_png_paths, write_atomically};
+use crate::picture::{png_from_gray, png_from_rgb};
 use crate::values::{parse_angle, parse_field_point, parse_head, parse_metres, parse_tuple, seed};
 
 /// Render a robot's camera view of the field (positions in metres in the field frame; angles in
@@ -117,13 +117,13 @@ impl RenderArgs {
 
     fn write_outputs(&self, view: &RenderedView, scene: &Scene) -> Result<()> {
         let (width, height) = (view.frame.width, view.frame.height);
-        let picture = png_bytes(&view.frame.to_rgb_bytes(), width, height, ExtendedColorType::Rgb8)?;
+        let picture = png_from_rgb(width as usize, height as usize, &view.frame.to_rgb_bytes())?;
         write_atomically(&self.output, &picture)?;
         if let Some(path) = &self.yuv {
             write_atomically(path, &view.frame.planar_bytes())?;
         }
         if let Some(path) = &self.labels {
-            write_atomically(path, &png_bytes(&view.labels.classes, width, height, ExtendedColorType::L8)?)?;
+            write_atomically(path, &png_from_gray(width as usize, height as usize, &view.labels.classes)?)?;
         }
         if let Some(path) = &self.truth {
             let mut json = serde_json::to_string_pretty(&ViewTruth::new(view, scene))?;
@@ -170,10 +170,4 @@ impl ViewRequest {
         let view = renderer.render(&scene, &mut Pcg64Mcg::seed_from_u64(self.seed));
         Ok((view, scene))
     }
-}
-
-fn png_bytes(pixels: &[u8], width: u32, height: u32, colour_type: ExtendedColorType) -> Result<Vec<u8>> {
-    let mut bytes = Vec::new();
-    PngEncoder::new(&mut bytes).write_image(pixels, width, height, colour_type).context("cannot encode PNG")?;
-    Ok(bytes)
 }
