@@ -3,6 +3,7 @@
 
 mod body;
 mod camera_chain;
+mod camera_kind;
 mod head_pose;
 mod horizon;
 mod intrinsics;
@@ -12,6 +13,7 @@ mod ray;
 
 pub use body::{Ers210Body, HeadGeometry, LegGeometry, LegVectors};
 pub use camera_chain::{CameraModel, camera_to_robot};
+pub use camera_kind::AiboCamera;
 pub use head_pose::{BodyPosture, DEFAULT_STANCE_BODY_ANGLE, DEFAULT_STANCE_BODY_HEIGHT, HeadAngles, PostureError};
 pub use horizon::HorizonLine;
 pub use intrinsics::CameraIntrinsics;

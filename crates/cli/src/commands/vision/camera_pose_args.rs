@@ -1,12 +1,13 @@
-//! Command-line options for the pose a frame was taken with: head angles and body posture, which
-//! give the camera model through the ERS-210 camera chain.
+//! Command-line options for the pose a frame was taken with: head angles, body posture and which
+//! robot's camera, which give the camera model through the ERS-210 camera chain.
 
 use std::path::Path;
 
 use anyhow::{Context, Result, bail};
-use clap::Args;
+use clap::{Args, ValueEnum};
 use cmpack_aibo::{
-    BodyPosture, CameraModel, DEFAULT_STANCE_BODY_ANGLE, DEFAULT_STANCE_BODY_HEIGHT, HeadAngles, HeadGeometry,
+    AiboCamera, BodyPosture, CameraModel, DEFAULT_STANCE_BODY_ANGLE, DEFAULT_STANCE_BODY_HEIGHT, HeadAngles,
+    HeadGeometry,
 };
 use cmpack_vision::YuvImage;
 
@@ -24,6 +25,27 @@ pub struct CameraPoseArgs {
     /// Body pitch, positive nose down; the default is the default stance's.
     #[arg(long, value_name = "P", allow_hyphen_values = true, value_parser = parse_angle, default_value_t = DEFAULT_STANCE_BODY_ANGLE)]
     body_angle: f64,
+    /// Which robot's camera took the frame [default: the one whose image is the frame's size].
+    #[arg(long, value_enum, value_name = "ers210|ers7")]
+    camera: Option<CameraArg>,
+}
+
+/// The cameras on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum CameraArg {
+    /// The ERS-210's: 176x144, 57.6 x 47.8 degrees.
+    Ers210,
+    /// The ERS-7's: 208x160, 56.9 x 45.2 degrees.
+    Ers7,
+}
+
+impl From<CameraArg> for AiboCamera {
+    fn from(camera: CameraArg) -> Self {
+        match camera {
+            CameraArg::Ers210 => AiboCamera::Ers210,
+            CameraArg::Ers7 => AiboCamera::Ers7,
+        }
+    }
 }
 
 /// The checked pose and the camera model it gives.
@@ -37,29 +59,40 @@ pub struct CameraPose {
 }
 
 impl CameraPoseArgs {
-    /// The pose, checked against the body's limits, with the camera model of the default head.
-    pub fn camera_pose(&self) -> Result<CameraPose> {
-        let head_geometry = HeadGeometry::default();
+    /// The pose `image` (read from `path`) was taken with, checked against the body's limits, with
+    /// the model of the camera asked for, or else of the camera whose image is the frame's size;
+    /// a frame of another size is an error naming `path`.
+    pub fn camera_pose(&self, image: &YuvImage, path: &Path) -> Result<CameraPose> {
         let posture = BodyPosture::new(self.body_height, self.body_angle)?;
         let [tilt, pan, roll] = self.head;
-        let head = HeadAngles::new(tilt, pan, roll, &head_geometry).context("--head")?;
-        let camera = CameraModel::new(&head_geometry, &posture, &head);
+        let head = HeadAngles::new(tilt, pan, roll, &HeadGeometry::default()).context("--head")?;
+        // Frames are at most MAX_IMAGE_SIDE pixels a side, well within u32.
+        let (width, height) = (image.width() as u32, image.height() as u32);
+        let camera = match self.camera.map(AiboCamera::from) {
+            Some(camera) if camera.image_size() == (width, height) => camera,
+            Some(camera) => {
+                let (camera_width, camera_height) = camera.image_size();
+                bail!(
+                    "{}: the frame is {width}x{height}, the {} camera's is {camera_width}x{camera_height}",
+                    path.display(),
+                    camera.name()
+                )
+            }
+            None => AiboCamera::of_image_size(width, height).with_context(|| {
+                let known: Vec<String> = AiboCamera::ALL
+                    .iter()
+                    .map(|camera| {
+                        format!("the {}'s {}x{}", camera.name(), camera.image_size().0, camera.image_size().1)
+                    })
+                    .collect();
+                format!(
+                    "{}: the frame is {width}x{height}, which is no camera's known here ({}); give --camera",
+                    path.display(),
+                    known.join(", ")
+                )
+            })?,
+        };
+        let camera = CameraModel::new(&camera.fitted_to(&HeadGeometry::default()), &posture, &head);
         Ok(CameraPose { posture, head, camera })
-    }
-}
-
-impl CameraPose {
-    /// An error naming `path` when `image` is not the camera's size.
-    pub fn check_frame_size(&self, image: &YuvImage, path: &Path) -> Result<()> {
-        let (width, height) = (self.camera.intrinsics.width as usize, self.camera.intrinsics.height as usize);
-        if (image.width(), image.height()) != (width, height) {
-            bail!(
-                "{}: the frame is {}x{}, the camera model's is {width}x{height}",
-                path.display(),
-                image.width(),
-                image.height()
-            );
-        }
-        Ok(())
     }
 }

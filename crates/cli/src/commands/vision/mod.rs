@@ -2,6 +2,7 @@
 //! and its table, and the pose a frame was taken with.
 
 mod camera_pose_args;
+mod field_classes;
 pub mod image_input;
 pub mod learn;
 mod percepts_document;

@@ -1,16 +1,17 @@
 //! `cmpack see`: the whole vision of one frame (low level and every high-level detector) seen
 //! through a given head pose, as JSON percepts and a picture of what was found.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Context, Result};
 use clap::Args;
-use cmpack_field::{ColourClass, Field};
+use cmpack_field::Field;
 use cmpack_sim::render::shipped_segmenter;
 use cmpack_vision::objects::{ObjectDetector, ObjectParameters};
-use cmpack_vision::{ColorClasses, ColorSegmenter, Segmentation, SegmenterOptions, ThresholdTable};
+use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions};
 
 use super::camera_pose_args::CameraPoseArgs;
+use super::field_classes::read_in_field_order;
 use super::image_input::ImageInputArgs;
 use super::percepts_document::PerceptsDocument;
 use super::see_drawing::{Drawing, draw_percepts};
@@ -29,7 +30,8 @@ pub struct SeeArgs {
     /// CMVision threshold map (.tm) [default: the table for rendered frames]; needs --colors.
     #[arg(long, value_name = "T.tm", requires = "colors")]
     thresholds: Option<PathBuf>,
-    /// CMVision colour classes (.col), in the field's class order; needs --thresholds.
+    /// CMVision colour classes (.col), found by name in any order (orange or ball, pink, yellow,
+    /// cyan or sky-blue, green, white, red, blue; orange is needed); needs --thresholds.
     #[arg(long, value_name = "C.col", requires = "thresholds")]
     colors: Option<PathBuf>,
     /// The detectors' parameter file (TOML) instead of the built-in defaults.
@@ -46,36 +48,13 @@ pub struct SeeArgs {
     output: Option<PathBuf>,
 }
 
-/// Refuses colour classes whose order differs from the field's, which the detectors rely on.
-fn check_class_order(classes: &ColorClasses, path: &Path) -> Result<()> {
-    for class in &ColourClass::ALL[1..] {
-        match classes.index_of(class.name()) {
-            Some(index) if index == class.index() => {}
-            Some(index) => bail!(
-                "{}: class \"{}\" has index {index}; the detectors need it at {}",
-                path.display(),
-                class.name(),
-                class.index()
-            ),
-            None => bail!(
-                "{}: no class named \"{}\" (the detectors need it at {})",
-                path.display(),
-                class.name(),
-                class.index()
-            ),
-        }
-    }
-    Ok(())
-}
-
 impl SeeArgs {
     fn segmenter(&self) -> Result<ColorSegmenter> {
         match (&self.thresholds, &self.colors) {
             (Some(thresholds), Some(colors)) => {
-                let classes = ColorClasses::read_col(colors)?;
-                check_class_order(&classes, colors)?;
+                let (table, classes) = read_in_field_order(thresholds, colors)?;
                 let options = SegmenterOptions { uv_order: self.input.uv_order.into(), ..SegmenterOptions::default() };
-                Ok(ColorSegmenter::new(ThresholdTable::read_tm(thresholds)?, classes, options))
+                Ok(ColorSegmenter::new(table, classes, options))
             }
             _ => shipped_segmenter(SegmenterOptions::default()).context("the built-in table for rendered frames"),
         }
@@ -93,10 +72,9 @@ impl SeeArgs {
             Some(path) => ObjectParameters::from_toml_file(path)?,
             None => ObjectParameters::default(),
         };
-        let pose = self.pose.camera_pose()?;
         let segmenter = self.segmenter()?;
         let image = self.input.read_image(&self.image)?;
-        pose.check_frame_size(&image, &self.image)?;
+        let pose = self.pose.camera_pose(&image, &self.image)?;
         let mut segmentation = Segmentation::new();
         segmenter.segment(&image, &mut segmentation);
         let percepts = ObjectDetector::new(parameters, &field).detect(&segmentation, &pose.camera);

@@ -11,6 +11,7 @@ use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions, YuvImage};
 use serde::Serialize;
 
 use super::camera_pose_args::CameraPoseArgs;
+use super::field_classes::read_in_field_order;
 use super::image_input::{ImageInputArgs, TableArgs};
 use crate::output::{check_output_paths, check_png_paths, say, write_atomically};
 use crate::sonar_picture::draw_sonar_lines;
@@ -89,15 +90,14 @@ impl SonarArgs {
     pub fn run(self) -> Result<()> {
         check_png_paths(&[(self.draw.as_deref(), "--draw")])?;
         check_output_paths(&[(self.output.as_deref(), "--output"), (self.draw.as_deref(), "--draw")])?;
-        let pose = self.pose.camera_pose()?;
-        let (posture, head, camera) = (&pose.posture, &pose.head, &pose.camera);
         let parameters = match &self.sonar_parameters {
             Some(path) => SonarParameters::from_toml_file(path)?,
             None => SonarParameters::default(),
         };
-        let (table, classes) = self.table.read()?;
+        let (table, classes) = read_in_field_order(&self.table.thresholds, &self.table.colors)?;
         let image = self.input.read_image(&self.image)?;
-        pose.check_frame_size(&image, &self.image)?;
+        let pose = self.pose.camera_pose(&image, &self.image)?;
+        let (posture, head, camera) = (&pose.posture, &pose.head, &pose.camera);
         let options = SegmenterOptions { uv_order: self.input.uv_order.into(), merge_regions: false };
         let segmenter = ColorSegmenter::new(table, classes, options);
         let lines = &scan_lines(&image, camera, &segmenter, parameters)?;
