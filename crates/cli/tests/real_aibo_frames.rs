@@ -42,3 +42,24 @@ fn see_and_sonar_take_the_real_ers7_frames_and_default_col() {
     assert_eq!(wrong_camera.status.code(), Some(2));
     assert!(stderr(&wrong_camera).contains("the frame is 208x160, the ERS-210 camera's is 176x144"));
 }
+
+#[test]
+fn a_test_without_the_real_files_says_so_on_the_terminal_not_in_captured_output() {
+    let probe = "see_and_sonar_take_the_real_ers7_frames_and_default_col";
+    let run = Command::new(std::env::current_exe().unwrap())
+        .args([probe, "--exact"])
+        .env("CMPACK_AIBO_DATA", "/nonexistent/aibo")
+        .env_remove("CI")
+        .output()
+        .unwrap();
+    assert!(run.status.success(), "{}", stderr(&run));
+    let shown = format!("{}{}", String::from_utf8_lossy(&run.stdout), stderr(&run));
+    assert!(shown.contains(&format!("SKIPPED {probe}: /nonexistent/aibo is absent")), "{shown}");
+    let under_ci = Command::new(std::env::current_exe().unwrap())
+        .args([probe, "--exact"])
+        .env("CMPACK_AIBO_DATA", "/nonexistent/aibo")
+        .env("CI", "true")
+        .output()
+        .unwrap();
+    assert!(!under_ci.status.success(), "absent files under CI=true must fail");
+}

@@ -1,9 +1,10 @@
 //! Running Debian's `chromium` headless on a page, as the viewer's test does: each run in a fresh
 //! profile, offline (no background networking, QUIC, sync, component updates or first-run pages),
 //! with the page's console written to stderr so that any message or uncaught error can be found.
-//! Without chromium the test reports itself skipped, except under CI, where that is a failure.
+//! Without chromium the test reports itself skipped, on the terminal, except under CI, where that
+//! is a failure.
 
-use std::io::Read;
+use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
@@ -24,7 +25,9 @@ pub fn chromium(test_name: &str) -> Option<PathBuf> {
     if std::env::var("CI").is_ok_and(|value| value == "true") {
         panic!("{test_name}: {CHROMIUM} is missing under CI (.ci/run installs Debian's chromium)");
     }
-    eprintln!("{test_name}: skipped, {CHROMIUM} is absent (apt-get install chromium)");
+    // Written to the stream itself, not through `eprintln!`, which the test harness captures and
+    // shows only for a failing test: a user running `cargo test` sees that the page went unchecked.
+    let _ = writeln!(std::io::stderr(), "SKIPPED {test_name}: {CHROMIUM} is absent (apt-get install chromium)");
     None
 }
 
