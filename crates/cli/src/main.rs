@@ -16,6 +16,7 @@ mod values;
 
 use std::process::ExitCode;
 
+use anyhow::Context;
 use clap::Parser;
 
 /// CMPack'02 robot soccer for the Sony AIBO, and the tools around it.
@@ -29,9 +30,22 @@ struct Cli {
 fn main() -> ExitCode {
     #[cfg(unix)]
     end_quietly_on_closed_pipe();
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        // `--help` and `--version` go to standard output, which can fail like any other output.
+        Err(request) if !request.use_stderr() => {
+            let printed = request.print().context("cannot write to standard output");
+            return finish(printed.and_then(|()| output::flush_stdout()));
+        }
+        Err(error) => error.exit(),
+    };
     // What is still buffered for standard output is written before the command counts as done.
-    match cli.command.run().and_then(|()| output::flush_stdout()) {
+    finish(cli.command.run().and_then(|()| output::flush_stdout()))
+}
+
+/// The exit code of a command's `result`, after reporting its error once, with its causes.
+fn finish(result: anyhow::Result<()>) -> ExitCode {
+    match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(error) => {
             eprintln!("error: {error:#}");

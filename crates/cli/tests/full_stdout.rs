@@ -1,5 +1,6 @@
 //! Standard output that cannot be written (a full disk: Linux's `/dev/full`) is an error with exit
-//! code 2 and one message naming it, never a panic (exit 101, "failed printing to stdout").
+//! code 2 and one message naming it, never a panic (exit 101, "failed printing to stdout"), nor
+//! a success: the help and the version fail like any other output.
 
 #![cfg(target_os = "linux")]
 
@@ -8,7 +9,12 @@ use std::process::Command;
 
 #[test]
 fn a_full_standard_output_is_an_error_not_a_panic() {
-    let commands: [&[&str]; 4] = [
+    let commands: [&[&str]; 9] = [
+        &["--help"],
+        &["-h"],
+        &["--version"],
+        &["see", "--help"],
+        &["help", "match"],
         &["walk", "--velocity", "0.2,0,0", "--seconds", "3"],
         &["ik", "--leg", "lf", "--target", "0.0706,0.075,-0.1116"],
         &["fk", "--leg", "lf", "--angles", "0,0.2,0.8"],
