@@ -1,8 +1,9 @@
 //! The subcommands, one folder per family: `vision` (segment, learn, sonar, see), `motion` (ik, fk,
 //! walk, motion), `localization` (localize) and `simulator` (render, match, replay, view, tournament), and a folder for each
-//! group of subcommands (`plot`, `bench`, `eval`, `fit`).
+//! group of subcommands (`plot`, `bench`, `eval`, `fit`), and `completions` for the shells.
 
 mod bench;
+mod completions;
 mod eval;
 mod fit;
 mod localization;
@@ -66,6 +67,8 @@ pub enum Command {
     Replay(simulator::replay::ReplayCommand),
     /// Writes a match's replay as one self-contained HTML page that plays it in a browser, offline.
     View(simulator::view::ViewArgs),
+    /// Writes the completion script of a shell (bash, zsh, fish, elvish, powershell) to standard output.
+    Completions(completions::CompletionsArgs),
 }
 
 impl Command {
@@ -90,6 +93,7 @@ impl Command {
             Command::Tournament(arguments) => arguments.run(),
             Command::Replay(command) => command.run(),
             Command::View(arguments) => arguments.run(),
+            Command::Completions(arguments) => arguments.run(),
         }
     }
 }
