@@ -9,6 +9,7 @@ mod output;
 mod picture;
 mod potential_grid;
 mod potential_picture;
+mod progress;
 mod radial_picture;
 mod raster_figure;
 mod sonar_picture;

@@ -4,7 +4,6 @@
 //! modelled percepts), and are scored against the truth, run by run and over all runs.
 
 use std::path::PathBuf;
-use std::time::Instant;
 
 use anyhow::{Result, bail};
 use clap::{Args, ValueEnum};
@@ -20,6 +19,7 @@ use super::localization_plot::draw_run;
 use super::localization_table::print_table;
 use crate::commands::localization::filter_setup::{FilterKind, LocalizationSetup, LocalizationSetupArgs};
 use crate::output::{PNG_ONLY, check_output_path, check_picture_path, write_atomically};
+use crate::progress::counting_bar;
 use crate::values::{number_above, seed, whole_number};
 
 /// Longest run the command takes, seconds.
@@ -127,8 +127,7 @@ impl EvalLocalizationArgs {
             PerceptionChoice::Rendered => PerceptionKind::Rendered,
             PerceptionChoice::Modelled => PerceptionKind::Modelled,
         };
-        let started = Instant::now();
-        let records = self.run_all(&setup, &parameters, &kinds, perception, started)?;
+        let records = self.run_all(&setup, &parameters, &kinds, perception)?;
         let pooled = pooled_scores(&records, &parameters);
         print_table(&records, &pooled, perception_name(perception), &parameters)?;
         let pooled: std::collections::BTreeMap<String, FilterScores> = pooled.into_iter().collect();
@@ -157,10 +156,11 @@ impl EvalLocalizationArgs {
         parameters: &LocalizationEvalParameters,
         kinds: &[FilterKind],
         perception: PerceptionKind,
-        started: Instant,
     ) -> Result<Vec<RunRecord>> {
-        let finished = std::sync::atomic::AtomicU32::new(0);
-        (0..u64::from(self.runs))
+        let progress = counting_bar(u64::from(self.runs), "runs")?;
+        progress.set_message(format!("of {} s each", self.seconds));
+        progress.enable_steady_tick(std::time::Duration::from_millis(500));
+        let records = (0..u64::from(self.runs))
             .into_par_iter()
             .map(|index| {
                 let seed = self.seed + index;
@@ -171,11 +171,12 @@ impl EvalLocalizationArgs {
                 let run = RunSetup { seconds: self.seconds, seed, perception };
                 let record = run_localization_eval(run, &setup.field, setup.observation_model, parameters, filters)
                     .map_err(|error| anyhow::anyhow!("run with seed {seed}: {error}"))?;
-                let done = finished.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-                eprintln!("run {done} / {} done (seed {seed}), {:.1} s", self.runs, started.elapsed().as_secs_f64());
+                progress.inc(1);
                 Ok(record)
             })
-            .collect()
+            .collect();
+        progress.finish_and_clear();
+        records
     }
 }
 

@@ -10,6 +10,7 @@ use cmpack_sim::vision_eval::{VisionReport, run_vision_eval};
 use cmpack_vision::objects::ObjectParameters;
 
 use crate::output::{check_output_paths, say, write_atomically};
+use crate::progress::counting_bar;
 use crate::values::{seed, whole_number};
 
 /// Scores the high-level vision over random rendered views.
@@ -37,12 +38,10 @@ impl EvalVisionArgs {
             Some(path) => ObjectParameters::from_toml_file(path)?,
             None => ObjectParameters::default(),
         };
-        let report_every = (self.frames / 10).max(1);
-        let report = run_vision_eval(self.frames, self.seed, parameters, |done| {
-            if done % report_every == 0 {
-                eprintln!("{done} / {} frames", self.frames);
-            }
-        })?;
+        let progress = counting_bar(u64::from(self.frames), "frames")?;
+        let report =
+            run_vision_eval(self.frames, self.seed, parameters, |done| progress.set_position(u64::from(done)))?;
+        progress.finish_and_clear();
         print_table(&report)?;
         if let Some(path) = &self.output {
             let mut json = serde_json::to_vec_pretty(&report)?;

@@ -16,6 +16,8 @@ use observations::FitObservationsArgs;
 use perception::FitPerceptionArgs;
 
 use crate::output::check_output_path;
+use crate::progress::counting_bar;
+use indicatif::ProgressBar;
 
 /// The fit needs reports in at least this many distance bins of each kind.
 pub const MIN_FIT_BINS: usize = 3;
@@ -55,14 +57,9 @@ pub fn check_fit_output(path: &Path) -> Result<()> {
     check_output_path(path, "-o")
 }
 
-/// Reports every tenth of `frames` views done, on stderr.
-pub fn view_progress(frames: usize) -> impl FnMut(usize) {
-    let report_every = (frames / 10).max(1);
-    move |done| {
-        if done % report_every == 0 {
-            eprintln!("{done} / {frames} views");
-        }
-    }
+/// A progress bar over `frames` views, to be moved by the views done.
+pub fn view_progress(frames: usize) -> Result<ProgressBar> {
+    counting_bar(frames as u64, "views")
 }
 
 /// Refuses a fit of `name` from only `bins` distance bins.

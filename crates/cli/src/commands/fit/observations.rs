@@ -37,7 +37,10 @@ impl FitObservationsArgs {
         let field = Field::default();
         let frames = self.frames as usize;
         let parameters = LocalizationEvalParameters::default();
-        let samples = gather_landmark_reports(frames, self.seed, &field, &parameters, view_progress(frames))?;
+        let progress = view_progress(frames)?;
+        let samples =
+            gather_landmark_reports(frames, self.seed, &field, &parameters, |done| progress.set_position(done as u64))?;
+        progress.finish_and_clear();
         let (_, fits) = fit_observation_model(&samples);
         for (name, fit) in [("markers", &fits[0]), ("goal edges", &fits[1])] {
             check_fit_bins(frames, name, fit.bins.len())?;

@@ -35,7 +35,10 @@ impl FitPerceptionArgs {
     pub fn run(self) -> Result<()> {
         check_fit_output(&self.output)?;
         let frames = self.frames as usize;
-        let samples = gather_object_reports(frames, self.seed, &Field::default(), view_progress(frames))?;
+        let progress = view_progress(frames)?;
+        let samples =
+            gather_object_reports(frames, self.seed, &Field::default(), |done| progress.set_position(done as u64))?;
+        progress.finish_and_clear();
         let (_, fits) = fit_perception_noise(&samples);
         for (name, fit) in [("the ball", &fits[0]), ("robots", &fits[1])] {
             check_fit_bins(frames, name, fit.within_range.bins.len())?;

@@ -12,6 +12,7 @@ use cmpack_vision::sonar::{SonarObjectKind, SonarParameters};
 use cmpack_world::{RadialModel, RadialParameters};
 
 use crate::output::{PNG_ONLY, check_output_path, check_picture_path, say, write_atomically};
+use crate::progress::spinner;
 use crate::radial_picture::{draw_radial_model, radial_key, radial_model_raster};
 use crate::raster_figure::{PanelAxes, RasterFigure, RasterPanel};
 use crate::values::{number_above, seed, whole_number};
@@ -70,7 +71,9 @@ impl RadialPlotArgs {
             None => RadialParameters::default(),
         };
         let walk = CorridorWalk { corridor_width: self.corridor_width, seed: self.seed, ..CorridorWalk::default() };
+        let walking = spinner(&format!("walking the corridor for {} s", self.seconds))?;
         let result = walk.run(self.seconds, sonar, radial)?;
+        walking.finish_and_clear();
         let picture =
             draw_radial_model(&result.model, &result.last_lines, &RobotAppearance::default(), self.size, self.extent)?;
         write_atomically(&self.output, &picture)?;

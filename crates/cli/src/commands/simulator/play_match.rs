@@ -7,20 +7,20 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use clap::{Args, ValueEnum};
 use cmpack_behavior::potential_fields::PotentialParameters;
 use cmpack_behavior::team_play::TeamPlayParameters;
 use cmpack_sim::referee::{RefereeEvent, TeamSide};
 use cmpack_sim::replay::{Replay, ReplayHeader, write_replay};
 use cmpack_sim::simulated_match::{MatchSetup, Perception, PlayerStats, SimulatedMatch, TeamPlay};
-use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 
 use super::player_table::print_players;
 use super::view::write_page;
 use crate::commands::eval::localization::PerceptionChoice;
 use crate::output::{check_distinct, check_output_path, say, write_atomically};
+use crate::progress::templated_bar;
 use crate::values::{number_above, seed, whole_number};
 
 /// A team's play, as the command line names it.
@@ -172,8 +172,7 @@ impl MatchArgs {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build()?;
         let started = Instant::now();
         let match_seconds = 2.0 * setup.referee.half_duration;
-        let progress = ProgressBar::new((match_seconds * 1000.0) as u64)
-            .with_style(ProgressStyle::with_template("{bar:30} {msg}").context("the progress bar's template")?);
+        let progress = templated_bar((match_seconds * 1000.0) as u64, "{bar:30} {msg}")?;
         let game = pool.install(|| -> Result<SimulatedMatch> {
             let mut game = SimulatedMatch::new(setup)?;
             game.play(f64::INFINITY, |game| {

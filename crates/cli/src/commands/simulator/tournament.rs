@@ -10,11 +10,11 @@ use anyhow::{Context, Result, bail};
 use clap::{Args, Subcommand};
 use cmpack_sim::referee::TeamSide;
 use cmpack_sim::tournament::{MatchOutcome, TournamentPlan, TournamentSummary, play_tournament};
-use indicatif::{ProgressBar, ProgressStyle};
 
 use super::play_match::MatchChoices;
 use crate::commands::eval::localization::PerceptionChoice;
 use crate::output::{check_output_path, say, write_atomically};
+use crate::progress::counting_bar;
 use crate::values::{seed, whole_number};
 
 /// The most matches one tournament plays.
@@ -109,10 +109,7 @@ impl PlayArgs {
             check_output_path(path, "--summary")?;
         }
         let plan = TournamentPlan { setup, matches, first_seed: self.seed, shard: self.shard };
-        let progress = ProgressBar::new(plan.indices().len() as u64).with_style(
-            ProgressStyle::with_template("{bar:30} {pos}/{len} matches  {elapsed} elapsed, {eta} left")
-                .context("the progress bar's template")?,
-        );
+        let progress = counting_bar(plan.indices().len() as u64, "matches")?;
         let pool = rayon::ThreadPoolBuilder::new().num_threads(self.threads.map_or(0, usize::from)).build()?;
         let outcomes = pool.install(|| play_tournament(&plan, |_| progress.inc(1)))?;
         progress.finish_and_clear();

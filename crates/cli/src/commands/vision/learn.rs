@@ -10,6 +10,7 @@ use cmpack_vision::{
 
 use super::image_input::ImageInputArgs;
 use crate::output::{say, write_atomically};
+use crate::progress::{counting_bar, spinner};
 use crate::values::number_within;
 
 /// Learns a threshold table from labelled images (labels: 8-bit PNGs of class indices, 0 = background).
@@ -63,13 +64,17 @@ impl LearnArgs {
         let uv_order = self.input.uv_order.into();
         let mut learner = ThresholdLearner::new(self.bits, classes.len(), uv_order)?;
         let mut training = Vec::with_capacity(image_paths.len());
-        for (image_path, label_path) in image_paths.iter().zip(&label_paths) {
+        let progress = counting_bar(image_paths.len() as u64, "images")?;
+        for (image_path, label_path) in progress.wrap_iter(image_paths.iter().zip(&label_paths)) {
             let image = self.input.read_image(image_path)?;
             let labels = read_labels(label_path, &image)?;
             learner.add_image(&image, &labels).with_context(|| format!("{}", label_path.display()))?;
             training.push((image, labels));
         }
+        progress.finish_and_clear();
+        let learning = spinner("spreading the labels over the table")?;
         let table = learner.learn(self.falloff, &confidence)?;
+        learning.finish_and_clear();
         let accuracy = training_accuracy(&table, uv_order, &training);
         write_atomically(&self.output, &table.to_tm_bytes())?;
         say!("{} labelled images", training.len());

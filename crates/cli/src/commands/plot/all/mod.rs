@@ -9,13 +9,13 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use cmpack_behavior::potential_fields::SupporterRole;
-use indicatif::{ProgressBar, ProgressStyle};
 
 use super::field::SupporterScene;
 use super::gait;
 use super::localization::ConstraintsFigure;
 use super::radial;
 use crate::output::{say, write_atomically};
+use crate::progress::counting_bar;
 
 /// Draws every figure of the report the code can make, and a page showing them.
 #[derive(Debug, Args)]
@@ -137,9 +137,7 @@ impl AllPlotArgs {
     /// Draws every figure in memory, then writes them and the page; nothing is written if a figure fails.
     pub fn run(self) -> Result<()> {
         check_output_folder(&self.output)?;
-        let progress = ProgressBar::new(FIGURES.len() as u64).with_style(
-            ProgressStyle::with_template("{bar:30} {pos}/{len} {msg}").context("the progress bar's template")?,
-        );
+        let progress = counting_bar(FIGURES.len() as u64, "figures")?;
         let mut drawn = Vec::with_capacity(FIGURES.len());
         for figure in &FIGURES {
             progress.set_message(format!("{}: {}", figure.report_figure, figure.title));
