@@ -40,18 +40,29 @@ impl InputFormat {
 /// Reads an image file as `format`. `size` is required for raw formats; for PNG and JPEG it is
 /// optional and, when given, must match the file.
 pub fn read_yuv_image(path: &Path, format: InputFormat, size: Option<(usize, usize)>) -> Result<YuvImage, FileError> {
-    let content_error = |message: String| FileError::Content { path: path.to_owned(), message };
     let bytes = std::fs::read(path).map_err(|source| FileError::Read { path: path.to_owned(), source })?;
+    decode_yuv_image(&bytes, format, size, path)
+}
+
+/// Decodes an image file's `bytes` as [`read_yuv_image`] does; `path` names the file in errors.
+/// Any bytes at all can be given.
+pub fn decode_yuv_image(
+    bytes: &[u8],
+    format: InputFormat,
+    size: Option<(usize, usize)>,
+    path: &Path,
+) -> Result<YuvImage, FileError> {
+    let content_error = |message: String| FileError::Content { path: path.to_owned(), message };
     if format.needs_size() {
         let (width, height) = size.ok_or_else(|| content_error("a raw YUV image needs its size (WxH)".to_owned()))?;
         let image = match format {
-            InputFormat::YuvPlanar => YuvImage::from_planar_bytes(width, height, &bytes),
-            _ => YuvImage::from_yuyv(width, height, &bytes),
+            InputFormat::YuvPlanar => YuvImage::from_planar_bytes(width, height, bytes),
+            _ => YuvImage::from_yuyv(width, height, bytes),
         };
         return image.map_err(content_error);
     }
-    let format = tagged_png_format(&bytes).map_err(content_error)?.unwrap_or(format);
-    let decoded = image::load_from_memory(&bytes).map_err(|error| content_error(format!("cannot decode: {error}")))?;
+    let format = tagged_png_format(bytes).map_err(content_error)?.unwrap_or(format);
+    let decoded = image::load_from_memory(bytes).map_err(|error| content_error(format!("cannot decode: {error}")))?;
     if format == InputFormat::YuvPng {
         check_yuv_channels(decoded.color()).map_err(content_error)?;
     }

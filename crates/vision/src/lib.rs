@@ -38,7 +38,9 @@ pub use color_classes::{ColorClass, ColorClasses};
 pub use color_lists::{RegionId, separate_by_color, sort_largest_first};
 pub use connect::{RowRunMaps, encode_and_connect};
 pub use file_error::FileError;
-pub use image_file::{InputFormat, PNG_CHANNELS_KEYWORD, PNG_CHANNELS_RGB, PNG_CHANNELS_YUV, read_yuv_image};
+pub use image_file::{
+    InputFormat, PNG_CHANNELS_KEYWORD, PNG_CHANNELS_RGB, PNG_CHANNELS_YUV, decode_yuv_image, read_yuv_image,
+};
 pub use learning::{
     DEFAULT_CONFIDENCE, DEFAULT_FALLOFF, LearningError, MAX_LEARNING_BITS, ThresholdLearner, spread_exponentially,
 };
