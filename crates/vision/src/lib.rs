@@ -15,7 +15,9 @@ pub mod sonar;
 mod yuv_image;
 
 pub use file_error::FileError;
-pub use image_file::{InputFormat, read_yuv_image};
+pub use image_file::{
+    InputFormat, PNG_CHANNELS_KEYWORD, PNG_CHANNELS_RGB, PNG_CHANNELS_YUV, decode_yuv_image, read_yuv_image,
+};
 pub use learning::{
     DEFAULT_CONFIDENCE, DEFAULT_FALLOFF, LearningError, MAX_LEARNING_BITS, ThresholdLearner, spread_exponentially,
 };

@@ -4,7 +4,6 @@
 //! modelled percepts), and are scored against the truth, run by run and over all runs.
 
 use std::path::PathBuf;
-use std::time::Instant;
 
 use anyhow::{Result, bail};
 use clap::{Args, ValueEnum};
@@ -19,7 +18,9 @@ use serde::Serialize;
 use super::localization_plot::draw_run;
 use super::localization_table::print_table;
 use crate::commands::localization::filter_setup::{FilterKind, LocalizationSetup, LocalizationSetupArgs};
-use crate::output::{check_output_path, is_png_path, write_atomically};
+use crate::output::{PNG_ONLY, check_output_path, check_picture_path, write_atomically};
+use crate::progress::counting_bar;
+use crate::values::{number_above, seed, whole_number};
 
 /// Longest run the command takes, seconds.
 const MAX_SECONDS: f64 = 3600.0;
@@ -50,13 +51,13 @@ pub enum PerceptionChoice {
 #[derive(Debug, Args)]
 pub struct EvalLocalizationArgs {
     /// How long each run walks, seconds (at most 3600).
-    #[arg(long, default_value_t = 60.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 60.0, allow_hyphen_values = true, value_parser = number_above(0.0, MAX_SECONDS))]
     seconds: f64,
     /// Seed of the first run (path, slip, kidnaps, camera noise, particles); run k has seed S + k.
-    #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 0, allow_hyphen_values = true, value_parser = seed)]
     seed: u64,
     /// How many runs, 1 to 1000, on consecutive seeds, in parallel.
-    #[arg(long, default_value_t = 1, allow_hyphen_values = true, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_RUNS)))]
+    #[arg(long, default_value_t = 1, allow_hyphen_values = true, value_parser = whole_number::<u32>(1, u64::from(MAX_RUNS)))]
     runs: u32,
     /// Which filters.
     #[arg(long, value_enum, default_value = "both")]
@@ -101,16 +102,11 @@ struct LocalizationReport {
 impl EvalLocalizationArgs {
     /// Runs the evaluation, prints the table, writes the report and the picture.
     pub fn run(self) -> Result<()> {
-        if !(self.seconds.is_finite() && self.seconds > 0.0 && self.seconds <= MAX_SECONDS) {
-            bail!("--seconds {}: must be more than 0 and at most {MAX_SECONDS}", self.seconds);
-        }
         if self.seed.checked_add(u64::from(self.runs) - 1).is_none() {
             bail!("--seed {} with --runs {}: the seeds would run past {}", self.seed, self.runs, u64::MAX);
         }
         if let Some(path) = &self.plot {
-            if !is_png_path(path) {
-                bail!("--plot {}: the picture is written as PNG; give a .png name", path.display());
-            }
+            check_picture_path(path, "--plot", PNG_ONLY)?;
             check_output_path(path, "--plot")?;
         }
         if let Some(path) = &self.output {
@@ -131,8 +127,7 @@ impl EvalLocalizationArgs {
             PerceptionChoice::Rendered => PerceptionKind::Rendered,
             PerceptionChoice::Modelled => PerceptionKind::Modelled,
         };
-        let started = Instant::now();
-        let records = self.run_all(&setup, &parameters, &kinds, perception, started)?;
+        let records = self.run_all(&setup, &parameters, &kinds, perception)?;
         let pooled = pooled_scores(&records, &parameters);
         print_table(&records, &pooled, perception_name(perception), &parameters)?;
         let pooled: std::collections::BTreeMap<String, FilterScores> = pooled.into_iter().collect();
@@ -161,10 +156,11 @@ impl EvalLocalizationArgs {
         parameters: &LocalizationEvalParameters,
         kinds: &[FilterKind],
         perception: PerceptionKind,
-        started: Instant,
     ) -> Result<Vec<RunRecord>> {
-        let finished = std::sync::atomic::AtomicU32::new(0);
-        (0..u64::from(self.runs))
+        let progress = counting_bar(u64::from(self.runs), "runs")?;
+        progress.set_message(format!("of {} s each", self.seconds));
+        progress.enable_steady_tick(std::time::Duration::from_millis(500));
+        let records = (0..u64::from(self.runs))
             .into_par_iter()
             .map(|index| {
                 let seed = self.seed + index;
@@ -175,11 +171,12 @@ impl EvalLocalizationArgs {
                 let run = RunSetup { seconds: self.seconds, seed, perception };
                 let record = run_localization_eval(run, &setup.field, setup.observation_model, parameters, filters)
                     .map_err(|error| anyhow::anyhow!("run with seed {seed}: {error}"))?;
-                let done = finished.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-                eprintln!("run {done} / {} done (seed {seed}), {:.1} s", self.runs, started.elapsed().as_secs_f64());
+                progress.inc(1);
                 Ok(record)
             })
-            .collect()
+            .collect();
+        progress.finish_and_clear();
+        records
     }
 }
 

@@ -13,16 +13,17 @@ use cmpack_sim::perception::{
 
 use super::{MAX_FIT_FRAMES, check_fit_bins, check_fit_output, deviation_summary, view_progress};
 use crate::output::{say, write_atomically};
+use crate::values::{seed, whole_number};
 
 /// Fits the ball's and the robots' ranges, detection rates and range and bearing deviations.
 #[derive(Debug, Args)]
 pub struct FitPerceptionArgs {
     /// How many random game views to render (as `cmpack eval vision` makes them), 1 to 1000000;
     /// the fit needs a few thousand.
-    #[arg(long, default_value_t = PERCEPTION_FIT_FRAMES, allow_hyphen_values = true, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_FIT_FRAMES)))]
+    #[arg(long, default_value_t = PERCEPTION_FIT_FRAMES, allow_hyphen_values = true, value_parser = whole_number::<u32>(1, u64::from(MAX_FIT_FRAMES)))]
     frames: u32,
     /// Seed of the views and the camera noise.
-    #[arg(long, default_value_t = PERCEPTION_FIT_SEED, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = PERCEPTION_FIT_SEED, allow_hyphen_values = true, value_parser = seed)]
     seed: u64,
     /// The fitted noise, TOML.
     #[arg(short = 'o', long = "output", value_name = "PERCEPTION.toml")]
@@ -34,7 +35,10 @@ impl FitPerceptionArgs {
     pub fn run(self) -> Result<()> {
         check_fit_output(&self.output)?;
         let frames = self.frames as usize;
-        let samples = gather_object_reports(frames, self.seed, &Field::default(), view_progress(frames))?;
+        let progress = view_progress(frames)?;
+        let samples =
+            gather_object_reports(frames, self.seed, &Field::default(), |done| progress.set_position(done as u64))?;
+        progress.finish_and_clear();
         let (_, fits) = fit_perception_noise(&samples);
         for (name, fit) in [("the ball", &fits[0]), ("robots", &fits[1])] {
             check_fit_bins(frames, name, fit.within_range.bins.len())?;

@@ -7,20 +7,21 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use anyhow::{Context, Result, bail};
+use anyhow::{Result, bail};
 use clap::{Args, ValueEnum};
 use cmpack_behavior::potential_fields::PotentialParameters;
 use cmpack_behavior::team_play::TeamPlayParameters;
 use cmpack_sim::referee::{RefereeEvent, TeamSide};
 use cmpack_sim::replay::{Replay, ReplayHeader, write_replay};
 use cmpack_sim::simulated_match::{MatchSetup, Perception, PlayerId, PlayerStats, SimulatedMatch, TeamPlay};
-use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 
 use super::player_table::print_players;
 use super::view::write_page;
 use crate::commands::eval::localization::PerceptionChoice;
 use crate::output::{check_distinct, check_output_path, say, write_atomically};
+use crate::progress::templated_bar;
+use crate::values::{number_above, seed, whole_number};
 
 /// A team's play, as the command line names it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -80,10 +81,10 @@ pub struct MatchChoices {
     #[arg(long, value_enum, default_value_t = TeamChoice::Chasers)]
     away: TeamChoice,
     /// Length of a half, minutes (two halves are played).
-    #[arg(long, default_value_t = 10.0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 10.0, allow_hyphen_values = true, value_parser = number_above(0.0, MAX_HALF_MINUTES))]
     half_minutes: f64,
     /// Robots a side, 1 to 4 (player 1, the goalie, always plays).
-    #[arg(long, default_value_t = 4, allow_hyphen_values = true, value_parser = clap::value_parser!(u8).range(1..=4))]
+    #[arg(long, default_value_t = 4, allow_hyphen_values = true, value_parser = whole_number::<u8>(1, 4))]
     players: u8,
     #[command(flatten)]
     files: TeamPlayFiles,
@@ -94,9 +95,6 @@ impl MatchChoices {
     /// parameter file that cannot be read, is an error naming it.
     pub fn setup(&self, seed: u64, perception: PerceptionChoice) -> Result<MatchSetup> {
         let half = self.half_minutes;
-        if !(half.is_finite() && half > 0.0 && half <= MAX_HALF_MINUTES) {
-            bail!("--half-minutes {half}: must be more than 0 and at most {MAX_HALF_MINUTES}");
-        }
         let players =
             TeamSide::BOTH.into_iter().flat_map(|side| (1..=self.players).map(move |player| (side, player))).collect();
         let mut setup = MatchSetup::with_players(players, seed);
@@ -117,14 +115,14 @@ pub struct MatchArgs {
     #[command(flatten)]
     choices: MatchChoices,
     /// Seed of every random stream (the walks' slip, camera noise, the network).
-    #[arg(long, default_value_t = 0, allow_hyphen_values = true)]
+    #[arg(long, default_value_t = 0, allow_hyphen_values = true, value_parser = seed)]
     seed: u64,
     /// How the robots perceive: each camera frame rendered and run through the whole vision, or the
     /// vision's reports drawn from the truth with the fitted noise.
     #[arg(long, value_enum, default_value = "rendered")]
     perception: PerceptionChoice,
     /// Threads the robots run on [default: one per core].
-    #[arg(long, allow_hyphen_values = true, value_parser = clap::value_parser!(u16).range(1..=256))]
+    #[arg(long, allow_hyphen_values = true, value_parser = whole_number::<u16>(1, 256))]
     threads: Option<u16>,
     /// Writes the replay: at 25 Hz the truth and every robot's belief, the messages, the referee's
     /// calls (see `cmpack replay`).
@@ -204,8 +202,7 @@ impl MatchArgs {
         let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build()?;
         let started = Instant::now();
         let match_seconds = 2.0 * setup.referee.half_duration;
-        let progress = ProgressBar::new((match_seconds * 1000.0) as u64)
-            .with_style(ProgressStyle::with_template("{bar:30} {msg}").context("the progress bar's template")?);
+        let progress = templated_bar((match_seconds * 1000.0) as u64, "{bar:30} {msg}")?;
         let game = pool.install(|| -> Result<SimulatedMatch> {
             let mut game = SimulatedMatch::new(setup)?;
             game.play(f64::INFINITY, |game| {

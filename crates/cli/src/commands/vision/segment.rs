@@ -9,8 +9,9 @@ use serde::Serialize;
 
 use super::image_input::{ImageInputArgs, TableArgs};
 use super::instruction_set_args::InstructionSetArgs;
-use crate::output::{check_output_paths, say, write_atomically};
+use crate::output::{check_output_paths, check_png_paths, say, write_atomically};
 use crate::picture::{color_map_to_rgb, png_from_gray, png_from_rgb, side_by_side};
+use crate::values::whole_number;
 
 /// Segments an image: colour map, runs, regions per colour (largest first), merged by density.
 #[derive(Debug, Args)]
@@ -22,7 +23,7 @@ pub struct SegmentArgs {
     #[command(flatten)]
     input: ImageInputArgs,
     /// Minimum region area in pixels for every class, instead of the .col file's.
-    #[arg(long, value_name = "N")]
+    #[arg(long, value_name = "N", allow_hyphen_values = true, value_parser = whole_number::<u32>(1, u64::from(u32::MAX)))]
     min_area: Option<u32>,
     /// Keep regions as found, without density merging.
     #[arg(long)]
@@ -70,6 +71,7 @@ struct RegionRecord {
 impl SegmentArgs {
     /// Segments the image and writes what was asked for; nothing is written if anything fails.
     pub fn run(self) -> Result<()> {
+        check_png_paths(&[(self.cmap.as_deref(), "--cmap"), (self.classes.as_deref(), "--classes")])?;
         check_output_paths(&[
             (self.cmap.as_deref(), "--cmap"),
             (self.classes.as_deref(), "--classes"),

@@ -11,9 +11,11 @@ use cmpack_vision::{ColorSegmenter, Segmentation, SegmenterOptions, YuvImage};
 use serde::Serialize;
 
 use super::camera_pose_args::CameraPoseArgs;
+use super::field_classes::read_in_field_order;
 use super::image_input::{ImageInputArgs, TableArgs};
-use crate::output::{check_output_paths, say, write_atomically};
+use crate::output::{check_output_paths, check_png_paths, say, write_atomically};
 use crate::sonar_picture::draw_sonar_lines;
+use crate::values::whole_number;
 
 /// Runs the visual sonar on an image taken with the given head pose (angles in radians, or degrees
 /// with a `deg` suffix).
@@ -37,7 +39,7 @@ pub struct SonarArgs {
     #[arg(long, value_name = "OUT.png")]
     draw: Option<PathBuf>,
     /// How many times larger than the image the drawing is.
-    #[arg(long, value_name = "N", default_value_t = 3, value_parser = clap::value_parser!(u32).range(1..=16))]
+    #[arg(long, value_name = "N", default_value_t = 3, value_parser = whole_number::<u32>(1, 16))]
     draw_scale: u32,
 }
 
@@ -86,16 +88,16 @@ impl LineRecord {
 impl SonarArgs {
     /// Runs the sonar and writes what was asked for; nothing is written if anything fails.
     pub fn run(self) -> Result<()> {
+        check_png_paths(&[(self.draw.as_deref(), "--draw")])?;
         check_output_paths(&[(self.output.as_deref(), "--output"), (self.draw.as_deref(), "--draw")])?;
-        let pose = self.pose.camera_pose()?;
-        let (posture, head, camera) = (&pose.posture, &pose.head, &pose.camera);
         let parameters = match &self.sonar_parameters {
             Some(path) => SonarParameters::from_toml_file(path)?,
             None => SonarParameters::default(),
         };
-        let (table, classes) = self.table.read()?;
+        let (table, classes) = read_in_field_order(&self.table.thresholds, &self.table.colors)?;
         let image = self.input.read_image(&self.image)?;
-        pose.check_frame_size(&image, &self.image)?;
+        let pose = self.pose.camera_pose(&image, &self.image)?;
+        let (posture, head, camera) = (&pose.posture, &pose.head, &pose.camera);
         let options = SegmenterOptions { uv_order: self.input.uv_order.into(), merge_regions: false };
         let segmenter = ColorSegmenter::new(table, classes, options);
         let lines = &scan_lines(&image, camera, &segmenter, parameters)?;
