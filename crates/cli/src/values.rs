@@ -1,9 +1,11 @@
 //! Parsers for command-line values: whole numbers and decimals within a range, angles in radians
-//! or with a `deg` suffix, comma-separated tuples, and field-frame points. Each parser's error says
+//! or with a `deg` suffix, comma-separated tuples, field-frame points and robots. Each parser's error says
 //! what is expected, in words; clap puts the flag and the value given in front of it.
 
 use cmpack_geometry::Point2;
 use cmpack_geometry::frames::Field as FieldFrame;
+use cmpack_sim::referee::TeamSide;
+use cmpack_sim::simulated_match::PlayerId;
 
 /// A value parser for clap (`value_parser = whole_number::<u32>(1, 100)`): a whole number from
 /// `min` to `max`, as the type `T` (whose range must hold `max`).
@@ -95,6 +97,16 @@ pub fn parse_head(text: &str) -> Result<[f64; 3], String> {
 pub fn parse_field_point(text: &str) -> Result<Point2<FieldFrame>, String> {
     let [x, y] = parse_tuple(text, "X,Y", [parse_metres, parse_metres])?;
     Ok(Point2::new(x, y))
+}
+
+/// A robot named as `TEAM:PLAYER` (`home` or `away`, 1 to 4).
+pub fn parse_player(text: &str) -> Result<PlayerId, String> {
+    let expected =
+        || format!("expected TEAM:PLAYER, with TEAM home or away and PLAYER 1 to 4 (e.g. home:3), got {text:?}");
+    let (team, player) = text.split_once(':').ok_or_else(expected)?;
+    let team = TeamSide::BOTH.into_iter().find(|side| side.name() == team).ok_or_else(expected)?;
+    let player = player.parse::<u8>().ok().filter(|player| (1..=4).contains(player)).ok_or_else(expected)?;
+    Ok(PlayerId { team, player })
 }
 
 #[cfg(test)]

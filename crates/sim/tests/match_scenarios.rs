@@ -97,3 +97,18 @@ fn a_seed_repeats_its_rendered_match_exactly_with_one_thread_or_two() {
 fn a_seed_repeats_its_modelled_match_exactly_with_one_thread_or_two() {
     a_seed_repeats_its_match_exactly_with_one_thread_or_two(Perception::modelled());
 }
+
+#[test]
+fn a_camera_is_recorded_only_for_a_playing_robot_seeing_rendered_frames() {
+    use cmpack_sim::simulated_match::PlayerId;
+    let refused = |perception: Perception, player: u8| {
+        let mut setup = MatchSetup::with_players(vec![(TeamSide::Home, 2)], 1);
+        setup.perception = perception;
+        setup.record_camera = Some(PlayerId { team: TeamSide::Home, player });
+        SimulatedMatch::new(setup).err().map(|error| error.to_string())
+    };
+    assert_eq!(refused(Perception::Rendered, 3).as_deref(), Some("the recorded camera: home player 3 is not playing"));
+    let modelled = refused(Perception::modelled(), 2);
+    assert_eq!(modelled.as_deref(), Some("the recorded camera: only rendered perception has camera frames"));
+    assert_eq!(refused(Perception::Rendered, 2), None);
+}

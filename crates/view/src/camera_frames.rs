@@ -26,13 +26,15 @@ pub struct CameraMeta {
     pub labels: Vec<(String, String)>,
 }
 
-/// The recorded camera of `replay`, its classes those of `classes`: the page's document part and
-/// its bytes, or `None` when the match recorded no camera.
+/// The recorded camera of `replay`, its classes those `classes` gives (asked for only when there
+/// is a camera): the page's document part and its bytes, or `None` when the match recorded no
+/// camera.
 pub fn encode_camera_frames(
     replay: &Replay,
-    classes: &ColorClasses,
+    classes: impl FnOnce() -> Result<ColorClasses, ViewError>,
 ) -> Result<Option<(CameraMeta, Vec<u8>)>, ViewError> {
     let Some(first) = replay.record.camera.first() else { return Ok(None) };
+    let classes = classes()?;
     let robot = replay.header.players.iter().position(|id| *id == first.player).ok_or_else(|| {
         ViewError::Replay(format!(
             "the recorded camera is player {}'s, whom the header does not list",
@@ -129,7 +131,7 @@ mod tests {
             ColorClassSpec { name: "background".into(), display_rgb: [0, 0, 0], min_area: 0, merge_density: 0.0 },
             ColorClassSpec { name: "orange".into(), display_rgb: [255, 128, 0], min_area: 0, merge_density: 0.0 },
         ]);
-        let (meta, bytes) = encode_camera_frames(&replay, &classes).unwrap().unwrap();
+        let (meta, bytes) = encode_camera_frames(&replay, || Ok(classes.clone())).unwrap().unwrap();
         assert_eq!((meta.robot, meta.size, meta.count), (0, [3, 2], 1));
         assert_eq!(meta.classes[1], ("orange".to_owned(), [255, 128, 0]));
         assert_eq!(meta.labels, [("ball".to_owned(), "ball".to_owned())]);
@@ -139,10 +141,10 @@ mod tests {
         assert_eq!(bytes, expected);
         let mut short = replay.clone();
         short.record.camera = vec![view(0.04, vec![(0, 5)])];
-        let error = encode_camera_frames(&short, &classes).unwrap_err();
+        let error = encode_camera_frames(&short, || Ok(classes.clone())).unwrap_err();
         assert_eq!(error.to_string(), "the camera frame at 0.04 s has runs of 5 pixels for an image of 6");
         let mut none = replay;
         none.record.camera.clear();
-        assert!(encode_camera_frames(&none, &classes).unwrap().is_none());
+        assert!(encode_camera_frames(&none, || panic!("no camera, no classes asked for")).unwrap().is_none());
     }
 }

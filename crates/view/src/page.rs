@@ -3,9 +3,8 @@
 //! so that one file holds everything (no server, no network, nothing beside it).
 
 use cmpack_field::Field;
-use cmpack_sim::render::shipped_segmenter;
+use cmpack_sim::render::shipped_color_classes;
 use cmpack_sim::replay::{Replay, ReplaySummary};
-use cmpack_vision::SegmenterOptions;
 
 use crate::ViewError;
 use crate::base64::base64;
@@ -39,9 +38,9 @@ pub fn page_html(replay: &Replay, field: &Field) -> Result<String, ViewError> {
     let fields = SupportFields::of(replay, field)?;
     let tracks = encode_tracks(&replay.record.frames, players, &fields.grid_of)?;
     let radial = encode_radial_points(&replay.record.frames, players.len())?;
-    let segmenter = shipped_segmenter(SegmenterOptions::default())
-        .map_err(|error| ViewError::Template(format!("the shipped colour classes: {error}")))?;
-    let camera = encode_camera_frames(replay, segmenter.classes())?;
+    let classes =
+        || shipped_color_classes().map_err(|error| ViewError::Template(format!("the shipped colour classes: {error}")));
+    let camera = encode_camera_frames(replay, classes)?;
     let (camera_meta, camera_bytes) = camera.map_or((None, Vec::new()), |(meta, bytes)| (Some(meta), bytes));
     let meta = PageMeta::new(replay, field, &tracks.roles, fields.layout, camera_meta)?;
     // `<` written as an escape, so that no text in the document can end its script element.

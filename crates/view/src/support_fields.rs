@@ -49,21 +49,18 @@ pub struct SupportFields {
     pub grid_of: Vec<u16>,
 }
 
-/// A recorded plan's field, sampled in the home frame, for a robot of the team whose frame is
-/// turned from the home one by `side`.
+/// A recorded plan's field, sampled in the home frame (`field`), for a robot of `side`, which
+/// sees the field as `own_field`.
 fn sampled(
     field: &Field,
+    own_field: &Field,
     parameters: &PotentialParameters,
     side: TeamSide,
     plan: &SupportRecord,
 ) -> Result<PotentialGrid, ViewError> {
     let role = SupporterRole::from_name(&plan.role)
         .ok_or_else(|| ViewError::Replay(format!("a supporter plan of the unknown role {:?}", plan.role)))?;
-    let own_field = match side {
-        TeamSide::Home => field.clone(),
-        TeamSide::Away => field.seen_from_other_end(),
-    };
-    let scene = plan.scene_of(side).placed_on(&own_field);
+    let scene = plan.scene_of(side).placed_on(own_field);
     let potential = SupporterPotential { role, parameters, scene: &scene };
     // The half turn between the frames is its own inverse: a home point in the team's frame.
     Ok(PotentialGrid::sample(field, FIELD_CELL, |point| potential.at(point_to_home(side, point))))
@@ -115,9 +112,14 @@ impl SupportFields {
             }
         }
         let parameters = replay.header.potential_fields;
+        // Each team's field as the team sees it, by `TeamSide::index`.
+        let own_fields = [field.clone(), field.seen_from_other_end()];
         let grids: Vec<PotentialGrid> = plans
             .par_iter()
-            .map(|&(index, plan)| sampled(field, &parameters, players[index].team, plan))
+            .map(|&(index, plan)| {
+                let side = players[index].team;
+                sampled(field, &own_fields[side.index()], &parameters, side, plan)
+            })
             .collect::<Result<_, _>>()?;
         let template = PotentialGrid::sample(field, FIELD_CELL, |_| 0.0);
         let (columns, cells) = (template.columns, template.values.len());

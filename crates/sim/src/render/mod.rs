@@ -36,5 +36,5 @@ pub use renderer::{RenderedView, Renderer};
 pub use robot_model::RobotAppearance;
 pub use scene::{RobotPlacement, Scene, SceneError, Team, Viewer};
 pub use scene_shapes::SceneShapes;
-pub use shipped_table::shipped_segmenter;
+pub use shipped_table::{shipped_color_classes, shipped_segmenter};
 pub use truth::{CameraPoseTruth, CameraTruth, ObjectTruth, ViewTruth};

@@ -14,8 +14,12 @@ const RENDERED_CLASSES: &str = include_str!("../../../../config/vision/rendered.
 /// A segmenter with the shipped table for rendered frames.
 pub fn shipped_segmenter(options: SegmenterOptions) -> Result<ColorSegmenter, FileError> {
     let table = ThresholdTable::parse_tm(RENDERED_TABLE, Path::new("config/vision/rendered.tm"))?;
-    let classes = ColorClasses::parse_col(RENDERED_CLASSES, Path::new("config/vision/rendered.col"))?;
-    Ok(ColorSegmenter::new(table, classes, options))
+    Ok(ColorSegmenter::new(table, shipped_color_classes()?, options))
+}
+
+/// The shipped colour classes alone (their names and display colours), without the table.
+pub fn shipped_color_classes() -> Result<ColorClasses, FileError> {
+    ColorClasses::parse_col(RENDERED_CLASSES, Path::new("config/vision/rendered.col"))
 }
 
 #[cfg(test)]

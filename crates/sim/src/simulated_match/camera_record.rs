@@ -3,8 +3,8 @@
 //! the image of each thing it recognised. That is the robot's view as its vision had it, a few
 //! kilobytes a frame, where the image itself (sensor noise and all) would be ten times that.
 
-use cmpack_vision::Segmentation;
 use cmpack_vision::objects::Percepts;
+use cmpack_vision::{RegionId, Segmentation};
 use serde::{Deserialize, Serialize};
 
 use crate::simulated_match::PlayerId;
@@ -47,12 +47,6 @@ impl CameraFrame {
                 _ => class_runs.push((class, 1)),
             }
         }
-        let bounds = |regions: &mut dyn Iterator<Item = &cmpack_vision::RegionId>| {
-            regions.map(|&id| segmentation.region(id)).fold(None, |bounds: Option<[u16; 4]>, region| {
-                let [left, top, right, bottom] = bounds.unwrap_or([u16::MAX, u16::MAX, 0, 0]);
-                Some([left.min(region.x1), top.min(region.y1), right.max(region.x2), bottom.max(region.y2)])
-            })
-        };
         let mut boxes = Vec::new();
         let mut add = |kind: &str, label: String, found: Option<[u16; 4]>| {
             if let Some(bounds) = found {
@@ -60,19 +54,19 @@ impl CameraFrame {
             }
         };
         if let Some(ball) = &percepts.ball {
-            add("ball", "ball".to_owned(), bounds(&mut ball.region_ids.iter()));
+            add("ball", "ball".to_owned(), bounds_of(segmentation, &ball.region_ids));
         }
         for marker in &percepts.markers {
             let label = format!("{}/{}", marker.top.name(), marker.bottom.name());
-            add("marker", label, bounds(&mut marker.object.region_ids.iter()));
+            add("marker", label, bounds_of(segmentation, &marker.object.region_ids));
         }
         for goal in &percepts.goals {
             let parts = [&goal.center, &goal.left_edge, &goal.right_edge];
-            let mut regions = parts.into_iter().flatten().flat_map(|part| part.region_ids.iter());
-            add("goal", format!("{} goal", goal.color.name()), bounds(&mut regions));
+            let regions: Vec<RegionId> = parts.into_iter().flatten().flat_map(|part| part.region_ids.clone()).collect();
+            add("goal", format!("{} goal", goal.color.name()), bounds_of(segmentation, &regions));
         }
         for robot in &percepts.robots {
-            add("robot", format!("{} robot", robot.team.name()), bounds(&mut robot.object.region_ids.iter()));
+            add("robot", format!("{} robot", robot.team.name()), bounds_of(segmentation, &robot.object.region_ids));
         }
         Self {
             t,
@@ -83,6 +77,14 @@ impl CameraFrame {
             percepts: boxes,
         }
     }
+}
+
+/// The box round the regions `ids` of `segmentation` (left, top, right, bottom), if there are any.
+fn bounds_of(segmentation: &Segmentation, ids: &[RegionId]) -> Option<[u16; 4]> {
+    ids.iter().map(|&id| segmentation.region(id)).fold(None, |bounds, region| {
+        let [left, top, right, bottom] = bounds.unwrap_or([u16::MAX, u16::MAX, 0, 0]);
+        Some([left.min(region.x1), top.min(region.y1), right.max(region.x2), bottom.max(region.y2)])
+    })
 }
 
 #[cfg(test)]

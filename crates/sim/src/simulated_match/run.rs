@@ -64,13 +64,11 @@ impl SimulatedMatch {
         }
         if let Some(id) = setup.record_camera {
             if !setup.players.contains(&(id.team, id.player)) {
-                return Err(SimError::Players(format!(
-                    "the camera to record, {:?} player {}, is not playing",
-                    id.team, id.player
-                )));
+                let who = format!("{} player {} is not playing", id.team.name(), id.player);
+                return Err(SimError::RecordCamera(who));
             }
             if setup.perception != Perception::Rendered {
-                return Err(SimError::Players("a camera is recorded only with rendered perception".to_owned()));
+                return Err(SimError::RecordCamera("only rendered perception has camera frames".to_owned()));
             }
         }
         let poses: Vec<Isometry2<Robot, FieldFrame>> = setup

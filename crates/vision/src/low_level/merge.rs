@@ -24,10 +24,6 @@ pub fn merge_regions(
     density: f64,
     scratch: &mut MergeScratch,
 ) -> usize {
-    // No pair to merge: nothing to lay out (on a real frame, two or three colours' lists).
-    if list.len() < 2 {
-        return 0;
-    }
     merge_regions_with(Kernels::process_default(), list, regions, runs, density, scratch)
 }
 
@@ -40,6 +36,7 @@ pub(crate) fn merge_regions_with(
     density: f64,
     scratch: &mut MergeScratch,
 ) -> usize {
+    // No pair to merge: nothing to lay out (on a real frame, two or three colours' lists).
     if list.len() < 2 {
         return 0;
     }

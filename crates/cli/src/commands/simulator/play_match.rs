@@ -21,7 +21,7 @@ use super::view::write_page;
 use crate::commands::eval::localization::PerceptionChoice;
 use crate::output::{check_distinct, check_output_path, say, write_atomically};
 use crate::progress::templated_bar;
-use crate::values::{number_above, seed, whole_number};
+use crate::values::{number_above, parse_player, seed, whole_number};
 
 /// A team's play, as the command line names it.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -138,16 +138,6 @@ pub struct MatchArgs {
     /// each of its frames' colour classes and what its vision recognised, and the page shows them.
     #[arg(long, value_name = "TEAM:PLAYER", value_parser = parse_player)]
     record_camera: Option<PlayerId>,
-}
-
-/// A robot named as `TEAM:PLAYER` (`home` or `away`, 1 to 4).
-fn parse_player(text: &str) -> Result<PlayerId, String> {
-    let expected =
-        || format!("expected TEAM:PLAYER, with TEAM home or away and PLAYER 1 to 4 (e.g. home:3), got {text:?}");
-    let (team, player) = text.split_once(':').ok_or_else(expected)?;
-    let team = TeamSide::BOTH.into_iter().find(|side| side.name() == team).ok_or_else(expected)?;
-    let player = player.parse::<u8>().ok().filter(|player| (1..=4).contains(player)).ok_or_else(expected)?;
-    Ok(PlayerId { team, player })
 }
 
 /// The `--json` document.
