@@ -33,7 +33,7 @@ fn short_match() -> Replay {
     }
     let until = game.time() + 8.0;
     game.play(until, |_| {}).unwrap();
-    let ids = game.players().iter().map(|player| player.id()).collect();
+    let ids = game.players().map(|player| player.id()).collect();
     let header = ReplayHeader::current("cmpack", "chasers", 3, "rendered", 10.0, ids)
         .with_potential_fields(game.setup().potential);
     Replay { header, record: game.record().clone(), players: game.player_stats() }

@@ -35,7 +35,7 @@ fn short_match() -> Replay {
     }
     let until = game.time() + 3.0;
     game.play(until, |_| {}).unwrap();
-    let ids = game.players().iter().map(|player| player.id()).collect();
+    let ids = game.players().map(|player| player.id()).collect();
     let header = ReplayHeader::current("chasers", "chasers", 1, "modelled", 10.0, ids);
     Replay { header, record: game.record().clone(), players: game.player_stats() }
 }

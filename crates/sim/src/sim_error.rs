@@ -48,6 +48,9 @@ pub enum SimError {
     /// The same robot twice, or a player number out of 1 to 4.
     #[error("the players: {0}")]
     Players(String),
+    /// A thread to step robots on could not be started.
+    #[error("a thread for the robots")]
+    Threads(#[source] std::io::Error),
     /// The camera to record is not a playing robot's, or there are no camera frames to record.
     #[error("the recorded camera: {0}")]
     RecordCamera(String),

@@ -95,13 +95,13 @@ fn match_until_caught(trapper: Trapper) -> (SimulatedMatch, f64) {
 /// Where the ball sits under the chin of the match's only robot.
 fn under_chin(game: &SimulatedMatch) -> Point2<cmpack_geometry::frames::Field> {
     let reach = MatchSetup::with_players(vec![], 0).physics.robot_front + Field::default().ball.radius();
-    game.players()[0].robot().robot_to_field() * Point2::new(reach, 0.0)
+    game.player(0).robot().robot_to_field() * Point2::new(reach, 0.0)
 }
 
 #[test]
 fn a_held_ball_turns_with_the_robot_until_its_kick_sends_it_off() {
     let (mut game, caught_at) = match_until_caught(Trapper::new(1.5, Some(2.2)));
-    let heading_at_catch = game.players()[0].robot().robot_to_field().theta();
+    let heading_at_catch = game.player(0).robot().robot_to_field().theta();
     let frames_per_step = MatchSetup::with_players(vec![], 0).physics.motion_frames_per_step;
     let mut turned = 0.0_f64;
     while game.ball_holder().is_some() {
@@ -113,7 +113,7 @@ fn a_held_ball_turns_with_the_robot_until_its_kick_sends_it_off() {
             let off_chin = game.ball().distance(&under_chin(&game));
             assert!(off_chin < 1e-6, "the held ball is under the chin: {off_chin} m off");
         }
-        let heading = game.players()[0].robot().robot_to_field().theta();
+        let heading = game.player(0).robot().robot_to_field().theta();
         turned = turned.max(cmpack_geometry::angle_difference(heading, heading_at_catch).abs());
         game.step().unwrap();
     }

@@ -66,25 +66,24 @@ fn a_robot_alone_with_the_ball_scores_within_a_minute_seeing_modelled_percepts()
 /// Two a side for 6 s with `perception`: the replay on one thread, on two, and on one again agree.
 fn a_seed_repeats_its_match_exactly_with_one_thread_or_two(perception: Perception) {
     let play = |threads: usize| {
-        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
-        pool.install(|| {
-            let players = vec![(TeamSide::Home, 1), (TeamSide::Home, 2), (TeamSide::Away, 1), (TeamSide::Away, 2)];
-            let mut setup = MatchSetup::with_players(players, 7);
-            setup.perception = perception;
-            let mut game = SimulatedMatch::new(setup).unwrap();
-            game.play(6.0, |_| {}).unwrap();
-            let ids = game.players().iter().map(|player| player.id()).collect();
-            let header = ReplayHeader::current("chasers", "chasers", 7, perception.name(), 10.0, ids);
-            let replay = Replay { header, record: game.record().clone(), players: game.player_stats() };
-            let mut bytes = Vec::new();
-            write_replay(&mut bytes, &replay).unwrap();
-            assert_eq!(read_replay(bytes.as_slice()).unwrap(), replay, "the replay reads back as it was");
-            bytes
-        })
+        let players = vec![(TeamSide::Home, 1), (TeamSide::Home, 2), (TeamSide::Away, 1), (TeamSide::Away, 2)];
+        let mut setup = MatchSetup::with_players(players, 7);
+        setup.perception = perception;
+        let mut game = SimulatedMatch::new(setup).unwrap();
+        game.set_threads(threads).unwrap();
+        game.play(6.0, |_| {}).unwrap();
+        let ids = game.players().map(|player| player.id()).collect();
+        let header = ReplayHeader::current("chasers", "chasers", 7, perception.name(), 10.0, ids);
+        let replay = Replay { header, record: game.record().clone(), players: game.player_stats() };
+        let mut bytes = Vec::new();
+        write_replay(&mut bytes, &replay).unwrap();
+        assert_eq!(read_replay(bytes.as_slice()).unwrap(), replay, "the replay reads back as it was");
+        bytes
     };
     let one = play(1);
     assert!(one.len() > 10_000, "{} bytes", one.len());
     assert_eq!(one, play(2));
+    assert_eq!(one, play(3), "three threads, one with a single robot");
     assert_eq!(one, play(1));
 }
 

@@ -29,7 +29,6 @@ fn cmpack_match(away: u8, seed: u64, adjust: impl FnOnce(&mut MatchSetup)) -> Si
 /// The home field players that play the primary attacker now.
 fn attackers(game: &SimulatedMatch) -> Vec<u8> {
     game.players()
-        .iter()
         .filter(|player| player.side == TeamSide::Home && !game.referee().is_penalised(player.side, player.player))
         .filter(|player| player.agent().team_role() == Role::PrimaryAttacker)
         .map(|player| player.player)
@@ -147,7 +146,7 @@ fn damaged_foreign_and_stray_messages_are_counted_and_ignored() {
         game.step().unwrap();
     }
     let heard_before: Vec<usize> =
-        game.players().iter().map(|player| player.agent().teammates().current(game.time(), 10.0).count()).collect();
+        game.players().map(|player| player.agent().teammates().current(game.time(), 10.0).count()).collect();
     let mut foreign = encode_from(&game, 7);
     foreign[3] = 9;
     let mut damaged = encode_from(&game, 3);
@@ -158,7 +157,7 @@ fn damaged_foreign_and_stray_messages_are_counted_and_ignored() {
     for _ in 0..50 {
         game.step().unwrap();
     }
-    for (player, before) in game.players().iter().zip(heard_before) {
+    for (player, before) in game.players().zip(heard_before) {
         let rejected = player.agent().rejected();
         assert!(rejected.total() >= 3, "player {}: {rejected:?}", player.player);
         assert!(rejected.not_a_team_packet + rejected.oversized + rejected.truncated >= 1);

@@ -7,6 +7,7 @@ mod radial_record;
 mod record;
 mod run;
 mod setup;
+mod squad;
 mod stats;
 mod support_record;
 mod team_frame;

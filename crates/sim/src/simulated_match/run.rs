@@ -9,7 +9,6 @@ use cmpack_geometry::frames::{Field as FieldFrame, Robot};
 use cmpack_geometry::{Isometry2, Point2, Vector2};
 use cmpack_motion::MotionStateKind;
 use rand_pcg::Pcg64Mcg;
-use rayon::prelude::*;
 
 use crate::{Network, SimError, random_stream};
 
@@ -18,6 +17,7 @@ const NETWORK_STREAM: u64 = 1_000;
 use crate::physics::FieldPhysics;
 use crate::referee::{EventKind, Referee, RefereeCommand, RobotOnField, TeamSide, kick_off_pose};
 use crate::simulated_match::player::{FieldTruth, MatchPlayer, PlayerStep};
+use crate::simulated_match::squad::{FrameInputs, Squad};
 use crate::simulated_match::stats::{PlayCounts, PlayerStats, player_stats};
 use crate::simulated_match::{
     CameraFrame, MatchFrame, MatchRecord, MatchSetup, Perception, RADIAL_RECORD_EVERY, RobotFrame, RobotTruth,
@@ -36,7 +36,7 @@ pub struct SimulatedMatch {
     referee: Referee,
     network: Network,
     network_rng: Pcg64Mcg,
-    players: Vec<MatchPlayer>,
+    players: Squad,
     counts: Vec<PlayCounts>,
     last_touch: Option<usize>,
     tick: u64,
@@ -89,7 +89,7 @@ impl SimulatedMatch {
             network: Network::new(setup.network),
             network_rng: random_stream(setup.seed, NETWORK_STREAM),
             counts: vec![PlayCounts::default(); players.len()],
-            players,
+            players: Squad::new(players),
             physics,
             last_touch: None,
             tick: 0,
@@ -109,8 +109,19 @@ impl SimulatedMatch {
     }
 
     /// The robots, in the setup's order.
-    pub fn players(&self) -> &[MatchPlayer] {
-        &self.players
+    pub fn players(&self) -> impl Iterator<Item = &MatchPlayer> {
+        self.players.iter()
+    }
+
+    /// Robot `index` in the setup's order.
+    pub fn player(&self, index: usize) -> &MatchPlayer {
+        self.players.get(index)
+    }
+
+    /// Steps the robots on `threads` threads from now on (one by default; at most one a robot).
+    /// The match is the same on any number.
+    pub fn set_threads(&mut self, threads: usize) -> Result<(), SimError> {
+        self.players.set_threads(threads, &self.setup.field).map_err(SimError::Threads)
     }
 
     /// Where the ball is.
@@ -120,7 +131,7 @@ impl SimulatedMatch {
 
     /// The robot holding the ball, if one is: its team and player number.
     pub fn ball_holder(&self) -> Option<(TeamSide, u8)> {
-        self.physics.holder().map(|index| (self.players[index].side, self.players[index].player))
+        self.physics.holder().map(|index| (self.players.get(index).side, self.players.get(index).player))
     }
 
     /// The record so far.
@@ -182,18 +193,9 @@ impl SimulatedMatch {
                 .collect(),
         };
         let camera_frame = self.tick.is_multiple_of(CAMERA_EVERY);
-        let state = self.referee.state();
-        let field = &self.setup.field;
-        let step = |(index, player): (usize, &mut MatchPlayer)| {
-            player.step(now, camera_frame, &truth, state, penalised[index], field)
-        };
-        // A rendered camera frame is worth spreading over threads; any other frame is a few
-        // microseconds a robot, less than waking the threads would cost.
-        let steps: Vec<PlayerStep> = if camera_frame && matches!(self.setup.perception, Perception::Rendered) {
-            self.players.par_iter_mut().enumerate().map(step).collect::<Result<_, _>>()?
-        } else {
-            self.players.iter_mut().enumerate().map(step).collect::<Result<_, _>>()?
-        };
+        let inputs =
+            FrameInputs { now, camera_frame, truth, state: self.referee.state(), penalised: penalised.clone() };
+        let steps = self.players.step(inputs, &self.setup.field)?;
         if self.tick.is_multiple_of(u64::from(self.setup.physics.motion_frames_per_step)) {
             self.move_bodies(&steps, &penalised);
         }
@@ -211,7 +213,7 @@ impl SimulatedMatch {
         let after = self.referee.score();
         for side in TeamSide::BOTH {
             if after[side.index()] > before[side.index()]
-                && let Some(index) = self.last_touch.filter(|&index| self.players[index].side == side)
+                && let Some(index) = self.last_touch.filter(|&index| self.players.get(index).side == side)
             {
                 self.counts[index].goals += 1;
             }
@@ -227,14 +229,14 @@ impl SimulatedMatch {
             RefereeCommand::PlaceRobot { side, player, robot_to_field } => {
                 if let Some(index) = self.index_of(side, player) {
                     self.physics.place_robot(index, &robot_to_field);
-                    self.players[index].place(robot_to_field);
+                    self.players.get_mut(index).place(robot_to_field);
                 }
             }
             RefereeCommand::TakeOff { side, player } => {
                 if let Some(index) = self.index_of(side, player) {
                     let bench = Isometry2::new(-1.6 + 0.45 * index as f64, -(self.setup.field.half_width() + 0.8), 0.0);
                     self.physics.place_robot(index, &bench);
-                    self.players[index].place(bench);
+                    self.players.get_mut(index).place(bench);
                 }
             }
         }
@@ -253,12 +255,12 @@ impl SimulatedMatch {
             }
         }
         self.physics.step();
-        for (index, player) in self.players.iter_mut().enumerate() {
+        for (index, before) in before.iter().enumerate() {
             let after = self.physics.robot_pose(index);
             if !penalised[index] {
-                self.counts[index].distance_walked += after.origin().distance(&before[index].origin());
+                self.counts[index].distance_walked += after.origin().distance(&before.origin());
             }
-            player.place(after);
+            self.players.get_mut(index).place(after);
         }
     }
 
@@ -294,7 +296,7 @@ impl SimulatedMatch {
     fn talk(&mut self, now: f64, steps: &[PlayerStep]) {
         for (index, step) in steps.iter().enumerate() {
             if let Some(message) = &step.message {
-                let id = self.players[index].id();
+                let id = self.players.get(index).id();
                 // The record keeps what the sender meant to say (bytes it did not write as a packet
                 // of its team still fly, and its teammates count them).
                 if let Ok(packet) = decode(message, id.team.team_number()) {
@@ -305,7 +307,7 @@ impl SimulatedMatch {
         }
         for (side, receiver, message) in self.network.deliver(now) {
             if let Some(index) = self.index_of(side, receiver) {
-                self.players[index].receive(message);
+                self.players.get_mut(index).receive(message);
             }
         }
     }
@@ -356,7 +358,7 @@ impl SimulatedMatch {
         self.record.frames.push(MatchFrame {
             t: now,
             ball: [ball.x, ball.y].map(recorded_length),
-            ball_held_by: self.physics.holder().map(|index| self.players[index].id()),
+            ball_held_by: self.physics.holder().map(|index| self.players.get(index).id()),
             robots,
         });
     }
@@ -365,7 +367,7 @@ impl SimulatedMatch {
     fn record_camera(&mut self, now: f64, penalised: &[bool]) {
         let Some(id) = self.setup.record_camera else { return };
         let Some(index) = self.index_of(id.team, id.player) else { return };
-        let agent = self.players[index].agent();
+        let agent = self.players.get(index).agent();
         if let (false, Some(percepts)) = (penalised[index], agent.last_percepts()) {
             self.record.camera.push(CameraFrame::of_vision(now, id, agent.vision().segmentation(), percepts));
         }

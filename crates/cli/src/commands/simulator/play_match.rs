@@ -188,28 +188,28 @@ impl MatchArgs {
             }
         }
         let perception = setup.perception.name();
-        let threads = self.threads.map_or(0, usize::from);
-        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build()?;
+        let threads = match self.threads {
+            Some(threads) => usize::from(threads),
+            None => std::thread::available_parallelism().map_or(1, usize::from),
+        };
         let started = Instant::now();
         let match_seconds = 2.0 * setup.referee.half_duration;
         let progress = templated_bar((match_seconds * 1000.0) as u64, "{bar:30} {msg}")?;
-        let game = pool.install(|| -> Result<SimulatedMatch> {
-            let mut game = SimulatedMatch::new(setup)?;
-            game.play(f64::INFINITY, |game| {
-                let clock = game.referee().game_clock();
-                let [home, away] = game.score();
-                let speed = game.time() / started.elapsed().as_secs_f64().max(1e-9);
-                progress.set_position((clock * 1000.0) as u64);
-                progress.set_message(format!(
-                    "{:02}:{:02} of {:02}:{:02}  half {}  {home}-{away}  {speed:.1}x real time",
-                    (clock / 60.0) as u64,
-                    (clock % 60.0) as u64,
-                    (match_seconds / 60.0) as u64,
-                    (match_seconds % 60.0) as u64,
-                    game.referee().half()
-                ));
-            })?;
-            Ok(game)
+        let mut game = SimulatedMatch::new(setup)?;
+        game.set_threads(threads)?;
+        game.play(f64::INFINITY, |game| {
+            let clock = game.referee().game_clock();
+            let [home, away] = game.score();
+            let speed = game.time() / started.elapsed().as_secs_f64().max(1e-9);
+            progress.set_position((clock * 1000.0) as u64);
+            progress.set_message(format!(
+                "{:02}:{:02} of {:02}:{:02}  half {}  {home}-{away}  {speed:.1}x real time",
+                (clock / 60.0) as u64,
+                (clock % 60.0) as u64,
+                (match_seconds / 60.0) as u64,
+                (match_seconds % 60.0) as u64,
+                game.referee().half()
+            ));
         })?;
         progress.finish_and_clear();
         let wall = started.elapsed().as_secs_f64();
@@ -219,7 +219,7 @@ impl MatchArgs {
         say!("{:.1} s wall clock, {:.1}x real time", wall, game.time() / wall);
         print_players(&game.player_stats())?;
         if self.output.is_some() || self.html.is_some() {
-            let players = game.players().iter().map(|player| player.id()).collect();
+            let players = game.players().map(|player| player.id()).collect();
             let header =
                 ReplayHeader::current(home_name, away_name, self.seed, perception, self.choices.half_minutes, players)
                     .with_potential_fields(game.setup().potential);
