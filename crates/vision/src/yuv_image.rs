@@ -107,6 +107,17 @@ impl YuvImage {
         })
     }
 
+    /// An all-zero image of `width` by `height`, to be drawn into through [`Self::planes_mut`], or
+    /// a message when a side is outside 1..=[`MAX_IMAGE_SIDE`].
+    pub fn zeroed(width: usize, height: usize) -> Result<Self, String> {
+        Self::filled(width, height, |_| {})
+    }
+
+    /// The Y, U and V planes to write, row by row.
+    pub fn planes_mut(&mut self) -> [&mut [u8]; 3] {
+        [self.y.bytes_mut(), self.u.bytes_mut(), self.v.bytes_mut()]
+    }
+
     /// Width in pixels.
     pub fn width(&self) -> usize {
         self.width

@@ -5,6 +5,7 @@
 use cmpack_aibo::CameraModel;
 use cmpack_geometry::Isometry3;
 use cmpack_geometry::frames::{Camera, Field};
+use cmpack_vision::YuvImage;
 use rand::Rng;
 
 use crate::render::pixel_rays::PixelRays;
@@ -57,17 +58,50 @@ impl Renderer {
     /// Renders what the scene's viewer sees; `rng` drives the sensor noise (same seed, same bytes).
     pub fn render<R: Rng + ?Sized>(&mut self, scene: &Scene, rng: &mut R) -> RenderedView {
         let camera = scene.camera();
+        let (width, height) = (camera.intrinsics.width, camera.intrinsics.height);
+        let mut frame = YuvFrame::new(width, height);
+        let mut labels = LabelImage::new(width, height);
+        let objects = self.draw(scene, rng, [&mut frame.y, &mut frame.u, &mut frame.v], Some(&mut labels));
+        RenderedView { frame, labels, objects, camera, camera_to_field: scene.camera_to_field() }
+    }
+
+    /// Renders only the camera frame of what the scene's viewer sees into `image` (made the
+    /// camera's size first if it is not): the same bytes as [`Self::render`]'s frame, without the
+    /// labels and without new memory, for a camera that renders frame after frame; a message when
+    /// the camera's size is not an image's.
+    pub fn render_frame_into<R: Rng + ?Sized>(
+        &mut self,
+        scene: &Scene,
+        rng: &mut R,
+        image: &mut YuvImage,
+    ) -> Result<(), String> {
+        let intrinsics = scene.camera().intrinsics;
+        let (width, height) = (intrinsics.width as usize, intrinsics.height as usize);
+        if (image.width(), image.height()) != (width, height) {
+            *image = YuvImage::zeroed(width, height)?;
+        }
+        self.draw(scene, rng, image.planes_mut(), None);
+        Ok(())
+    }
+
+    /// Draws the scene row by row into `planes` (Y, U, V, each the camera's size), and into
+    /// `labels` when given; the objects the labels refer to.
+    fn draw<R: Rng + ?Sized>(
+        &mut self,
+        scene: &Scene,
+        rng: &mut R,
+        planes: [&mut [u8]; 3],
+        mut labels: Option<&mut LabelImage>,
+    ) -> SceneObjects {
         let camera_to_field = scene.camera_to_field();
-        let intrinsics = camera.intrinsics;
+        let intrinsics = scene.camera().intrinsics;
         let built = SceneShapes::new(scene, &self.appearance);
         self.rectangles.fill(&built.shapes, &camera_to_field, &intrinsics);
         let rays = PixelRays::new(&camera_to_field, &intrinsics);
-
         let (width, height) = (intrinsics.width, intrinsics.height);
-        let mut frame = YuvFrame::new(width, height);
-        let mut labels = LabelImage::new(width, height);
         self.vignetting.fit(width, height);
         let mut noise = self.noise.frame(rng);
+        let [y_plane, u_plane, v_plane] = planes;
         for y in 0..height {
             let row_rays = rays.row(y);
             self.row.start_with_ground(width, &row_rays, &built.ground, &self.shading);
@@ -75,12 +109,14 @@ impl Renderer {
                 self.row.add_shape(&built.shapes[index], columns, &row_rays, &self.shading);
             }
             let pixels = (y * width) as usize..((y + 1) * width) as usize;
-            let bytes = [&mut frame.y, &mut frame.u, &mut frame.v].map(|plane| &mut plane[pixels.clone()]);
+            let bytes = [&mut *y_plane, &mut *u_plane, &mut *v_plane].map(|plane| &mut plane[pixels.clone()]);
             noise.noisy_row(self.row.colours(), self.vignetting.row(y), bytes);
-            labels.classes[pixels.clone()].copy_from_slice(self.row.classes());
-            labels.objects[pixels].copy_from_slice(self.row.objects());
+            if let Some(labels) = labels.as_deref_mut() {
+                labels.classes[pixels.clone()].copy_from_slice(self.row.classes());
+                labels.objects[pixels].copy_from_slice(self.row.objects());
+            }
         }
-        RenderedView { frame, labels, objects: built.objects, camera, camera_to_field }
+        built.objects
     }
 }
 
@@ -90,6 +126,25 @@ mod tests {
     use crate::render::{RobotPlacement, Team, Viewer};
     use cmpack_aibo::{BodyPosture, HeadAngles, HeadGeometry};
     use cmpack_geometry::{Isometry2, Point2};
+    use rand::RngExt;
+
+    #[test]
+    fn a_frame_rendered_into_an_image_is_the_rendered_views_frame() {
+        let geometry = HeadGeometry::default();
+        let head = HeadAngles::new(-0.2, 0.3, 0.0, &geometry).unwrap();
+        let viewer = Viewer { robot_to_field: Isometry2::new(-0.4, 0.1, 0.2), posture: BodyPosture::default(), head };
+        let robots = vec![RobotPlacement { team: Team::Blue, robot_to_field: Isometry2::new(0.3, 0.2, 1.0) }];
+        let scene =
+            Scene::new(cmpack_field::Field::default(), geometry, viewer, Some(Point2::new(0.2, 0.0)), robots).unwrap();
+        let mut renderer = Renderer::new(RenderParameters::default());
+        let view = renderer.render(&scene, &mut rand_pcg::Pcg64Mcg::new(3));
+        // A wrong-sized image is replaced; a second frame reuses it.
+        let mut image = YuvImage::zeroed(2, 2).unwrap();
+        for _ in 0..2 {
+            renderer.render_frame_into(&scene, &mut rand_pcg::Pcg64Mcg::new(3), &mut image).unwrap();
+            assert_eq!(image, view.frame.to_yuv_image().unwrap());
+        }
+    }
 
     #[test]
     fn screen_rectangles_hide_no_shape_from_any_pixel() {
@@ -100,11 +155,20 @@ mod tests {
             .to_vec();
         let parameters = RenderParameters::clean();
         let mut renderer = Renderer::new(parameters);
-        for (pose, [tilt, pan, roll]) in [
+        // Three chosen views and twelve drawn ones, near the robots (some within a body length,
+        // clipped at the lens plane) and across the field, the head anywhere in its range.
+        let mut rng = rand_pcg::Pcg64Mcg::new(11);
+        let drawn = (0..12).map(|_| {
+            let pose =
+                Isometry2::new(rng.random_range(-0.4..1.2), rng.random_range(-0.5..0.5), rng.random_range(-3.1..3.1));
+            (pose, [rng.random_range(-1.2..0.5), rng.random_range(-1.5..1.5), rng.random_range(-0.5..0.5)])
+        });
+        let chosen = [
             (Isometry2::new(0.0, 0.0, 0.0), [0.0, 0.0, 0.0]),
             (Isometry2::new(1.2, 1.2, 0.8), [-0.4, 0.5, 0.3]),
             (Isometry2::new(-2.0, -0.5, 0.3), [0.2, -1.2, -0.4]),
-        ] {
+        ];
+        for (pose, [tilt, pan, roll]) in chosen.into_iter().chain(drawn.collect::<Vec<_>>()) {
             let head = HeadAngles::new(tilt, pan, roll, &geometry).unwrap();
             let viewer = Viewer { robot_to_field: pose, posture, head };
             let ball = Some(Point2::new(0.3, 0.05));

@@ -1,8 +1,11 @@
-//! The sensor's noise on every pixel, drawn by table: one byte of a wyrand stream picks one of
-//! 256 equally likely levels of a standard normal (its quantiles at the middles of 256 equal slices
-//! of probability, scaled to exactly unit variance), times the channel's spread. Y, U and V each
-//! take their own byte. The stream is seeded by one draw from the caller's generator per frame, so
-//! the same seed gives the same bytes.
+//! The sensor's noise on every pixel, read from pools drawn once: each of Y, U and V has a pool
+//! of [`POOL_LEN`] noise values, each one of 256 equally likely levels of a standard normal (its
+//! quantiles at the middles of 256 equal slices of probability, scaled to exactly unit variance)
+//! picked by a byte of a wyrand stream, times the channel's spread. Each image row reads its
+//! noise from the pools at an offset of its own, drawn from a stream seeded by one draw from the
+//! caller's generator per frame; so the same seed gives the same bytes, and a pixel's noise in
+//! one frame says nothing of its noise in the next. Reading a run of values costs a pixel a few
+//! vector lanes' work, where drawing every value took a multiply and three table look-ups.
 
 use std::f64::consts::PI;
 
@@ -14,17 +17,23 @@ use crate::render::CameraEffects;
 /// How many levels the normal is drawn from: one byte's worth.
 const LEVELS: usize = 256;
 
-/// The noise tables of one set of camera effects.
+/// How many noise values each channel's pool holds: many more than a row's pixels, so that rows
+/// at random offsets seldom share values (a power of two, to draw an offset from a few bits).
+pub const POOL_LEN: usize = 1 << 15;
+
+/// The seed of the pools' stream (the pools are the same for every renderer; the offsets are the
+/// frame's own).
+const POOL_SEED: u64 = 0x5EED_0FC0_FFEE;
+
+/// The noise pools of one set of camera effects.
 #[derive(Debug, Clone)]
 pub struct SensorNoise {
-    /// The levels of Y's noise, each plus the half that makes truncation round.
-    luma: [f32; LEVELS],
-    /// The same for U and V.
-    chroma: [f32; LEVELS],
+    /// Y's noise values, then U's, then V's, each plus the half that makes truncation round.
+    pools: [Vec<f32>; 3],
     silent: bool,
 }
 
-/// One frame's noise: the stream that draws it, pixel after pixel.
+/// One frame's noise: the stream that draws each row's offset into the pools.
 #[derive(Debug)]
 pub struct FrameNoise<'a> {
     noise: &'a SensorNoise,
@@ -35,9 +44,12 @@ impl SensorNoise {
     /// The noise of `effects` (Y spread `luma_noise`, U and V spread `chroma_noise`).
     pub fn new(effects: &CameraEffects) -> Self {
         let levels = standard_normal_levels();
+        let mut stream = WyRand::new(POOL_SEED);
+        let mut pool = |spread: f32| -> Vec<f32> {
+            (0..POOL_LEN).map(|_| levels[(stream.next_u64() >> 56) as usize] * spread + 0.5).collect()
+        };
         Self {
-            luma: levels.map(|level| level * effects.luma_noise + 0.5),
-            chroma: levels.map(|level| level * effects.chroma_noise + 0.5),
+            pools: [pool(effects.luma_noise), pool(effects.chroma_noise), pool(effects.chroma_noise)],
             silent: effects.luma_noise == 0.0 && effects.chroma_noise == 0.0,
         }
     }
@@ -49,14 +61,12 @@ impl SensorNoise {
     }
 }
 
-/// How many pixels the row pass draws noise for at a time: its lists of levels stay on the stack.
-const CHUNK: usize = 32;
-
 impl FrameNoise<'_> {
-    /// The next pixels, as many as `luma_factors` has: `colours` (Y, U, V, as many each) with Y
-    /// times its factor (the vignetting) and each channel's noise added, quantised into `bytes`
-    /// (half rounds up). A chunk's levels are drawn first, pixel by pixel; the sums and the
-    /// quantisation then run over whole lists, which the compiler does in vectors (of eight with AVX2).
+    /// The next row, as many pixels as `luma_factors` has: `colours` (Y, U, V, as many each) with
+    /// Y times its factor (the vignetting) and each channel's noise added, quantised into `bytes`
+    /// (half rounds up). The noise is read from the pools from a fresh offset, wrapping round at
+    /// their end; the sums and the quantisation run over whole lists, which the compiler does in
+    /// vectors (of eight with AVX2).
     pub fn noisy_row(&mut self, colours: [&[f32]; 3], luma_factors: &[f32], bytes: [&mut [u8]; 3]) {
         #[cfg(target_arch = "x86_64")]
         if std::is_x86_feature_detected!("avx2") {
@@ -79,36 +89,23 @@ impl FrameNoise<'_> {
         let width = luma_factors.len();
         let [luma, u, v] = colours;
         let [luma_bytes, u_bytes, v_bytes] = bytes;
-        let (mut levels, mut shaded) = ([[0.0; CHUNK]; 3], [0.0; CHUNK]);
-        for start in (0..width).step_by(CHUNK) {
-            let pixels = start..(start + CHUNK).min(width);
-            self.draw_levels(&mut levels, pixels.len());
-            let [luma_noise, u_noise, v_noise] = &levels;
-            let shaded = &mut shaded[..pixels.len()];
-            for ((shaded, colour), factor) in
-                shaded.iter_mut().zip(&luma[pixels.clone()]).zip(&luma_factors[pixels.clone()])
+        let [luma_pool, u_pool, v_pool] = &self.noise.pools;
+        // The top bits of a draw, which are wyrand's best.
+        let mut offset = (self.stream.next_u64() >> (64 - POOL_LEN.trailing_zeros())) as usize;
+        let mut start = 0;
+        while start < width {
+            let pixels = start..width.min(start + POOL_LEN - offset);
+            let noise = offset..offset + pixels.len();
+            let (luma_bytes, luma_factors) = (&mut luma_bytes[pixels.clone()], &luma_factors[pixels.clone()]);
+            for (((byte, colour), factor), level) in
+                luma_bytes.iter_mut().zip(&luma[pixels.clone()]).zip(luma_factors).zip(&luma_pool[noise.clone()])
             {
-                *shaded = colour * factor;
+                *byte = truncated_byte(colour * factor + level);
             }
-            quantise_sum(shaded, &luma_noise[..pixels.len()], &mut luma_bytes[pixels.clone()]);
-            quantise_sum(&u[pixels.clone()], &u_noise[..pixels.len()], &mut u_bytes[pixels.clone()]);
-            quantise_sum(&v[pixels.clone()], &v_noise[..pixels.len()], &mut v_bytes[pixels]);
+            quantise_sum(&u[pixels.clone()], &u_pool[noise.clone()], &mut u_bytes[pixels.clone()]);
+            quantise_sum(&v[pixels.clone()], &v_pool[noise], &mut v_bytes[pixels.clone()]);
+            (start, offset) = (pixels.end, 0);
         }
-    }
-
-    /// The noise levels of the next `count` pixels (at most [`CHUNK`]) into `levels`: Y's, U's and V's.
-    #[inline(always)]
-    fn draw_levels(&mut self, levels: &mut [[f32; CHUNK]; 3], count: usize) {
-        // A copy of the stream, so that its state stays in a register rather than going back to
-        // memory at every draw.
-        let mut stream = self.stream;
-        let [luma, u, v] = levels;
-        for ((luma, u), v) in luma.iter_mut().zip(u.iter_mut()).zip(v.iter_mut()).take(count) {
-            let bits = stream.next_u64();
-            let level = |shift: u32| ((bits >> shift) & 0xff) as usize;
-            (*luma, *u, *v) = (self.noise.luma[level(0)], self.noise.chroma[level(8)], self.noise.chroma[level(16)]);
-        }
-        self.stream = stream;
     }
 }
 
@@ -206,7 +203,7 @@ mod tests {
         let noise = SensorNoise::new(&CameraEffects::default());
         let draw = |seed| {
             let mut frame = noise.frame(&mut Pcg64Mcg::seed_from_u64(seed));
-            // Rows of 100 pixels (three chunks and a part), so that the stream runs on across them.
+            // Rows of 100 pixels, each from its own offset into the pools.
             let (colour, factors) = ([128.0; 100], [1.0; 100]);
             let mut pixels = Vec::new();
             for _ in 0..200 {
@@ -229,5 +226,33 @@ mod tests {
             let expected = f64::from(sigma * sigma) + 1.0 / 12.0;
             assert!(mean.abs() < 0.05 && (variance / expected - 1.0).abs() < 0.05, "{channel}: {mean} {variance}");
         }
+    }
+
+    #[test]
+    fn rows_and_frames_take_unrelated_noise() {
+        let noise = SensorNoise::new(&CameraEffects::default());
+        let (colour, factors) = ([128.0; 176], [1.0; 176]);
+        // Y's noise of 144 rows of one frame, as deviations from the colour.
+        let frame = |seed| {
+            let mut frame = noise.frame(&mut Pcg64Mcg::seed_from_u64(seed));
+            (0..144)
+                .map(|_| {
+                    let mut bytes = [[0; 176]; 3];
+                    let [luma, u, v] = bytes.each_mut().map(|channel| channel.as_mut_slice());
+                    frame.noisy_row([&colour, &colour, &colour], &factors, [luma, u, v]);
+                    bytes[0].map(|byte| f64::from(byte) - 128.0)
+                })
+                .collect::<Vec<_>>()
+        };
+        let correlation = |a: &[f64], b: &[f64]| {
+            let dot = |p: &[f64], q: &[f64]| p.iter().zip(q).map(|(p, q)| p * q).sum::<f64>();
+            dot(a, b) / (dot(a, a) * dot(b, b)).sqrt()
+        };
+        let (first, second) = (frame(1), frame(2));
+        let flat = |rows: &[[f64; 176]]| rows.concat();
+        let next_row = correlation(&flat(&first[..143]), &flat(&first[1..]));
+        let next_frame = correlation(&flat(&first), &flat(&second));
+        // Unrelated noise of 25,000 pixels correlates by about 1/sqrt(25,000) = 0.006.
+        assert!(next_row.abs() < 0.03 && next_frame.abs() < 0.03, "rows {next_row}, frames {next_frame}");
     }
 }

@@ -60,21 +60,21 @@ pub struct PlayerStep {
 
 /// How a robot's camera frames come to its software.
 enum PlayerCamera {
-    /// Rendered, for the agent's vision.
-    Rendered(Box<Renderer>),
+    /// Rendered, for the agent's vision, into the same image every frame.
+    Rendered(Box<(Renderer, YuvImage)>),
     /// Drawn from the truth as the vision would report it.
     Modelled(Box<ModelledPerception>),
 }
 
 /// What the camera gave on one frame.
-enum CameraOutput {
+enum CameraOutput<'a> {
     /// A rendered frame.
-    Frame(YuvImage),
+    Frame(&'a YuvImage),
     /// Modelled percepts.
     Percepts(Percepts),
 }
 
-impl CameraOutput {
+impl CameraOutput<'_> {
     /// The agent's view of it.
     fn input(&self) -> CameraInput<'_> {
         match self {
@@ -135,7 +135,10 @@ impl MatchPlayer {
             agent,
             robot: SimulatedRobot::new(robot_to_field, setup.slip)?,
             camera: match setup.perception {
-                Perception::Rendered => PlayerCamera::Rendered(Box::new(Renderer::new(RenderParameters::default()))),
+                Perception::Rendered => PlayerCamera::Rendered(Box::new((
+                    Renderer::new(RenderParameters::default()),
+                    YuvImage::zeroed(1, 1).map_err(SimError::Frame)?,
+                ))),
                 Perception::Modelled { landmarks, objects } => {
                     PlayerCamera::Modelled(Box::new(ModelledPerception::new(
                         &setup.field,
@@ -187,7 +190,11 @@ impl MatchPlayer {
         penalised: bool,
         field: &Field,
     ) -> Result<PlayerStep, SimError> {
-        let seen = if camera_frame && !penalised { Some(self.look(truth, field)?) } else { None };
+        let seen = if camera_frame && !penalised {
+            Some(look(&mut self.camera, &mut self.rng, &self.robot, truth, field)?)
+        } else {
+            None
+        };
         let messages = std::mem::take(&mut self.inbox);
         let sensors = Sensors {
             time,
@@ -212,29 +219,6 @@ impl MatchPlayer {
             head_tilt: self.robot.head().tilt(),
             motion_state: self.robot.motion_state(),
             message: actions.message,
-        })
-    }
-
-    /// What this robot's camera gives of `truth`.
-    fn look(&mut self, truth: &FieldTruth, field: &Field) -> Result<CameraOutput, SimError> {
-        let own_pose = self.robot.robot_to_field();
-        let robots = truth
-            .robots
-            .iter()
-            .filter(|(_, pose, on_field)| {
-                *on_field && field.within_walls(pose.x(), pose.y()) && pose.origin().distance(&own_pose.origin()) > 1e-6
-            })
-            .map(|&(side, robot_to_field, _)| RobotPlacement { team: uniform(side).0, robot_to_field })
-            .collect();
-        let viewer = Viewer { robot_to_field: own_pose, posture: self.robot.posture(), head: self.robot.head() };
-        let (x, y) = (truth.ball.x, truth.ball.y);
-        let ball = field.within_walls(x, y).then_some(truth.ball);
-        let scene = Scene::new(field.clone(), self.robot.body().head.clone(), viewer, ball, robots)?;
-        Ok(match &mut self.camera {
-            PlayerCamera::Rendered(renderer) => CameraOutput::Frame(
-                renderer.render(&scene, &mut self.rng).frame.to_yuv_image().map_err(SimError::Frame)?,
-            ),
-            PlayerCamera::Modelled(modelled) => CameraOutput::Percepts(modelled.perceive(&scene, &mut self.rng)),
         })
     }
 
@@ -286,4 +270,35 @@ impl MatchPlayer {
     pub fn own_field(&self) -> &Field {
         &self.own_field
     }
+}
+
+/// What the `camera` of `robot` gives of `truth`, its noise drawn from `rng`.
+fn look<'a>(
+    camera: &'a mut PlayerCamera,
+    rng: &mut Pcg64Mcg,
+    robot: &SimulatedRobot,
+    truth: &FieldTruth,
+    field: &Field,
+) -> Result<CameraOutput<'a>, SimError> {
+    let own_pose = robot.robot_to_field();
+    let robots = truth
+        .robots
+        .iter()
+        .filter(|(_, pose, on_field)| {
+            *on_field && field.within_walls(pose.x(), pose.y()) && pose.origin().distance(&own_pose.origin()) > 1e-6
+        })
+        .map(|&(side, robot_to_field, _)| RobotPlacement { team: uniform(side).0, robot_to_field })
+        .collect();
+    let viewer = Viewer { robot_to_field: own_pose, posture: robot.posture(), head: robot.head() };
+    let (x, y) = (truth.ball.x, truth.ball.y);
+    let ball = field.within_walls(x, y).then_some(truth.ball);
+    let scene = Scene::new(field.clone(), robot.body().head.clone(), viewer, ball, robots)?;
+    Ok(match camera {
+        PlayerCamera::Rendered(rendered) => {
+            let (renderer, image) = &mut **rendered;
+            renderer.render_frame_into(&scene, rng, image).map_err(SimError::Frame)?;
+            CameraOutput::Frame(image)
+        }
+        PlayerCamera::Modelled(modelled) => CameraOutput::Percepts(modelled.perceive(&scene, rng)),
+    })
 }
