@@ -17,7 +17,7 @@ use crate::low_level::runs::Run;
 pub use crate::low_level::segment_loop::RowRunMaps;
 use crate::low_level::segment_loop::encode_rows;
 #[cfg(target_arch = "x86_64")]
-use crate::low_level::x86::{encode_scalar_loop, encode_vectors};
+use crate::low_level::x86::{encode_scalar_loop, encode_segments_avx2, encode_vectors};
 
 /// Encodes a `width x height` colour map into the front of `runs` and connects them; returns how many
 /// runs there are. `runs` is a buffer: it grows as needed and is never shrunk, and entries past the
@@ -89,8 +89,16 @@ pub(crate) fn encode_and_join_with(
         #[cfg(target_arch = "x86_64")]
         Kernels::Avx512(token) => encode_scalar_loop::encode_rows_avx512(token, color_map, width, runs, maps),
         #[cfg(target_arch = "x86_64")]
+        Kernels::Avx2(token) if width <= encode_segments_avx2::MAX_WIDTH => {
+            let RowRunMaps { masks, segment_parents, segment_steps, .. } = maps;
+            encode_segments_avx2::encode_rows(token, color_map, width, runs, masks, segment_parents, segment_steps)
+        }
+        #[cfg(target_arch = "x86_64")]
         Kernels::Avx2(token) => encode_scalar_loop::encode_rows_avx2(token, color_map, width, runs, maps),
-        Kernels::Portable => encode_rows(color_map, width, runs, maps, list_set_bits),
+        Kernels::Portable => {
+            let RowRunMaps { masks, segment_starts, pixel_maps, .. } = maps;
+            encode_rows(color_map, width, runs, masks, segment_starts, pixel_maps, list_set_bits)
+        }
     }
 }
 
@@ -165,7 +173,13 @@ mod tests {
             (1000, noise(&[1, 1, 2, 0], 1000 * 3)),
             (200, noise(&[1, 2, 3], 200 * 4)),
             (5, noise(&[1, 2], 5 * 7)),
-            // The widest rows whose segment starts the vector loop lists as bytes (a segment per
+            // The widest rows the AVX2 vector loop takes (a segment's window reaching the last
+            // half of the row's words), the narrowest it leaves to the scalar loop, and the AIBO's.
+            (224, [comb_rows(224), window_rows(224), noise(&[1, 2, 0], 224 * 4)].concat()),
+            (225, [comb_rows(225), window_rows(225), noise(&[1, 2, 0], 225 * 4)].concat()),
+            (208, [window_rows(208), noise(&[1, 1, 2, 3, 0], 208 * 8)].concat()),
+            (176, [noise(&[1, 2, 0], 176 * 4), comb_rows(176)].concat()),
+            // The widest rows whose segment starts the AVX-512 vector loop lists as bytes (a segment per
             // pixel, and the width after the last start), and the narrowest that take 16 bits.
             (255, [comb_rows(255), window_rows(255), noise(&[1, 2, 0], 255 * 4)].concat()),
             (256, [comb_rows(256), window_rows(256), noise(&[1, 2, 0], 256 * 4)].concat()),

@@ -1,5 +1,6 @@
 //! The scalar segment loop (`segment_loop`) compiled for the AVX2 level, whose bit instructions
-//! (`tzcnt`, `bzhi`, `shrx`) and wide stores it is made of, and for the AVX-512 level, which also
+//! (`tzcnt`, `bzhi`, `shrx`, `popcnt`) and wide stores it is made of (for rows wider than the
+//! vector loop takes), and for the AVX-512 level, which also
 //! lists each row's segment starts by compressing a word at a time (for rows wider than the
 //! vector loop takes).
 
@@ -36,9 +37,10 @@ pub(crate) fn encode_rows_avx512(
 }
 
 /// [`encode_rows_avx2`]'s body.
-#[target_feature(enable = "bmi1,bmi2,avx2")]
+#[target_feature(enable = "bmi1,bmi2,avx2,lzcnt,popcnt")]
 unsafe fn encode_rows_avx2_kernel(color_map: &[u8], width: usize, runs: &mut Vec<Run>, maps: &mut RowRunMaps) -> usize {
-    encode_rows(color_map, width, runs, maps, list_set_bits)
+    let RowRunMaps { masks, segment_starts, pixel_maps, .. } = maps;
+    encode_rows(color_map, width, runs, masks, segment_starts, pixel_maps, list_set_bits)
 }
 
 /// [`encode_rows_avx512`]'s body.
@@ -50,5 +52,8 @@ unsafe fn encode_rows_avx512_kernel(
     maps: &mut RowRunMaps,
 ) -> usize {
     // The listing is compiled with this function's features, so it is called as any function.
-    encode_rows(color_map, width, runs, maps, |words, pixels| list_set_bits_kernel(words, pixels))
+    let RowRunMaps { masks, segment_starts, pixel_maps, .. } = maps;
+    encode_rows(color_map, width, runs, masks, segment_starts, pixel_maps, |words, pixels| {
+        list_set_bits_kernel(words, pixels)
+    })
 }

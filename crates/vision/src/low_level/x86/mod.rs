@@ -4,8 +4,10 @@
 
 pub(crate) mod classify_gather;
 pub(crate) mod classify_loads;
+pub(crate) mod encode_parents_by_rank;
 pub(crate) mod encode_scalar_loop;
 pub(crate) mod encode_segment_starts;
+pub(crate) mod encode_segments_avx2;
 pub(crate) mod encode_vectors;
 pub(crate) mod extract_regions_avx2;
 pub(crate) mod extract_regions_sums;
