@@ -5,7 +5,7 @@
 
 use std::arch::x86_64::*;
 
-use crate::low_level::region::{MinAreas, Region, pixel_index_sums};
+use crate::low_level::region::{MinAreas, Region};
 use crate::low_level::runs::{NO_RUN, Run};
 use crate::low_level::union_find::root_in_order;
 use crate::low_level::x86::tokens::Avx2Token;
@@ -88,12 +88,8 @@ unsafe fn add_runs(runs: &mut [Run], records: &mut [Record], roots: &mut [u32]) 
     let mut root_count = 0;
     for index in 0..runs.len() {
         let Some(root) = root_in_order(runs, index) else { continue };
-        let run = runs[index];
-        let (sum_x, sum_y) = pixel_index_sums(&run);
-        let right = run.x + run.width - 1;
-        let box_fields = u64::from(!run.x) | u64::from(right) << 16 | u64::from(run.y) << 32 | u64::from(!run.y) << 48;
-        let area_and_head = u64::from(run.width) | (index as u64) << 32;
-        let added = _mm256_set_epi64x(box_fields as i64, area_and_head as i64, sum_y as i64, sum_x as i64);
+        // SAFETY: AVX2 is present (this function's contract); the load reads the run.
+        let added = unsafe { added_totals(_mm_loadu_si128((&raw const runs[index]).cast()), index as u32) };
         let own: *mut Record = &mut records[index];
         let at_root: *mut Record = &mut records[root as usize];
         // SAFETY: both point at records of the slice, 32-byte aligned.
@@ -113,4 +109,34 @@ unsafe fn add_runs(runs: &mut [Run], records: &mut [Record], roots: &mut [u32]) 
         root_count += usize::from(root == index as u32);
     }
     root_count
+}
+
+/// What a run adds to its region's record (see [`Record`]), from the run's 16 bytes and its index:
+/// its pixel sums, area, index as the chain's head and box (flipped), made in vector registers by
+/// byte shuffles and two multiplies rather than field by field (AVX2, its target feature).
+#[target_feature(enable = "avx2")]
+#[inline]
+fn added_totals(run: __m128i, index: u32) -> __m256i {
+    // The run's bytes: column 0-1, row 2-3, width 4-5, colour 6, parent 8-11, next 12-15; -1
+    // picks a zero.
+    const WIDTHS: [i8; 16] = [4, 5, -1, -1, -1, -1, -1, -1, 4, 5, -1, -1, -1, -1, -1, -1];
+    const COLUMN_AND_ROW: [i8; 16] = [0, 1, -1, -1, -1, -1, -1, -1, 2, 3, -1, -1, -1, -1, -1, -1];
+    const WIDTH: [i8; 16] = [4, 5, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1];
+    const WIDTH_AND_BOX: [i8; 16] = [4, 5, -1, -1, -1, -1, -1, -1, 0, 1, 0, 1, 2, 3, 2, 3];
+    const WIDTH_AT_RIGHT: [i8; 16] = [-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, 4, 5, -1, -1, -1, -1];
+    // SAFETY: each load reads a 16-byte array.
+    let pick = |bytes: &[i8; 16]| unsafe { _mm_shuffle_epi8(run, _mm_loadu_si128(bytes.as_ptr().cast())) };
+    let widths = pick(&WIDTHS);
+    let width_less_one = _mm_sub_epi32(pick(&WIDTH), _mm_setr_epi32(1, 0, 0, 0));
+    // The sums of the pixels' columns (`width * x + width * (width - 1) / 2`) and rows.
+    let sums = _mm_add_epi64(
+        _mm_mul_epu32(widths, pick(&COLUMN_AND_ROW)),
+        _mm_srli_epi64::<1>(_mm_mul_epu32(widths, width_less_one)),
+    );
+    // The width, no head yet, and the box's column twice and row twice; then the left column and
+    // top row flipped and the width less one added to the right column.
+    let flipped = _mm_xor_si128(pick(&WIDTH_AND_BOX), _mm_setr_epi16(0, 0, 0, 0, -1, 0, 0, -1));
+    let boxed = _mm_add_epi16(_mm_add_epi16(flipped, pick(&WIDTH_AT_RIGHT)), _mm_setr_epi16(0, 0, 0, 0, 0, -1, 0, 0));
+    let area_and_head = _mm_insert_epi32::<1>(boxed, index as i32);
+    _mm256_set_m128i(area_and_head, sums)
 }
