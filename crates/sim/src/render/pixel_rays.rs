@@ -68,7 +68,19 @@ impl RowRays {
     /// The (not unit) direction of the ray through the centre of column `x`.
     #[inline(always)]
     pub fn direction(&self, x: u32) -> Vector3<Field> {
-        self.through_row_centre + self.per_column * (f64::from(x) + 0.5 - self.centre_u)
+        self.through_row_centre + self.per_column * self.column_offset(x)
+    }
+
+    /// The direction through the row's centre and the step per column, with the column's offset
+    /// from the centre as [`Self::column_offset`] gives it: `direction(x) = centre + step * offset(x)`.
+    pub fn centre_and_step(&self) -> (Vector3<Field>, Vector3<Field>) {
+        (self.through_row_centre, self.per_column)
+    }
+
+    /// How many columns pixel `x`'s centre is right of the image centre.
+    #[inline(always)]
+    pub fn column_offset(&self, x: u32) -> f64 {
+        f64::from(x) + 0.5 - self.centre_u
     }
 
     /// The ray through the centre of column `x`.

@@ -9,7 +9,7 @@ use cmpack_geometry::Vector3;
 use cmpack_geometry::frames::Field;
 
 use crate::render::pixel_rays::RowRays;
-use crate::render::shapes::{Ground, Hit, PixelRay, Shape};
+use crate::render::shapes::{Ground, Hit, Shape};
 use crate::render::surface_shading::SurfaceShading;
 use crate::render::{ObjectId, Surface, fixed_ids};
 
@@ -91,29 +91,32 @@ impl RowHits {
     pub fn add_shape(&mut self, shape: &Shape, columns: RangeInclusive<u32>, rays: &RowRays, shading: &SurfaceShading) {
         // One loop per kind of shape, so that each kind's intersection is inlined into its loop.
         match shape {
-            Shape::Quad(quad) => self.add_hits(columns, rays, shading, |ray, nearest| quad.intersect(ray, nearest)),
+            Shape::Quad(quad) => self.add_hits(columns, shading, |x, nearest| quad.intersect(&rays.ray(x), nearest)),
             Shape::Cylinder(cylinder) => {
-                self.add_hits(columns, rays, shading, |ray, nearest| cylinder.intersect(ray, nearest))
+                self.add_hits(columns, shading, |x, nearest| cylinder.intersect(&rays.ray(x), nearest))
             }
             Shape::Sphere(sphere) => {
-                self.add_hits(columns, rays, shading, |ray, nearest| sphere.intersect(ray, nearest))
+                self.add_hits(columns, shading, |x, nearest| sphere.intersect(&rays.ray(x), nearest))
             }
-            Shape::Box(part) => self.add_hits(columns, rays, shading, |ray, nearest| part.intersect(ray, nearest)),
+            Shape::Box(part) => {
+                let part = part.along_row(rays);
+                self.add_hits(columns, shading, |x, nearest| part.intersect(rays.column_offset(x), nearest))
+            }
         }
     }
 
+    /// Lets the hits `intersect(column, nearest so far)` gives take the pixels of `columns`.
     fn add_hits(
         &mut self,
         columns: RangeInclusive<u32>,
-        rays: &RowRays,
         shading: &SurfaceShading,
-        intersect: impl Fn(&PixelRay, f64) -> Option<Hit>,
+        intersect: impl Fn(u32, f64) -> Option<Hit>,
     ) {
         // Neighbouring hits are mostly on one face: its colour is worked out once.
         let mut last_shaded: Option<(Surface, Vector3<Field>, [f32; 3])> = None;
         for x in columns {
             let column = x as usize;
-            if let Some(hit) = intersect(&rays.ray(x), self.distances[column]) {
+            if let Some(hit) = intersect(x, self.distances[column]) {
                 let colour = match last_shaded {
                     Some((surface, normal, colour)) if surface == hit.surface && normal == hit.normal => colour,
                     _ => {

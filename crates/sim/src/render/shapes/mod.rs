@@ -9,7 +9,7 @@ mod vertical_quad;
 
 pub use ground::Ground;
 pub use marker_cylinder::{MarkerCylinder, MarkerSection};
-pub use oriented_box::{OrientedBox, slab_entry};
+pub use oriented_box::{BoxAlongRow, OrientedBox, slab_entry};
 pub use sphere::Sphere;
 pub use vertical_quad::VerticalQuad;
 

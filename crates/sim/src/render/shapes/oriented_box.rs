@@ -4,6 +4,7 @@ use cmpack_geometry::frames::Field;
 use cmpack_geometry::{Point3, Vector3};
 
 use super::{Hit, MIN_HIT_DISTANCE, PixelRay};
+use crate::render::pixel_rays::RowRays;
 use crate::render::{ObjectId, Surface};
 
 /// A box with its centre in the field frame, turned by `heading` about z, with half-sizes along its own axes.
@@ -58,12 +59,52 @@ impl OrientedBox {
         Some(Hit { distance, normal: self.to_field(&normal_local), surface: self.surface, object: self.object })
     }
 
+    /// The box seen along one image row: its test of each column's ray with the parts that are
+    /// the same along the row (the lens in the box's axes, the row's rays turned into them) done once.
+    pub fn along_row(&self, rays: &RowRays) -> BoxAlongRow<'_> {
+        let (centre, step) = rays.centre_and_step();
+        BoxAlongRow {
+            part: self,
+            origin: self.to_local(&(rays.origin - self.centre)),
+            through_centre: self.to_local(&centre),
+            per_column: self.to_local(&step),
+        }
+    }
+
     /// Its eight corners, in [`super::Bounds::corners`]' order along its own axes.
     pub fn corners(&self) -> [Point3<Field>; 8] {
         std::array::from_fn(|index| {
             let side = |bit: usize| if index & (1 << bit) == 0 { -1.0 } else { 1.0 };
             let offset = self.half_size.component_mul(&nalgebra::Vector3::new(side(0), side(1), side(2)));
             self.centre + self.to_field(&offset)
+        })
+    }
+}
+
+/// An [`OrientedBox`] and one image row's rays, in the box's own axes.
+#[derive(Debug, Clone, Copy)]
+pub struct BoxAlongRow<'a> {
+    part: &'a OrientedBox,
+    origin: nalgebra::Vector3<f64>,
+    through_centre: nalgebra::Vector3<f64>,
+    per_column: nalgebra::Vector3<f64>,
+}
+
+impl BoxAlongRow<'_> {
+    /// The first hit, nearer than `max_distance`, of the ray `column_offset` columns right of the
+    /// image centre (as [`RowRays::column_offset`] gives it); the same as the box's own test of
+    /// that ray but for rounding.
+    #[inline]
+    pub fn intersect(&self, column_offset: f64, max_distance: f64) -> Option<Hit> {
+        let direction = self.through_centre + self.per_column * column_offset;
+        let (distance, axis) = slab_entry(&self.origin, &direction, &self.part.half_size, max_distance)?;
+        let mut normal_local = nalgebra::Vector3::zeros();
+        normal_local[axis] = -direction[axis].signum();
+        Some(Hit {
+            distance,
+            normal: self.part.to_field(&normal_local),
+            surface: self.part.surface,
+            object: self.part.object,
         })
     }
 }
