@@ -353,9 +353,10 @@ fn hold(motion: MotionIntent) -> Decision {
     Decision { motion, look: Look::Hold }
 }
 
-/// A decision looking at the ball.
+/// A decision looking at the ball, or low round the robot for it when it was not seen lately (not
+/// the landmark scan, which the attacker, going for the ball, can least afford).
 fn look_at_ball(motion: MotionIntent) -> Decision {
-    Decision { motion, look: Look::Ball }
+    Decision { motion, look: Look::SearchBall }
 }
 
 #[cfg(test)]
@@ -401,7 +402,7 @@ mod tests {
         // Held for 2.2 s, a quarter turn more would hold it too long: it lets go and dribbles.
         let late = attacker.decide(&view(&field, 2.4, facing_up, chin));
         let MotionIntent::Walk(dribble) = late.motion else { panic!("it dribbles") };
-        assert!(dribble.forward > 0.0 && late.look == Look::Ball, "{late:?}");
+        assert!(dribble.forward > 0.0 && late.look == Look::SearchBall, "{late:?}");
     }
 
     #[test]

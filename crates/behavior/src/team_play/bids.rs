@@ -15,9 +15,15 @@
 //! - Offensive supporter: the mirror: 1 when the robot is upfield of the ball (between the ball and
 //!   the attacked goal, where it waits for a missed shot), the same capped distance part.
 //!
+//! A robot bids [`BidParameters::incumbent_bonus`] more for the role it plays now (its packets say
+//! which). This is the report's hysteresis in the bids themselves: the report notes that the bids
+//! are self-reinforcing, a robot's play making it fitter for its role, but two robots near the ball
+//! bid within a few tenths of each other, and the noise of their beliefs would hand the role to and
+//! fro every second or two, each handover sending the new attacker to the ball from scratch.
+//!
 //! A robot that has not seen the ball itself within [`BidParameters::seen_within`] bids
 //! [`BidParameters::unseen_ball_penalty`] less for every role: it should not take a role on a
-//! teammate's word about the ball, and with the default penalty of 2 (each bid lies in 0 to 2)
+//! teammate's word about the ball, and with the default penalty of 2.5 (each bid lies in 0 to 2.5)
 //! every robot that sees the ball outbids every one that does not. The window is longer than a
 //! camera's blink: a robot with the ball under its chin may not see it for a second or two.
 
@@ -38,20 +44,23 @@ pub struct BidParameters {
     pub unseen_ball_penalty: f64,
     /// ... that is, has not seen it within this time, seconds.
     pub seen_within: f64,
+    /// Added to a robot's bid for the role it plays now (0: none).
+    pub incumbent_bonus: f64,
 }
 
 impl Default for BidParameters {
     fn default() -> Self {
-        Self { supporter_range: 2.0, unseen_ball_penalty: 2.0, seen_within: 2.0 }
+        Self { supporter_range: 2.0, unseen_ball_penalty: 2.5, seen_within: 2.0, incumbent_bonus: 0.5 }
     }
 }
 
 impl BidParameters {
-    /// The range positive, the penalty zero or more.
+    /// The range positive, the rest zero or more.
     pub fn validate(&self, field: &str) -> Result<(), InvalidField> {
         checks::positive(&format!("{field}.supporter_range"), self.supporter_range)?;
         checks::non_negative(&format!("{field}.unseen_ball_penalty"), self.unseen_ball_penalty)?;
-        checks::non_negative(&format!("{field}.seen_within"), self.seen_within)
+        checks::non_negative(&format!("{field}.seen_within"), self.seen_within)?;
+        checks::non_negative(&format!("{field}.incumbent_bonus"), self.incumbent_bonus)
     }
 }
 
@@ -64,6 +73,8 @@ pub struct Bidder {
     pub ball: Option<Point2<FieldFrame>>,
     /// True when it saw the ball itself within [`BidParameters::seen_within`].
     pub sees_ball: bool,
+    /// The role it plays now, if any.
+    pub role: Option<Role>,
 }
 
 impl Bidder {
@@ -73,6 +84,7 @@ impl Bidder {
             position: packet.robot_to_field.origin(),
             ball: packet.ball.map(|ball| ball.position.mean),
             sees_ball: packet.ball.is_some_and(|ball| ball.seen_ago <= parameters.seen_within),
+            role: Some(packet.role),
         }
     }
 }
@@ -101,6 +113,7 @@ pub fn bid(role: Role, bidder: &Bidder, attacked_goal: Point2<FieldFrame>, param
         Role::OffensiveSupporter => (1.0 - theta) + (1.0 - (distance / parameters.supporter_range).min(1.0)),
         Role::Goalie => 0.0,
     };
+    let value = if bidder.role == Some(role) { value + parameters.incumbent_bonus } else { value };
     if bidder.sees_ball { value } else { value - parameters.unseen_ball_penalty }
 }
 
@@ -111,7 +124,7 @@ mod tests {
     const GOAL: Point2<FieldFrame> = Point2::new(2.2, 0.0);
 
     fn bidder(x: f64, y: f64, ball: (f64, f64), sees_ball: bool) -> Bidder {
-        Bidder { position: Point2::new(x, y), ball: Some(Point2::new(ball.0, ball.1)), sees_ball }
+        Bidder { position: Point2::new(x, y), ball: Some(Point2::new(ball.0, ball.1)), sees_ball, role: None }
     }
 
     fn attacker_bid(bidder: &Bidder) -> f64 {
@@ -138,6 +151,21 @@ mod tests {
             let no_ball = Bidder { ball: None, ..bidder(0.0, 0.0, (0.0, 0.0), true) };
             assert!(bid(role, &no_ball, GOAL, &parameters) <= unseen);
         }
+    }
+
+    #[test]
+    fn a_robot_bids_the_incumbents_bonus_more_for_the_role_it_plays() {
+        let parameters = BidParameters::default();
+        let newcomer = bidder(0.0, 0.0, (0.5, 0.0), true);
+        let incumbent = Bidder { role: Some(Role::PrimaryAttacker), ..newcomer };
+        let of = |role, bidder: &Bidder| bid(role, bidder, GOAL, &parameters);
+        let bonus = of(Role::PrimaryAttacker, &incumbent) - of(Role::PrimaryAttacker, &newcomer);
+        assert!((bonus - parameters.incumbent_bonus).abs() < 1e-12 && bonus > 0.0);
+        assert_eq!(
+            of(Role::DefensiveSupporter, &incumbent),
+            of(Role::DefensiveSupporter, &newcomer),
+            "not for another role"
+        );
     }
 
     #[test]

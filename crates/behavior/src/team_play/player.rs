@@ -79,6 +79,7 @@ impl CmpackPlayer {
                         .ball
                         .last_seen()
                         .is_some_and(|seen| situation.time - seen <= roles.bids.seen_within),
+                    role: None,
                 },
                 |packet| Bidder::of_packet(packet, &roles.bids),
             ),

@@ -133,7 +133,12 @@ mod tests {
     fn candidate(player: u8, x: f64, y: f64, ball: (f64, f64)) -> Candidate {
         Candidate {
             player,
-            bidder: Bidder { position: Point2::new(x, y), ball: Some(Point2::new(ball.0, ball.1)), sees_ball: true },
+            bidder: Bidder {
+                position: Point2::new(x, y),
+                ball: Some(Point2::new(ball.0, ball.1)),
+                sees_ball: true,
+                role: None,
+            },
         }
     }
 
