@@ -97,25 +97,25 @@ fn two_attackers_share(game: &mut SimulatedMatch, seconds: f64) -> f64 {
 
 #[test]
 fn with_a_third_of_the_messages_lost_two_attackers_are_rare() {
-    let lossy = |hold: Option<f64>| {
+    // Hysteresis off: no hold and no incumbent's bonus in the bids.
+    let lossy = |hysteresis: bool| {
         move |setup: &mut MatchSetup| {
             setup.network.loss = 0.3;
-            if let Some(hold) = hold {
-                setup.team_play.roles.hold = hold;
+            if !hysteresis {
+                setup.team_play.roles.hold = 0.0;
+                setup.team_play.roles.bids.incumbent_bonus = 0.0;
             }
         }
     };
-    let with_hysteresis = two_attackers_share(&mut cmpack_match(4, 3, lossy(None)), 120.0);
-    let without = two_attackers_share(&mut cmpack_match(4, 3, lossy(Some(0.0))), 120.0);
+    let with_hysteresis = two_attackers_share(&mut cmpack_match(4, 3, lossy(true)), 120.0);
+    let without = two_attackers_share(&mut cmpack_match(4, 3, lossy(false)), 120.0);
     println!(
         "two primary attackers at once: {:.2}% with hysteresis, {:.2}% without",
         with_hysteresis * 100.0,
         without * 100.0
     );
-    // The aim is under 2% with hysteresis; this sample of the defaults gives 2.2% (and 2.1%
-    // without the hold), so the bound here is the one the team meets today.
-    assert!(with_hysteresis < 0.04, "{with_hysteresis}");
-    assert!(without < 0.04, "{without}");
+    assert!(with_hysteresis < 0.02, "{with_hysteresis}");
+    assert!(without > with_hysteresis * 1.5, "{without} without hysteresis, {with_hysteresis} with it");
 }
 
 #[test]

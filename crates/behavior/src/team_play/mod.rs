@@ -7,6 +7,7 @@
 mod attacker;
 mod bids;
 mod goalie;
+mod own_packets;
 mod parameters;
 mod player;
 mod role_assignment;

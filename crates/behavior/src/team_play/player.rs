@@ -10,6 +10,7 @@ use cmpack_localization::PoseEstimate;
 use cmpack_motion::{BodyVelocity, MotionStateKind};
 use cmpack_world::BallSource;
 
+use super::own_packets::OwnPackets;
 use super::{
     AUCTION_ORDER, Attacker, AttackerView, Bidder, Candidate, Goalie, RoleAssignment, SupportPlan, SupportScene,
     Supporter, TeamPlayParameters, auction,
@@ -30,6 +31,10 @@ pub struct CmpackPlayer {
     label: &'static str,
     /// True when the last decision was the supporter's, down its plan.
     supporting: bool,
+    /// Its own last packets, to bid for itself on the one its teammates hold.
+    own_packets: OwnPackets,
+    /// When it last gave up the primary attacker's role, seconds.
+    left_attacker_at: Option<f64>,
 }
 
 impl CmpackPlayer {
@@ -45,6 +50,8 @@ impl CmpackPlayer {
             role: Role::DefensiveSupporter,
             label: "waiting",
             supporting: false,
+            own_packets: OwnPackets::default(),
+            left_attacker_at: None,
         }
     }
 
@@ -63,14 +70,16 @@ impl CmpackPlayer {
     /// the later auctions give it among the others; a robot that plays the primary attacker itself
     /// hands it over at once to a claimant with a lower number (a conflict settled) and keeps it
     /// against a higher one. A robot that wins the primary attacker's auction while no teammate
-    /// claims that role takes it at once.
+    /// claims that role takes it at once, unless it gave that role up itself within the hold (its
+    /// teammates may be taking it over on its word); the primary attacker gives its role up at once
+    /// when its own auctions give it to another (the incumbent's bonus in the bids is its hold).
     fn auctioned_role(&self, situation: &Situation) -> (Role, bool) {
         let roles = &self.parameters.roles;
-        // Its own bid from what it last told its teammates, as they compute it, so that all of
-        // them bid on the same information; before its first packet, from its world model.
+        // Its own bid from what it told its teammates, as they compute it, so that all of them bid
+        // on the same information; before its first packet, from its world model.
         let own = Candidate {
             player: situation.identity.player,
-            bidder: situation.own_packet.map_or_else(
+            bidder: self.own_packets.as_heard(situation.time, roles.packet_settle).map_or_else(
                 || Bidder {
                     position: situation.robot.position.mean,
                     ball: Self::ball(situation).map(|(ball, _)| ball),
@@ -118,7 +127,12 @@ impl CmpackPlayer {
                     .teammates
                     .current(situation.time, roles.teammate_timeout)
                     .any(|heard| heard.packet.role == Role::PrimaryAttacker && !heard.packet.penalised);
-                (won, won == Role::PrimaryAttacker && unclaimed)
+                let left_lately = self.left_attacker_at.is_some_and(|left| situation.time - left < roles.hold);
+                // The attacker's hold is its incumbent's bonus: it gives the role up at once when
+                // its auction says so, for a hold would keep two attackers on the field while a
+                // newly taken role's claim crosses the network.
+                let yields = self.role == Role::PrimaryAttacker && won != Role::PrimaryAttacker;
+                (won, yields || (won == Role::PrimaryAttacker && unclaimed && !left_lately))
             }
         }
     }
@@ -211,6 +225,7 @@ impl CmpackPlayer {
 impl Behaviour for CmpackPlayer {
     fn decide(&mut self, situation: &Situation) -> Decision {
         self.supporting = false;
+        self.own_packets.note(situation.own_packet);
         if situation.penalised || situation.game_state != GameState::Playing {
             self.label = if situation.penalised { "penalised" } else { "waiting" };
             if situation.penalised {
@@ -247,6 +262,9 @@ impl Behaviour for CmpackPlayer {
             self.assignment.update(situation.time, won, self.parameters.roles.hold)
         };
         if role != self.role {
+            if self.role == Role::PrimaryAttacker {
+                self.left_attacker_at = Some(situation.time);
+            }
             self.attacker.reset();
             self.supporter.reset();
             self.role = role;

@@ -8,7 +8,11 @@
 //! claims is not contested (the claimant gives it up itself when its own auctions say so; two
 //! claimants settle it for the lower player number), and a robot that wins the primary attacker's
 //! auction while no teammate claims that role takes it at once, so the role is never left empty
-//! for the hold's sake.
+//! for the hold's sake (unless it gave the role up itself within the hold). The primary attacker's
+//! own hysteresis is the incumbent's bonus in the bids: it gives the role up as soon as its
+//! auctions say so, since a hold on a newly taken attacker's role keeps two attackers on the field
+//! until the claim of the other crosses the network. A robot bids for itself on the packet its
+//! teammates hold by now ([`RoleParameters::packet_settle`]), not on one still on its way.
 
 use cmpack_config::{InvalidField, checks};
 use cmpack_geometry::Point2;
@@ -25,26 +29,31 @@ pub const AUCTION_ORDER: [Role; 3] = [Role::PrimaryAttacker, Role::DefensiveSupp
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct RoleParameters {
-    /// A role once taken is kept at least this long, seconds (0: no hysteresis).
+    /// A role once taken is kept at least this long, seconds (0: no hold); the primary attacker's
+    /// hysteresis is [`BidParameters::incumbent_bonus`] instead.
     pub hold: f64,
     /// A teammate not heard from for this long is taken to be off the field and bids no more,
     /// seconds (a penalised teammate says so in its packets and is left out at once; this is for
     /// one that stopped talking).
     pub teammate_timeout: f64,
+    /// A robot bids for itself on its own last packet once it is this old (until then on the one
+    /// before, as its teammates still do), seconds: the network's mean latency.
+    pub packet_settle: f64,
     /// The bids.
     pub bids: BidParameters,
 }
 
 impl Default for RoleParameters {
     fn default() -> Self {
-        Self { hold: 1.0, teammate_timeout: 4.0, bids: BidParameters::default() }
+        Self { hold: 1.0, teammate_timeout: 4.0, packet_settle: 0.1, bids: BidParameters::default() }
     }
 }
 
 impl RoleParameters {
-    /// The hold zero or more, the timeout positive, the bids valid.
+    /// The hold and the settling time zero or more, the timeout positive, the bids valid.
     pub fn validate(&self, field: &str) -> Result<(), InvalidField> {
         checks::non_negative(&format!("{field}.hold"), self.hold)?;
+        checks::non_negative(&format!("{field}.packet_settle"), self.packet_settle)?;
         checks::positive(&format!("{field}.teammate_timeout"), self.teammate_timeout)?;
         self.bids.validate(&format!("{field}.bids"))
     }
