@@ -9,7 +9,7 @@ use cmpack_geometry::Vector3;
 use cmpack_geometry::frames::Field;
 
 use crate::render::pixel_rays::RowRays;
-use crate::render::shapes::{Ground, Hit, Shape};
+use crate::render::shapes::{BoxAlongRow, Ground, Hit, Shape};
 use crate::render::surface_shading::SurfaceShading;
 use crate::render::{ObjectId, Surface, fixed_ids};
 
@@ -34,6 +34,11 @@ pub struct RowHits {
     colours: [Vec<f32>; 3],
     classes: Vec<u8>,
     objects: Vec<ObjectId>,
+    /// Each column's offset from the image centre, as the row's rays give it.
+    column_offsets: Vec<f64>,
+    /// Scratch for a box's entry distances and faces along the row.
+    box_entries: Vec<f64>,
+    box_faces: Vec<u8>,
 }
 
 impl RowHits {
@@ -50,6 +55,9 @@ impl RowHits {
         let falling = rays.falling_columns(width);
         self.resize(width as usize);
         self.distances.fill(f64::INFINITY);
+        for (x, offset) in (0..width).zip(&mut self.column_offsets) {
+            *offset = rays.column_offset(x);
+        }
         self.fill(0..falling.start as usize, &sky);
         self.fill(falling.end as usize..width as usize, &sky);
         let mut x = falling.start;
@@ -75,6 +83,9 @@ impl RowHits {
         self.colours.iter_mut().for_each(|channel| channel.resize(width, 0.0));
         self.classes.resize(width, 0);
         self.objects.resize(width, 0);
+        self.column_offsets.resize(width, 0.0);
+        self.box_entries.resize(width, f64::INFINITY);
+        self.box_faces.resize(width, 0);
     }
 
     /// Puts `hit` in every column of `columns`.
@@ -98,10 +109,31 @@ impl RowHits {
             Shape::Sphere(sphere) => {
                 self.add_hits(columns, shading, |x, nearest| sphere.intersect(&rays.ray(x), nearest))
             }
-            Shape::Box(part) => {
-                let part = part.along_row(rays);
-                self.add_hits(columns, shading, |x, nearest| part.intersect(rays.column_offset(x), nearest))
+            Shape::Box(part) => self.add_box(&part.along_row(rays), columns, shading),
+        }
+    }
+
+    /// Lets a box take the pixels of `columns` where it is nearer than what they show: the
+    /// entries worked out for the whole run of columns first, then each face's colour once.
+    fn add_box(&mut self, part: &BoxAlongRow, columns: RangeInclusive<u32>, shading: &SurfaceShading) {
+        let span = *columns.start() as usize..*columns.end() as usize + 1;
+        let (entries, faces) = (&mut self.box_entries[..span.len()], &mut self.box_faces[..span.len()]);
+        part.entries(&self.column_offsets[span.clone()], &self.distances[span.clone()], entries, faces);
+        let (surface, object) = (part.surface(), part.object());
+        let class = surface.class().index();
+        let mut face_colours: [Option<[f32; 3]>; 6] = [None; 6];
+        for ((column, &entry), &face) in span.zip(entries.iter()).zip(faces.iter()) {
+            if entry == f64::INFINITY {
+                continue;
             }
+            let colour = *face_colours[usize::from(face)]
+                .get_or_insert_with(|| shading.colour(surface, &part.face_normal(face)));
+            self.distances[column] = entry;
+            for (channel, value) in self.colours.iter_mut().zip(colour) {
+                channel[column] = value;
+            }
+            self.classes[column] = class;
+            self.objects[column] = object;
         }
     }
 

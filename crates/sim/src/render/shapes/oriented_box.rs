@@ -91,21 +91,85 @@ pub struct BoxAlongRow<'a> {
 }
 
 impl BoxAlongRow<'_> {
-    /// The first hit, nearer than `max_distance`, of the ray `column_offset` columns right of the
-    /// image centre (as [`RowRays::column_offset`] gives it); the same as the box's own test of
-    /// that ray but for rounding.
-    #[inline]
-    pub fn intersect(&self, column_offset: f64, max_distance: f64) -> Option<Hit> {
-        let direction = self.through_centre + self.per_column * column_offset;
-        let (distance, axis) = slab_entry(&self.origin, &direction, &self.part.half_size, max_distance)?;
+    /// The entries into the box of the rays of some columns of the row the box was seen along,
+    /// each column given by its offset from the image centre (as [`RowRays::column_offset`] gives
+    /// it) and the distance its nearest hit so far is at: `entries[i]` is the distance along
+    /// column `i`'s ray where it enters the box nearer than `nearest[i]` (the scalar
+    /// [`slab_entry`] to the bit), or infinity, and `faces[i]` the face it enters through (see
+    /// [`Self::face_normal`]). Worked out for many columns at once, in vectors where the processor
+    /// has AVX2 (the same bits without). All four lists are as long.
+    pub fn entries(&self, column_offsets: &[f64], nearest: &[f64], entries: &mut [f64], faces: &mut [u8]) {
+        #[cfg(target_arch = "x86_64")]
+        if std::is_x86_feature_detected!("avx2") {
+            // SAFETY: the processor has AVX2.
+            return unsafe { self.entries_with_avx2(column_offsets, nearest, entries, faces) };
+        }
+        self.entries_here(column_offsets, nearest, entries, faces);
+    }
+
+    /// [`Self::entries`] compiled for AVX2 (without FMA, so that every sum rounds as it does
+    /// without AVX2).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn entries_with_avx2(&self, column_offsets: &[f64], nearest: &[f64], entries: &mut [f64], faces: &mut [u8]) {
+        self.entries_here(column_offsets, nearest, entries, faces);
+    }
+
+    /// [`Self::entries`], compiled for whatever the function it is inlined into may use: the slab
+    /// test of [`slab_entry`] with every choice made by selection, so that the loop has no branch.
+    #[inline(always)]
+    fn entries_here(&self, column_offsets: &[f64], nearest: &[f64], entries: &mut [f64], faces: &mut [u8]) {
+        let count = column_offsets.len();
+        let (nearest, entries, faces) = (&nearest[..count], &mut entries[..count], &mut faces[..count]);
+        let half = [self.part.half_size.x, self.part.half_size.y, self.part.half_size.z];
+        let origin = [self.origin.x, self.origin.y, self.origin.z];
+        let centre = [self.through_centre.x, self.through_centre.y, self.through_centre.z];
+        let step = [self.per_column.x, self.per_column.y, self.per_column.z];
+        let larger = |a: f64, b: f64| if a > b { a } else { b };
+        let smaller = |a: f64, b: f64| if a < b { a } else { b };
+        for i in 0..count {
+            let offset = column_offsets[i];
+            let slab = |axis: usize| {
+                let direction = centre[axis] + step[axis] * offset;
+                let inverse = 1.0 / direction;
+                let (low, high) = ((-half[axis] - origin[axis]) * inverse, (half[axis] - origin[axis]) * inverse);
+                let (near, far) = if inverse < 0.0 { (high, low) } else { (low, high) };
+                // The face on the positive side is met when the ray runs towards negative values.
+                let against = u8::from(direction.is_sign_negative());
+                (near, far, against)
+            };
+            let ((near_x, far_x, against_x), (near_y, far_y, against_y), (near_z, far_z, against_z)) =
+                (slab(0), slab(1), slab(2));
+            let entry = larger(larger(near_x, near_y), near_z);
+            let exit = smaller(smaller(far_x, far_y), far_z);
+            let hit = entry <= exit && entry > MIN_HIT_DISTANCE && entry < nearest[i];
+            entries[i] = if hit { entry } else { f64::INFINITY };
+            faces[i] = if entry == near_x {
+                against_x
+            } else if entry == near_y {
+                2 + against_y
+            } else {
+                4 + against_z
+            };
+        }
+    }
+
+    /// The outward normal, field frame, of face `face` as [`Self::entries`] numbers them: twice
+    /// the axis, plus one for the face on the axis' positive side.
+    pub fn face_normal(&self, face: u8) -> Vector3<Field> {
         let mut normal_local = nalgebra::Vector3::zeros();
-        normal_local[axis] = -direction[axis].signum();
-        Some(Hit {
-            distance,
-            normal: self.part.to_field(&normal_local),
-            surface: self.part.surface,
-            object: self.part.object,
-        })
+        normal_local[usize::from(face / 2)] = if face % 2 == 1 { 1.0 } else { -1.0 };
+        self.part.to_field(&normal_local)
+    }
+
+    /// What the box is made of.
+    pub fn surface(&self) -> Surface {
+        self.part.surface
+    }
+
+    /// The object the box belongs to.
+    pub fn object(&self) -> ObjectId {
+        self.part.object
     }
 }
 
@@ -166,5 +230,74 @@ mod tests {
         assert!(cube.intersect(&above, f64::INFINITY).is_none());
         let down = PixelRay { origin: Point3::new(2.0, 0.0, 3.0), direction: -Vector3::z_axis() };
         assert_eq!(cube.intersect(&down, f64::INFINITY).unwrap().normal, Vector3::z_axis());
+    }
+
+    /// A row's entries, on every path this processor has, are the scalar slab test's distances
+    /// and normals to the bit, and infinity wherever that test misses or is no nearer than what
+    /// the column shows; they agree with the box's own ray test but for rounding. Boxes of every
+    /// size and heading, seen from near and far by cameras aimed roughly at them.
+    #[test]
+    fn a_rows_entries_are_the_slab_tests_to_the_bit() {
+        use cmpack_aibo::{CameraIntrinsics, HeadGeometry};
+        use cmpack_geometry::Isometry3;
+        use rand::{Rng, RngExt};
+        let intrinsics = CameraIntrinsics::from_head(&HeadGeometry::default());
+        let width = intrinsics.width as usize;
+        let mut rng = rand_pcg::Pcg64Mcg::new(5);
+        let (mut hits, mut nearer_already, mut misses) = (0, 0, 0);
+        for _ in 0..400 {
+            let half = nalgebra::Vector3::from_fn(|_, _| rng.random_range(0.005..0.15));
+            let centre = Point3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), half.z);
+            let part = OrientedBox::new(centre, rng.random_range(-3.2..3.2), half, Surface::Red, 4);
+            let (range, bearing) = (rng.random_range(0.1..2.0), rng.random_range(-3.2..3.2f64));
+            let lens = Point3::new(
+                centre.x - range * bearing.cos(),
+                centre.y - range * bearing.sin(),
+                rng.random_range(0.05..0.35),
+            );
+            let pitch = (lens.z - centre.z).atan2(range) + rng.random_range(-0.2..0.2);
+            let yaw = bearing + rng.random_range(-0.3..0.3);
+            let rotation = nalgebra::Rotation3::from_euler_angles(rng.random_range(-0.5..0.5), pitch, yaw);
+            let camera_to_field = Isometry3::from_parts(lens, rotation);
+            let seen_at = intrinsics.project(&camera_to_field.inverse_transform(centre));
+            let row = seen_at.map_or(72.0, |point| point.y) + rng.random_range(-8.0..8.0);
+            let row = row.clamp(0.0, f64::from(intrinsics.height - 1)) as u32;
+            let rays = crate::render::pixel_rays::PixelRays::new(&camera_to_field, &intrinsics).row(row);
+            // A third of the columns already show something, some nearer than the box.
+            let nearest: Vec<f64> = (0..width)
+                .map(|_| match rng.next_u32() % 3 {
+                    0 => rng.random_range(0.05..2.5),
+                    _ => f64::INFINITY,
+                })
+                .collect();
+            let along = part.along_row(&rays);
+            let offsets: Vec<f64> = (0..intrinsics.width).map(|x| rays.column_offset(x)).collect();
+            let (mut entries, mut faces) = (vec![0.0; width], vec![0; width]);
+            along.entries(&offsets, &nearest, &mut entries, &mut faces);
+            let dispatched = (entries.clone(), faces.clone());
+            along.entries_here(&offsets, &nearest, &mut entries, &mut faces);
+            for (path, (entries, faces)) in [("dispatched", dispatched), ("portable", (entries, faces))] {
+                for (x, &nearest) in nearest.iter().enumerate() {
+                    let direction = along.through_centre + along.per_column * rays.column_offset(x as u32);
+                    let own = part.intersect(&rays.ray(x as u32), f64::INFINITY);
+                    match slab_entry(&along.origin, &direction, &part.half_size, nearest) {
+                        Some((distance, axis)) => {
+                            let mut normal = nalgebra::Vector3::zeros();
+                            normal[axis] = -direction[axis].signum();
+                            assert_eq!(entries[x].to_bits(), distance.to_bits(), "{path} column {x}");
+                            assert_eq!(along.face_normal(faces[x]), part.to_field(&normal), "{path} column {x}");
+                            let own = own.expect("the box's own test hits too").distance;
+                            assert!((own - distance).abs() <= 1e-9 * distance, "{path} column {x}");
+                            hits += 1;
+                        }
+                        None => {
+                            assert_eq!(entries[x], f64::INFINITY, "{path} column {x}");
+                            if own.is_some() { nearer_already += 1 } else { misses += 1 }
+                        }
+                    }
+                }
+            }
+        }
+        assert!(hits > 5_000 && nearer_already > 1_000 && misses > 5_000, "{hits} {nearer_already} {misses}");
     }
 }
