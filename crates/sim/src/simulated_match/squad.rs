@@ -1,15 +1,20 @@
-//! The robots of a match and the threads that step them. A motion frame is a few microseconds
-//! of work a robot, so the robots are shared out once, in groups (robot `i` of `n` in group
-//! `i % n`), and each group is stepped by the same thread every frame: this thread steps the
-//! first, a worker thread each other. A group travels to its worker and back over channels, and
-//! a thread waiting for the next frame or for a result spins a little before it sleeps, so that
-//! a frame costs two hand-overs rather than a pool's wake-up. Each robot has its own random
-//! stream and the steps are put back in the robots' order, so the match is the same on any
-//! number of threads.
+//! The robots of a match and the threads that step them. Every motion frame each robot is
+//! stepped once, by whichever thread is free: the robots wait in one shared batch, and this
+//! thread and the workers take them from it. On camera frames they are taken one at a time, the
+//! dearest first (by what each one's last camera frame cost), so that a frame ends when its work
+//! does rather than when the slower of two fixed shares does (rendering costs one robot twice
+//! what it costs another when a scrum fills its view); on the other frames, a few microseconds
+//! of work a robot, each thread takes an equal share at once, in the robots' order. The workers
+//! live as long as the squad, and a thread waiting for the next frame or for the last robots
+//! spins a little before it sleeps. Each robot has its own random stream and the
+//! steps are put back in the robots' order, so the match is the same on any number of threads.
 
-use std::sync::Arc;
+use std::any::Any;
+use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::mpsc::{Receiver, Sender, TryRecvError, channel};
+use std::sync::{Arc, Mutex, PoisonError};
 use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
 
 use cmpack_behavior::GameState;
 use cmpack_field::Field;
@@ -36,156 +41,223 @@ pub(crate) struct FrameInputs {
     pub penalised: Vec<bool>,
 }
 
-/// A group's robots sent to be stepped.
-struct Job {
-    players: Vec<MatchPlayer>,
-    inputs: Arc<FrameInputs>,
+/// A robot waiting to be stepped: its index in the setup's order and the robot.
+type Waiting = (usize, Box<MatchPlayer>);
+
+/// One frame's robots still to be stepped, the next at the end, and how many a thread takes at once.
+#[derive(Default)]
+struct Batch {
+    inputs: Option<Arc<FrameInputs>>,
+    waiting: Vec<Waiting>,
+    share: usize,
 }
 
-/// A group's robots back from a step, with what each gave.
-struct Done {
-    players: Vec<MatchPlayer>,
-    steps: Vec<Result<PlayerStep, SimError>>,
-}
+/// The batch the threads take robots from.
+#[derive(Default)]
+struct SharedBatch(Mutex<Batch>);
 
-/// A thread stepping one group.
-struct Worker {
-    jobs: Option<Sender<Job>>,
-    done: Receiver<Done>,
-    thread: Option<JoinHandle<()>>,
-}
+impl SharedBatch {
+    /// Puts a frame's robots up, the last of `waiting` to be taken first, `share` at a time.
+    fn offer(&self, inputs: Arc<FrameInputs>, waiting: Vec<Waiting>, share: usize) {
+        let mut batch = self.0.lock().unwrap_or_else(PoisonError::into_inner);
+        *batch = Batch { inputs: Some(inputs), waiting, share };
+    }
 
-impl Worker {
-    /// A worker whose channel has closed has panicked: its panic goes on here.
-    fn stopped(&mut self) -> ! {
-        match self.thread.take().map(JoinHandle::join) {
-            Some(Err(panic)) => std::panic::resume_unwind(panic),
-            _ => panic!("a robots' worker thread stopped without a panic"),
+    /// The next robots to step (the next first) and their frame's inputs, if any is left.
+    fn take(&self) -> Option<(Arc<FrameInputs>, Vec<Waiting>)> {
+        let mut batch = self.0.lock().unwrap_or_else(PoisonError::into_inner);
+        if batch.waiting.is_empty() {
+            return None;
         }
+        let from = batch.waiting.len().saturating_sub(batch.share.max(1));
+        let mut taken = batch.waiting.split_off(from);
+        taken.reverse();
+        Some((Arc::clone(batch.inputs.as_ref().expect("inputs come with the robots")), taken))
     }
 }
 
-impl Drop for Worker {
-    fn drop(&mut self) {
-        // Closing the job channel ends the worker's loop.
-        self.jobs = None;
-        if let Some(thread) = self.thread.take() {
-            let _ = thread.join();
-        }
-    }
+/// A robot back from its step.
+struct Stepped {
+    index: usize,
+    player: Box<MatchPlayer>,
+    step: Result<PlayerStep, SimError>,
+    cost: Duration,
 }
 
-/// The robots, in groups, and the workers for every group but the first.
+/// What a worker sends back.
+enum Report {
+    Stepped(Vec<Stepped>),
+    /// A robot's step panicked on the worker (the robot is lost with it).
+    Panicked(Box<dyn Any + Send>),
+}
+
+/// Steps one robot through the frame of `inputs`, timing it.
+fn step_one(inputs: &FrameInputs, (index, mut player): Waiting, field: &Field) -> Stepped {
+    let started = Instant::now();
+    let penalised = inputs.penalised[index];
+    let step = player.step(inputs.now, inputs.camera_frame, &inputs.truth, inputs.state, penalised, field);
+    Stepped { index, player, step, cost: started.elapsed() }
+}
+
+/// The robots and the workers that help step them.
 pub(crate) struct Squad {
-    groups: Vec<Vec<MatchPlayer>>,
-    workers: Vec<Worker>,
+    /// The robots in the setup's order.
+    players: Vec<Box<MatchPlayer>>,
+    /// What each robot's step of the last camera frame cost.
+    camera_costs: Vec<Duration>,
+    batch: Arc<SharedBatch>,
+    /// One wake-up channel a worker; closing them ends the workers.
+    wake: Vec<Sender<()>>,
+    reports: Option<Receiver<Report>>,
+    threads: Vec<JoinHandle<()>>,
 }
 
 impl Squad {
     /// The robots, all stepped on the calling thread.
     pub fn new(players: Vec<MatchPlayer>) -> Self {
-        Self { groups: vec![players], workers: Vec::new() }
+        let count = players.len();
+        Self {
+            players: players.into_iter().map(Box::new).collect(),
+            camera_costs: vec![Duration::ZERO; count],
+            batch: Arc::default(),
+            wake: Vec::new(),
+            reports: None,
+            threads: Vec::new(),
+        }
     }
 
     /// How many robots.
     pub fn len(&self) -> usize {
-        self.groups.iter().map(Vec::len).sum()
+        self.players.len()
     }
 
     /// Robot `index` in the setup's order.
     pub fn get(&self, index: usize) -> &MatchPlayer {
-        let groups = self.groups.len();
-        &self.groups[index % groups][index / groups]
+        &self.players[index]
     }
 
     /// Robot `index` in the setup's order, to change.
     pub fn get_mut(&mut self, index: usize) -> &mut MatchPlayer {
-        let groups = self.groups.len();
-        &mut self.groups[index % groups][index / groups]
+        &mut self.players[index]
     }
 
     /// The robots in the setup's order.
     pub fn iter(&self) -> impl Iterator<Item = &MatchPlayer> {
-        (0..self.len()).map(|index| self.get(index))
+        self.players.iter().map(|player| &**player)
     }
 
-    /// Shares the robots among `threads` threads (at least one, at most one a robot): this one
-    /// and `threads - 1` workers, each with its own copy of `field`.
+    /// Steps the robots on `threads` threads (at least one, at most one a robot): this one and
+    /// `threads - 1` workers, each with its own copy of `field`.
     pub fn set_threads(&mut self, threads: usize, field: &Field) -> std::io::Result<()> {
-        let count = self.len();
-        let threads = threads.clamp(1, count.max(1));
-        self.workers.clear();
-        let old_groups = self.groups.len();
-        let mut in_order: Vec<Option<MatchPlayer>> = (0..count).map(|_| None).collect();
-        for (group, players) in std::mem::take(&mut self.groups).into_iter().enumerate() {
-            for (slot, player) in players.into_iter().enumerate() {
-                in_order[slot * old_groups + group] = Some(player);
-            }
+        self.stop_workers();
+        let threads = threads.clamp(1, self.len().max(1));
+        if threads == 1 {
+            return Ok(());
         }
-        self.groups = (0..threads).map(|_| Vec::new()).collect();
-        for (index, player) in in_order.into_iter().flatten().enumerate() {
-            self.groups[index % threads].push(player);
-        }
-        for group in 1..threads {
-            let (jobs, job_queue) = channel();
-            let (done_queue, done) = channel();
-            let field = field.clone();
+        let (report, reports) = channel();
+        for worker in 1..threads {
+            let (wake, woken) = channel();
+            let (batch, report, field) = (Arc::clone(&self.batch), report.clone(), field.clone());
             let thread = std::thread::Builder::new()
-                .name(format!("robots {group} of {threads}"))
-                .spawn(move || serve(&job_queue, &done_queue, group, threads, &field))?;
-            self.workers.push(Worker { jobs: Some(jobs), done, thread: Some(thread) });
+                .name(format!("robots {worker} of {threads}"))
+                .spawn(move || serve(&woken, &batch, &report, &field))?;
+            self.wake.push(wake);
+            self.threads.push(thread);
         }
+        self.reports = Some(reports);
         Ok(())
     }
 
     /// Steps every robot through one motion frame; their steps in the setup's order, or the first
     /// robot's error in that order.
     pub fn step(&mut self, inputs: FrameInputs, field: &Field) -> Result<Vec<PlayerStep>, SimError> {
+        let count = self.len();
         let inputs = Arc::new(inputs);
-        let groups = self.groups.len();
-        for (worker, players) in self.workers.iter_mut().zip(&mut self.groups[1..]) {
-            let job = Job { players: std::mem::take(players), inputs: Arc::clone(&inputs) };
-            if worker.jobs.as_ref().is_none_or(|jobs| jobs.send(job).is_err()) {
-                worker.stopped();
+        // The next robot last, to be taken first.
+        let mut waiting: Vec<Waiting> = std::mem::take(&mut self.players).into_iter().enumerate().rev().collect();
+        let mut stepped: Vec<Option<Stepped>> = (0..count).map(|_| None).collect();
+        let mut keep = |done: Stepped| {
+            let index = done.index;
+            stepped[index] = Some(done);
+        };
+        match &self.reports {
+            None => waiting.into_iter().rev().for_each(|robot| keep(step_one(&inputs, robot, field))),
+            Some(reports) => {
+                let share = if inputs.camera_frame {
+                    // The dearest last; ties in the robots' order.
+                    let costs = &self.camera_costs;
+                    waiting.sort_by(|(a, _), (b, _)| costs[*a].cmp(&costs[*b]).then(b.cmp(a)));
+                    1
+                } else {
+                    count.div_ceil(self.wake.len() + 1)
+                };
+                self.batch.offer(Arc::clone(&inputs), waiting, share);
+                for wake in &self.wake {
+                    // A worker that has gone has panicked: its report says so below.
+                    let _ = wake.send(());
+                }
+                let mut back = 0;
+                while let Some((inputs, robots)) = self.batch.take() {
+                    back += robots.len();
+                    robots.into_iter().for_each(|robot| keep(step_one(&inputs, robot, field)));
+                }
+                while back < count {
+                    match receive(reports) {
+                        Some(Report::Stepped(done)) => {
+                            back += done.len();
+                            done.into_iter().for_each(&mut keep);
+                        }
+                        Some(Report::Panicked(panic)) => std::panic::resume_unwind(panic),
+                        None => panic!("the robots' workers stopped without a panic"),
+                    }
+                }
             }
         }
-        let mut steps_by_group = vec![step_group(&mut self.groups[0], 0, groups, &inputs, field)];
-        for (index, worker) in self.workers.iter_mut().enumerate() {
-            let Some(done) = receive(&worker.done) else { worker.stopped() };
-            self.groups[index + 1] = done.players;
-            steps_by_group.push(done.steps);
+        let mut steps = Vec::with_capacity(count);
+        for done in stepped.into_iter().map(|done| done.expect("every robot comes back")) {
+            if inputs.camera_frame {
+                self.camera_costs[done.index] = done.cost;
+            }
+            self.players.push(done.player);
+            steps.push(done.step);
         }
-        let mut by_group: Vec<_> = steps_by_group.into_iter().map(Vec::into_iter).collect();
-        (0..self.len()).map(|index| by_group[index % groups].next().expect("a step for every robot")).collect()
+        steps.into_iter().collect()
+    }
+
+    /// Ends the workers, if any, and waits for them.
+    fn stop_workers(&mut self) {
+        self.wake.clear();
+        self.reports = None;
+        for thread in self.threads.drain(..) {
+            let _ = thread.join();
+        }
     }
 }
 
-/// A worker's loop: steps group `group` of `groups` each time it comes, until the channel closes.
-fn serve(jobs: &Receiver<Job>, done: &Sender<Done>, group: usize, groups: usize, field: &Field) {
-    while let Some(Job { mut players, inputs }) = receive(jobs) {
-        let steps = step_group(&mut players, group, groups, &inputs, field);
-        if done.send(Done { players, steps }).is_err() {
-            return;
-        }
+impl Drop for Squad {
+    fn drop(&mut self) {
+        self.stop_workers();
     }
 }
 
-/// Steps the robots of group `group` of `groups`.
-fn step_group(
-    players: &mut [MatchPlayer],
-    group: usize,
-    groups: usize,
-    inputs: &FrameInputs,
-    field: &Field,
-) -> Vec<Result<PlayerStep, SimError>> {
-    players
-        .iter_mut()
-        .enumerate()
-        .map(|(slot, player)| {
-            let penalised = inputs.penalised[slot * groups + group];
-            player.step(inputs.now, inputs.camera_frame, &inputs.truth, inputs.state, penalised, field)
-        })
-        .collect()
+/// A worker's loop: each time it is woken, steps robots from the batch until none is left; ends
+/// when its wake-up channel or the report channel closes, or a step panics (after reporting it).
+fn serve(woken: &Receiver<()>, batch: &SharedBatch, report: &Sender<Report>, field: &Field) {
+    while receive(woken).is_some() {
+        while let Some((inputs, robots)) = batch.take() {
+            let stepped = || robots.into_iter().map(|robot| step_one(&inputs, robot, field)).collect();
+            let outcome = match catch_unwind(AssertUnwindSafe(stepped)) {
+                Ok(done) => Report::Stepped(done),
+                Err(panic) => {
+                    let _ = report.send(Report::Panicked(panic));
+                    return;
+                }
+            };
+            if report.send(outcome).is_err() {
+                return;
+            }
+        }
+    }
 }
 
 /// The next message, spinning before sleeping; `None` once the sender has gone.
