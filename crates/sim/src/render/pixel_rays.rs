@@ -77,6 +77,11 @@ impl RowRays {
         (self.through_row_centre, self.per_column)
     }
 
+    /// The column of the image centre (the principal point), in pixels from the left edge.
+    pub fn centre_u(&self) -> f64 {
+        self.centre_u
+    }
+
     /// How many columns pixel `x`'s centre is right of the image centre.
     #[inline(always)]
     pub fn column_offset(&self, x: u32) -> f64 {

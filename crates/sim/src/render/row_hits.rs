@@ -34,8 +34,10 @@ pub struct RowHits {
     colours: [Vec<f32>; 3],
     classes: Vec<u8>,
     objects: Vec<ObjectId>,
-    /// Each column's offset from the image centre, as the row's rays give it.
+    /// Each column's offset from the image centre, as the rows' rays give it.
     column_offsets: Vec<f64>,
+    /// The image centre's column those offsets were worked out for.
+    offsets_centre: Option<f64>,
     /// Scratch for a box's entry distances and faces along the row.
     box_entries: Vec<f64>,
     box_faces: Vec<u8>,
@@ -55,8 +57,12 @@ impl RowHits {
         let falling = rays.falling_columns(width);
         self.resize(width as usize);
         self.distances.fill(f64::INFINITY);
-        for (x, offset) in (0..width).zip(&mut self.column_offsets) {
-            *offset = rays.column_offset(x);
+        // Every row of a view, and every view of a camera, has the same offsets.
+        if self.offsets_centre != Some(rays.centre_u()) {
+            for (x, offset) in (0..width).zip(&mut self.column_offsets) {
+                *offset = rays.column_offset(x);
+            }
+            self.offsets_centre = Some(rays.centre_u());
         }
         self.fill(0..falling.start as usize, &sky);
         self.fill(falling.end as usize..width as usize, &sky);
@@ -84,6 +90,7 @@ impl RowHits {
         self.classes.resize(width, 0);
         self.objects.resize(width, 0);
         self.column_offsets.resize(width, 0.0);
+        self.offsets_centre = None;
         self.box_entries.resize(width, f64::INFINITY);
         self.box_faces.resize(width, 0);
     }
@@ -122,18 +129,20 @@ impl RowHits {
         let (surface, object) = (part.surface(), part.object());
         let class = surface.class().index();
         let mut face_colours: [Option<[f32; 3]>; 6] = [None; 6];
-        for ((column, &entry), &face) in span.zip(entries.iter()).zip(faces.iter()) {
+        let [luma, u, v] = self.colours.each_mut().map(|channel| &mut channel[span.clone()]);
+        let pixels = self.distances[span.clone()]
+            .iter_mut()
+            .zip(luma.iter_mut().zip(u.iter_mut()).zip(v.iter_mut()))
+            .zip(self.classes[span.clone()].iter_mut().zip(&mut self.objects[span]));
+        for ((&entry, &face), ((distance, ((luma, u), v)), (pixel_class, pixel_object))) in
+            entries.iter().zip(faces.iter()).zip(pixels)
+        {
             if entry == f64::INFINITY {
                 continue;
             }
-            let colour = *face_colours[usize::from(face)]
+            let [new_luma, new_u, new_v] = *face_colours[usize::from(face)]
                 .get_or_insert_with(|| shading.colour(surface, &part.face_normal(face)));
-            self.distances[column] = entry;
-            for (channel, value) in self.colours.iter_mut().zip(colour) {
-                channel[column] = value;
-            }
-            self.classes[column] = class;
-            self.objects[column] = object;
+            (*distance, *luma, *u, *v, *pixel_class, *pixel_object) = (entry, new_luma, new_u, new_v, class, object);
         }
     }
 
