@@ -9,7 +9,7 @@ use cmpack_geometry::Vector3;
 use cmpack_geometry::frames::Field;
 
 use crate::render::pixel_rays::RowRays;
-use crate::render::shapes::{BoxAlongRow, Ground, Hit, Shape};
+use crate::render::shapes::{ColumnRun, Ground, Hit, Shape};
 use crate::render::surface_shading::SurfaceShading;
 use crate::render::{ObjectId, Surface, fixed_ids};
 
@@ -38,9 +38,9 @@ pub struct RowHits {
     column_offsets: Vec<f64>,
     /// The image centre's column those offsets were worked out for.
     offsets_centre: Option<f64>,
-    /// Scratch for a box's entry distances and faces along the row.
-    box_entries: Vec<f64>,
-    box_faces: Vec<u8>,
+    /// Scratch for a shape's entry distances and faces along the row.
+    entries: Vec<f64>,
+    faces: Vec<u8>,
 }
 
 impl RowHits {
@@ -91,8 +91,8 @@ impl RowHits {
         self.objects.resize(width, 0);
         self.column_offsets.resize(width, 0.0);
         self.offsets_centre = None;
-        self.box_entries.resize(width, f64::INFINITY);
-        self.box_faces.resize(width, 0);
+        self.entries.resize(width, f64::INFINITY);
+        self.faces.resize(width, 0);
     }
 
     /// Puts `hit` in every column of `columns`.
@@ -109,24 +109,47 @@ impl RowHits {
     pub fn add_shape(&mut self, shape: &Shape, columns: RangeInclusive<u32>, rays: &RowRays, shading: &SurfaceShading) {
         // One loop per kind of shape, so that each kind's intersection is inlined into its loop.
         match shape {
-            Shape::Quad(quad) => self.add_hits(columns, shading, |x, nearest| quad.intersect(&rays.ray(x), nearest)),
+            Shape::Quad(quad) => {
+                let span = span_of(columns);
+                quad.entries(rays, self.column_run(span.clone()));
+                self.take_entries(span, quad.surface(), quad.object(), |face| quad.face_normal(face), shading);
+            }
             Shape::Cylinder(cylinder) => {
                 self.add_hits(columns, shading, |x, nearest| cylinder.intersect(&rays.ray(x), nearest))
             }
             Shape::Sphere(sphere) => {
                 self.add_hits(columns, shading, |x, nearest| sphere.intersect(&rays.ray(x), nearest))
             }
-            Shape::Box(part) => self.add_box(&part.along_row(rays), columns, shading),
+            Shape::Box(part) => {
+                let (part, span) = (part.along_row(rays), span_of(columns));
+                part.entries(self.column_run(span.clone()));
+                self.take_entries(span, part.surface(), part.object(), |face| part.face_normal(face), shading);
+            }
         }
     }
 
-    /// Lets a box take the pixels of `columns` where it is nearer than what they show: the
-    /// entries worked out for the whole run of columns first, then each face's colour once.
-    fn add_box(&mut self, part: &BoxAlongRow, columns: RangeInclusive<u32>, shading: &SurfaceShading) {
-        let span = *columns.start() as usize..*columns.end() as usize + 1;
-        let (entries, faces) = (&mut self.box_entries[..span.len()], &mut self.box_faces[..span.len()]);
-        part.entries(&self.column_offsets[span.clone()], &self.distances[span.clone()], entries, faces);
-        let (surface, object) = (part.surface(), part.object());
+    /// The columns of `span` for a shape's test of many columns at once.
+    fn column_run(&mut self, span: Range<usize>) -> ColumnRun<'_> {
+        ColumnRun {
+            column_offsets: &self.column_offsets[span.clone()],
+            nearest: &self.distances[span.clone()],
+            entries: &mut self.entries[..span.len()],
+            faces: &mut self.faces[..span.len()],
+        }
+    }
+
+    /// Lets a shape of `surface` and `object` take the pixels of `span` where its entries (worked
+    /// out for the whole span first, in the scratch lists) are finite: each face's colour is
+    /// shaded once, from `face_normal`.
+    fn take_entries(
+        &mut self,
+        span: Range<usize>,
+        surface: Surface,
+        object: ObjectId,
+        face_normal: impl Fn(u8) -> Vector3<Field>,
+        shading: &SurfaceShading,
+    ) {
+        let (entries, faces) = (&self.entries[..span.len()], &self.faces[..span.len()]);
         let class = surface.class().index();
         let mut face_colours: [Option<[f32; 3]>; 6] = [None; 6];
         let [luma, u, v] = self.colours.each_mut().map(|channel| &mut channel[span.clone()]);
@@ -140,8 +163,8 @@ impl RowHits {
             if entry == f64::INFINITY {
                 continue;
             }
-            let [new_luma, new_u, new_v] = *face_colours[usize::from(face)]
-                .get_or_insert_with(|| shading.colour(surface, &part.face_normal(face)));
+            let [new_luma, new_u, new_v] =
+                *face_colours[usize::from(face)].get_or_insert_with(|| shading.colour(surface, &face_normal(face)));
             (*distance, *luma, *u, *v, *pixel_class, *pixel_object) = (entry, new_luma, new_u, new_v, class, object);
         }
     }
@@ -190,4 +213,9 @@ impl RowHits {
     pub fn objects(&self) -> &[ObjectId] {
         &self.objects
     }
+}
+
+/// The columns of `columns` as a range of list indices.
+fn span_of(columns: RangeInclusive<u32>) -> Range<usize> {
+    *columns.start() as usize..*columns.end() as usize + 1
 }

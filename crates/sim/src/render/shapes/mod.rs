@@ -4,6 +4,8 @@ mod ground;
 mod ground_borders;
 mod marker_cylinder;
 mod oriented_box;
+#[cfg(test)]
+mod row_views;
 mod sphere;
 mod vertical_quad;
 
@@ -20,6 +22,20 @@ use crate::render::{ObjectId, Surface};
 
 /// Hits nearer than this along a ray are ignored (the lens itself), in ray-parameter units.
 pub const MIN_HIT_DISTANCE: f64 = 1e-9;
+
+/// A run of columns of one image row as a shape's test of many columns at once reads and writes
+/// them: each column's offset from the image centre (as the row's rays give it) and the distance
+/// its nearest hit so far is at, and for the shape's entry distances and faces; all as long.
+pub struct ColumnRun<'a> {
+    /// Offsets of the columns from the image centre.
+    pub column_offsets: &'a [f64],
+    /// Distances of the columns' nearest hits so far (infinite where there is none).
+    pub nearest: &'a [f64],
+    /// For the shape's entry distance in each column (infinite where it is not nearer).
+    pub entries: &'a mut [f64],
+    /// For the face each column's ray enters through, numbered by the shape.
+    pub faces: &'a mut [u8],
+}
 
 /// A pixel's ray in the field frame: `origin + s * direction` for `s > 0`; `direction` need not be unit length.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -3,7 +3,7 @@
 use cmpack_geometry::frames::Field;
 use cmpack_geometry::{Point3, Vector3};
 
-use super::{Hit, MIN_HIT_DISTANCE, PixelRay};
+use super::{ColumnRun, Hit, MIN_HIT_DISTANCE, PixelRay};
 use crate::render::pixel_rays::RowRays;
 use crate::render::{ObjectId, Surface};
 
@@ -98,29 +98,30 @@ impl BoxAlongRow<'_> {
     /// [`slab_entry`] to the bit), or infinity, and `faces[i]` the face it enters through (see
     /// [`Self::face_normal`]). Worked out for many columns at once, in vectors where the processor
     /// has AVX2 (the same bits without). All four lists are as long.
-    pub fn entries(&self, column_offsets: &[f64], nearest: &[f64], entries: &mut [f64], faces: &mut [u8]) {
+    pub fn entries(&self, run: ColumnRun) {
         #[cfg(target_arch = "x86_64")]
         if std::is_x86_feature_detected!("avx2") {
             // SAFETY: the processor has AVX2.
-            return unsafe { self.entries_with_avx2(column_offsets, nearest, entries, faces) };
+            return unsafe { self.entries_with_avx2(run) };
         }
-        self.entries_here(column_offsets, nearest, entries, faces);
+        self.entries_here(run);
     }
 
     /// [`Self::entries`] compiled for AVX2 (without FMA, so that every sum rounds as it does
     /// without AVX2).
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    fn entries_with_avx2(&self, column_offsets: &[f64], nearest: &[f64], entries: &mut [f64], faces: &mut [u8]) {
-        self.entries_here(column_offsets, nearest, entries, faces);
+    fn entries_with_avx2(&self, run: ColumnRun) {
+        self.entries_here(run);
     }
 
     /// [`Self::entries`], compiled for whatever the function it is inlined into may use: the slab
     /// test of [`slab_entry`] with every choice made by selection, so that the loop has no branch.
     #[inline(always)]
-    fn entries_here(&self, column_offsets: &[f64], nearest: &[f64], entries: &mut [f64], faces: &mut [u8]) {
-        let count = column_offsets.len();
-        let (nearest, entries, faces) = (&nearest[..count], &mut entries[..count], &mut faces[..count]);
+    fn entries_here(&self, run: ColumnRun) {
+        let count = run.column_offsets.len();
+        let (column_offsets, nearest) = (run.column_offsets, &run.nearest[..count]);
+        let (entries, faces) = (&mut run.entries[..count], &mut run.faces[..count]);
         let half = [self.part.half_size.x, self.part.half_size.y, self.part.half_size.z];
         let origin = [self.origin.x, self.origin.y, self.origin.z];
         let centre = [self.through_centre.x, self.through_centre.y, self.through_centre.z];
@@ -238,44 +239,22 @@ mod tests {
     /// size and heading, seen from near and far by cameras aimed roughly at them.
     #[test]
     fn a_rows_entries_are_the_slab_tests_to_the_bit() {
-        use cmpack_aibo::{CameraIntrinsics, HeadGeometry};
-        use cmpack_geometry::Isometry3;
-        use rand::{Rng, RngExt};
-        let intrinsics = CameraIntrinsics::from_head(&HeadGeometry::default());
-        let width = intrinsics.width as usize;
+        use crate::render::shapes::row_views::row_near;
+        use rand::RngExt;
         let mut rng = rand_pcg::Pcg64Mcg::new(5);
         let (mut hits, mut nearer_already, mut misses) = (0, 0, 0);
         for _ in 0..400 {
             let half = nalgebra::Vector3::from_fn(|_, _| rng.random_range(0.005..0.15));
             let centre = Point3::new(rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0), half.z);
             let part = OrientedBox::new(centre, rng.random_range(-3.2..3.2), half, Surface::Red, 4);
-            let (range, bearing) = (rng.random_range(0.1..2.0), rng.random_range(-3.2..3.2f64));
-            let lens = Point3::new(
-                centre.x - range * bearing.cos(),
-                centre.y - range * bearing.sin(),
-                rng.random_range(0.05..0.35),
-            );
-            let pitch = (lens.z - centre.z).atan2(range) + rng.random_range(-0.2..0.2);
-            let yaw = bearing + rng.random_range(-0.3..0.3);
-            let rotation = nalgebra::Rotation3::from_euler_angles(rng.random_range(-0.5..0.5), pitch, yaw);
-            let camera_to_field = Isometry3::from_parts(lens, rotation);
-            let seen_at = intrinsics.project(&camera_to_field.inverse_transform(centre));
-            let row = seen_at.map_or(72.0, |point| point.y) + rng.random_range(-8.0..8.0);
-            let row = row.clamp(0.0, f64::from(intrinsics.height - 1)) as u32;
-            let rays = crate::render::pixel_rays::PixelRays::new(&camera_to_field, &intrinsics).row(row);
-            // A third of the columns already show something, some nearer than the box.
-            let nearest: Vec<f64> = (0..width)
-                .map(|_| match rng.next_u32() % 3 {
-                    0 => rng.random_range(0.05..2.5),
-                    _ => f64::INFINITY,
-                })
-                .collect();
+            let view = row_near(centre, &mut rng);
+            let (rays, nearest) = (view.rays, &view.nearest);
+            let width = nearest.len();
             let along = part.along_row(&rays);
-            let offsets: Vec<f64> = (0..intrinsics.width).map(|x| rays.column_offset(x)).collect();
             let (mut entries, mut faces) = (vec![0.0; width], vec![0; width]);
-            along.entries(&offsets, &nearest, &mut entries, &mut faces);
+            along.entries(view.run(&mut entries, &mut faces));
             let dispatched = (entries.clone(), faces.clone());
-            along.entries_here(&offsets, &nearest, &mut entries, &mut faces);
+            along.entries_here(view.run(&mut entries, &mut faces));
             for (path, (entries, faces)) in [("dispatched", dispatched), ("portable", (entries, faces))] {
                 for (x, &nearest) in nearest.iter().enumerate() {
                     let direction = along.through_centre + along.per_column * rays.column_offset(x as u32);
