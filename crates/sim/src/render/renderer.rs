@@ -100,6 +100,7 @@ impl Renderer {
         let rays = PixelRays::new(&camera_to_field, &intrinsics);
         let (width, height) = (intrinsics.width, intrinsics.height);
         self.vignetting.fit(width, height);
+        self.row.set_colours_only(labels.is_none());
         let mut noise = self.noise.frame(rng);
         let [y_plane, u_plane, v_plane] = planes;
         for y in 0..height {

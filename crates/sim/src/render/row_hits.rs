@@ -38,6 +38,8 @@ pub struct RowHits {
     column_offsets: Vec<f64>,
     /// The image centre's column those offsets were worked out for.
     offsets_centre: Option<f64>,
+    /// When set, classes and objects are not written (a frame drawn without its labels).
+    colours_only: bool,
     /// Scratch for a shape's entry distances and faces along the row.
     entries: Vec<f64>,
     faces: Vec<u8>,
@@ -101,8 +103,10 @@ impl RowHits {
         for (channel, value) in self.colours.iter_mut().zip(hit.colour) {
             channel[columns.clone()].fill(value);
         }
-        self.classes[columns.clone()].fill(hit.class);
-        self.objects[columns].fill(hit.object);
+        if !self.colours_only {
+            self.classes[columns.clone()].fill(hit.class);
+            self.objects[columns].fill(hit.object);
+        }
     }
 
     /// Lets `shape` take the pixels of `columns` where it is nearer than what they show.
@@ -153,19 +157,23 @@ impl RowHits {
         let class = surface.class().index();
         let mut face_colours: [Option<[f32; 3]>; 6] = [None; 6];
         let [luma, u, v] = self.colours.each_mut().map(|channel| &mut channel[span.clone()]);
-        let pixels = self.distances[span.clone()]
-            .iter_mut()
-            .zip(luma.iter_mut().zip(u.iter_mut()).zip(v.iter_mut()))
-            .zip(self.classes[span.clone()].iter_mut().zip(&mut self.objects[span]));
-        for ((&entry, &face), ((distance, ((luma, u), v)), (pixel_class, pixel_object))) in
-            entries.iter().zip(faces.iter()).zip(pixels)
-        {
+        let pixels = self.distances[span.clone()].iter_mut().zip(luma.iter_mut().zip(u.iter_mut()).zip(v.iter_mut()));
+        for ((&entry, &face), (distance, ((luma, u), v))) in entries.iter().zip(faces.iter()).zip(pixels) {
             if entry == f64::INFINITY {
                 continue;
             }
             let [new_luma, new_u, new_v] =
                 *face_colours[usize::from(face)].get_or_insert_with(|| shading.colour(surface, &face_normal(face)));
-            (*distance, *luma, *u, *v, *pixel_class, *pixel_object) = (entry, new_luma, new_u, new_v, class, object);
+            (*distance, *luma, *u, *v) = (entry, new_luma, new_u, new_v);
+        }
+        if self.colours_only {
+            return;
+        }
+        let labels = self.classes[span.clone()].iter_mut().zip(&mut self.objects[span]);
+        for (&entry, (pixel_class, pixel_object)) in entries.iter().zip(labels) {
+            if entry != f64::INFINITY {
+                (*pixel_class, *pixel_object) = (class, object);
+            }
         }
     }
 
@@ -193,10 +201,18 @@ impl RowHits {
                 for (channel, value) in self.colours.iter_mut().zip(colour) {
                     channel[column] = value;
                 }
-                self.classes[column] = hit.surface.class().index();
-                self.objects[column] = hit.object;
+                if !self.colours_only {
+                    self.classes[column] = hit.surface.class().index();
+                    self.objects[column] = hit.object;
+                }
             }
         }
+    }
+
+    /// From now on, writes only the colours and the distances (`true`), or the classes and the
+    /// objects too (`false`, as a new row does).
+    pub fn set_colours_only(&mut self, colours_only: bool) {
+        self.colours_only = colours_only;
     }
 
     /// The colours the row shows, before the lens and the sensor: Y, U and V, column by column.
@@ -204,12 +220,12 @@ impl RowHits {
         [&self.colours[0], &self.colours[1], &self.colours[2]]
     }
 
-    /// The colour class index of each column.
+    /// The colour class index of each column (not kept up to date while only colours are written).
     pub fn classes(&self) -> &[u8] {
         &self.classes
     }
 
-    /// The object each column shows.
+    /// The object each column shows (not kept up to date while only colours are written).
     pub fn objects(&self) -> &[ObjectId] {
         &self.objects
     }
