@@ -26,7 +26,7 @@ impl RadialEntry {
 }
 
 /// The radial model: for each [`SonarObjectKind`] and each angle bin, the nearest reading, if any.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone)]
 pub struct RadialModel {
     pub(crate) parameters: RadialParameters,
     pub(crate) bin_count: usize,
@@ -34,13 +34,33 @@ pub struct RadialModel {
     entries: Vec<Option<RadialEntry>>,
     /// How many of the entries are there, so that an empty model is known to be so at once.
     held: usize,
+    /// The motion update's working lists, kept so that an update allocates nothing (not part of
+    /// what the model holds).
+    pub(crate) motion_scratch: MotionScratch,
+}
+
+/// The motion update's working lists for one kind: each old bin's entry moved, with its new bin,
+/// and the new bins.
+#[derive(Debug, Clone, Default)]
+pub(crate) struct MotionScratch {
+    pub moved: Vec<Option<(usize, RadialEntry)>>,
+    pub rebinned: Vec<Option<RadialEntry>>,
+}
+
+/// Two models are equal when they hold the same entries under the same parameters.
+impl PartialEq for RadialModel {
+    fn eq(&self, other: &Self) -> bool {
+        (&self.parameters, self.bin_count, &self.entries, self.held)
+            == (&other.parameters, other.bin_count, &other.entries, other.held)
+    }
 }
 
 impl RadialModel {
     /// An empty model with checked parameters.
     pub fn new(parameters: RadialParameters) -> Result<Self, RadialParameterError> {
         let bin_count = parameters.validate()?;
-        Ok(Self { parameters, bin_count, entries: vec![None; bin_count * SonarObjectKind::ALL.len()], held: 0 })
+        let entries = vec![None; bin_count * SonarObjectKind::ALL.len()];
+        Ok(Self { parameters, bin_count, entries, held: 0, motion_scratch: MotionScratch::default() })
     }
 
     /// The parameters in use.

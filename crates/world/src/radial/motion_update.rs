@@ -29,34 +29,34 @@ impl RadialModel {
         let old_to_new = new_robot_in_old.inverse();
         let bin_count = self.bin_count;
         let max_fill_gap = self.parameters.max_fill_gap;
+        let mut scratch = std::mem::take(&mut self.motion_scratch);
         for kind in SonarObjectKind::ALL {
-            let moved: Vec<Option<(usize, RadialEntry)>> = self
-                .kind_entries(kind)
-                .iter()
-                .map(|slot| {
-                    slot.map(|entry| {
-                        let moved = RadialEntry::at(old_to_new * entry.point_in_robot, entry.seen_at);
-                        (self.bin_of(moved.point_in_robot.y.atan2(moved.point_in_robot.x)), moved)
-                    })
+            scratch.moved.clear();
+            scratch.moved.extend(self.kind_entries(kind).iter().map(|slot| {
+                slot.map(|entry| {
+                    let moved = RadialEntry::at(old_to_new * entry.point_in_robot, entry.seen_at);
+                    (self.bin_of(moved.point_in_robot.y.atan2(moved.point_in_robot.x)), moved)
                 })
-                .collect();
-            let mut rebinned: Vec<Option<RadialEntry>> = vec![None; bin_count];
-            for &(bin, entry) in moved.iter().flatten() {
-                keep_nearer(&mut rebinned[bin], entry);
+            }));
+            scratch.rebinned.clear();
+            scratch.rebinned.resize(bin_count, None);
+            for &(bin, entry) in scratch.moved.iter().flatten() {
+                keep_nearer(&mut scratch.rebinned[bin], entry);
             }
-            for old_bin in 0..bin_count {
-                let (Some((first_bin, first)), Some((second_bin, second))) =
-                    (moved[old_bin], moved[(old_bin + 1) % bin_count])
-                else {
+            // Each old bin with the next, the last with the first.
+            let next_bins = scratch.moved.iter().skip(1).chain(scratch.moved.first());
+            for (this, next) in scratch.moved.iter().zip(next_bins) {
+                let (Some((first_bin, first)), Some((second_bin, second))) = (this, next) else {
                     continue;
                 };
                 if (second.point_in_robot - first.point_in_robot).norm() > max_fill_gap {
                     continue;
                 }
-                self.fill_between(&mut rebinned, (first_bin, &first), (second_bin, &second));
+                self.fill_between(&mut scratch.rebinned, (*first_bin, first), (*second_bin, second));
             }
-            self.replace_kind_entries(kind, &rebinned);
+            self.replace_kind_entries(kind, &scratch.rebinned);
         }
+        self.motion_scratch = scratch;
         Ok(())
     }
 
