@@ -57,22 +57,26 @@ struct Batch {
 struct SharedBatch(Mutex<Batch>);
 
 impl SharedBatch {
-    /// Puts a frame's robots up, the last of `waiting` to be taken first, `share` at a time.
-    fn offer(&self, inputs: Arc<FrameInputs>, waiting: Vec<Waiting>, share: usize) {
+    /// Puts a frame's robots up, as `fill` lists them (the last to be taken first), `share` at a time.
+    fn offer(&self, inputs: Arc<FrameInputs>, share: usize, fill: impl FnOnce(&mut Vec<Waiting>)) {
         let mut batch = self.0.lock().unwrap_or_else(PoisonError::into_inner);
-        *batch = Batch { inputs: Some(inputs), waiting, share };
+        batch.waiting.clear();
+        fill(&mut batch.waiting);
+        (batch.inputs, batch.share) = (Some(inputs), share.max(1));
     }
 
-    /// The next robots to step (the next first) and their frame's inputs, if any is left.
-    fn take(&self) -> Option<(Arc<FrameInputs>, Vec<Waiting>)> {
+    /// Moves the next robots to step into `taken` (the next first) and gives their frame's
+    /// inputs, if any robot is left.
+    fn take_into(&self, taken: &mut Vec<Waiting>) -> Option<Arc<FrameInputs>> {
         let mut batch = self.0.lock().unwrap_or_else(PoisonError::into_inner);
         if batch.waiting.is_empty() {
             return None;
         }
-        let from = batch.waiting.len().saturating_sub(batch.share.max(1));
-        let mut taken = batch.waiting.split_off(from);
-        taken.reverse();
-        Some((Arc::clone(batch.inputs.as_ref().expect("inputs come with the robots")), taken))
+        for _ in 0..batch.share {
+            let Some(robot) = batch.waiting.pop() else { break };
+            taken.push(robot);
+        }
+        batch.inputs.clone()
     }
 }
 
@@ -81,22 +85,23 @@ struct Stepped {
     index: usize,
     player: Box<MatchPlayer>,
     step: Result<PlayerStep, SimError>,
+    /// What the step cost, on camera frames (zero on the others, which are not timed).
     cost: Duration,
 }
 
 /// What a worker sends back.
 enum Report {
-    Stepped(Vec<Stepped>),
+    Stepped(Stepped),
     /// A robot's step panicked on the worker (the robot is lost with it).
     Panicked(Box<dyn Any + Send>),
 }
 
-/// Steps one robot through the frame of `inputs`, timing it.
+/// Steps one robot through the frame of `inputs`, timing it on camera frames.
 fn step_one(inputs: &FrameInputs, (index, mut player): Waiting, field: &Field) -> Stepped {
-    let started = Instant::now();
+    let started = inputs.camera_frame.then(Instant::now);
     let penalised = inputs.penalised[index];
     let step = player.step(inputs.now, inputs.camera_frame, &inputs.truth, inputs.state, penalised, field);
-    Stepped { index, player, step, cost: started.elapsed() }
+    Stepped { index, player, step, cost: started.map_or(Duration::ZERO, |started| started.elapsed()) }
 }
 
 /// The robots and the workers that help step them.
@@ -110,6 +115,10 @@ pub(crate) struct Squad {
     wake: Vec<Sender<()>>,
     reports: Option<Receiver<Report>>,
     threads: Vec<JoinHandle<()>>,
+    /// This thread's robots taken from the batch, and every robot back from its step by its
+    /// index: kept from frame to frame so that a frame allocates little.
+    taken: Vec<Waiting>,
+    stepped: Vec<Option<Stepped>>,
 }
 
 impl Squad {
@@ -123,6 +132,8 @@ impl Squad {
             wake: Vec::new(),
             reports: None,
             threads: Vec::new(),
+            taken: Vec::with_capacity(count),
+            stepped: (0..count).map(|_| None).collect(),
         }
     }
 
@@ -172,40 +183,45 @@ impl Squad {
     /// robot's error in that order.
     pub fn step(&mut self, inputs: FrameInputs, field: &Field) -> Result<Vec<PlayerStep>, SimError> {
         let count = self.len();
+        let camera_frame = inputs.camera_frame;
         let inputs = Arc::new(inputs);
-        // The next robot last, to be taken first.
-        let mut waiting: Vec<Waiting> = std::mem::take(&mut self.players).into_iter().enumerate().rev().collect();
-        let mut stepped: Vec<Option<Stepped>> = (0..count).map(|_| None).collect();
+        let stepped = &mut self.stepped;
         let mut keep = |done: Stepped| {
             let index = done.index;
             stepped[index] = Some(done);
         };
         match &self.reports {
-            None => waiting.into_iter().rev().for_each(|robot| keep(step_one(&inputs, robot, field))),
+            None => self.players.drain(..).enumerate().for_each(|robot| keep(step_one(&inputs, robot, field))),
             Some(reports) => {
-                let share = if inputs.camera_frame {
-                    // The dearest last; ties in the robots' order.
-                    let costs = &self.camera_costs;
-                    waiting.sort_by(|(a, _), (b, _)| costs[*a].cmp(&costs[*b]).then(b.cmp(a)));
-                    1
+                let players = &mut self.players;
+                let costs = &self.camera_costs;
+                if camera_frame {
+                    // One at a time, the dearest last (to be taken first); ties in the robots' order.
+                    self.batch.offer(Arc::clone(&inputs), 1, |waiting| {
+                        waiting.extend(players.drain(..).enumerate());
+                        waiting.sort_by(|(a, _), (b, _)| costs[*a].cmp(&costs[*b]).then(b.cmp(a)));
+                    });
                 } else {
-                    count.div_ceil(self.wake.len() + 1)
-                };
-                self.batch.offer(Arc::clone(&inputs), waiting, share);
+                    // An equal share each, in the robots' order.
+                    let share = count.div_ceil(self.wake.len() + 1);
+                    self.batch.offer(Arc::clone(&inputs), share, |waiting| {
+                        waiting.extend(players.drain(..).enumerate().rev());
+                    });
+                }
                 for wake in &self.wake {
                     // A worker that has gone has panicked: its report says so below.
                     let _ = wake.send(());
                 }
                 let mut back = 0;
-                while let Some((inputs, robots)) = self.batch.take() {
-                    back += robots.len();
-                    robots.into_iter().for_each(|robot| keep(step_one(&inputs, robot, field)));
+                while let Some(inputs) = self.batch.take_into(&mut self.taken) {
+                    back += self.taken.len();
+                    self.taken.drain(..).for_each(|robot| keep(step_one(&inputs, robot, field)));
                 }
                 while back < count {
                     match receive(reports) {
                         Some(Report::Stepped(done)) => {
-                            back += done.len();
-                            done.into_iter().for_each(&mut keep);
+                            keep(done);
+                            back += 1;
                         }
                         Some(Report::Panicked(panic)) => std::panic::resume_unwind(panic),
                         None => panic!("the robots' workers stopped without a panic"),
@@ -214,17 +230,23 @@ impl Squad {
             }
         }
         let mut steps = Vec::with_capacity(count);
-        for done in stepped.into_iter().map(|done| done.expect("every robot comes back")) {
-            if inputs.camera_frame {
+        let mut first_error = None;
+        for done in self.stepped.iter_mut().map(|done| done.take().expect("every robot comes back")) {
+            if camera_frame {
                 self.camera_costs[done.index] = done.cost;
             }
             self.players.push(done.player);
-            steps.push(done.step);
+            match done.step {
+                Ok(step) => steps.push(step),
+                Err(error) => {
+                    first_error.get_or_insert(error);
+                }
+            }
         }
-        steps.into_iter().collect()
+        first_error.map_or(Ok(steps), Err)
     }
 
-    /// Ends the workers, if any, and waits for them.
+/// Ends the workers, if any, and waits for them.
     fn stop_workers(&mut self) {
         self.wake.clear();
         self.reports = None;
@@ -243,18 +265,20 @@ impl Drop for Squad {
 /// A worker's loop: each time it is woken, steps robots from the batch until none is left; ends
 /// when its wake-up channel or the report channel closes, or a step panics (after reporting it).
 fn serve(woken: &Receiver<()>, batch: &SharedBatch, report: &Sender<Report>, field: &Field) {
+    let mut taken = Vec::new();
     while receive(woken).is_some() {
-        while let Some((inputs, robots)) = batch.take() {
-            let stepped = || robots.into_iter().map(|robot| step_one(&inputs, robot, field)).collect();
-            let outcome = match catch_unwind(AssertUnwindSafe(stepped)) {
-                Ok(done) => Report::Stepped(done),
-                Err(panic) => {
-                    let _ = report.send(Report::Panicked(panic));
+        while let Some(inputs) = batch.take_into(&mut taken) {
+            for robot in taken.drain(..) {
+                let outcome = match catch_unwind(AssertUnwindSafe(|| step_one(&inputs, robot, field))) {
+                    Ok(done) => Report::Stepped(done),
+                    Err(panic) => {
+                        let _ = report.send(Report::Panicked(panic));
+                        return;
+                    }
+                };
+                if report.send(outcome).is_err() {
                     return;
                 }
-            };
-            if report.send(outcome).is_err() {
-                return;
             }
         }
     }
