@@ -246,7 +246,7 @@ impl Squad {
         first_error.map_or(Ok(steps), Err)
     }
 
-/// Ends the workers, if any, and waits for them.
+    /// Ends the workers, if any, and waits for them.
     fn stop_workers(&mut self) {
         self.wake.clear();
         self.reports = None;
