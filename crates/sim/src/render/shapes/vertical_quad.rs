@@ -7,6 +7,10 @@ use super::{ColumnRun, Hit, MIN_HIT_DISTANCE, PixelRay, facing};
 use crate::render::pixel_rays::RowRays;
 use crate::render::{ObjectId, Surface};
 
+/// The least size of a ray direction's part along the quad's normal for the ray to meet it (below,
+/// the ray runs along the quad's plane), in the direction's units.
+const MIN_FACING: f64 = 1e-15;
+
 /// The rectangle over the segment `start..end` (field frame) from height `bottom` to `top`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct VerticalQuad {
@@ -40,7 +44,7 @@ impl VerticalQuad {
     #[inline]
     pub fn intersect(&self, ray: &PixelRay, max_distance: f64) -> Option<Hit> {
         let denominator = self.normal.x * ray.direction.x + self.normal.y * ray.direction.y;
-        if denominator.abs() < 1e-15 {
+        if denominator.abs() < MIN_FACING {
             return None;
         }
         let offset = Vector2::<Field>::new(self.start.x - ray.origin.x, self.start.y - ray.origin.y);
@@ -102,7 +106,7 @@ impl VerticalQuad {
                 origin.z + direction[2] * distance,
             ];
             let position_along = along.x * (point[0] - start.x) + along.y * (point[1] - start.y);
-            let hit = denominator.abs() >= 1e-15
+            let hit = denominator.abs() >= MIN_FACING
                 && distance > MIN_HIT_DISTANCE
                 && distance < nearest[i]
                 && position_along >= 0.0
